@@ -1,0 +1,1 @@
+"""stickslip service: HTTP jobs, worker pool, DuckDB summaries and MCAP run archives."""

@@ -1,0 +1,56 @@
+"""The ``stickslip`` command. Each module of this package adds its subcommands.
+
+Commands that talk to the physics only (``simulate``, ``optimise``, ``case-study``) and
+commands of the service (``serve``, ``migrate``, ``submit``, ``recommend``) share one
+entry point; every module registers itself in :data:`COMMAND_MODULES`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from simcore.errors import ParameterError
+
+# Modules that define ``register(subparsers)``; each subparser sets ``func(args) -> int``.
+COMMAND_MODULES = (
+    "service.cli.simulate_cmd",
+    "service.cli.optimise_cmd",
+    "service.cli.server_cmd",
+)
+
+EXIT_BAD_INPUT = 2
+
+
+class CliError(Exception):
+    """A usage error the command reports with exit status 2."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="stickslip", description="Drill-string stick-slip simulation")
+    sub = parser.add_subparsers(dest="command", required=True)
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name == name:
+                continue
+            raise
+        module.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except (ParameterError, CliError) as exc:
+        print(f"stickslip {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+
+
+if __name__ == "__main__":
+    sys.exit(main())

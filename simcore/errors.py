@@ -1,0 +1,76 @@
+"""The input-error channel of simcore.
+
+Bad input raises :class:`ParameterError` at construction time, naming the field,
+the value and the bound (numerical trouble is reported as a status on the result
+instead; see :mod:`simcore.result`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+
+class ParameterError(ValueError):
+    """A parameter is outside its domain.
+
+    Attributes:
+        field: dotted name of the offending field, e.g. ``"string.inertia_kg_m2[2]"``.
+        value: the value given.
+        bound: a human-readable statement of the bound, e.g. ``"> 0"``.
+    """
+
+    def __init__(self, field: str, value: object, bound: str, unit: str = "") -> None:
+        self.field = field
+        self.value = value
+        self.bound = bound
+        self.unit = unit
+        u = f" {unit}" if unit else ""
+        super().__init__(f"{field} = {value!r}{u} is out of range: must be {bound}{u}")
+
+
+def check_finite(field: str, value: float, unit: str = "") -> float:
+    v = float(value)
+    if not math.isfinite(v):
+        raise ParameterError(field, value, "a finite number", unit)
+    return v
+
+
+def check_positive(field: str, value: float, unit: str = "") -> float:
+    v = check_finite(field, value, unit)
+    if v <= 0.0:
+        raise ParameterError(field, value, "> 0", unit)
+    return v
+
+
+def check_nonnegative(field: str, value: float, unit: str = "") -> float:
+    v = check_finite(field, value, unit)
+    if v < 0.0:
+        raise ParameterError(field, value, ">= 0", unit)
+    return v
+
+
+def check_range(
+    field: str,
+    value: float,
+    lo: float,
+    hi: float,
+    unit: str = "",
+    *,
+    lo_open: bool = False,
+) -> float:
+    v = check_finite(field, value, unit)
+    if (v <= lo if lo_open else v < lo) or v > hi:
+        left = "(" if lo_open else "["
+        raise ParameterError(field, value, f"in {left}{lo:g}, {hi:g}]", unit)
+    return v
+
+
+def check_each(
+    field: str, values: Sequence[float], check: object, unit: str = ""
+) -> tuple[float, ...]:
+    """Apply a scalar check to every entry, naming the index in the error."""
+    out = []
+    for i, v in enumerate(values):
+        out.append(check(f"{field}[{i}]", v, unit))  # type: ignore[operator]
+    return tuple(out)
