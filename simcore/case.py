@@ -95,7 +95,8 @@ class SimulationCase:
     initial: InitialState | None = field(default=None)
 
     def __post_init__(self) -> None:
-        check_range("wob_n", self.wob_n, 0.0, MAX_WOB_N, "N", lo_open=True)
+        # W = 0 is the bit off bottom (rotating free), a real operating state.
+        check_range("wob_n", self.wob_n, 0.0, MAX_WOB_N, "N")
         check_range("duration_s", self.duration_s, 0.0, MAX_DURATION_S, "s", lo_open=True)
         if not isinstance(self.drive, ConstantTorqueDrive | SpeedControlledDrive):
             raise ParameterError("drive", type(self.drive).__name__, "a ConstantTorqueDrive or SpeedControlledDrive")

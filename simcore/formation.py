@@ -62,8 +62,8 @@ class Formation:
     rop: RopParameters | None = None
 
     def __post_init__(self) -> None:
-        check_range("formation.mu_c", self.mu_c, 0.0, 2.0, lo_open=True)
-        check_range("formation.mu_s", self.mu_s, 0.0, 2.0, lo_open=True)
+        check_range("formation.mu_c", self.mu_c, 0.0, 2.0)
+        check_range("formation.mu_s", self.mu_s, 0.0, 2.0)
         if self.mu_s < self.mu_c:
             raise ParameterError("formation.mu_s", self.mu_s, f">= mu_c = {self.mu_c:g}")
         check_range("formation.stribeck_gamma_s_per_rad", self.stribeck_gamma_s_per_rad, 0.0, 1000.0, "s/rad")

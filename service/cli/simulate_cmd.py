@@ -1,0 +1,133 @@
+"""``stickslip simulate``: one run of the model, printed as a summary or as JSON."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from typing import Any
+
+from simcore import (
+    ConstantTorqueDrive,
+    OutputOptions,
+    SimulationCase,
+    SolverOptions,
+    SpeedControlledDrive,
+    simulate,
+)
+from simcore.errors import ParameterError
+from simcore.presets import (
+    BASE_DURATION_S,
+    BASE_TORQUE_NM,
+    BASE_WOB_N,
+    default_string_for,
+    formation_preset,
+    string_preset,
+)
+from simcore.result import SimulationResult
+from simcore.spec import formation_from_dict, string_from_dict
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("simulate", help="simulate one run (defaults: the paper's base case)")
+    p.add_argument("--preset", help="string preset (wang2023, wang2023_case_study)")
+    p.add_argument("--string-json", metavar="JSON", help="a custom string: {'lumped': {...}} or {'geometry': {...}}")
+    p.add_argument("--formation", help="formation preset (wang2023_base, soft, medium_hard, hard)")
+    p.add_argument("--formation-json", metavar="JSON", help="a custom formation: friction and ROP coefficients")
+    drive = p.add_mutually_exclusive_group()
+    drive.add_argument("--torque", type=float, metavar="N_M", help=f"constant drive torque [N m] (default {BASE_TORQUE_NM:g})")
+    drive.add_argument("--speed", type=float, metavar="RAD_S", help="speed-controlled drive set point [rad/s]")
+    drive.add_argument("--speed-rpm", type=float, metavar="RPM", help="speed-controlled drive set point [r/min]")
+    p.add_argument("--wob", type=float, default=BASE_WOB_N, metavar="N", help=f"weight on bit [N] (default {BASE_WOB_N:g})")
+    p.add_argument("--duration", type=float, default=BASE_DURATION_S, metavar="S", help="simulated time [s], <= 86400")
+    p.add_argument("--sample-hz", type=float, default=50.0, metavar="HZ", help="sample rate of the kept series [Hz]")
+    p.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance")
+    p.add_argument("--atol", type=float, default=1e-9, help="absolute tolerance")
+    p.add_argument("--method", choices=("kernel", "reference"), default=None, help="integrator")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=run)
+
+
+def _json_arg(field: str, text: str) -> Any:
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise ParameterError(field, text[:60], f"valid JSON ({exc.msg})") from None
+
+
+def case_from_args(args: argparse.Namespace) -> SimulationCase:
+    if args.formation and args.formation_json:
+        raise ParameterError("formation", args.formation, "given once (--formation or --formation-json)")
+    if args.preset and args.string_json:
+        raise ParameterError("preset", args.preset, "given once (--preset or --string-json)")
+    if args.formation_json:
+        formation = formation_from_dict(_json_arg("formation_json", args.formation_json))
+    else:
+        formation = formation_preset(args.formation or "wang2023_base")
+    if args.string_json:
+        string = string_from_dict(_json_arg("string_json", args.string_json))
+    else:
+        string = string_preset(args.preset or default_string_for(args.formation))
+    if args.speed is not None:
+        drive: ConstantTorqueDrive | SpeedControlledDrive = SpeedControlledDrive(speed_rad_s=args.speed)
+    elif args.speed_rpm is not None:
+        drive = SpeedControlledDrive.from_rpm(args.speed_rpm)
+    else:
+        drive = ConstantTorqueDrive(args.torque if args.torque is not None else BASE_TORQUE_NM)
+    return SimulationCase(string=string, formation=formation, drive=drive, wob_n=args.wob, duration_s=args.duration)
+
+
+def run(args: argparse.Namespace) -> int:
+    case = case_from_args(args)
+    result = simulate(
+        case,
+        solver=SolverOptions(rtol=args.rtol, atol=args.atol),
+        output=OutputOptions(sample_hz=args.sample_hz),
+        method=args.method,
+    )
+    if args.json:
+        print(json.dumps(result.to_dict(), allow_nan=False, default=_finite))
+    else:
+        print(format_summary(result))
+    return 0 if result.status.ok else 1
+
+
+def _finite(obj: object) -> object:
+    raise TypeError(f"not JSON serialisable: {type(obj).__name__}")
+
+
+def _fmt(value: float | None, unit: str, digits: int = 4) -> str:
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return "-"
+    return f"{value:.{digits}g} {unit}".rstrip()
+
+
+def format_summary(r: SimulationResult) -> str:
+    s = r.summary
+    c = r.case
+    lines = [
+        f"string {c.string.name} ({c.string.n_elements} elements), formation {c.formation.name}",
+        f"drive {c.drive.describe()}, WOB {c.wob_n:g} N, {c.duration_s:g} s from {c.initial_state.label}",
+        f"status {r.status.value}: {r.message}",
+        f"regime               {s.regime}",
+        f"first slip           {_fmt(s.first_slip_s, 's')}",
+        f"stick-slip ended     {_fmt(s.stick_slip_ended_s, 's')}",
+        f"settled window       {s.settled_window_s[0]:.4g} .. {s.settled_window_s[1]:.4g} s",
+        f"bit speed mean/max   {_fmt(s.bit_speed_mean_rad_s, 'rad/s')} / {_fmt(s.bit_speed_max_rad_s, 'rad/s')}",
+        f"SSI                  {_fmt(s.ssi, '')}",
+        f"stick fraction       {_fmt(s.stick_fraction, '')}",
+        f"period               {_fmt(s.period_s, 's')}",
+        f"drive-bit lag        {_fmt(s.drive_bit_lag_rad, 'rad')}",
+        f"ROP mean/peak        {_fmt(s.rop_mean_m_per_h, 'm/h')} / {_fmt(s.rop_peak_m_per_h, 'm/h')}",
+        f"events               {len(r.events)} ({sum(e.kind == 'slip' for e in r.events)} slips)",
+        f"solver               {r.solver.method}: {r.solver.steps} steps, {r.solver.rhs_evaluations} rhs, "
+        f"{r.solver.cpu_time_s * 1e3:.3g} ms CPU",
+    ]
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    from service.cli import main
+
+    sys.exit(main(["simulate", *sys.argv[1:]]))
