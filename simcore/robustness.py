@@ -27,71 +27,44 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
-from scipy.optimize import brentq
-
 from .batch import CellOutcome, run_batch
 from .case import InitialState, SimulationCase
-from .drive import ConstantTorqueDrive, Drive
+from .drive import ConstantTorqueDrive
 from .drillstring import DrillString
 from .errors import check_range
 from .formation import Formation
 from .options import SolverOptions
 from .result import Regime
+from .steady import SteadyRotation, bit_resisting_torque_nm, steady_rotations
 from .sweep import SweepResult, control_value
 
 Progress = Callable[[int, int], None]
 DEFAULT_KICK_FACTOR = 2.0
 
 
-def _steady_torque(string: DrillString, formation: Formation, wob_n: float, w: float) -> float:
-    """``f(w)``: the drive torque that holds every element at speed ``w`` [N m]."""
-    rw = string.bit.radius_m * wob_n
-    mu = formation.mu_c + (formation.mu_s - formation.mu_c) * math.exp(-formation.stribeck_gamma_s_per_rad * w)
-    return (string.drive_damping_nms_per_rad + string.bit.damping_nms_per_rad) * w + rw * mu
-
-
-def _speed_of_min_torque(string: DrillString, formation: Formation, wob_n: float) -> float:
-    viscous = string.drive_damping_nms_per_rad + string.bit.damping_nms_per_rad
-    g = formation.stribeck_gamma_s_per_rad
-    slope0 = string.bit.radius_m * wob_n * (formation.mu_s - formation.mu_c) * g
-    if g <= 0.0 or slope0 <= viscous:
-        return 0.0
-    if viscous <= 0.0:
-        return math.inf
-    return math.log(slope0 / viscous) / g
-
-
 def rotation_threshold_nm(string: DrillString, formation: Formation, wob_n: float) -> float:
     """``min f``: the lowest constant torque at which steady rotation exists at all [N m]."""
-    w = _speed_of_min_torque(string, formation, wob_n)
-    if math.isinf(w):
-        return string.bit.radius_m * wob_n * formation.mu_c
-    return _steady_torque(string, formation, wob_n, w)
+    f = formation
+    viscous = string.drive_damping_nms_per_rad + string.bit.damping_nms_per_rad
+    drop = string.bit.radius_m * wob_n * (f.mu_s - f.mu_c) * f.stribeck_gamma_s_per_rad
+    w = math.log(drop / viscous) / f.stribeck_gamma_s_per_rad if viscous > 0 and drop > viscous else 0.0
+    return string.drive_damping_nms_per_rad * w + bit_resisting_torque_nm(string, f, wob_n, w)
 
 
-def steady_speed_rad_s(string: DrillString, formation: Formation, wob_n: float, drive: Drive) -> float | None:
-    """Speed of the upper (candidate stable) steady rotation, or None if there is none."""
-    if not isinstance(drive, ConstantTorqueDrive):
-        return drive.speed_rad_s
-    t = drive.torque_nm
-    w_min = _speed_of_min_torque(string, formation, wob_n)
-    if math.isinf(w_min) or _steady_torque(string, formation, wob_n, w_min) >= t:
-        return None
-    hi = max(1.0, 2.0 * w_min)
-    while _steady_torque(string, formation, wob_n, hi) < t:
-        hi *= 2.0
-    return float(brentq(lambda w: _steady_torque(string, formation, wob_n, w) - t, w_min, hi, xtol=1e-12))
+def upper_steady_rotation(case: SimulationCase) -> SteadyRotation | None:
+    """The fastest steady rotation of a cell (the candidate stable one), or None."""
+    found = steady_rotations(case.string, case.formation, case.wob_n, case.drive)
+    return found[-1] if found else None
 
 
 def perturbed_cases(case: SimulationCase, *, kick_factor: float = DEFAULT_KICK_FACTOR) -> list[tuple[str, SimulationCase]]:
     """The three restarts of the module docstring for one cell ([] if no steady rotation)."""
     check_range("kick_factor", kick_factor, 1.0, 100.0, lo_open=True)
-    s, f, w_b = case.string, case.formation, case.wob_n
-    w = steady_speed_rad_s(s, f, w_b, case.drive)
-    if w is None:
+    s = case.string
+    steady = upper_steady_rotation(case)
+    if steady is None:
         return []
-    drive_torque = _steady_torque(s, f, w_b, w)
-    link = drive_torque - s.drive_damping_nms_per_rad * w
+    w, link, drive_torque = steady.speed_rad_s, steady.link_torque_nm, steady.drive_torque_nm
     nd = case.drive.n_states
     # A stalled string at rest is in equilibrium only if every link carries the drive torque.
     stall = InitialState.wound_stall(s, drive_torque, nd)
@@ -118,6 +91,7 @@ class Robustness:
     robust: bool
     checks: tuple[Check, ...]
     steady_speed_rad_s: float | None
+    steady_linearly_stable: bool | None
     static_limit_nm: float
     rotation_threshold_nm: float
     note: str
@@ -130,6 +104,7 @@ class Robustness:
             "robust": self.robust,
             "checks": [c.__dict__.copy() for c in self.checks],
             "steady_speed_rad_s": self.steady_speed_rad_s,
+            "steady_linearly_stable": self.steady_linearly_stable,
             "static_limit_nm": self.static_limit_nm,
             "rotation_threshold_nm": self.rotation_threshold_nm,
             "note": self.note,
@@ -142,7 +117,7 @@ def judge(case: SimulationCase, from_rest: Regime, outcomes: Sequence[tuple[str,
         Check(label, o.case.initial_state.label, o.summary.regime, o.status.value) for label, o in outcomes
     )
     ts = case.static_limit_nm
-    w = steady_speed_rad_s(case.string, case.formation, case.wob_n, case.drive)
+    steady = upper_steady_rotation(case)
     failed = [c for c in checks if c.regime != "smooth" or c.status != "success"]
     if from_rest != "smooth":
         robust, note = False, f"not smooth from rest ({from_rest})"
@@ -161,7 +136,8 @@ def judge(case: SimulationCase, from_rest: Regime, outcomes: Sequence[tuple[str,
         from_rest=from_rest,
         robust=robust,
         checks=checks,
-        steady_speed_rad_s=w,
+        steady_speed_rad_s=steady.speed_rad_s if steady else None,
+        steady_linearly_stable=steady.stable if steady else None,
         static_limit_nm=ts,
         rotation_threshold_nm=rotation_threshold_nm(case.string, case.formation, case.wob_n),
         note=note,

@@ -67,7 +67,7 @@ def check_grid(control: str, values: Sequence[float], wobs_n: Sequence[float]) -
     key = "speeds_rad_s" if control == "speed" else "torques_nm"
     hi = MAX_DRIVE_TORQUE_NM if control == "torque" else MAX_DRIVE_SPEED_RAD_S
     vals = tuple(check_range(f"{key}[{i}]", v, 0.0, hi, CONTROL_UNITS[control], lo_open=True) for i, v in enumerate(values))
-    wobs = tuple(check_range(f"wobs_n[{i}]", w, 0.0, MAX_WOB_N, "N", lo_open=True) for i, w in enumerate(wobs_n))
+    wobs = tuple(check_range(f"wobs_n[{i}]", w, 0.0, MAX_WOB_N, "N") for i, w in enumerate(wobs_n))
     if not vals:
         raise ParameterError(key, [], "a non-empty list")
     if not wobs:
