@@ -25,6 +25,14 @@ from .case import SLIP, STICK, SimulationCase
 from .drive import drive_torque
 
 
+# A slipping bit is found to have stopped when ``s w_b`` falls to ``-ZERO_CROSSING_RAD_S``
+# rather than to exactly 0: a bit that starts slipping from rest (or is grazing, with no
+# net torque) sits at w_b = 0 +- rounding, and an exact-zero test would fire at once and
+# forever. The crossing is then located about 1e-10 s late (at |dw_b/dt| ~ 1 rad/s^2),
+# far below any tolerance; it is not the Karnopp band D_v, which the hybrid model lacks.
+ZERO_CROSSING_RAD_S = 1e-10
+
+
 @dataclass(frozen=True)
 class ChainModel:
     """The numbers the integrators need, derived once from a :class:`SimulationCase`."""

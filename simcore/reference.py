@@ -5,7 +5,8 @@ interval of constant bit mode is one ``solve_ivp`` call that ends at a located e
 
 * in stick, when the torque reaching the bit reaches the static limit, ``|T_e| = T_s``
   (break-away, a ``slip`` event; the slip direction is ``sgn T_e``);
-* in slip, when the bit speed returns to zero, ``s w_b = 0``; there the bit sticks if
+* in slip, when the bit speed returns to zero (``s w_b = -1e-10 rad/s``, see
+  :data:`simcore.model.ZERO_CROSSING_RAD_S`); there the bit sticks if
   ``|T_e| < T_s`` (a ``stick`` event) and otherwise reverses (counted, not an event).
 
 This path is slow (Python right-hand side) and exists to verify the compiled kernel.
@@ -19,7 +20,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from .case import SLIP, STICK, SimulationCase
-from .model import ChainModel, derivatives, link_torques, power_terms
+from .model import ZERO_CROSSING_RAD_S, ChainModel, derivatives, link_torques, power_terms
 from .options import OutputOptions, SolverOptions
 from .raw import EVENT_SLIP, EVENT_STICK, RawRun, sample_times
 from .result import Status
@@ -80,7 +81,7 @@ def solve_reference(case: SimulationCase, solver: SolverOptions, output: OutputO
             event.direction = 1.0  # type: ignore[attr-defined]
         else:
             def event(_t: float, yy: np.ndarray, s: float = s) -> float:
-                return s * yy[2 * n - 1]
+                return s * yy[2 * n - 1] + ZERO_CROSSING_RAD_S
 
             event.direction = -1.0  # type: ignore[attr-defined]
         event.terminal = True  # type: ignore[attr-defined]

@@ -1,0 +1,18 @@
+"""Shared fixtures: the integrators available, and the paper's cases."""
+
+from __future__ import annotations
+
+import pytest
+
+
+
+def available_methods() -> list[str]:
+    from simcore.simulate import INTEGRATORS, default_method
+
+    default_method()  # registers the compiled kernel when it is importable
+    return sorted(INTEGRATORS)
+
+
+@pytest.fixture(params=available_methods())
+def method(request: pytest.FixtureRequest) -> str:
+    return str(request.param)

@@ -1,0 +1,67 @@
+"""Regimes of the paper's string from rest, and how their boundaries move with WOB."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from simcore import OutputOptions, simulate
+from tests.helpers import base_case
+
+ORDER = {"stuck": 0, "stick_slip": 1, "smooth": 2}
+TORQUES = np.arange(8000.0, 12_001.0, 250.0)
+
+
+def regimes_at(wob_n: float) -> list[str]:
+    return [
+        simulate(base_case(t, wob_n=wob_n), output=OutputOptions(sample_hz=0.0)).summary.regime for t in TORQUES
+    ]
+
+
+def boundaries(regimes: list[str]) -> tuple[float, float]:
+    """(first torque that is not stuck, first torque that is smooth)."""
+    free = next(t for t, r in zip(TORQUES, regimes, strict=True) if r != "stuck")
+    smooth = next(t for t, r in zip(TORQUES, regimes, strict=True) if r == "smooth")
+    return free, smooth
+
+
+def test_each_regime_appears_at_the_base_wob() -> None:
+    for torque, expected in ((6000.0, "stuck"), (10_000.0, "stick_slip"), (11_000.0, "smooth")):
+        assert simulate(base_case(torque)).summary.regime == expected, torque
+
+
+def test_regimes_are_ordered_in_torque_and_boundaries_rise_with_wob() -> None:
+    found = {}
+    for wob in (90_000.0, 97_347.0, 105_000.0):
+        regimes = regimes_at(wob)
+        ranks = [ORDER[r] for r in regimes]
+        assert ranks == sorted(ranks), (wob, regimes)  # more torque never brings the bit back
+        found[wob] = boundaries(regimes)
+        assert found[wob][0] < found[wob][1]
+    (f1, s1), (f2, s2), (f3, s3) = found.values()
+    # Friction grows with the weight on bit, so both boundaries move to higher torque.
+    assert f1 < f2 < f3 and s1 < s2 < s3
+
+
+def test_stuck_string_holds_the_motor_torque() -> None:
+    r = simulate(base_case(6000.0, duration_s=300.0))
+    s = r.summary
+    assert s.regime == "stuck" and s.first_slip_s is None and s.stick_fraction == 1.0
+    assert s.bit_speed_mean_rad_s == 0.0 and s.ssi is None
+    # Settled: every link carries the motor torque, held by static friction below T_s.
+    assert np.allclose(r.final.link_torque_nm, 6000.0, rtol=1e-4)
+    assert 6000.0 < r.case.static_limit_nm
+
+
+def test_sustained_stick_slip_metrics() -> None:
+    r = simulate(base_case(10_000.0, duration_s=200.0))
+    s = r.summary
+    assert s.regime == "stick_slip" and s.stick_slip_ended_s is None
+    assert 0.1 < s.stick_fraction < 0.9
+    assert s.ssi is not None and s.ssi > 1.0  # the bit stops: w_min = 0, so SSI >= w_max / 2 w_mean
+    assert s.ssi == pytest.approx(s.bit_speed_max_rad_s / (2.0 * s.bit_speed_mean_rad_s))
+    assert s.period_s is not None and 4.0 < s.period_s < 12.0
+    # The bit spins loose at more than twice its mean speed (the hallmark of stick-slip).
+    assert s.bit_speed_max_rad_s > 2.0 * s.bit_speed_mean_rad_s
+    slips = [e.t_s for e in r.events if e.kind == "slip" and e.t_s >= s.settled_window_s[0]]
+    assert s.period_s == pytest.approx(np.mean(np.diff(slips)))
