@@ -11,7 +11,15 @@ import numpy as np
 from .case import SLIP, SimulationCase
 from .lookahead import breaks_away_later
 from .metrics import classify, period_s, ssi, window_start, window_stats
-from .model import ChainModel, bit_friction, derivatives, drive_torque_of, energies, link_torques, rop_of
+from .model import (
+    ChainModel,
+    bit_friction,
+    derivatives,
+    drive_torque_of,
+    energies,
+    link_torques,
+    rop_of,
+)
 from .options import OutputOptions, SolverOptions
 from .raw import EVENT_SLIP, RawRun
 from .result import (
@@ -41,9 +49,13 @@ def build_series(raw: RawRun, m: ChainModel) -> Series:
         angle_rad=np.ascontiguousarray(raw.sample_y[:, :n]),
         speed_rad_s=np.ascontiguousarray(raw.sample_y[:, n : 2 * n]),
         accel_rad_s2=np.ascontiguousarray(acc.T),
-        link_torque_nm=np.ascontiguousarray(link_torques(y, m).T) if count else np.empty((0, n - 1)),
+        link_torque_nm=np.ascontiguousarray(link_torques(y, m).T)
+        if count
+        else np.empty((0, n - 1)),
         drive_torque_nm=np.asarray(drive_torque_of(y, m), dtype=np.float64).reshape(count),
-        bit_friction_torque_nm=np.asarray(bit_friction(y, m, raw.sample_mode, raw.sample_direction)).reshape(count)
+        bit_friction_torque_nm=np.asarray(
+            bit_friction(y, m, raw.sample_mode, raw.sample_direction)
+        ).reshape(count)
         if count
         else np.empty(0),
         mode=raw.sample_mode.astype(np.int8),

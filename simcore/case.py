@@ -6,8 +6,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .drive import ConstantTorqueDrive, Drive, SpeedControlledDrive
 from .drillstring import DrillString
+from .drive import ConstantTorqueDrive, Drive, SpeedControlledDrive
 from .errors import ParameterError, check_range
 from .formation import Formation
 
@@ -35,7 +35,9 @@ class InitialState:
         return cls((0.0,) * n_elements, (0.0,) * n_elements, (0.0,) * n_drive_states, "rest")
 
     @classmethod
-    def wound_stall(cls, string: DrillString, torque_nm: float, n_drive_states: int = 0) -> InitialState:
+    def wound_stall(
+        cls, string: DrillString, torque_nm: float, n_drive_states: int = 0
+    ) -> InitialState:
         """All at rest, bit held, each link twisted to carry ``torque_nm`` (a stalled bit)."""
         k = np.asarray(string.stiffness_nm_per_rad)
         twist = torque_nm / k
@@ -99,7 +101,9 @@ class SimulationCase:
         check_range("wob_n", self.wob_n, 0.0, MAX_WOB_N, "N")
         check_range("duration_s", self.duration_s, 0.0, MAX_DURATION_S, "s", lo_open=True)
         if not isinstance(self.drive, ConstantTorqueDrive | SpeedControlledDrive):
-            raise ParameterError("drive", type(self.drive).__name__, "a ConstantTorqueDrive or SpeedControlledDrive")
+            raise ParameterError(
+                "drive", type(self.drive).__name__, "a ConstantTorqueDrive or SpeedControlledDrive"
+            )
         n = self.string.n_elements
         nd = self.drive.n_states
         if self.initial is None:
@@ -107,10 +111,15 @@ class SimulationCase:
         init = self.initial
         assert init is not None
         if len(init.angle_rad) != n or len(init.speed_rad_s) != n:
-            raise ParameterError("initial.angle_rad", len(init.angle_rad), f"of length n_elements = {n}")
+            raise ParameterError(
+                "initial.angle_rad", len(init.angle_rad), f"of length n_elements = {n}"
+            )
         if len(init.drive_state) != nd:
             raise ParameterError("initial.drive_state", len(init.drive_state), f"of length {nd}")
-        for name, seq in (("initial.angle_rad", init.angle_rad), ("initial.speed_rad_s", init.speed_rad_s)):
+        for name, seq in (
+            ("initial.angle_rad", init.angle_rad),
+            ("initial.speed_rad_s", init.speed_rad_s),
+        ):
             for i, v in enumerate(seq):
                 check_range(f"{name}[{i}]", v, -1e9, 1e9)
 

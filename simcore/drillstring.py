@@ -36,7 +36,9 @@ class Bit:
 
     def __post_init__(self) -> None:
         object.__setattr__(
-            self, "radius_m", check_range("bit.radius_m", self.radius_m, 0.0, 1.0, "m", lo_open=True)
+            self,
+            "radius_m",
+            check_range("bit.radius_m", self.radius_m, 0.0, 1.0, "m", lo_open=True),
         )
         object.__setattr__(
             self,
@@ -80,7 +82,9 @@ class DrillString:
             raise ParameterError("string.n_elements", n, f"<= {MAX_ELEMENTS}")
         if len(self.inertia_kg_m2) != n:
             raise ParameterError(
-                "string.inertia_kg_m2", len(self.inertia_kg_m2), f"of length n_pipe + n_collar + 2 = {n}"
+                "string.inertia_kg_m2",
+                len(self.inertia_kg_m2),
+                f"of length n_pipe + n_collar + 2 = {n}",
             )
         for name, seq in (
             ("string.stiffness_nm_per_rad", self.stiffness_nm_per_rad),
@@ -89,8 +93,12 @@ class DrillString:
             if len(seq) != n - 1:
                 raise ParameterError(name, len(seq), f"of length n_elements - 1 = {n - 1}")
         j = check_each("string.inertia_kg_m2", self.inertia_kg_m2, check_positive, "kg m^2")
-        k = check_each("string.stiffness_nm_per_rad", self.stiffness_nm_per_rad, check_positive, "N m/rad")
-        c = check_each("string.damping_nms_per_rad", self.damping_nms_per_rad, check_nonnegative, "N m s/rad")
+        k = check_each(
+            "string.stiffness_nm_per_rad", self.stiffness_nm_per_rad, check_positive, "N m/rad"
+        )
+        c = check_each(
+            "string.damping_nms_per_rad", self.damping_nms_per_rad, check_nonnegative, "N m s/rad"
+        )
         object.__setattr__(self, "inertia_kg_m2", j)
         object.__setattr__(self, "stiffness_nm_per_rad", k)
         object.__setattr__(self, "damping_nms_per_rad", c)
@@ -99,7 +107,9 @@ class DrillString:
         object.__setattr__(
             self,
             "drive_damping_nms_per_rad",
-            check_nonnegative("string.drive_damping_nms_per_rad", self.drive_damping_nms_per_rad, "N m s/rad"),
+            check_nonnegative(
+                "string.drive_damping_nms_per_rad", self.drive_damping_nms_per_rad, "N m s/rad"
+            ),
         )
         if self.depth_m is not None:
             if len(self.depth_m) != n:

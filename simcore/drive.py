@@ -36,7 +36,9 @@ class ConstantTorqueDrive:
     n_states: ClassVar[int] = 0
 
     def __post_init__(self) -> None:
-        check_range("drive.torque_nm", self.torque_nm, 0.0, MAX_DRIVE_TORQUE_NM, "N m", lo_open=True)
+        check_range(
+            "drive.torque_nm", self.torque_nm, 0.0, MAX_DRIVE_TORQUE_NM, "N m", lo_open=True
+        )
 
     def encode(self) -> tuple[int, np.ndarray]:
         return CONSTANT_TORQUE, np.array([self.torque_nm, 0.0, 0.0, 0.0])
@@ -70,10 +72,19 @@ class SpeedControlledDrive:
     n_states: ClassVar[int] = 1
 
     def __post_init__(self) -> None:
-        check_range("drive.speed_rad_s", self.speed_rad_s, 0.0, MAX_DRIVE_SPEED_RAD_S, "rad/s", lo_open=True)
+        check_range(
+            "drive.speed_rad_s", self.speed_rad_s, 0.0, MAX_DRIVE_SPEED_RAD_S, "rad/s", lo_open=True
+        )
         check_positive("drive.kp_nms_per_rad", self.kp_nms_per_rad, "N m s/rad")
         check_nonnegative("drive.ki_nm_per_rad", self.ki_nm_per_rad, "N m/rad")
-        check_range("drive.torque_limit_nm", self.torque_limit_nm, 0.0, MAX_DRIVE_TORQUE_NM, "N m", lo_open=True)
+        check_range(
+            "drive.torque_limit_nm",
+            self.torque_limit_nm,
+            0.0,
+            MAX_DRIVE_TORQUE_NM,
+            "N m",
+            lo_open=True,
+        )
 
     @classmethod
     def from_rpm(cls, speed_rpm: float, **gains: float) -> SpeedControlledDrive:

@@ -66,7 +66,13 @@ class Formation:
         check_range("formation.mu_s", self.mu_s, 0.0, 2.0)
         if self.mu_s < self.mu_c:
             raise ParameterError("formation.mu_s", self.mu_s, f">= mu_c = {self.mu_c:g}")
-        check_range("formation.stribeck_gamma_s_per_rad", self.stribeck_gamma_s_per_rad, 0.0, 1000.0, "s/rad")
+        check_range(
+            "formation.stribeck_gamma_s_per_rad",
+            self.stribeck_gamma_s_per_rad,
+            0.0,
+            1000.0,
+            "s/rad",
+        )
 
     def to_dict(self) -> dict[str, object]:
         return {

@@ -58,7 +58,9 @@ class Section:
         check_positive(f"{p}.shear_modulus_pa", self.shear_modulus_pa, "Pa")
         check_positive(f"{p}.density_kg_m3", self.density_kg_m3, "kg/m^3")
         if int(self.n_elements) != self.n_elements or not 1 <= self.n_elements <= MAX_ELEMENTS:
-            raise ParameterError(f"{p}.n_elements", self.n_elements, f"an integer in [1, {MAX_ELEMENTS}]")
+            raise ParameterError(
+                f"{p}.n_elements", self.n_elements, f"an integer in [1, {MAX_ELEMENTS}]"
+            )
 
     @property
     def polar_moment_m4(self) -> float:

@@ -47,7 +47,9 @@ def band_rhs(y: np.ndarray, m: ChainModel, dv: float) -> np.ndarray:
     return d
 
 
-def solve_karnopp_band(case: SimulationCase, solver: SolverOptions, output: OutputOptions) -> RawRun:
+def solve_karnopp_band(
+    case: SimulationCase, solver: SolverOptions, output: OutputOptions
+) -> RawRun:
     """Integrate with the band law; see the module docstring."""
     m = ChainModel.from_case(case)
     dv = solver.band_dv_rad_s
@@ -67,7 +69,12 @@ def solve_karnopp_band(case: SimulationCase, solver: SolverOptions, output: Outp
     modes = band_mode(sol.y, m, dv)
     switch = np.flatnonzero(np.diff(modes)) + 1
     bounds = np.concatenate([[0], switch, [len(sol.t) - 1]])
-    builder = SegmentBuilder(m, (1.0 - output.settled_fraction) * t_end, sample_times(t_end, output.sample_hz), m.n_states)
+    builder = SegmentBuilder(
+        m,
+        (1.0 - output.settled_fraction) * t_end,
+        sample_times(t_end, output.sample_hz),
+        m.n_states,
+    )
     ev_t, ev_k = [], []
     for a, b in zip(bounds[:-1], bounds[1:], strict=True):
         mode = int(modes[a])
@@ -76,7 +83,11 @@ def solve_karnopp_band(case: SimulationCase, solver: SolverOptions, output: Outp
     for i in switch:
         ev_t.append(float(sol.t[i]))
         ev_k.append(EVENT_SLIP if modes[i] == SLIP else EVENT_STICK)
-    samples_mode = band_mode(builder.sample_y().T, m, dv).astype(np.int8) if output.sample_hz > 0 else np.empty(0, np.int8)
+    samples_mode = (
+        band_mode(builder.sample_y().T, m, dv).astype(np.int8)
+        if output.sample_hz > 0
+        else np.empty(0, np.int8)
+    )
     y_end = sol.y[:, -1].copy()
     return RawRun(
         event_t=np.asarray(ev_t),
@@ -85,7 +96,9 @@ def solve_karnopp_band(case: SimulationCase, solver: SolverOptions, output: Outp
         sample_t=builder.sample_t(),
         sample_y=builder.sample_y(),
         sample_mode=samples_mode,
-        sample_direction=np.where(builder.sample_y()[:, 2 * m.n - 1] < 0, -1.0, 1.0) if output.sample_hz > 0 else np.empty(0),
+        sample_direction=np.where(builder.sample_y()[:, 2 * m.n - 1] < 0, -1.0, 1.0)
+        if output.sample_hz > 0
+        else np.empty(0),
         final_y=y_end,
         final_mode=int(modes[-1]),
         final_direction=1.0 if y_end[2 * m.n - 1] >= 0 else -1.0,

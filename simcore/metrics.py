@@ -54,7 +54,9 @@ def longest_slip_phase_s(event_t: np.ndarray, event_kind: np.ndarray) -> float:
     return longest
 
 
-def window_start(duration_s: float, settled_fraction: float, stick_slip_ended_s: float | None) -> float:
+def window_start(
+    duration_s: float, settled_fraction: float, stick_slip_ended_s: float | None
+) -> float:
     start = (1.0 - settled_fraction) * duration_s
     return max(start, stick_slip_ended_s) if stick_slip_ended_s is not None else start
 
@@ -70,7 +72,9 @@ def window_stats(segments: np.ndarray, t_w: float, t_end: float) -> dict[str, fl
         "max": float(np.max(rows["bit_speed_max_rad_s"])) if len(rows) else 0.0,
         "min": float(np.min(rows["bit_speed_min_rad_s"])) if len(rows) else 0.0,
         "stick_fraction": float(np.sum(dur[rows["mode"] == 0])) / length if length > 0 else 0.0,
-        "rop_mean_m_per_h": float(np.sum(rows["rop_integral_m"])) * 3600.0 / length if length > 0 else 0.0,
+        "rop_mean_m_per_h": float(np.sum(rows["rop_integral_m"])) * 3600.0 / length
+        if length > 0
+        else 0.0,
     }
 
 

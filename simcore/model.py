@@ -24,7 +24,6 @@ import numpy as np
 from .case import SLIP, STICK, SimulationCase
 from .drive import drive_torque
 
-
 # A slipping bit is found to have stopped when ``s w_b`` falls to ``-ZERO_CROSSING_RAD_S``
 # rather than to exactly 0: a bit that starts slipping from rest (or is grazing, with no
 # net torque) sits at w_b = 0 +- rounding, and an exact-zero test would fire at once and
@@ -100,7 +99,9 @@ def link_torques(y: np.ndarray, m: ChainModel) -> np.ndarray:
     return _col(m.stiffness, y) * (phi[:-1] - phi[1:]) + _col(m.damping, y) * (w[:-1] - w[1:])
 
 
-def slip_friction(w_bit: np.ndarray | float, direction: float, m: ChainModel) -> np.ndarray:
+def slip_friction(
+    w_bit: np.ndarray | float, direction: np.ndarray | float, m: ChainModel
+) -> np.ndarray:
     """Bit-rock torque in slip with direction ``s`` (the Stribeck law, smoothly continued)."""
     mu = m.mu_c + (m.mu_s - m.mu_c) * np.exp(-m.gamma * direction * np.asarray(w_bit))
     return -direction * m.normal_torque * mu - m.bit_damping * np.asarray(w_bit)
@@ -111,7 +112,9 @@ def derivatives(y: np.ndarray, m: ChainModel, mode: int, direction: float) -> np
     n = m.n
     w = y[n : 2 * n]
     tau = link_torques(y, m)
-    torque, dz = drive_torque(m.drive_code, m.drive_params, w[0], y[2 * n :][0] if m.n_drive_states else 0.0)
+    torque, dz = drive_torque(
+        m.drive_code, m.drive_params, w[0], y[2 * n :][0] if m.n_drive_states else 0.0
+    )
     acc = np.empty_like(w)
     acc[0] = (torque - m.drive_damping * w[0] - tau[0]) / m.inertia[0]
     acc[1:-1] = (tau[:-1] - tau[1:]) / _col(m.inertia[1:-1], y)
@@ -127,7 +130,9 @@ def derivatives(y: np.ndarray, m: ChainModel, mode: int, direction: float) -> np
     return np.concatenate(parts, axis=0)
 
 
-def bit_friction(y: np.ndarray, m: ChainModel, mode: np.ndarray | int, direction: np.ndarray | float) -> np.ndarray:
+def bit_friction(
+    y: np.ndarray, m: ChainModel, mode: np.ndarray | int, direction: np.ndarray | float
+) -> np.ndarray:
     """The bit-rock torque actually acting: ``-T_e`` in stick, the slip law in slip."""
     te = link_torques(y, m)[-1]
     slip = slip_friction(y[2 * m.n - 1], direction, m)
@@ -151,7 +156,9 @@ def energies(y: np.ndarray, m: ChainModel) -> tuple[float, float]:
     """Kinetic and elastic energy of the chain [J]."""
     n = m.n
     phi, w = y[:n], y[n : 2 * n]
-    return 0.5 * float(np.sum(m.inertia * w**2)), 0.5 * float(np.sum(m.stiffness * (phi[:-1] - phi[1:]) ** 2))
+    return 0.5 * float(np.sum(m.inertia * w**2)), 0.5 * float(
+        np.sum(m.stiffness * (phi[:-1] - phi[1:]) ** 2)
+    )
 
 
 def power_terms(y: np.ndarray, m: ChainModel, mode: int, direction: float) -> np.ndarray:
@@ -163,5 +170,3 @@ def power_terms(y: np.ndarray, m: ChainModel, mode: int, direction: float) -> np
     p_damp = m.drive_damping * w[0] ** 2 + np.sum(_col(m.damping, y) * dw**2, axis=0)
     p_fric = 0.0 * w[-1] if mode == STICK else -slip_friction(w[-1], direction, m) * w[-1]
     return np.stack([p_drive, p_damp, p_fric])
-
-

@@ -69,4 +69,6 @@ class OutputOptions:
         values = (duration_s * self.sample_hz + 1) * (4 * n_elements + 4)
         if values > MAX_SAMPLED_VALUES:
             limit = MAX_SAMPLED_VALUES / (4 * n_elements + 4) / duration_s
-            raise ParameterError("sample_hz", self.sample_hz, f"<= {limit:.3g} for this duration and string", "Hz")
+            raise ParameterError(
+                "sample_hz", self.sample_hz, f"<= {limit:.3g} for this duration and string", "Hz"
+            )

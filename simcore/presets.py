@@ -49,7 +49,9 @@ def wang2023() -> DrillString:
 
 def wang2023_case_study() -> DrillString:
     """Table 1's chain with an 8 1/2-inch bit (R_b = 0.10795 m, inferred; see module doc)."""
-    return wang2023().with_bit(Bit(radius_m=CASE_STUDY_BIT_RADIUS_M, damping_nms_per_rad=50.0), "wang2023_case_study")
+    return wang2023().with_bit(
+        Bit(radius_m=CASE_STUDY_BIT_RADIUS_M, damping_nms_per_rad=50.0), "wang2023_case_study"
+    )
 
 
 def wang2023_base() -> Formation:
@@ -57,7 +59,9 @@ def wang2023_base() -> Formation:
     return Formation("wang2023_base", mu_c=0.5, mu_s=0.8, stribeck_gamma_s_per_rad=0.9)
 
 
-def _case_study(name: str, mu_c: float, mu_s: float, m_kn: float, c2: float, h: float, k_r: float) -> Formation:
+def _case_study(
+    name: str, mu_c: float, mu_s: float, m_kn: float, c2: float, h: float, k_r: float
+) -> Formation:
     rop = RopParameters(
         drillability_k_r=k_r,
         threshold_wob_kn=m_kn,

@@ -15,6 +15,7 @@ This path is slow (Python right-hand side) and exists to verify the compiled ker
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -68,23 +69,14 @@ def solve_reference(case: SimulationCase, solver: SolverOptions, output: OutputO
     ts_lim = m.static_limit
 
     while t < t_end:
+
         def rhs(_t: float, yy: np.ndarray, mode: int = mode, s: float = s) -> np.ndarray:
             d = derivatives(yy[:ns], m, mode, s)
             if audit:
                 return np.concatenate([d, power_terms(yy[:ns], m, mode, s)])
             return d
 
-        if mode == STICK:
-            def event(_t: float, yy: np.ndarray) -> float:
-                return abs(float(link_torques(yy, m)[-1])) - ts_lim
-
-            event.direction = 1.0  # type: ignore[attr-defined]
-        else:
-            def event(_t: float, yy: np.ndarray, s: float = s) -> float:
-                return s * yy[2 * n - 1] + ZERO_CROSSING_RAD_S
-
-            event.direction = -1.0  # type: ignore[attr-defined]
-        event.terminal = True  # type: ignore[attr-defined]
+        event = _event_for(mode, s, m)
 
         sol = solve_ivp(
             rhs,
@@ -155,6 +147,22 @@ def solve_reference(case: SimulationCase, solver: SolverOptions, output: OutputO
         message=message,
         energy=y[ns:].copy() if audit else None,
     )
+
+
+def _event_for(mode: int, s: float, m: ChainModel) -> Callable[[float, np.ndarray], float]:
+    """The terminal event that ends an interval of constant mode (see the module docstring)."""
+    n, limit = m.n, m.static_limit
+
+    def breakaway(_t: float, yy: np.ndarray) -> float:
+        return abs(float(link_torques(yy, m)[-1])) - limit
+
+    def stops(_t: float, yy: np.ndarray) -> float:
+        return float(s * yy[2 * n - 1]) + ZERO_CROSSING_RAD_S
+
+    event = breakaway if mode == STICK else stops
+    event.direction = 1.0 if mode == STICK else -1.0  # type: ignore[attr-defined]
+    event.terminal = True  # type: ignore[attr-defined]
+    return event
 
 
 def _first_time_at_or_past_limit(dense: object, te: float, t_max: float, m: ChainModel) -> float:

@@ -112,7 +112,9 @@ class Summary:
     def to_dict(self) -> dict[str, object]:
         d = asdict(self)
         d["settled_window_s"] = list(self.settled_window_s)
-        return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in d.items()}
+        return {
+            k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in d.items()
+        }
 
 
 @dataclass(frozen=True)
@@ -143,7 +145,10 @@ class EnergyBalance:
     @property
     def residual_j(self) -> float:
         return self.drive_work_j - (
-            self.kinetic_change_j + self.elastic_change_j + self.damping_loss_j + self.friction_loss_j
+            self.kinetic_change_j
+            + self.elastic_change_j
+            + self.damping_loss_j
+            + self.friction_loss_j
         )
 
 

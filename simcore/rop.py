@@ -22,7 +22,9 @@ def rop_coefficient(rop: RopParameters, wob_n: float) -> float:
     )
 
 
-def rop_m_per_h(rop: RopParameters, wob_n: float, bit_speed_rad_s: np.ndarray | float) -> np.ndarray:
+def rop_m_per_h(
+    rop: RopParameters, wob_n: float, bit_speed_rad_s: np.ndarray | float
+) -> np.ndarray:
     """Instantaneous ROP [m/h] at bit speed(s) in rad/s (a bit turning backwards drills nothing)."""
     n_rpm = np.maximum(np.asarray(bit_speed_rad_s, dtype=np.float64), 0.0) / RAD_S_PER_RPM
     return rop_coefficient(rop, wob_n) * n_rpm**rop.rotary_exponent

@@ -35,7 +35,9 @@ class SegmentBuilder:
         self._mode: list[np.ndarray] = []
         self._dir: list[np.ndarray] = []
 
-    def add(self, dense: Dense, a: float, b: float, mode: int, direction: float, *, last: bool = False) -> None:
+    def add(
+        self, dense: Dense, a: float, b: float, mode: int, direction: float, *, last: bool = False
+    ) -> None:
         """Record the interval ``[a, b]`` of constant ``mode`` described by ``dense``."""
         self._take_samples(dense, a, b, mode, direction, last)
         if a < self._t_split < b:
@@ -44,7 +46,9 @@ class SegmentBuilder:
         else:
             self._row(dense, a, b, mode)
 
-    def _take_samples(self, dense: Dense, a: float, b: float, mode: int, direction: float, last: bool) -> None:
+    def _take_samples(
+        self, dense: Dense, a: float, b: float, mode: int, direction: float, last: bool
+    ) -> None:
         ts = self._ts
         i0 = self._next
         i1 = int(np.searchsorted(ts, b, side="right" if last else "left"))
@@ -63,8 +67,9 @@ class SegmentBuilder:
         if mode == STICK or b <= a:
             self._rows.append((a, b, mode, 0.0, 0.0, 0.0, 0.0))
             return
-        knots = getattr(dense, "ts", None)
-        inner = np.asarray(knots)[(np.asarray(knots) > a) & (np.asarray(knots) < b)] if knots is not None else []
+        # Quadrature per solver step: the dense output is a polynomial on each step.
+        knots = np.asarray(getattr(dense, "ts", np.empty(0)), dtype=np.float64)
+        inner: np.ndarray = knots[(knots > a) & (knots < b)]
         grid = np.concatenate([[a], np.sort(inner), [b]])
         lo, hi = grid[:-1], grid[1:]
         half = 0.5 * (hi - lo)
@@ -74,8 +79,12 @@ class SegmentBuilder:
         w_ends = ends[2 * n - 1]
         angle_change = float(ends[n - 1, -1] - ends[n - 1, 0])
         w_all = np.concatenate([w_nodes.ravel(), w_ends])
-        rop_integral_m = float(np.sum(half[:, None] * _GL_W[None, :] * rop_of(w_nodes, self._m))) / 3600.0
-        self._rows.append((a, b, mode, angle_change, float(w_all.max()), float(w_all.min()), rop_integral_m))
+        rop_integral_m = (
+            float(np.sum(half[:, None] * _GL_W[None, :] * rop_of(w_nodes, self._m))) / 3600.0
+        )
+        self._rows.append(
+            (a, b, mode, angle_change, float(w_all.max()), float(w_all.min()), rop_integral_m)
+        )
 
     # -- results -------------------------------------------------------------------------
     def segments(self) -> np.ndarray:

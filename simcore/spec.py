@@ -32,20 +32,32 @@ def _call(cls: Any, field: str, data: Mapping[str, Any]) -> Any:
 
 def string_from_dict(data: Mapping[str, Any]) -> DrillString:
     if not isinstance(data, Mapping) or len(data) != 1:
-        raise ParameterError("string", data, "one of {'preset': ...}, {'lumped': {...}}, {'geometry': {...}}")
+        raise ParameterError(
+            "string", data, "one of {'preset': ...}, {'lumped': {...}}, {'geometry': {...}}"
+        )
     ((kind, body),) = data.items()
     if kind == "preset":
         return string_preset(str(body))
     if kind == "lumped":
         body = dict(body)
-        bit = Bit(radius_m=body.pop("bit_radius_m", 0.155), damping_nms_per_rad=body.pop("bit_damping_nms_per_rad", 50.0))
+        bit = Bit(
+            radius_m=body.pop("bit_radius_m", 0.155),
+            damping_nms_per_rad=body.pop("bit_damping_nms_per_rad", 50.0),
+        )
         return _call(DrillString.from_lumped, "string.lumped", {**body, "bit": bit})
     if kind == "geometry":
         body = dict(body)
         pipe = _call(Section, "string.geometry.pipe", {"label": "pipe", **body.pop("pipe", {})})
-        collar = _call(Section, "string.geometry.collar", {"label": "collar", **body.pop("collar", {})})
-        bit = Bit(radius_m=body.pop("bit_radius_m", 0.10795), damping_nms_per_rad=body.pop("bit_damping_nms_per_rad", 50.0))
-        return _call(from_geometry, "string.geometry", {**body, "pipe": pipe, "collar": collar, "bit": bit})
+        collar = _call(
+            Section, "string.geometry.collar", {"label": "collar", **body.pop("collar", {})}
+        )
+        bit = Bit(
+            radius_m=body.pop("bit_radius_m", 0.10795),
+            damping_nms_per_rad=body.pop("bit_damping_nms_per_rad", 50.0),
+        )
+        return _call(
+            from_geometry, "string.geometry", {**body, "pipe": pipe, "collar": collar, "bit": bit}
+        )
     raise ParameterError("string", kind, "'preset', 'lumped' or 'geometry'")
 
 

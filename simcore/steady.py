@@ -25,8 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from .drive import ConstantTorqueDrive, Drive, SpeedControlledDrive
 from .drillstring import DrillString
+from .drive import ConstantTorqueDrive, Drive, SpeedControlledDrive
 from .formation import Formation
 
 
@@ -53,7 +53,9 @@ class SteadyRotation:
         }
 
 
-def bit_resisting_torque_nm(string: DrillString, formation: Formation, wob_n: float, speed_rad_s: float) -> float:
+def bit_resisting_torque_nm(
+    string: DrillString, formation: Formation, wob_n: float, speed_rad_s: float
+) -> float:
     """Torque the rock and the bit's viscous term take at a steady bit speed ``w > 0``."""
     f = formation
     mu = f.mu_c + (f.mu_s - f.mu_c) * math.exp(-f.stribeck_gamma_s_per_rad * speed_rad_s)
@@ -86,7 +88,11 @@ def steady_rotations(
     c_total = c_r + string.bit.damping_nms_per_rad
     f = formation
     drop = string.bit.radius_m * wob_n * (f.mu_s - f.mu_c) * f.stribeck_gamma_s_per_rad
-    w_min = math.log(drop / c_total) / f.stribeck_gamma_s_per_rad if c_total > 0 and drop > c_total else 0.0
+    w_min = (
+        math.log(drop / c_total) / f.stribeck_gamma_s_per_rad
+        if c_total > 0 and drop > c_total
+        else 0.0
+    )
     speeds: list[float] = []
     if c_total <= 0:
         return ()
@@ -107,13 +113,22 @@ def steady_rotations(
 
 
 def _steady(
-    string: DrillString, formation: Formation, wob_n: float, w: float, link: float, torque: float, drive: Drive
+    string: DrillString,
+    formation: Formation,
+    wob_n: float,
+    w: float,
+    link: float,
+    torque: float,
+    drive: Drive,
 ) -> SteadyRotation:
     return SteadyRotation(
         speed_rad_s=float(w),
         link_torque_nm=float(link),
         drive_torque_nm=float(torque),
-        eigenvalues=tuple(complex(v) for v in np.linalg.eigvals(linearised_matrix(string, formation, wob_n, w, drive))),
+        eigenvalues=tuple(
+            complex(v)
+            for v in np.linalg.eigvals(linearised_matrix(string, formation, wob_n, w, drive))
+        ),
     )
 
 
@@ -125,12 +140,15 @@ def linearised_matrix(
     n = len(j)
     f = formation
     bit_damping = string.bit.damping_nms_per_rad - (
-        string.bit.radius_m * wob_n * (f.mu_s - f.mu_c) * f.stribeck_gamma_s_per_rad
+        string.bit.radius_m
+        * wob_n
+        * (f.mu_s - f.mu_c)
+        * f.stribeck_gamma_s_per_rad
         * math.exp(-f.stribeck_gamma_s_per_rad * speed_rad_s)
     )
     drive_damping = string.drive_damping_nms_per_rad
     pi = isinstance(drive, SpeedControlledDrive)
-    if pi:
+    if isinstance(drive, SpeedControlledDrive):
         drive_damping += drive.kp_nms_per_rad
     size = (n - 1) + n + (1 if pi else 0)
     a = np.zeros((size, size))

@@ -5,7 +5,6 @@ from __future__ import annotations
 import pytest
 
 
-
 def available_methods() -> list[str]:
     from simcore.simulate import INTEGRATORS, default_method
 

@@ -29,7 +29,9 @@ class CliError(Exception):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="stickslip", description="Drill-string stick-slip simulation")
+    parser = argparse.ArgumentParser(
+        prog="stickslip", description="Drill-string stick-slip simulation"
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     for name in COMMAND_MODULES:
         try:

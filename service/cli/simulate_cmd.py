@@ -32,16 +32,49 @@ from simcore.spec import formation_from_dict, string_from_dict
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("simulate", help="simulate one run (defaults: the paper's base case)")
     p.add_argument("--preset", help="string preset (wang2023, wang2023_case_study)")
-    p.add_argument("--string-json", metavar="JSON", help="a custom string: {'lumped': {...}} or {'geometry': {...}}")
+    p.add_argument(
+        "--string-json",
+        metavar="JSON",
+        help="a custom string: {'lumped': {...}} or {'geometry': {...}}",
+    )
     p.add_argument("--formation", help="formation preset (wang2023_base, soft, medium_hard, hard)")
-    p.add_argument("--formation-json", metavar="JSON", help="a custom formation: friction and ROP coefficients")
+    p.add_argument(
+        "--formation-json", metavar="JSON", help="a custom formation: friction and ROP coefficients"
+    )
     drive = p.add_mutually_exclusive_group()
-    drive.add_argument("--torque", type=float, metavar="N_M", help=f"constant drive torque [N m] (default {BASE_TORQUE_NM:g})")
-    drive.add_argument("--speed", type=float, metavar="RAD_S", help="speed-controlled drive set point [rad/s]")
-    drive.add_argument("--speed-rpm", type=float, metavar="RPM", help="speed-controlled drive set point [r/min]")
-    p.add_argument("--wob", type=float, default=BASE_WOB_N, metavar="N", help=f"weight on bit [N] (default {BASE_WOB_N:g})")
-    p.add_argument("--duration", type=float, default=BASE_DURATION_S, metavar="S", help="simulated time [s], <= 86400")
-    p.add_argument("--sample-hz", type=float, default=50.0, metavar="HZ", help="sample rate of the kept series [Hz]")
+    drive.add_argument(
+        "--torque",
+        type=float,
+        metavar="N_M",
+        help=f"constant drive torque [N m] (default {BASE_TORQUE_NM:g})",
+    )
+    drive.add_argument(
+        "--speed", type=float, metavar="RAD_S", help="speed-controlled drive set point [rad/s]"
+    )
+    drive.add_argument(
+        "--speed-rpm", type=float, metavar="RPM", help="speed-controlled drive set point [r/min]"
+    )
+    p.add_argument(
+        "--wob",
+        type=float,
+        default=BASE_WOB_N,
+        metavar="N",
+        help=f"weight on bit [N] (default {BASE_WOB_N:g})",
+    )
+    p.add_argument(
+        "--duration",
+        type=float,
+        default=BASE_DURATION_S,
+        metavar="S",
+        help="simulated time [s], <= 86400",
+    )
+    p.add_argument(
+        "--sample-hz",
+        type=float,
+        default=50.0,
+        metavar="HZ",
+        help="sample rate of the kept series [Hz]",
+    )
     p.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance")
     p.add_argument("--atol", type=float, default=1e-9, help="absolute tolerance")
     p.add_argument("--method", choices=("kernel", "reference"), default=None, help="integrator")
@@ -58,7 +91,9 @@ def _json_arg(field: str, text: str) -> Any:
 
 def case_from_args(args: argparse.Namespace) -> SimulationCase:
     if args.formation and args.formation_json:
-        raise ParameterError("formation", args.formation, "given once (--formation or --formation-json)")
+        raise ParameterError(
+            "formation", args.formation, "given once (--formation or --formation-json)"
+        )
     if args.preset and args.string_json:
         raise ParameterError("preset", args.preset, "given once (--preset or --string-json)")
     if args.formation_json:
@@ -70,12 +105,16 @@ def case_from_args(args: argparse.Namespace) -> SimulationCase:
     else:
         string = string_preset(args.preset or default_string_for(args.formation))
     if args.speed is not None:
-        drive: ConstantTorqueDrive | SpeedControlledDrive = SpeedControlledDrive(speed_rad_s=args.speed)
+        drive: ConstantTorqueDrive | SpeedControlledDrive = SpeedControlledDrive(
+            speed_rad_s=args.speed
+        )
     elif args.speed_rpm is not None:
         drive = SpeedControlledDrive.from_rpm(args.speed_rpm)
     else:
         drive = ConstantTorqueDrive(args.torque if args.torque is not None else BASE_TORQUE_NM)
-    return SimulationCase(string=string, formation=formation, drive=drive, wob_n=args.wob, duration_s=args.duration)
+    return SimulationCase(
+        string=string, formation=formation, drive=drive, wob_n=args.wob, duration_s=args.duration
+    )
 
 
 def run(args: argparse.Namespace) -> int:

@@ -34,20 +34,33 @@ def test_base_case_json_has_the_summary_fields_events_and_solver() -> None:
     out = stickslip("simulate", "--json")
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)
-    assert SUMMARY_FIELDS <= set(data)
+    assert set(data) >= SUMMARY_FIELDS
     assert data["regime"] in ("stuck", "stick_slip", "smooth")
     assert data["drive"] == {"kind": "constant_torque", "torque_nm": 9400.0}
     assert data["wob_n"] == 97_347.0 and data["duration_s"] == 100.0
     assert data["initial_state"] == "rest"
     kinds = [e["kind"] for e in data["events"]]
     assert kinds and set(kinds) <= {"slip", "stick"} and kinds[0] == "slip"
-    assert all(a["t_s"] < b["t_s"] for a, b in zip(data["events"], data["events"][1:], strict=False))
+    assert all(
+        a["t_s"] < b["t_s"] for a, b in zip(data["events"], data["events"][1:], strict=False)
+    )
     assert {"steps", "rhs_evaluations", "events", "wall_time_s"} <= set(data["solver"])
     assert data["solver"]["events"] == len(data["events"])
 
 
 def test_formation_runs_on_the_case_study_string_with_rop() -> None:
-    out = stickslip("simulate", "--formation", "soft", "--torque", "4500", "--wob", "58000", "--duration", "300", "--json")
+    out = stickslip(
+        "simulate",
+        "--formation",
+        "soft",
+        "--torque",
+        "4500",
+        "--wob",
+        "58000",
+        "--duration",
+        "300",
+        "--json",
+    )
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)
     assert data["string"] == "wang2023_case_study"
@@ -69,9 +82,15 @@ def test_readable_summary() -> None:
         (["--duration", "90000"], "duration_s"),
         (["--preset", "nope"], "preset = 'nope'"),
         (["--formation-json", '{"mu_c": 0.6, "mu_s": 0.5}'], "formation.mu_s = 0.5"),
-        (["--string-json", '{"lumped": {"drive_inertia_kg_m2": -1, "pipe_inertia_kg_m2": [1], '
-          '"collar_inertia_kg_m2": [1], "bit_inertia_kg_m2": 1, "stiffness_nm_per_rad": [1, 1, 1], '
-          '"damping_nms_per_rad": [0, 0, 0], "drive_damping_nms_per_rad": 0}}'], "string.inertia_kg_m2[0] = -1.0"),
+        (
+            [
+                "--string-json",
+                '{"lumped": {"drive_inertia_kg_m2": -1, "pipe_inertia_kg_m2": [1], '
+                '"collar_inertia_kg_m2": [1], "bit_inertia_kg_m2": 1, "stiffness_nm_per_rad": [1, 1, 1], '
+                '"damping_nms_per_rad": [0, 0, 0], "drive_damping_nms_per_rad": 0}}',
+            ],
+            "string.inertia_kg_m2[0] = -1.0",
+        ),
         (["--wob", "-3"], "wob_n"),
         (["--sample-hz", "1e6"], "sample_hz"),
     ],

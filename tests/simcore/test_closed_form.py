@@ -19,8 +19,8 @@ from simcore import (
     presets,
     simulate,
 )
-from simcore.geometry import Section, from_geometry
 from simcore.drillstring import Bit
+from simcore.geometry import Section, from_geometry
 
 
 def linear_chain_matrix(string, torque_nm: float) -> tuple[np.ndarray, np.ndarray]:
@@ -75,8 +75,15 @@ FREE = Formation("frictionless", mu_c=0.0, mu_s=0.0)
 )
 def test_free_chain_matches_matrix_exponential(string, method: str) -> None:
     torque = 5000.0
-    case = SimulationCase(string=string, formation=FREE, drive=ConstantTorqueDrive(torque), wob_n=0.0, duration_s=20.0)
-    r = simulate(case, solver=SolverOptions(rtol=1e-10, atol=1e-10), output=OutputOptions(sample_hz=2.0), method=method)
+    case = SimulationCase(
+        string=string, formation=FREE, drive=ConstantTorqueDrive(torque), wob_n=0.0, duration_s=20.0
+    )
+    r = simulate(
+        case,
+        solver=SolverOptions(rtol=1e-10, atol=1e-10),
+        output=OutputOptions(sample_hz=2.0),
+        method=method,
+    )
     assert r.status.ok
     a, b = linear_chain_matrix(string, torque)
     exact = exact_states(a, b, r.series.t_s)

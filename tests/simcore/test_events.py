@@ -12,8 +12,12 @@ NO_SAMPLES = OutputOptions(sample_hz=0.0)
 
 
 def event_times(rtol: float, method: str, **kw: float) -> tuple[np.ndarray, list[str]]:
-    r = simulate(base_case(10_000.0), solver=SolverOptions(rtol=rtol, atol=rtol * 1e-3, **kw),
-                 output=NO_SAMPLES, method=method)
+    r = simulate(
+        base_case(10_000.0),
+        solver=SolverOptions(rtol=rtol, atol=rtol * 1e-3, **kw),
+        output=NO_SAMPLES,
+        method=method,
+    )
     return np.array([e.t_s for e in r.events]), [e.kind for e in r.events]
 
 
@@ -31,8 +35,18 @@ def test_event_times_converge_as_the_tolerance_tightens(method: str) -> None:
 
 
 def test_hybrid_result_does_not_depend_on_the_band(method: str) -> None:
-    a = simulate(base_case(10_000.0), solver=SolverOptions(band_dv_rad_s=1e-6), output=NO_SAMPLES, method=method)
-    b = simulate(base_case(10_000.0), solver=SolverOptions(band_dv_rad_s=1e-9), output=NO_SAMPLES, method=method)
+    a = simulate(
+        base_case(10_000.0),
+        solver=SolverOptions(band_dv_rad_s=1e-6),
+        output=NO_SAMPLES,
+        method=method,
+    )
+    b = simulate(
+        base_case(10_000.0),
+        solver=SolverOptions(band_dv_rad_s=1e-9),
+        output=NO_SAMPLES,
+        method=method,
+    )
     assert [e.t_s for e in a.events] == [e.t_s for e in b.events]
     assert a.summary == b.summary
 

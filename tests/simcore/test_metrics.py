@@ -15,7 +15,13 @@ def events(*pairs: tuple[float, int]) -> tuple[np.ndarray, np.ndarray]:
 
 
 def test_classify_sorts_the_three_outcomes() -> None:
-    t, k = events((5.0, EVENT_SLIP), (10.0, EVENT_STICK), (12.0, EVENT_SLIP), (17.0, EVENT_STICK), (19.0, EVENT_SLIP))
+    t, k = events(
+        (5.0, EVENT_SLIP),
+        (10.0, EVENT_STICK),
+        (12.0, EVENT_SLIP),
+        (17.0, EVENT_STICK),
+        (19.0, EVENT_SLIP),
+    )
     assert longest_slip_phase_s(t, k) == 5.0
     # Slipping since 19 s: 81 s > max(10 s, 2 x 5 s) at 100 s, so stick-slip has ended.
     assert classify(t, k, 100.0, 1, False) == ("smooth", 19.0)
@@ -45,6 +51,12 @@ def test_window_stats_are_time_weighted() -> None:
 
 
 def test_period_uses_break_aways_in_the_window() -> None:
-    t, k = events((5.0, EVENT_SLIP), (9.0, EVENT_STICK), (13.0, EVENT_SLIP), (17.0, EVENT_STICK), (21.0, EVENT_SLIP))
+    t, k = events(
+        (5.0, EVENT_SLIP),
+        (9.0, EVENT_STICK),
+        (13.0, EVENT_SLIP),
+        (17.0, EVENT_STICK),
+        (21.0, EVENT_SLIP),
+    )
     assert period_s(t, k, 0.0) == pytest.approx(8.0)
     assert period_s(t, k, 14.0) is None

@@ -16,8 +16,13 @@ def test_two_equal_masses_fixed_at_the_drive() -> None:
     # omega^2 = (k / J) (3 -+ sqrt 5) / 2.
     j, k = 10.0, 1000.0
     s = DrillString.from_lumped(
-        drive_inertia_kg_m2=1.0, pipe_inertia_kg_m2=[j], collar_inertia_kg_m2=[j], bit_inertia_kg_m2=j,
-        stiffness_nm_per_rad=[k, k, k], damping_nms_per_rad=[0, 0, 0], drive_damping_nms_per_rad=0,
+        drive_inertia_kg_m2=1.0,
+        pipe_inertia_kg_m2=[j],
+        collar_inertia_kg_m2=[j],
+        bit_inertia_kg_m2=j,
+        stiffness_nm_per_rad=[k, k, k],
+        damping_nms_per_rad=[0, 0, 0],
+        drive_damping_nms_per_rad=0,
         bit=Bit(0.1, 0.0),
     )
     f = natural_modes(s).frequencies_hz

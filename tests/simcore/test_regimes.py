@@ -14,7 +14,8 @@ TORQUES = np.arange(8000.0, 12_001.0, 250.0)
 
 def regimes_at(wob_n: float) -> list[str]:
     return [
-        simulate(base_case(t, wob_n=wob_n), output=OutputOptions(sample_hz=0.0)).summary.regime for t in TORQUES
+        simulate(base_case(t, wob_n=wob_n), output=OutputOptions(sample_hz=0.0)).summary.regime
+        for t in TORQUES
     ]
 
 
@@ -50,7 +51,7 @@ def test_stuck_string_holds_the_motor_torque() -> None:
     assert s.bit_speed_mean_rad_s == 0.0 and s.ssi is None
     # Settled: every link carries the motor torque, held by static friction below T_s.
     assert np.allclose(r.final.link_torque_nm, 6000.0, rtol=1e-4)
-    assert 6000.0 < r.case.static_limit_nm
+    assert r.case.static_limit_nm > 6000.0
 
 
 def test_sustained_stick_slip_metrics() -> None:

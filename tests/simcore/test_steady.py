@@ -7,7 +7,14 @@ import math
 import numpy as np
 import pytest
 
-from simcore import ConstantTorqueDrive, OutputOptions, SolverOptions, SpeedControlledDrive, presets, simulate
+from simcore import (
+    ConstantTorqueDrive,
+    OutputOptions,
+    SolverOptions,
+    SpeedControlledDrive,
+    presets,
+    simulate,
+)
 from simcore.steady import bit_resisting_torque_nm, steady_rotations
 from tests.helpers import base_case
 
@@ -46,8 +53,12 @@ def test_stribeck_negative_damping_destabilises_the_slow_root() -> None:
 def test_smooth_run_settles_at_the_torque_balance(method: str) -> None:
     torque = 11_000.0
     (_, fast) = steady_rotations(STRING, FORMATION, WOB, ConstantTorqueDrive(torque))
-    r = simulate(base_case(torque, duration_s=400.0), solver=SolverOptions(rtol=1e-9, atol=1e-11),
-                 output=OutputOptions(sample_hz=1.0), method=method)
+    r = simulate(
+        base_case(torque, duration_s=400.0),
+        solver=SolverOptions(rtol=1e-9, atol=1e-11),
+        output=OutputOptions(sample_hz=1.0),
+        method=method,
+    )
     assert r.summary.regime == "smooth"
     assert np.allclose(r.final.speed_rad_s, fast.speed_rad_s, rtol=1e-5)
     assert r.summary.bit_speed_mean_rad_s == pytest.approx(fast.speed_rad_s, rel=1e-3)

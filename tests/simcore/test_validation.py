@@ -42,8 +42,15 @@ def lumped(**over: object) -> DrillString:
     [
         (lambda: lumped(pipe_inertia_kg_m2=[-1.0]), r"string.inertia_kg_m2\[1\]", "> 0"),
         (lambda: lumped(stiffness_nm_per_rad=[1.0, 2.0]), "string.stiffness_nm_per_rad", "length"),
-        (lambda: lumped(pipe_inertia_kg_m2=[1.0] * 999, stiffness_nm_per_rad=[1.0] * 1001,
-                        damping_nms_per_rad=[0.0] * 1001), "string.n_elements", "<= 1000"),
+        (
+            lambda: lumped(
+                pipe_inertia_kg_m2=[1.0] * 999,
+                stiffness_nm_per_rad=[1.0] * 1001,
+                damping_nms_per_rad=[0.0] * 1001,
+            ),
+            "string.n_elements",
+            "<= 1000",
+        ),
         (lambda: Formation("x", mu_c=0.5, mu_s=0.4), "formation.mu_s", ">= mu_c"),
         (lambda: Bit(radius_m=0.0, damping_nms_per_rad=1.0), "bit.radius_m", r"\(0, 1\]"),
         (lambda: ConstantTorqueDrive(-5.0), "drive.torque_nm", "N m"),
@@ -51,7 +58,11 @@ def lumped(**over: object) -> DrillString:
         (lambda: SolverOptions(rtol=0.0), "solver.rtol", ""),
         (lambda: OutputOptions(sample_hz=5000.0), "sample_hz", "Hz"),
         (lambda: string_from_dict({"preset": "nope"}), "preset", "wang2023"),
-        (lambda: formation_from_dict({"mu_c": 0.1, "mu_s": 0.2, "colour": "red"}), "formation", "fields"),
+        (
+            lambda: formation_from_dict({"mu_c": 0.1, "mu_s": 0.2, "colour": "red"}),
+            "formation",
+            "fields",
+        ),
     ],
 )
 def test_bad_parameters_name_field_and_bound(make, field: str, bound: str) -> None:
@@ -63,20 +74,35 @@ def test_bad_parameters_name_field_and_bound(make, field: str, bound: str) -> No
 @pytest.mark.parametrize("duration", [0.0, -1.0, 86_401.0, float("nan")])
 def test_duration_must_be_positive_and_at_most_a_day(duration: float) -> None:
     with pytest.raises(ParameterError, match="duration_s") as info:
-        SimulationCase(string=presets.wang2023(), formation=presets.wang2023_base(),
-                       drive=ConstantTorqueDrive(9400.0), wob_n=97_347.0, duration_s=duration)
+        SimulationCase(
+            string=presets.wang2023(),
+            formation=presets.wang2023_base(),
+            drive=ConstantTorqueDrive(9400.0),
+            wob_n=97_347.0,
+            duration_s=duration,
+        )
     assert info.value.field == "duration_s"
 
 
 def test_sample_budget_is_refused_before_running() -> None:
-    case = SimulationCase(string=presets.wang2023(), formation=presets.wang2023_base(),
-                          drive=ConstantTorqueDrive(9400.0), wob_n=97_347.0, duration_s=86_400.0)
+    case = SimulationCase(
+        string=presets.wang2023(),
+        formation=presets.wang2023_base(),
+        drive=ConstantTorqueDrive(9400.0),
+        wob_n=97_347.0,
+        duration_s=86_400.0,
+    )
     with pytest.raises(ParameterError, match="sample_hz"):
         simulate(case, output=OutputOptions(sample_hz=1000.0))
 
 
 def test_unknown_method_is_refused() -> None:
-    case = SimulationCase(string=presets.wang2023(), formation=presets.wang2023_base(),
-                          drive=ConstantTorqueDrive(9400.0), wob_n=97_347.0, duration_s=1.0)
+    case = SimulationCase(
+        string=presets.wang2023(),
+        formation=presets.wang2023_base(),
+        drive=ConstantTorqueDrive(9400.0),
+        wob_n=97_347.0,
+        duration_s=1.0,
+    )
     with pytest.raises(ParameterError, match="method"):
         simulate(case, method="euler")
