@@ -32,8 +32,36 @@ def register_integrator(name: str, integrator: Integrator) -> None:
     INTEGRATORS[name] = integrator
 
 
+def _load_kernel() -> None:
+    """Register the compiled kernel on first use (numba is imported only then)."""
+    if "kernel" in INTEGRATORS:
+        return
+    try:
+        from . import kernel  # noqa: F401  (registers "kernel")
+    except ModuleNotFoundError as exc:  # no numba: the reference path stays the default
+        if exc.name != "numba":
+            raise
+
+
 def default_method() -> str:
+    _load_kernel()
     return "kernel" if "kernel" in INTEGRATORS else "reference"
+
+
+def resolve_method(method: str | None, solver: SolverOptions) -> str:
+    """The integrator that will run: the kernel leaves what it lacks to the reference path.
+
+    Raises:
+        ParameterError: an unknown method.
+    """
+    name = method or default_method()
+    if name == "kernel":
+        _load_kernel()
+    if name not in INTEGRATORS:
+        raise ParameterError("method", name, f"one of {sorted(INTEGRATORS)}")
+    if name != "reference" and (solver.friction == "karnopp_band" or solver.energy_audit):
+        name = "reference"
+    return name
 
 
 def simulate(
@@ -50,7 +78,8 @@ def simulate(
         solver: tolerances and friction model (default: rtol 1e-6, atol 1e-9, hybrid).
         output: sample rate and settled window (default: 50 Hz, second half).
         method: ``"kernel"`` (compiled, the default when available) or ``"reference"``
-            (scipy ``solve_ivp``, for verification).
+            (scipy ``solve_ivp``, for verification). The Karnopp band and the energy audit
+            always run on the reference path.
 
     Returns:
         An immutable :class:`SimulationResult`; a numerical failure is its ``status``.
@@ -60,11 +89,7 @@ def simulate(
     """
     solver = solver or SolverOptions()
     output = output or OutputOptions()
-    name = method or default_method()
-    if name not in INTEGRATORS:
-        raise ParameterError("method", name, f"one of {sorted(INTEGRATORS)}")
-    if solver.friction == "karnopp_band" and name != "reference":
-        name = "reference"
+    name = resolve_method(method, solver)
     output.check_budget(case.duration_s, case.string.n_elements)
     wall0, cpu0 = time.perf_counter(), time.process_time()
     raw = INTEGRATORS[name](case, solver, output)

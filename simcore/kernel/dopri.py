@@ -8,7 +8,7 @@ continuous extension (scipy's ``RK45.P``, Shampine 1986). Everything is a plain 
 loop on flat float64 arrays so that nothing is allocated per step.
 
 The model travels as one flat array ``fp`` (see :func:`simcore.kernel.pack.pack_model`):
-``fp[0:16]`` scalars, then the ``N`` inertias, the ``N - 1`` stiffnesses and the ``N - 1``
+``fp[0:20]`` scalars, then the ``N`` inertias, the ``N - 1`` stiffnesses and the ``N - 1``
 dampings.
 """
 
@@ -36,7 +36,8 @@ F_ROP_EXPONENT = 12
 F_DRIVE_CODE = 13
 F_N = 14
 F_N_DRIVE_STATES = 15
-F_HEADER = 16
+F_ZERO_CROSSING = 16  # a slip ends at s w_b = -this (simcore.model.ZERO_CROSSING_RAD_S)
+F_HEADER = 20
 
 # scipy.integrate.RK45 tableau (Dormand and Prince 1980)
 C2, C3, C4, C5 = 0.2, 0.3, 0.8, 8.0 / 9.0
@@ -63,10 +64,25 @@ E1, E3, E4, E5, E6, E7 = (
 # dense output: scipy RK45.P (rows: stages, columns: powers x, x^2, x^3, x^4)
 P = np.array(
     [
-        [1.0, -8048581381.0 / 2820520608.0, 8663915743.0 / 2820520608.0, -12715105075.0 / 11282082432.0],
+        [
+            1.0,
+            -8048581381.0 / 2820520608.0,
+            8663915743.0 / 2820520608.0,
+            -12715105075.0 / 11282082432.0,
+        ],
         [0.0, 0.0, 0.0, 0.0],
-        [0.0, 131558114200.0 / 32700410799.0, -68118460800.0 / 10900136933.0, 87487479700.0 / 32700410799.0],
-        [0.0, -1754552775.0 / 470086768.0, 14199869525.0 / 1410260304.0, -10690763975.0 / 1880347072.0],
+        [
+            0.0,
+            131558114200.0 / 32700410799.0,
+            -68118460800.0 / 10900136933.0,
+            87487479700.0 / 32700410799.0,
+        ],
+        [
+            0.0,
+            -1754552775.0 / 470086768.0,
+            14199869525.0 / 1410260304.0,
+            -10690763975.0 / 1880347072.0,
+        ],
         [
             0.0,
             127303824393.0 / 49829197408.0,
@@ -84,7 +100,7 @@ ERROR_EXPONENT = -0.2
 
 
 @njit(cache=True, nogil=True)
-def rhs(fp, mode, s, y, out, row):  # type: ignore[no-untyped-def]
+def rhs(fp, mode, s, y, out, row):
     """``out[row] = dy/dt`` in the given bit mode (the same formulas as simcore.model)."""
     n = int(fp[F_N])
     oj = F_HEADER
@@ -121,7 +137,7 @@ def rhs(fp, mode, s, y, out, row):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, nogil=True)
-def bit_torque(fp, y):  # type: ignore[no-untyped-def]
+def bit_torque(fp, y):
     """``T_e``, the torque the last link carries to the bit."""
     n = int(fp[F_N])
     return fp[F_HEADER + 2 * n - 2] * (y[n - 2] - y[n - 1]) + fp[F_HEADER + 3 * n - 3] * (
@@ -130,7 +146,7 @@ def bit_torque(fp, y):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, nogil=True)
-def rms_scaled(v, y, rtol, atol, ns):  # type: ignore[no-untyped-def]
+def rms_scaled(v, y, rtol, atol, ns):
     acc = 0.0
     for i in range(ns):
         q = v[i] / (atol + abs(y[i]) * rtol)
@@ -139,7 +155,7 @@ def rms_scaled(v, y, rtol, atol, ns):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, nogil=True)
-def initial_step(fp, mode, s, t0, y0, K, ytmp, t_bound, max_step, rtol, atol, ns):  # type: ignore[no-untyped-def]
+def initial_step(fp, mode, s, t0, y0, K, ytmp, t_bound, max_step, rtol, atol, ns):
     """scipy's ``select_initial_step`` (order 4); ``K[0]`` holds ``f(t0, y0)``; uses ``K[1]``."""
     interval = abs(t_bound - t0)
     if interval == 0.0:
@@ -162,15 +178,13 @@ def initial_step(fp, mode, s, t0, y0, K, ytmp, t_bound, max_step, rtol, atol, ns
         sc = atol + abs(y0[i]) * rtol
         d2 += ((K[1, i] - K[0, i]) / sc) ** 2
     d2 = math.sqrt(d2 / ns) / h0
-    if d1 <= 1e-15 and d2 <= 1e-15:
-        h1 = max(1e-6, h0 * 1e-3)
-    else:
-        h1 = (0.01 / max(d1, d2)) ** 0.2
+    tiny = d1 <= 1e-15 and d2 <= 1e-15
+    h1 = max(1e-6, h0 * 1e-3) if tiny else (0.01 / max(d1, d2)) ** 0.2
     return min(100.0 * h0, h1, interval, max_step)
 
 
 @njit(cache=True, nogil=True)
-def dopri_step(fp, mode, s, y, h, K, ynew, ytmp, rtol, atol, ns):  # type: ignore[no-untyped-def]
+def dopri_step(fp, mode, s, y, h, K, ynew, ytmp, rtol, atol, ns):
     """One trial step from ``y`` (``K[0] = f(y)``): fills ``K[1:7]``, ``ynew``; error norm."""
     for i in range(ns):
         ytmp[i] = y[i] + h * (A21 * K[0, i])
@@ -205,7 +219,7 @@ def dopri_step(fp, mode, s, y, h, K, ynew, ytmp, rtol, atol, ns):  # type: ignor
 
 
 @njit(cache=True, nogil=True)
-def dense_coefficients(K, Q, ns):  # type: ignore[no-untyped-def]
+def dense_coefficients(K, Q, ns):
     """``Q = K^T P``: the quartic interpolant of the last accepted step."""
     for i in range(ns):
         for j in range(4):
@@ -220,14 +234,14 @@ def dense_coefficients(K, Q, ns):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, nogil=True)
-def dense_at(Q, y_old, t_old, h, t, c):  # type: ignore[no-untyped-def]
+def dense_at(Q, y_old, t_old, h, t, c):
     """Component ``c`` of the interpolant at time ``t``."""
     x = (t - t_old) / h
     return y_old[c] + h * (x * (Q[c, 0] + x * (Q[c, 1] + x * (Q[c, 2] + x * Q[c, 3]))))
 
 
 @njit(cache=True, nogil=True)
-def dense_bit_torque(fp, Q, y_old, t_old, h, t):  # type: ignore[no-untyped-def]
+def dense_bit_torque(fp, Q, y_old, t_old, h, t):
     """``T_e`` of the interpolant at ``t`` (only the four components it needs)."""
     n = int(fp[F_N])
     phi_c = dense_at(Q, y_old, t_old, h, t, n - 2)

@@ -5,9 +5,9 @@ The same semantics as :mod:`simcore.reference` (model.md section 2), step by ste
 * each interval of constant bit mode starts afresh (``f(y0)`` and the initial-step
   heuristic), as one ``solve_ivp`` call does there;
 * after every accepted step the event function is checked at the step's ends (in stick
-  ``|T_e| - T_s`` rising, in slip ``s w_b`` falling, scipy's ``find_active_events``) and a
-  crossing is located on the step's quartic interpolant by the Illinois method to
-  ``4 eps max(1, |t|)``; a break-away time is then nudged forward until ``|T_e| >= T_s``
+  ``|T_e| - T_s`` rising, in slip ``s w_b + ZERO_CROSSING_RAD_S`` falling; scipy's
+  ``find_active_events``) and a crossing is located on the step's quartic interpolant by
+  the Illinois method to ``4 eps max(1, |t|)``; a break-away time is then nudged forward until ``|T_e| >= T_s``
   holds in floating point;
 * at a switch ``w_b`` is set to exactly 0 and, after a stick, the bit angle is the one held;
   a bit that reaches zero speed with ``|T_e| >= T_s`` reverses (counted, not an event);
@@ -34,6 +34,7 @@ from .dopri import (
     F_ROP_COEFFICIENT,
     F_ROP_EXPONENT,
     F_STATIC_LIMIT,
+    F_ZERO_CROSSING,
     MAX_FACTOR,
     MIN_FACTOR,
     SAFETY,
@@ -68,15 +69,15 @@ EPS = 2.220446049250313e-16
 
 
 @njit(cache=True, nogil=True)
-def _event_value(fp, mode, s, Q, y_old, t_old, h, t):  # type: ignore[no-untyped-def]
+def _event_value(fp, mode, s, Q, y_old, t_old, h, t):
     if mode == STICK:
         return abs(dense_bit_torque(fp, Q, y_old, t_old, h, t)) - fp[F_STATIC_LIMIT]
     n = int(fp[F_N])
-    return s * dense_at(Q, y_old, t_old, h, t, 2 * n - 1)
+    return s * dense_at(Q, y_old, t_old, h, t, 2 * n - 1) + fp[F_ZERO_CROSSING]
 
 
 @njit(cache=True, nogil=True)
-def _locate(fp, mode, s, Q, y_old, t_old, h, a, b, ga, gb):  # type: ignore[no-untyped-def]
+def _locate(fp, mode, s, Q, y_old, t_old, h, a, b, ga, gb):
     """A root of the event function in ``[a, b]`` (signs of ``ga``, ``gb`` differ): Illinois."""
     if ga == 0.0:
         return a
@@ -106,7 +107,7 @@ def _locate(fp, mode, s, Q, y_old, t_old, h, a, b, ga, gb):  # type: ignore[no-u
 
 
 @njit(cache=True, nogil=True)
-def _rop(fp, w):  # type: ignore[no-untyped-def]
+def _rop(fp, w):
     coef = fp[F_ROP_COEFFICIENT]
     if coef == 0.0:
         return 0.0
@@ -114,7 +115,7 @@ def _rop(fp, w):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, nogil=True)
-def _grow_rows(rows, n_rows):  # type: ignore[no-untyped-def]
+def _grow_rows(rows, n_rows):
     if n_rows < rows.shape[0]:
         return rows
     bigger = np.empty((2 * rows.shape[0], N_ROW))
@@ -123,7 +124,7 @@ def _grow_rows(rows, n_rows):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, nogil=True)
-def _grow_events(ev_t, ev_k, n_ev):  # type: ignore[no-untyped-def]
+def _grow_events(ev_t, ev_k, n_ev):
     if n_ev < ev_t.shape[0]:
         return ev_t, ev_k
     t2 = np.empty(2 * ev_t.shape[0])
@@ -134,8 +135,18 @@ def _grow_events(ev_t, ev_k, n_ev):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, nogil=True)
-def run_hybrid(  # type: ignore[no-untyped-def]  # noqa: C901
-    fp, y0, t_end, t_split, rtol, atol, max_step, max_steps, sample_hz, sample_y, sample_mode,
+def run_hybrid(
+    fp,
+    y0,
+    t_end,
+    t_split,
+    rtol,
+    atol,
+    max_step,
+    max_steps,
+    sample_hz,
+    sample_y,
+    sample_mode,
     sample_dir,
 ):
     """Integrate one run. Returns ``(event_t, event_kind, rows, final_y, stats, floats)``.
@@ -149,6 +160,7 @@ def run_hybrid(  # type: ignore[no-untyped-def]  # noqa: C901
     ib = 2 * n - 1  # bit speed
     ia = n - 1  # bit angle
     ts_lim = fp[F_STATIC_LIMIT]
+    zc = fp[F_ZERO_CROSSING]
     n_samples = sample_y.shape[0]
 
     K = np.empty((7, ns))
@@ -201,10 +213,7 @@ def run_hybrid(  # type: ignore[no-untyped-def]  # noqa: C901
         row_rop = 0.0
         phi_end = y[ia]
         split_pending = a < t_split
-        if mode == STICK:
-            g_old = abs(bit_torque(fp, y)) - ts_lim
-        else:
-            g_old = s * y[ib]
+        g_old = abs(bit_torque(fp, y)) - ts_lim if mode == STICK else s * y[ib] + zc
         event = False
         te = t_end
         while True:
@@ -254,7 +263,7 @@ def run_hybrid(  # type: ignore[no-untyped-def]  # noqa: C901
                 g_new = abs(bit_torque(fp, ynew)) - ts_lim
                 crossed = g_old <= 0.0 and g_new >= 0.0
             else:
-                g_new = s * ynew[ib]
+                g_new = s * ynew[ib] + zc
                 crossed = g_old >= 0.0 and g_new <= 0.0
             last = False
             if crossed:
@@ -411,9 +420,7 @@ def run_hybrid(  # type: ignore[no-untyped-def]  # noqa: C901
 
 
 @njit(cache=True, nogil=True)
-def run_cells(  # type: ignore[no-untyped-def]
-    fp_all, fp_off, y0_all, y0_off, t_end, t_split, rtol, atol, max_step, max_steps
-):
+def run_cells(fp_all, fp_off, y0_all, y0_off, t_end, t_split, rtol, atol, max_step, max_steps):
     """Run many cells (no samples) in one call; outputs concatenated with offsets.
 
     Returns ``(event_t, event_kind, event_off, rows, row_off, final_y, stats, floats)``:

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import model as model_module
 from ..case import SimulationCase
 from ..model import ChainModel
 from ..options import OutputOptions, SolverOptions
 from ..raw import RawRun, sample_times
 from ..reference import initial_vector
 from ..result import SEGMENT_DTYPE, Status
-from .dopri import F_HEADER
+from .dopri import F_HEADER, F_ZERO_CROSSING
 from .hybrid import (
     CHATTER,
     MAX_STEPS,
@@ -48,6 +49,8 @@ def pack_model(m: ChainModel) -> np.ndarray:
         float(n),
         float(m.n_drive_states),
     )
+    # the slip-end offset of the reference path, if the shared model defines one
+    fp[F_ZERO_CROSSING] = float(getattr(model_module, "ZERO_CROSSING_RAD_S", 0.0))
     fp[F_HEADER : F_HEADER + n] = m.inertia
     fp[F_HEADER + n : F_HEADER + 2 * n - 1] = m.stiffness
     fp[F_HEADER + 2 * n - 1 :] = m.damping
