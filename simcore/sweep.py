@@ -104,6 +104,7 @@ class SweepCell:
     bit_speed_mean_rad_s: float
     bit_speed_max_rad_s: float
     n_events: int
+    method: str = ""
     robust: bool | None = None
     robustness_note: str | None = None
 
@@ -129,6 +130,7 @@ class SweepCell:
             bit_speed_mean_rad_s=s.bit_speed_mean_rad_s,
             bit_speed_max_rad_s=s.bit_speed_max_rad_s,
             n_events=s.n_events,
+            method=outcome.solver.method,
         )
 
     @property
@@ -156,6 +158,7 @@ class SweepCell:
             "bit_speed_mean_rad_s",
             "bit_speed_max_rad_s",
             "n_events",
+            "method",
             "robust",
             "robustness_note",
         ):
