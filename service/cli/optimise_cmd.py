@@ -1,0 +1,297 @@
+"""``stickslip optimise`` and ``stickslip case-study``: grids, boundary and recommendations.
+
+Grid values are given in kN m (torque), rad/s (set speed) and kN (WOB) on the command
+line, converted once to SI here; the JSON output is SI throughout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Callable
+
+from simcore.errors import ParameterError
+from simcore.optimise import OptimisationRequest, OptimisationResult, case_study, grid, optimise
+from simcore.presets import default_string_for, formation_preset, string_preset
+from simcore.selection import STRATEGIES, Limits
+from simcore.sweep import SweepCell
+from simcore.units import kn_to_n, knm_to_nm, n_to_kn, nm_to_knm
+
+from . import CliError
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("optimise", help="sweep torque (or speed) x WOB for a formation and recommend a point")
+    p.add_argument("--formation", required=True, help="formation preset (soft, medium_hard, hard, wang2023_base)")
+    p.add_argument("--preset", help="string preset (default: wang2023_case_study for a case-study formation)")
+    ctl = p.add_mutually_exclusive_group()
+    ctl.add_argument("--torque", metavar="START:STOP:STEP", help="constant-torque grid [kN m] (default: the paper's)")
+    ctl.add_argument("--speed", metavar="START:STOP:STEP", help="speed-controlled drive grid [rad/s]")
+    p.add_argument("--wob", metavar="START:STOP:STEP", help="WOB grid [kN] (default: the paper's)")
+    p.add_argument("--duration", type=float, default=300.0, metavar="S", help="simulated time per cell [s]")
+    _common(p)
+    p.add_argument("--target-rop", type=float, metavar="M_PER_H", help="ROP target [m/h] (min_change default: current ROP)")
+    p.add_argument("--current", metavar="X,WOB", help="current point: torque [kN m] (or speed [rad/s]), WOB [kN]")
+    p.add_argument("--max-torque", type=float, metavar="KN_M", help="maximum surface torque [kN m]")
+    p.add_argument("--min-wob", type=float, metavar="KN", help="minimum WOB [kN]")
+    p.add_argument("--max-wob", type=float, metavar="KN", help="maximum WOB [kN]")
+    p.add_argument("--max-bit-speed", type=float, metavar="RAD_S", help="maximum bit speed [rad/s]")
+    p.add_argument("--margin", type=float, help="max_rop safety margin above the boundary [kN m or rad/s]")
+    p.add_argument("--tolerance", type=float, help="boundary bisection tolerance [kN m or rad/s]")
+    p.set_defaults(func=run_optimise)
+
+    c = sub.add_parser("case-study", help="the paper's three formations on its grids (Wang et al. 2023, Section 4)")
+    _common(c)
+    c.set_defaults(func=run_case_study)
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--strategy", default="min_change", choices=sorted(STRATEGIES), help="selection strategy")
+    p.add_argument("--allow-non-robust", action="store_true", help="also recommend bistable (non-robust) points")
+    p.add_argument("--method", choices=("kernel", "reference"), default=None, help="integrator")
+    p.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+# -- parsing -------------------------------------------------------------------------------
+
+
+def parse_range(field: str, text: str, scale: float, unit: str) -> tuple[float, ...]:
+    """``START:STOP:STEP`` (or one value) in display units -> SI values."""
+    parts = text.split(":")
+    try:
+        nums = [float(x) for x in parts]
+    except ValueError:
+        raise CliError(f"{field} = {text!r} is not START:STOP:STEP in {unit}") from None
+    if len(nums) == 1:
+        nums = [nums[0], nums[0], 1.0]
+    if len(nums) != 3:
+        raise CliError(f"{field} = {text!r} is not START:STOP:STEP in {unit}")
+    if not all(math.isfinite(v) for v in nums):
+        raise ParameterError(field, text, "finite numbers", unit)
+    if nums[2] <= 0:
+        raise ParameterError(f"{field}.step", nums[2], "> 0", unit)
+    return tuple(round(v * scale, 6) for v in grid(nums[0], nums[1], nums[2], field_name=field, unit=unit))
+
+
+def _positive(field: str, value: float | None, unit: str) -> None:
+    if value is not None and not (math.isfinite(value) and value > 0):
+        raise ParameterError(field, value, "> 0", unit)
+
+
+def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
+    formation = formation_preset(args.formation)
+    string = string_preset(args.preset or default_string_for(args.formation))
+    paper = {rq.formation.name: rq for rq in case_study()}.get(formation.name)
+    if args.speed is not None:
+        torques, speeds = None, parse_range("--speed", args.speed, 1.0, "rad/s")
+    elif args.torque is not None:
+        torques, speeds = parse_range("--torque", args.torque, 1000.0, "kN m"), None
+    elif paper is not None:
+        torques, speeds = paper.torques_nm, None
+    else:
+        raise CliError(f"--torque or --speed is required for formation {args.formation!r} (no paper grid)")
+    if args.wob is not None:
+        wobs = parse_range("--wob", args.wob, 1000.0, "kN")
+    elif paper is not None:
+        wobs = paper.wobs_n
+    else:
+        raise CliError(f"--wob is required for formation {args.formation!r} (no paper grid)")
+    scale = 1.0 if speeds is not None else 1000.0  # control values: rad/s or kN m
+    current = None
+    if args.current:
+        bits = args.current.split(",")
+        try:
+            x, w = (float(b) for b in bits)
+        except ValueError:
+            raise CliError(f"--current = {args.current!r} is not X,WOB (kN m or rad/s, kN)") from None
+        current = (x * scale, kn_to_n(w))
+    for name, v, unit in (
+        ("--max-torque", args.max_torque, "kN m"),
+        ("--max-bit-speed", args.max_bit_speed, "rad/s"),
+        ("--margin", args.margin, "kN m or rad/s"),
+        ("--tolerance", args.tolerance, "kN m or rad/s"),
+    ):
+        if name == "--margin" and v == 0:
+            continue
+        _positive(name, v, unit)
+    limits = Limits(
+        max_torque_nm=knm_to_nm(args.max_torque) if args.max_torque is not None else None,
+        min_wob_n=kn_to_n(args.min_wob) if args.min_wob is not None else None,
+        max_wob_n=kn_to_n(args.max_wob) if args.max_wob is not None else None,
+        max_bit_speed_rad_s=args.max_bit_speed,
+    )
+    return OptimisationRequest(
+        formation=formation,
+        string=string,
+        wobs_n=wobs,
+        torques_nm=torques,
+        speeds_rad_s=speeds,
+        duration_s=args.duration,
+        strategy=args.strategy,
+        target_rop_m_per_h=args.target_rop,
+        current=current,
+        limits=limits,
+        boundary_tolerance=args.tolerance * scale if args.tolerance is not None else None,
+        safety_margin=args.margin * scale if args.margin is not None else None,
+        robust_only=not args.allow_non_robust,
+        method=args.method,
+    )
+
+
+# -- output --------------------------------------------------------------------------------
+
+
+def clean(obj: object) -> object:
+    """JSON-safe copy: NaN and infinities become null, tuples lists."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {str(k): clean(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [clean(v) for v in obj]
+    return obj
+
+
+def dumps(obj: object) -> str:
+    return json.dumps(clean(obj), allow_nan=False)
+
+
+def _cell_text(c: SweepCell, chosen: bool) -> str:
+    if not c.ok:
+        text = "failed"
+    elif c.regime == "stick_slip":
+        text = "stick-slip"
+    elif c.regime == "stuck":
+        text = "stuck"
+    else:
+        text = f"{c.rop_mean_m_per_h:.3f}" if c.rop_mean_m_per_h is not None else "smooth"
+        if c.robust is False:
+            text += "*"
+    return f"[{text}]" if chosen else text
+
+
+def format_table(r: OptimisationResult) -> str:
+    """Rows WOB [kN], columns torque [kN m] (or speed [rad/s]), like the paper's Tables 3-5."""
+    s = r.sweep
+    rec = r.recommendation
+    chosen = rec.cell.key if rec else None
+    torque = s.control == "torque"
+    head = "WOB kN \\ T kN m" if torque else "WOB kN \\ w rad/s"
+    cols = [f"{nm_to_knm(v):g}" if torque else f"{v:g}" for v in s.values]
+    rows = []
+    for w in s.wobs_n:
+        by_value = {c.value: c for c in s.row(w)}
+        rows.append([f"{n_to_kn(w):g}"] + [_cell_text(by_value[v], by_value[v].key == chosen) for v in s.values])
+    width = max(12, *(len(x) for row in rows for x in row[1:]), *(len(c) for c in cols))
+    first = max(len(head), *(len(row[0]) for row in rows))
+    lines = [head.ljust(first) + " " + " ".join(c.rjust(width) for c in cols)]
+    lines += [row[0].ljust(first) + " " + " ".join(x.rjust(width) for x in row[1:]) for row in rows]
+    lines.append("cells: time-mean ROP [m/h] of the settled state; * smooth from rest but not robust "
+                 "(bistable); [ ] recommended")
+    return "\n".join(lines)
+
+
+def _x(value: float | None, torque: bool) -> str:
+    if value is None:
+        return "-"
+    return f"{nm_to_knm(value):.4g} kN m" if torque else f"{value:.4g} rad/s"
+
+
+def format_boundary(r: OptimisationResult) -> str:
+    b = r.boundary
+    torque = b.control == "torque"
+    tol = _x(b.tolerance, torque)
+    lines = [f"stick-slip boundary ({b.criterion} criterion, tolerance {tol}):"]
+    for p in b.points:
+        wob = f"{n_to_kn(p.wob_n):g} kN"
+        if p.status == "bisected":
+            lines.append(f"  {wob}: {_x(p.value, torque)} ({p.below} below, {p.above} above"
+                         f"{'' if p.monotone else '; row not monotone, last transition'})")
+        elif p.status == "below_grid":
+            lines.append(f"  {wob}: below the grid ({p.above} from {_x(p.upper, torque)} up)")
+        else:
+            lines.append(f"  {wob}: above the grid ({p.below} up to {_x(p.lower, torque)})")
+    return "\n".join(lines)
+
+
+def _pct(v: float | None) -> str:
+    return "n/a" if v is None else f"{v:+.1f} %"
+
+
+def format_recommendation(r: OptimisationResult) -> str:
+    rec = r.recommendation
+    if rec is None:
+        return f"no recommendation: {r.reason}"
+    torque = rec.cell.control == "torque"
+    c, cur = rec.cell, rec.current
+    cur_text = "stick-slip" if cur.regime == "stick_slip" else cur.regime
+    dist = rec.boundary_distance
+    bound = "distance to the boundary unknown" if dist is None else (
+        f"{'>= ' if rec.boundary_distance_is_lower_bound else ''}{_x(dist, torque)} above the "
+        f"{r.boundary.criterion} boundary at this WOB"
+    )
+    return "\n".join([
+        f"recommendation ({rec.strategy}): {_x(c.value, torque)}, WOB {n_to_kn(c.wob_n):g} kN -> "
+        f"ROP {c.rop_mean_m_per_h:.3f} m/h ({'robust' if c.robust else 'not robust'})",
+        f"  current {_x(cur.value, torque)}, WOB {n_to_kn(cur.wob_n):g} kN ({cur_text}): "
+        f"ROP mean {cur.rop_mean_m_per_h or 0:.3f} m/h, peak {cur.rop_peak_m_per_h or 0:.3f} m/h",
+        f"  gain {_pct(rec.rop_gain_vs_mean_pct)} vs current mean ROP, {_pct(rec.rop_gain_vs_peak_pct)} vs "
+        f"current peak ROP; {rec.distance_grid_steps:.2f} grid steps from the current point; {bound}",
+        f"  {rec.note}",
+    ])
+
+
+def format_result(r: OptimisationResult) -> str:
+    title = f"formation {r.request.formation.name} (string {r.request.string.name}, {r.sweep.initial_state} start, "
+    title += f"{r.request.duration_s:g} s per cell)"
+    return "\n".join([title, format_table(r), format_boundary(r), format_recommendation(r)])
+
+
+def progress_bar(stream=None) -> Callable[[int, int], None] | None:
+    """A one-line bar on stderr, only when it is a terminal."""
+    stream = stream or sys.stderr
+    if not stream.isatty():
+        return None
+
+    def show(done: int, total: int) -> None:
+        frac = done / total if total else 1.0
+        bar = "#" * int(30 * frac)
+        stream.write(f"\r[{bar:<30}] {100 * frac:5.1f} %")
+        if done >= total:
+            stream.write("\n")
+        stream.flush()
+
+    return show
+
+
+# -- commands ------------------------------------------------------------------------------
+
+
+def run_optimise(args: argparse.Namespace) -> int:
+    _positive("--workers", args.workers, "")
+    request = request_from_args(args)
+    result = optimise(request, progress=progress_bar(), workers=args.workers)
+    print(dumps(result.to_dict()) if args.json else format_result(result))
+    return 0
+
+
+def run_case_study(args: argparse.Namespace) -> int:
+    _positive("--workers", args.workers, "")
+    requests = case_study(strategy=args.strategy, robust_only=not args.allow_non_robust, method=args.method)
+    bar = progress_bar()
+    results = []
+    for i, rq in enumerate(requests):
+        def report(done: int, total: int, i: int = i) -> None:
+            if bar:  # each formation is a third of the bar; its own total is an estimate
+                bar(i * 1000 + round(1000 * done / max(total, 1)), 1000 * len(requests))
+
+        results.append(optimise(rq, progress=report if bar else None, workers=args.workers))
+    if args.json:
+        print(dumps({"formations": [r.to_dict() for r in results]}))
+    else:
+        print("\n\n".join(format_result(r) for r in results))
+    return 0
+
