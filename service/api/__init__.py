@@ -1,0 +1,1 @@
+"""The HTTP layer: app factory, dependencies, error handlers, one router per resource."""

@@ -1,0 +1,83 @@
+"""The FastAPI application factory."""
+
+from __future__ import annotations
+
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+
+from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
+
+from ..config import Settings
+from ..db import Database
+from ..jobs.executors import make_executor
+from ..jobs.runner import JobRunner
+from ..migrate import current_version, head_version
+from . import errors
+from .middleware import GuardMiddleware
+from .routes import formations, health, jobs, optimisations, runs, simulations
+from .state import AppState
+
+DESCRIPTION = """Drill-string stick-slip simulations and parameter optimisations as jobs.
+
+Submit with `POST /v1/simulations` or `POST /v1/optimisations` (202 with a job id), follow
+`GET /v1/jobs/{id}` (or its Server-Sent Events), then read the runs, their MCAP archives and
+the per-formation recommendations. Units are in every field name (`torque_nm`, `wob_n`).
+"""
+
+
+class SchemaOutOfDate(RuntimeError):
+    pass
+
+
+def build_state(settings: Settings) -> AppState:
+    """Open the database (which must be migrated), the executor and the runner; re-queue
+    jobs a previous process left running."""
+    settings.data_dir.mkdir(parents=True, exist_ok=True)
+    db = Database(settings.db_path)
+    have, head = current_version(db), head_version(settings.migrations_dir)
+    if have != head:
+        db.close()
+        raise SchemaOutOfDate(
+            f"database {settings.db_path} is at schema version {have}, head is {head}:"
+            f" run `stickslip migrate --data-dir {settings.data_dir}`"
+        )
+    executor = make_executor(settings.executor, settings.workers)
+    runner = JobRunner(
+        db, executor, settings.archive_dir, in_flight=settings.in_flight_limit, poll_s=settings.poll_interval_s
+    )
+    runner.recover()
+    return AppState(settings=settings, db=db, executor=executor, runner=runner)
+
+
+def create_app(settings: Settings | None = None, *, start_runner: bool = True) -> FastAPI:
+    """The app. With ``start_runner=False`` jobs wait until ``app.state.stickslip.runner.drain()``
+    (tests); the caller then closes ``app.state.stickslip``."""
+    settings = settings or Settings()
+    state = build_state(settings)
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        if start_runner:
+            state.runner.start()
+        try:
+            yield
+        finally:
+            if start_runner:
+                state.close()
+
+    app = FastAPI(title="stickslip", version="1", description=DESCRIPTION, lifespan=lifespan)
+    app.state.stickslip = state
+    errors.install(app)
+    for module in (simulations, optimisations, jobs, runs, formations, health):
+        app.include_router(module.router)
+    app.add_middleware(GuardMiddleware, max_body_bytes=settings.max_body_bytes, token=settings.api_token)
+    # Viewers (Foxglove, Lichtblick) open an archive by URL from their own origin, with Range.
+    app.add_middleware(
+        CORSMiddleware,
+        allow_origins=["*"],
+        allow_methods=["GET", "HEAD", "OPTIONS", "POST", "DELETE"],
+        allow_headers=["Range", "Authorization", "Content-Type", "Idempotency-Key"],
+        expose_headers=["Content-Range", "Accept-Ranges", "Content-Length", "Content-Disposition", "ETag"],
+    )
+    return app

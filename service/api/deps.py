@@ -1,0 +1,63 @@
+"""Dependencies injected into the routes (``Annotated[..., Depends(...)]``)."""
+
+from __future__ import annotations
+
+import hmac
+from typing import Annotated
+
+from fastapi import Depends, HTTPException, Request, status
+from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
+
+from ..config import Settings
+from ..db import Database
+from ..jobs.runner import JobRunner
+from .state import AppState
+
+_bearer = HTTPBearer(auto_error=False, description="STICKSLIP_API_TOKEN, when the server sets one")
+
+
+def get_state(request: Request) -> AppState:
+    return request.app.state.stickslip
+
+
+StateDep = Annotated[AppState, Depends(get_state)]
+
+
+def get_db(state: StateDep) -> Database:
+    return state.db
+
+
+def get_runner(state: StateDep) -> JobRunner:
+    return state.runner
+
+
+def get_settings(state: StateDep) -> Settings:
+    return state.settings
+
+
+DbDep = Annotated[Database, Depends(get_db)]
+RunnerDep = Annotated[JobRunner, Depends(get_runner)]
+SettingsDep = Annotated[Settings, Depends(get_settings)]
+
+
+def token_ok(expected: str | None, authorization: str | None) -> bool:
+    if expected is None:
+        return True
+    scheme, _, given = (authorization or "").partition(" ")
+    return scheme.lower() == "bearer" and hmac.compare_digest(given.encode(), expected.encode())
+
+
+def require_token(
+    settings: SettingsDep,
+    credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)],
+) -> None:
+    """Every mutating request needs the bearer token when one is configured (also enforced
+    by the middleware, before the body is read)."""
+    header = f"Bearer {credentials.credentials}" if credentials else None
+    if not token_ok(settings.api_token, header):
+        raise HTTPException(
+            status.HTTP_401_UNAUTHORIZED, "missing or wrong bearer token", {"WWW-Authenticate": "Bearer"}
+        )
+
+
+Authorized = Depends(require_token)

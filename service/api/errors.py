@@ -1,0 +1,72 @@
+"""Exception handlers: malformed JSON is 400; any bad field is 422 naming it."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+
+from simcore import ParameterError
+
+from .. import store
+
+
+def _field(loc: Any) -> str:
+    parts = [str(p) for p in loc if p != "body"]
+    return ".".join(parts) or "body"
+
+
+def invalid(errors: list[dict[str, Any]]) -> JSONResponse:
+    first = errors[0]
+    message = f"{_field(first['loc'])}: {first['msg']}"
+    return JSONResponse({"detail": errors, "message": message}, status_code=422)
+
+
+async def on_validation_error(request: Request, exc: RequestValidationError) -> JSONResponse:
+    errors = list(exc.errors())
+    for e in errors:
+        if e.get("type") == "json_invalid":
+            reason = (e.get("ctx") or {}).get("error", "could not be parsed")
+            return JSONResponse({"detail": f"malformed JSON body: {reason}"}, status_code=400)
+    clean = [{"loc": [p if isinstance(p, int) else str(p) for p in e.get("loc", ())] or ["body"],
+              "msg": str(e.get("msg", "")), "type": str(e.get("type", "value_error"))} for e in errors]  # fmt: skip
+    return invalid(clean)
+
+
+async def on_parameter_error(request: Request, exc: ParameterError) -> JSONResponse:
+    loc: list[str | int] = ["body", *exc.field.split(".")]
+    return invalid([{"loc": loc, "msg": str(exc), "type": "parameter_error"}])
+
+
+async def on_idempotency_conflict(request: Request, exc: store.IdempotencyConflict) -> JSONResponse:
+    return invalid(
+        [
+            {
+                "loc": ["header", "Idempotency-Key"],
+                "msg": "this Idempotency-Key was used with a different body; use a new key",
+                "type": "idempotency_conflict",
+            }
+        ]
+    )
+
+
+async def on_formation_conflict(request: Request, exc: store.FormationConflict) -> JSONResponse:
+    return invalid(
+        [
+            {
+                "loc": ["body", "formation", "name"],
+                "msg": f"formation name {exc} is a preset or was stored with other coefficients;"
+                " choose another name",
+                "type": "formation_conflict",
+            }
+        ]
+    )
+
+
+def install(app: FastAPI) -> None:
+    app.add_exception_handler(RequestValidationError, on_validation_error)  # type: ignore[arg-type]
+    app.add_exception_handler(ParameterError, on_parameter_error)  # type: ignore[arg-type]
+    app.add_exception_handler(store.IdempotencyConflict, on_idempotency_conflict)  # type: ignore[arg-type]
+    app.add_exception_handler(store.FormationConflict, on_formation_conflict)  # type: ignore[arg-type]

@@ -1,0 +1,28 @@
+"""The shared shape of the two submission routes (202, Location, Idempotency-Key)."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import Header, Response
+from pydantic import BaseModel
+
+from ...jobs.submit import accept
+from ...schemas.jobs import JobAccepted
+from ..state import AppState
+
+IdempotencyKey = Annotated[
+    str | None,
+    Header(
+        alias="Idempotency-Key",
+        max_length=200,
+        description="the same key and body return the first job; another body with it is 422",
+    ),
+]
+
+
+def submit(state: AppState, kind: str, request: BaseModel, key: str | None, response: Response) -> JobAccepted:
+    job, _created = accept(state.db, kind=kind, request=request, idempotency_key=key)
+    state.runner.wake()
+    response.headers["Location"] = f"/v1/jobs/{job['id']}"
+    return JobAccepted(id=job["id"], status=job["status"])

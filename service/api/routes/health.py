@@ -1,0 +1,29 @@
+"""Liveness and readiness."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter
+from fastapi.responses import JSONResponse
+
+from ...migrate import current_version, head_version
+from ..deps import StateDep
+
+router = APIRouter(tags=["health"])
+
+
+@router.get("/healthz")
+def healthz() -> dict[str, str]:
+    """The process answers."""
+    return {"status": "ok"}
+
+
+@router.get("/readyz", responses={503: {"description": "not ready (database or schema)"}})
+def readyz(state: StateDep) -> JSONResponse:
+    """The database answers and is at the head schema version."""
+    ok = state.db.ready()
+    version = current_version(state.db) if ok else None
+    head = head_version(state.settings.migrations_dir)
+    ready = ok and version == head
+    body = {"status": "ready" if ready else "not ready", "schema_version": version, "schema_head": head,
+            "executor": state.settings.executor}  # fmt: skip
+    return JSONResponse(body, status_code=200 if ready else 503)

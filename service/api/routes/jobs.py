@@ -1,0 +1,89 @@
+"""GET/DELETE /v1/jobs/{id} and GET /v1/jobs/{id}/events (Server-Sent Events)."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+from collections.abc import AsyncIterator
+from typing import Any
+
+import anyio
+from fastapi import APIRouter, HTTPException, status
+from fastapi.responses import StreamingResponse
+
+from ... import store
+from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
+from ...schemas.jobs import JobOut
+from ..deps import Authorized, StateDep
+from ..state import AppState
+
+router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
+SSE_POLL_S = 0.2
+
+
+def job_view(state: AppState, job_id: str) -> JobOut:
+    job = store.get_job(state.db, job_id)
+    if job is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no job {job_id!r}")
+    progress = job["progress"]
+    if job["status"] == "running":
+        progress = state.runner.progress(job_id) or progress
+    return JobOut(
+        id=job["id"],
+        kind=job["kind"],
+        status=job["status"],
+        progress=min(max(float(progress), 0.0), 1.0),
+        error=job["error"],
+        result=job["result"],
+        run_ids=store.run_ids_of(state.db, job_id),
+        attempts=job["attempts"],
+        created_at=job["created_at"],
+        started_at=job["started_at"],
+        finished_at=job["finished_at"],
+    )
+
+
+@router.get("/{job_id}", response_model=JobOut, responses=NOT_FOUND)
+def get_job(job_id: str, state: StateDep) -> JobOut:
+    """Status, progress (0..1), error, result and the ids of the runs the job produced."""
+    return job_view(state, job_id)
+
+
+@router.delete("/{job_id}", response_model=JobOut, responses={**NOT_FOUND, **UNAUTHORIZED}, dependencies=[Authorized])
+def cancel_job(job_id: str, state: StateDep) -> JobOut:
+    """Cancel: a queued job never starts; a running one stops soon (an optimisation at its
+    next cell, a single run's result is discarded). A finished job is left as it is."""
+    if state.runner.cancel(job_id) is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no job {job_id!r}")
+    return job_view(state, job_id)
+
+
+async def _events(state: AppState, job_id: str) -> AsyncIterator[str]:
+    last: tuple[Any, ...] | None = None
+    while True:
+        view = await anyio.to_thread.run_sync(job_view, state, job_id)
+        now = (view.status, round(view.progress, 4))
+        if now != last:
+            last = now
+            data = {"id": view.id, "status": view.status, "progress": view.progress, "error": view.error}
+            yield f"event: progress\ndata: {json.dumps(data)}\n\n"
+        if view.status in ("succeeded", "failed", "cancelled"):
+            yield f"event: end\ndata: {json.dumps({'id': view.id, 'status': view.status})}\n\n"
+            return
+        await asyncio.sleep(SSE_POLL_S)
+
+
+@router.get(
+    "/{job_id}/events",
+    responses={
+        200: {"content": {"text/event-stream": {}}, "description": "`progress` events, then `end`"},
+        **NOT_FOUND,
+    },
+    response_class=StreamingResponse,
+)
+def job_events(job_id: str, state: StateDep) -> StreamingResponse:
+    """Progress as Server-Sent Events: `progress` on every change, `end` when finished."""
+    job_view(state, job_id)  # 404 before the stream starts
+    return StreamingResponse(
+        _events(state, job_id), media_type="text/event-stream", headers={"Cache-Control": "no-cache"}
+    )

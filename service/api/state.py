@@ -1,0 +1,23 @@
+"""What the routes share: settings, the database, the job runner."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..config import Settings
+from ..db import Database
+from ..jobs.executors import Executor
+from ..jobs.runner import JobRunner
+
+
+@dataclass
+class AppState:
+    settings: Settings
+    db: Database
+    executor: Executor
+    runner: JobRunner
+
+    def close(self) -> None:
+        self.runner.stop()
+        self.executor.close()
+        self.db.close()

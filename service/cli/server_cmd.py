@@ -1,0 +1,173 @@
+"""Service commands: ``serve``, ``migrate``, ``submit``, ``recommend``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+
+def _settings(args: argparse.Namespace, **extra: Any) -> Any:
+    from ..config import Settings
+
+    overrides = {k: v for k, v in extra.items() if v is not None}
+    if getattr(args, "data_dir", None) is not None:
+        overrides["data_dir"] = Path(args.data_dir)
+    return Settings(**overrides)
+
+
+def cmd_migrate(args: argparse.Namespace) -> int:
+    from ..db import Database
+    from ..migrate import current_version, migrate
+
+    settings = _settings(args)
+    settings.data_dir.mkdir(parents=True, exist_ok=True)
+    db = Database(settings.db_path)
+    try:
+        applied = migrate(db, settings.migrations_dir)
+        version = current_version(db)
+    finally:
+        db.close()
+    for m in applied:
+        print(f"applied {m.version:04d}_{m.name}")
+    print(f"{settings.db_path}: schema version {version}")
+    return 0
+
+
+def cmd_serve(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from ..api.app import SchemaOutOfDate, create_app
+
+    settings = _settings(args, host=args.host, port=args.port)
+    try:
+        app = create_app(settings)
+    except SchemaOutOfDate as exc:
+        print(f"stickslip serve: {exc}", file=sys.stderr)
+        return 1
+    uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level)
+    return 0
+
+
+def _client(args: argparse.Namespace) -> Any:
+    import httpx
+
+    headers = {"Authorization": f"Bearer {args.token}"} if args.token else {}
+    return httpx.Client(base_url=args.url, headers=headers, timeout=30.0)
+
+
+def _print(data: Any) -> None:
+    print(json.dumps(data, indent=2))
+
+
+def _number(text: Any, grid: bool) -> Any:
+    try:
+        values = [float(x) for x in str(text).split(",")]
+    except ValueError:
+        from . import CliError
+
+        raise CliError(f"not a number or comma-separated numbers: {text!r}") from None
+    return values if grid else values[0]
+
+
+def _simulation_body(args: argparse.Namespace, grid: bool = False) -> dict[str, Any]:
+    body: dict[str, Any] = {}
+    for key in ("torque_nm", "speed_rad_s", "wob_n"):
+        if getattr(args, key) is not None:
+            body[key] = _number(getattr(args, key), grid)
+    for key in ("speed_rpm", "duration_s", "sample_hz"):
+        if getattr(args, key) is not None:
+            body[key] = getattr(args, key)
+    if args.string:
+        body["string"] = args.string
+    if args.formation:
+        body["formation"] = json.loads(args.formation) if args.formation.startswith("{") else args.formation
+    return body
+
+
+def _optimisation_body(args: argparse.Namespace) -> dict[str, Any]:
+    body = _simulation_body(args, grid=True)
+    body.pop("speed_rpm", None)
+    if args.strategy:
+        body["strategy"] = args.strategy
+    if args.target_rop is not None:
+        body["target_rop_m_per_h"] = args.target_rop
+    return body
+
+
+def cmd_submit(args: argparse.Namespace) -> int:
+    kind = args.kind
+    body = _simulation_body(args) if kind == "simulate" else _optimisation_body(args)
+    path = "/v1/simulations" if kind == "simulate" else "/v1/optimisations"
+    headers = {"Idempotency-Key": args.idempotency_key} if args.idempotency_key else {}
+    with _client(args) as client:
+        r = client.post(path, json=body, headers=headers)
+        if r.status_code != 202:
+            print(f"stickslip submit: {r.status_code} {r.text}", file=sys.stderr)
+            return 2 if r.status_code in (400, 413, 422) else 1
+        job = r.json()
+        if not args.wait:
+            _print(job)
+            return 0
+        while True:
+            job = client.get(f"/v1/jobs/{job['id']}").json()
+            if job["status"] in ("succeeded", "failed", "cancelled"):
+                break
+            time.sleep(args.poll)
+    _print(job)
+    return 0 if job["status"] == "succeeded" else 1
+
+
+def cmd_recommend(args: argparse.Namespace) -> int:
+    with _client(args) as client:
+        r = client.get(f"/v1/formations/{args.formation}/recommendation", params={"strategy": args.strategy})
+    if r.status_code != 200:
+        print(f"stickslip recommend: {r.json().get('detail', r.text)}", file=sys.stderr)
+        return 1
+    _print(r.json())
+    return 0
+
+
+def _remote(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--url", default="http://127.0.0.1:8000", help="the service (default %(default)s)")
+    p.add_argument("--token", default=None, help="bearer token (STICKSLIP_API_TOKEN of the server)")
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser("serve", help="run the HTTP service")
+    p.add_argument("--host", default=None, help="bind address (default 127.0.0.1)")
+    p.add_argument("--port", type=int, default=None, help="port (default 8000)")
+    p.add_argument("--data-dir", default=None, help="DuckDB file and archives (default ./data)")
+    p.add_argument("--log-level", default="info", choices=("critical", "error", "warning", "info", "debug"))
+    p.set_defaults(func=cmd_serve)
+
+    p = subparsers.add_parser("migrate", help="apply the database migrations")
+    p.add_argument("--data-dir", default=None, help="DuckDB file and archives (default ./data)")
+    p.set_defaults(func=cmd_migrate)
+
+    p = subparsers.add_parser("submit", help="submit a simulation or optimisation to a running service")
+    p.add_argument("kind", choices=("simulate", "optimise"))
+    p.add_argument("--string", help="string preset")
+    p.add_argument("--formation", help="formation preset, or a custom one as JSON")
+    p.add_argument("--torque", dest="torque_nm", help="torque [N m] (optimise: comma-separated grid)")
+    p.add_argument("--speed", dest="speed_rad_s", help="set speed [rad/s] (optimise: grid)")
+    p.add_argument("--speed-rpm", dest="speed_rpm", type=float, help="set speed [r/min] (simulate)")
+    p.add_argument("--wob", dest="wob_n", help="weight on bit [N] (optimise: grid)")
+    p.add_argument("--duration", dest="duration_s", type=float, help="simulated time [s]")
+    p.add_argument("--sample-hz", dest="sample_hz", type=float, help="archive sample rate [Hz]")
+    p.add_argument("--strategy", choices=("min_change", "max_rop"), help="optimise: selection rule")
+    p.add_argument("--target-rop", type=float, help="optimise: ROP target [m/h]")
+    p.add_argument("--idempotency-key", help="resubmitting with the same key returns the first job")
+    p.add_argument("--wait", action="store_true", help="poll until the job finishes; print it")
+    p.add_argument("--poll", type=float, default=0.5, help="poll interval [s]")
+    _remote(p)
+    p.set_defaults(func=cmd_submit)
+
+    p = subparsers.add_parser("recommend", help="ask a running service for a formation's best parameters")
+    p.add_argument("--formation", required=True)
+    p.add_argument("--strategy", choices=("min_change", "max_rop"), default="min_change")
+    _remote(p)
+    p.set_defaults(func=cmd_recommend)

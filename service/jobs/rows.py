@@ -1,0 +1,75 @@
+"""A run's database row, built in the worker from its SimulationResult (plain values only)."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import simcore
+from simcore import ConstantTorqueDrive, SimulationResult
+
+SUMMARY_COLUMNS = (
+    "regime",
+    "first_slip_s",
+    "stick_slip_ended_s",
+    "bit_speed_mean_rad_s",
+    "bit_speed_max_rad_s",
+    "ssi",
+    "stick_fraction",
+    "period_s",
+    "drive_bit_lag_rad",
+    "rop_mean_m_per_h",
+    "rop_peak_m_per_h",
+    "n_events",
+)
+
+
+def finite(v: Any) -> Any:
+    return None if isinstance(v, float) and not math.isfinite(v) else v
+
+
+def clean(value: Any) -> Any:
+    """JSON-safe copy: NaN and Infinity become None, tuples become lists."""
+    if isinstance(value, dict):
+        return {str(k): clean(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [clean(v) for v in value]
+    if hasattr(value, "item") and not isinstance(value, str | bytes):
+        value = value.item()  # numpy scalars
+    return finite(value)
+
+
+def run_row(result: SimulationResult, *, run_id: str, job_id: str, cell_index: int, sample_hz: float) -> dict[str, Any]:
+    case = result.case
+    summary = result.summary.to_dict()
+    drive = case.drive
+    is_torque = isinstance(drive, ConstantTorqueDrive)
+    body = clean(result.to_dict())
+    body["run_id"] = run_id
+    row: dict[str, Any] = {
+        "id": run_id,
+        "job_id": job_id,
+        "cell_index": cell_index,
+        "status": result.status.value,
+        "message": result.message,
+        **{k: clean(summary[k]) for k in SUMMARY_COLUMNS},
+        "settled_window_start_s": finite(float(result.summary.settled_window_s[0])),
+        "settled_window_end_s": finite(float(result.summary.settled_window_s[1])),
+        "drive_kind": drive.kind,
+        "torque_nm": drive.torque_nm if is_torque else None,
+        "speed_rad_s": None if is_torque else drive.speed_rad_s,
+        "wob_n": case.wob_n,
+        "duration_s": case.duration_s,
+        "sample_hz": sample_hz,
+        "initial_state": case.initial_state.label,
+        "formation": case.formation.name,
+        "formation_spec": clean(case.formation.to_dict()),
+        "string_name": case.string.name,
+        "string_spec": clean(case.string.to_dict()),
+        "drive": clean(drive.to_dict()),
+        "model_version": simcore.MODEL_VERSION,
+        "archive_path": None,
+        "archive_bytes": None,
+        "result": body,
+    }
+    return row

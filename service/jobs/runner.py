@@ -1,0 +1,225 @@
+"""The job runner of the API process: claims queued jobs, hands them to the executor, stores
+what comes back. It is the only code that turns a task's outcome into files and rows.
+
+``step()`` does one round (harvest finished futures, refresh progress, claim new jobs);
+a background thread calls it in a loop when serving, and tests call :meth:`drain`, which
+steps until nothing is queued or in flight (arq's ``burst`` mode): deterministic, no sleeps
+in the test to guess at.
+
+Durability: a job is ``queued`` in DuckDB before the client hears of it. On start,
+``running`` jobs (the process died under them) go back to ``queued``. A finished task's
+archives are written under a temporary name and renamed; then one transaction inserts its
+runs and cells (``ON CONFLICT DO NOTHING`` on run ids derived from job id and cell index)
+and marks the job finished. A crash before that commit re-runs the job and rewrites the
+same files under the same names; a crash after it finds the job finished.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import os
+import tempfile
+import threading
+import time
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from .. import store
+from ..archive.writer import archive_filename
+from ..db import Database
+from .executors import Executor
+from .model import JobKind, JobSpec, TaskOutcome
+
+log = logging.getLogger("stickslip.jobs")
+MAX_ATTEMPTS = 3
+
+
+@dataclass
+class InFlight:
+    job_id: str
+    kind: str
+    future: Any
+    started: float
+
+
+def write_atomically(directory: Path, name: str, data: bytes) -> Path:
+    """Write ``data`` to ``directory/name`` via a temporary file, fsync and rename."""
+    directory.mkdir(parents=True, exist_ok=True)
+    final = directory / name
+    fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, final)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+    with contextlib.suppress(OSError):
+        dfd = os.open(directory, os.O_RDONLY)
+        try:
+            os.fsync(dfd)
+        finally:
+            os.close(dfd)
+    return final
+
+
+class JobRunner:
+    def __init__(
+        self, db: Database, executor: Executor, archive_dir: Path, *, in_flight: int, poll_s: float = 0.05
+    ) -> None:
+        self.db = db
+        self.executor = executor
+        self.archive_dir = archive_dir
+        self.in_flight_limit = in_flight
+        self.poll_s = poll_s
+        self._inflight: dict[str, InFlight] = {}
+        self._progress: dict[str, float] = {}
+        self._lock = threading.RLock()
+        self._wake = threading.Event()
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+
+    # -- lifecycle ------------------------------------------------------------------------
+    def recover(self) -> int:
+        n = store.requeue_interrupted(self.db)
+        if n:
+            log.warning("re-queued %d job(s) interrupted by a restart", n)
+        return n
+
+    def start(self) -> None:
+        self._thread = threading.Thread(target=self._loop, name="stickslip-runner", daemon=True)
+        self._thread.start()
+
+    def stop(self) -> None:
+        self._stop.set()
+        self._wake.set()
+        if self._thread is not None:
+            self._thread.join(timeout=10)
+
+    def wake(self) -> None:
+        self._wake.set()
+
+    def _loop(self) -> None:
+        while not self._stop.is_set():
+            try:
+                self.step()
+            except Exception:  # keep serving; the job stays queued or running for retry
+                log.exception("job runner step failed")
+            self._wake.wait(self.poll_s)
+            self._wake.clear()
+
+    # -- one round ------------------------------------------------------------------------
+    def step(self) -> bool:
+        """Harvest, refresh progress, claim. Returns True while work is queued or in flight."""
+        with self._lock:
+            self._harvest()
+            self._refresh_progress()
+            self._claim()
+            return bool(self._inflight) or bool(store.queued_jobs(self.db, 1))
+
+    def drain(self, timeout_s: float = 120.0) -> None:
+        """Run until no job is queued or in flight (tests; like arq's burst mode)."""
+        deadline = time.monotonic() + timeout_s
+        while self.step():
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"jobs still pending after {timeout_s} s")
+            time.sleep(0.01)
+
+    def progress(self, job_id: str) -> float | None:
+        return self._progress.get(job_id)
+
+    def cancel(self, job_id: str) -> tuple[str, str] | None:
+        with self._lock:
+            changed = store.cancel(self.db, job_id)
+            flight = self._inflight.get(job_id)
+            if changed and changed[1] == "cancelled" and flight is not None:
+                self.executor.cancel(job_id, flight.future)
+            return changed
+
+    # -- internals ------------------------------------------------------------------------
+    def _claim(self) -> None:
+        free = self.in_flight_limit - len(self._inflight)
+        if free <= 0:
+            return
+        for job in store.queued_jobs(self.db, free):
+            if not store.claim(self.db, job["id"]):
+                continue
+            spec = JobSpec(job_id=job["id"], kind=job["kind"], spec=job["spec"], epoch_ns=int(job["epoch_ns"]))
+            future = self.executor.submit(spec, with_channel=job["kind"] == JobKind.optimisation.value)
+            self._inflight[job["id"]] = InFlight(job["id"], job["kind"], future, time.monotonic())
+            self._progress[job["id"]] = 0.0
+
+    def _refresh_progress(self) -> None:
+        for job_id, flight in self._inflight.items():
+            if flight.kind != JobKind.optimisation.value:
+                continue
+            p = self.executor.progress(job_id)
+            if p is not None and p != self._progress.get(job_id):
+                self._progress[job_id] = p
+                store.set_progress(self.db, job_id, p)
+
+    def _harvest(self) -> None:
+        for job_id, flight in list(self._inflight.items()):
+            if not flight.future.done():
+                continue
+            del self._inflight[job_id]
+            try:
+                outcome: TaskOutcome = flight.future.result()
+            except BrokenProcessPool as exc:
+                self.executor.reset()
+                self._retry_or_fail(job_id, f"worker process died: {exc}")
+                continue
+            except BaseException as exc:  # cancelled future, lost Dask worker, ...
+                self._retry_or_fail(job_id, f"{type(exc).__name__}: {exc}")
+                continue
+            finally:
+                self.executor.forget(job_id)
+            self._store(job_id, outcome)
+            self._progress.pop(job_id, None)
+
+    def _retry_or_fail(self, job_id: str, reason: str) -> None:
+        job = store.get_job(self.db, job_id)
+        if job is None or job["status"] != "running":
+            return
+        if job["attempts"] < MAX_ATTEMPTS:
+            store.requeue(self.db, job_id, reason)
+        else:
+            store.finish(self.db, job_id, status="failed", result=None, error=reason, runs=[], cells=[])
+
+    def _store(self, job_id: str, outcome: TaskOutcome) -> None:
+        if outcome.cancelled or not outcome.ok:
+            status = "cancelled" if outcome.cancelled else "failed"
+            store.finish(self.db, job_id, status=status, result=None, error=outcome.error, runs=[], cells=[])
+            return
+        job = store.get_job(self.db, job_id)
+        if job is None or job["status"] != "running":
+            return  # cancelled while it ran: discard the result
+        written: list[Path] = []
+        rows = []
+        try:
+            for run in outcome.runs:
+                row = dict(run.row)
+                if run.archive is not None:
+                    name = archive_filename(run.run_id)
+                    written.append(write_atomically(self.archive_dir, name, run.archive))
+                    row["archive_path"] = f"archive/{name}"
+                    row["archive_bytes"] = len(run.archive)
+                rows.append(row)
+        except (OSError, ValueError) as exc:
+            store.finish(self.db, job_id, status="failed", result=None,
+                         error=f"archive failed: {exc}", runs=[], cells=[])  # fmt: skip
+            return
+        result = dict(outcome.result or {})
+        recorded = store.finish(
+            self.db, job_id, status="succeeded", result=result, error=None, runs=rows, cells=outcome.cells
+        )
+        if not recorded:  # cancelled between the check and the commit: drop its files
+            for path in written:
+                with contextlib.suppress(FileNotFoundError):
+                    path.unlink()

@@ -1,0 +1,51 @@
+"""Accepting a job: validate against the physics, then store it queued (idempotently)."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from typing import Any
+
+from pydantic import BaseModel
+
+from simcore import presets
+
+from .. import store
+from ..convert import formation_name, formation_of
+from ..db import Database
+from .model import new_job_id
+
+
+def spec_hash(kind: str, spec: dict[str, Any]) -> str:
+    text = json.dumps({"kind": kind, "spec": spec}, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def formation_record(formation: Any) -> tuple[str, bool, dict[str, Any]]:
+    """(name, custom?, coefficients) for the formations table; a custom one may not take a
+    preset's name."""
+    name = formation_name(formation)
+    custom = not isinstance(formation, str)
+    if custom and name in presets.FORMATIONS:
+        raise store.FormationConflict(name)
+    return name, custom, formation_of(formation).to_dict()
+
+
+def accept(
+    db: Database, *, kind: str, request: BaseModel, idempotency_key: str | None
+) -> tuple[dict[str, Any], bool]:
+    """Store a validated request as a queued job. Returns ``(job, created)``.
+
+    Raises simcore.ParameterError (the physics refuses a value), store.IdempotencyConflict,
+    store.FormationConflict.
+    """
+    spec = request.model_dump(mode="json", exclude_none=True)
+    return store.insert_job(
+        db,
+        job_id=new_job_id(),
+        kind=kind,
+        spec=spec,
+        spec_sha256=spec_hash(kind, spec),
+        idempotency_key=idempotency_key,
+        formation=formation_record(getattr(request, "formation")),  # noqa: B009
+    )

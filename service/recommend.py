@@ -1,0 +1,108 @@
+"""Recommendations per formation: SQL over the stored runs and optimisation cells.
+
+Points are grouped by operating point (drive kind, torque or set speed, WOB) across jobs;
+a point qualifies when every stored result of it (of the current model version, integrated
+successfully) rotates smoothly and, for optimisation cells, passed the robustness check.
+
+``max_rop``: the qualifying point of highest mean ROP. ``min_change``: the qualifying point
+nearest to the current one (relative change of control value plus of WOB; by default the
+paper's starting point, the lowest control value at the highest WOB stored), with at least
+the target ROP, ties to the higher ROP.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+import simcore
+
+from .db import Database
+
+Strategy = Literal["max_rop", "min_change"]
+
+POINTS = """
+WITH raw AS (
+    SELECT job_id, id AS run_id, drive_kind, torque_nm, speed_rad_s, wob_n, regime,
+           rop_mean_m_per_h, TRUE AS robust
+    FROM runs WHERE formation = $formation AND status = 'success' AND model_version = $model
+    UNION ALL
+    SELECT job_id, NULL, drive_kind, torque_nm, speed_rad_s, wob_n, regime,
+           rop_mean_m_per_h, coalesce(robust, TRUE)
+    FROM optimisation_cells
+    WHERE formation = $formation AND status = 'success' AND model_version = $model
+      AND run_id IS NULL
+), points AS (
+    SELECT drive_kind,
+           CASE WHEN drive_kind = 'constant_torque' THEN torque_nm ELSE speed_rad_s END AS control,
+           wob_n,
+           bool_and(regime = 'smooth' AND robust) AS smooth,
+           avg(rop_mean_m_per_h) AS rop_mean_m_per_h,
+           list(DISTINCT job_id ORDER BY job_id) AS job_ids,
+           list(run_id ORDER BY run_id) FILTER (WHERE run_id IS NOT NULL) AS run_ids,
+           count(*) AS n
+    FROM raw GROUP BY ALL
+)
+"""
+
+
+def count_points(db: Database, formation: str) -> int:
+    row = db.row(POINTS + "SELECT count(*) AS n FROM points", {"formation": formation, "model": simcore.MODEL_VERSION})
+    return int(row["n"]) if row else 0
+
+
+def recommend(
+    db: Database,
+    formation: str,
+    *,
+    strategy: Strategy,
+    drive_kind: str | None = None,
+    current_control: float | None = None,
+    current_wob_n: float | None = None,
+    target_rop_m_per_h: float | None = None,
+) -> dict[str, Any] | None:
+    params: dict[str, Any] = {"formation": formation, "model": simcore.MODEL_VERSION}
+    if drive_kind is None:
+        kinds = db.rows(POINTS + "SELECT DISTINCT drive_kind FROM points ORDER BY drive_kind", params)
+        if not kinds:
+            return None
+        drive_kind = kinds[0]["drive_kind"]  # constant_torque sorts first: the paper's drive
+    params["kind"] = drive_kind
+    params["target"] = target_rop_m_per_h
+    if strategy == "max_rop":
+        sql = POINTS + """
+        SELECT *, NULL AS change FROM points
+        WHERE drive_kind = $kind AND smooth
+          AND ($target IS NULL OR rop_mean_m_per_h >= $target)
+        ORDER BY rop_mean_m_per_h DESC NULLS LAST, control, wob_n DESC LIMIT 1"""
+    else:
+        params["c0"] = current_control
+        params["w0"] = current_wob_n
+        sql = POINTS + """
+        , origin AS (
+            SELECT coalesce($c0, (SELECT min(control) FROM points WHERE drive_kind = $kind)) AS c0,
+                   coalesce($w0, (SELECT max(wob_n) FROM points WHERE drive_kind = $kind)) AS w0
+        )
+        SELECT p.*, abs(p.control - o.c0) / o.c0 + abs(p.wob_n - o.w0) / o.w0 AS change
+        FROM points p, origin o
+        WHERE p.drive_kind = $kind AND p.smooth
+          AND ($target IS NULL OR p.rop_mean_m_per_h >= $target)
+        ORDER BY change, rop_mean_m_per_h DESC NULLS LAST, control LIMIT 1"""
+    row = db.row(sql, params)
+    if row is None:
+        return None
+    torque = row["drive_kind"] == "constant_torque"
+    return {
+        "formation": formation,
+        "strategy": strategy,
+        "drive_kind": row["drive_kind"],
+        "torque_nm": row["control"] if torque else None,
+        "speed_rad_s": None if torque else row["control"],
+        "wob_n": row["wob_n"],
+        "rop_mean_m_per_h": row["rop_mean_m_per_h"],
+        "regime": "smooth",
+        "relative_change": row["change"],
+        "job_ids": list(row["job_ids"]),
+        "run_ids": list(row["run_ids"] or []),
+        "n_results": int(row["n"]),
+        "model_version": simcore.MODEL_VERSION,
+    }

@@ -1,0 +1,1 @@
+"""Request and response schemas of the HTTP API, one module per resource (pydantic at the edge)."""

@@ -1,0 +1,116 @@
+"""Parts shared by the simulation and optimisation requests: string, formation, drive gains.
+
+Every number carries its unit in its name and its bound in the schema, so a bad value is a
+422 that names the field before a job exists. The ranges are the service's (what one job
+may cost), inside simcore's own (what the physics accepts).
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from simcore.drillstring import MAX_ELEMENTS
+
+StringPreset = Literal["wang2023", "wang2023_case_study"]
+FormationPreset = Literal["wang2023_base", "soft", "medium_hard", "hard"]
+FORMATION_PRESETS: tuple[str, ...] = ("wang2023_base", "soft", "medium_hard", "hard")
+
+Name = Annotated[
+    str,
+    Field(pattern=r"^[A-Za-z0-9_.-]{1,64}$", description="label; letters, digits, _ . - (<= 64)"),
+]
+Inertia = Annotated[float, Field(gt=0, le=1e8, description="inertia [kg m^2]")]
+Stiffness = Annotated[float, Field(gt=0, le=1e12, description="stiffness [N m/rad]")]
+Damping = Annotated[float, Field(ge=0, le=1e9, description="damping [N m s/rad]")]
+
+MAX_INTERIOR = MAX_ELEMENTS - 2
+
+
+class Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class LumpedString(Strict):
+    """A chain given element by element (drive, pipe elements, collar elements, bit)."""
+
+    kind: Literal["lumped"]
+    name: Name = "custom"
+    drive_inertia_kg_m2: Inertia
+    pipe_inertia_kg_m2: list[Inertia] = Field(min_length=1, max_length=MAX_INTERIOR)
+    collar_inertia_kg_m2: list[Inertia] = Field(min_length=1, max_length=MAX_INTERIOR)
+    bit_inertia_kg_m2: Inertia
+    stiffness_nm_per_rad: list[Stiffness] = Field(
+        min_length=2, max_length=MAX_ELEMENTS - 1, description="k of each link [N m/rad], N - 1 of them"
+    )
+    damping_nms_per_rad: list[Damping] = Field(
+        min_length=2, max_length=MAX_ELEMENTS - 1, description="c of each link [N m s/rad], N - 1"
+    )
+    drive_damping_nms_per_rad: Damping = Field(425.0, description="c_r of the drive [N m s/rad]")
+    bit_radius_m: float = Field(0.155, gt=0, le=1, description="bit radius R_b [m]")
+    bit_damping_nms_per_rad: Damping = Field(50.0, description="bit viscous coefficient c_b [N m s/rad]")
+
+
+class SectionIn(Strict):
+    """A uniform hollow section (drill pipe or collars)."""
+
+    length_m: float = Field(gt=0, le=20_000, description="length [m]")
+    outer_diameter_m: float = Field(gt=0, le=2, description="outer diameter [m]")
+    inner_diameter_m: float = Field(ge=0, le=2, description="inner diameter [m], < outer")
+    n_elements: int = Field(ge=1, le=MAX_INTERIOR, description="lumped elements of this section")
+    shear_modulus_pa: float = Field(79.3e9, gt=0, le=1e13, description="shear modulus G [Pa]")
+    density_kg_m3: float = Field(7850.0, gt=0, le=1e5, description="density [kg/m^3]")
+
+
+class GeometryString(Strict):
+    """A chain lumped from the geometry of a pipe section and a collar section."""
+
+    kind: Literal["geometry"]
+    name: Name = "geometry"
+    pipe: SectionIn
+    collar: SectionIn
+    drive_inertia_kg_m2: Inertia = 930.0
+    bit_inertia_kg_m2: Inertia = 471.97
+    bit_radius_m: float = Field(0.155, gt=0, le=1, description="bit radius R_b [m]")
+    bit_damping_nms_per_rad: Damping = 50.0
+    drive_damping_nms_per_rad: Damping = 425.0
+    damping_per_stiffness_s: float = Field(0.2, ge=0, le=100, description="beta of c_i = beta k_i [s]")
+
+
+StringIn = (
+    StringPreset | Annotated[LumpedString | GeometryString, Field(discriminator="kind")]
+)
+
+
+class RopIn(Strict):
+    """Coefficients of the paper's eq. 6 (W and M in kN, n in r/min, v in m/h)."""
+
+    drillability_k_r: float = Field(gt=0, le=1e3, description="drillability coefficient K_R")
+    threshold_wob_kn: float = Field(ge=0, le=2000, description="threshold weight M [kN]")
+    rotary_exponent: float = Field(gt=0, le=3, description="rotary-speed exponent lambda")
+    tooth_wear_coefficient: float = Field(ge=0, le=1e3, description="tooth-wear coefficient C_2")
+    tooth_wear: float = Field(ge=0, le=1, description="tooth wear h")
+    pressure_coefficient: float = Field(1.0, gt=0, le=1e3, description="C_p")
+    hydraulics_coefficient: float = Field(1.0, gt=0, le=1e3, description="C_h")
+
+
+class CustomFormation(Strict):
+    """A formation of your own: friction and, optionally, ROP coefficients."""
+
+    name: Name
+    mu_c: float = Field(gt=0, le=2, description="Coulomb (dynamic) friction coefficient")
+    mu_s: float = Field(gt=0, le=2, description="static friction coefficient, >= mu_c")
+    stribeck_gamma_s_per_rad: float = Field(0.9, gt=0, le=1000, description="Stribeck decay [s/rad]")
+    rop: RopIn | None = None
+
+
+FormationIn = FormationPreset | CustomFormation
+
+
+class SpeedGains(Strict):
+    """Gains of the speed-controlled drive (used only with a speed set point)."""
+
+    kp_nms_per_rad: float | None = Field(None, gt=0, le=1e8, description="PI proportional gain [N m s/rad]")
+    ki_nm_per_rad: float | None = Field(None, ge=0, le=1e8, description="PI integral gain [N m/rad]")
+    torque_limit_nm: float | None = Field(None, gt=0, le=1e6, description="drive torque limit [N m]")

@@ -1,0 +1,35 @@
+"""Error bodies, documented on every route so that clients (and schemathesis) know them."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import BaseModel
+
+
+class ErrorBody(BaseModel):
+    detail: str
+
+
+class FieldError(BaseModel):
+    loc: list[str | int]
+    msg: str
+    type: str
+
+
+class ValidationBody(BaseModel):
+    detail: list[FieldError]
+    message: str
+
+
+def _doc(model: type[BaseModel], text: str) -> dict[str, Any]:
+    return {"model": model, "description": text}
+
+
+BAD_JSON = {400: _doc(ErrorBody, "Malformed JSON body")}
+UNAUTHORIZED = {401: _doc(ErrorBody, "Missing or wrong bearer token (when STICKSLIP_API_TOKEN is set)")}
+NOT_FOUND = {404: _doc(ErrorBody, "No such resource")}
+TOO_LARGE = {413: _doc(ErrorBody, "Request body larger than the limit")}
+INVALID = {422: _doc(ValidationBody, "A field is out of its bound; `detail[].loc` names it")}
+
+MUTATING = {**BAD_JSON, **UNAUTHORIZED, **TOO_LARGE, **INVALID}

@@ -1,0 +1,38 @@
+"""Formation resources and the per-formation recommendation."""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field
+
+
+class FormationOut(BaseModel):
+    name: str
+    custom: bool = Field(description="false for the presets of Wang et al. 2023")
+    mu_c: float
+    mu_s: float
+    stribeck_gamma_s_per_rad: float
+    rop: dict[str, Any] | None = Field(description="eq. 6 coefficients, or null (no ROP model)")
+    n_runs: int = Field(description="stored runs in this formation")
+    n_cells: int = Field(description="stored optimisation cells in this formation")
+
+
+class FormationList(BaseModel):
+    formations: list[FormationOut]
+
+
+class RecommendationOut(BaseModel):
+    formation: str
+    strategy: Literal["max_rop", "min_change"]
+    drive_kind: Literal["constant_torque", "speed_pi"]
+    torque_nm: float | None = Field(description="constant drive torque [N m] (torque drive)")
+    speed_rad_s: float | None = Field(description="drive set speed [rad/s] (speed drive)")
+    wob_n: float = Field(description="weight on bit [N]")
+    rop_mean_m_per_h: float | None = Field(description="settled mean ROP [m/h]")
+    regime: Literal["smooth"]
+    relative_change: float | None = Field(description="min_change: |dT|/T0 + |dW|/W0 from the current point")
+    job_ids: list[str] = Field(description="jobs whose results support it")
+    run_ids: list[str] = Field(description="archived runs at this point")
+    n_results: int
+    model_version: str

@@ -1,0 +1,33 @@
+"""Job resources: the 202 body of a submission and the job as GET /v1/jobs/{id} shows it."""
+
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field
+
+Status = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+
+
+class JobAccepted(BaseModel):
+    id: str = Field(description="job id (server-generated)")
+    status: Status = Field(description="'queued' for a new job; an Idempotency-Key replay shows the first job's")
+
+
+class JobOut(BaseModel):
+    id: str
+    kind: Literal["simulation", "optimisation"]
+    status: Status
+    progress: float = Field(ge=0, le=1, description="fraction done, 0 to 1")
+    error: str | None = Field(None, description="why it failed or was cancelled")
+    result: dict[str, Any] | None = Field(
+        None,
+        description="simulation: the run summary in the CLI's --json shape (plus run_id);"
+        " optimisation: formation, cells, boundary, recommendation, provenance (the CLI's shape)",
+    )
+    run_ids: list[str] = Field(description="runs this job produced, in cell order")
+    attempts: int = Field(description="times a worker started it (re-runs after a restart count)")
+    created_at: datetime
+    started_at: datetime | None = None
+    finished_at: datetime | None = None

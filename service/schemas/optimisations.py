@@ -1,0 +1,73 @@
+"""POST /v1/optimisations: a formation, a grid (or the paper's), a strategy, limits."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import Field, model_validator
+
+from .common import FormationIn, SpeedGains, Strict, StringIn
+
+MAX_CELLS = 400
+MAX_DURATION_S = 3600.0
+MAX_ARCHIVED_SAMPLES = 4_000_000  # cells x duration_s x sample_hz
+CASE_STUDY = ("soft", "medium_hard", "hard")
+
+Torque = Annotated[float, Field(gt=0, le=1e6, description="drive torque [N m]")]
+Speed = Annotated[float, Field(gt=0, le=100, description="drive set speed [rad/s]")]
+Wob = Annotated[float, Field(gt=0, le=2e6, description="weight on bit [N]")]
+
+
+class LimitsIn(Strict):
+    max_torque_nm: float | None = Field(None, gt=0, le=1e6, description="maximum surface torque [N m]")
+    min_wob_n: float | None = Field(None, ge=0, le=2e6, description="minimum WOB [N]")
+    max_wob_n: float | None = Field(None, ge=0, le=2e6, description="maximum WOB [N]")
+    max_bit_speed_rad_s: float | None = Field(None, gt=0, le=100, description="maximum bit speed [rad/s]")
+
+
+class OptimisationRequest(SpeedGains):
+    """A grid of operating points in one formation and the rule that picks one.
+
+    For the case-study formations (soft, medium_hard, hard) the grids default to the paper's
+    (Wang et al. 2023, Section 4); for any other formation give ``wob_n`` and one of
+    ``torque_nm`` or ``speed_rad_s``. The string defaults to ``wang2023_case_study``.
+    """
+
+    formation: FormationIn = Field("soft", description="formation preset or custom")
+    string: StringIn | None = Field(None, description="string preset, lumped or geometry")
+    torque_nm: list[Torque] | None = Field(None, min_length=1, max_length=100, description="torque grid [N m]")
+    speed_rad_s: list[Speed] | None = Field(None, min_length=1, max_length=100, description="set-speed grid [rad/s]")
+    wob_n: list[Wob] | None = Field(None, min_length=1, max_length=100, description="WOB grid [N]")
+    duration_s: float = Field(300.0, gt=0, le=MAX_DURATION_S, description="simulated time per cell [s]")
+    strategy: Literal["min_change", "max_rop"] = "min_change"
+    target_rop_m_per_h: float | None = Field(None, ge=0, le=1000, description="ROP target [m/h]")
+    current_torque_nm: float | None = Field(None, gt=0, le=1e6, description="current torque [N m]")
+    current_speed_rad_s: float | None = Field(None, gt=0, le=100, description="current set speed [rad/s]")
+    current_wob_n: float | None = Field(None, gt=0, le=2e6, description="current WOB [N]")
+    limits: LimitsIn = Field(default_factory=LimitsIn)
+    robust_only: bool = Field(True, description="recommend only points robust to a stall and kicks")
+    sample_hz: float = Field(
+        0.0, ge=0, le=200, description="when > 0, every grid cell is archived as a run at this rate [Hz]"
+    )
+    method: Literal["kernel", "reference"] | None = None
+
+    @model_validator(mode="after")
+    def _grid(self) -> OptimisationRequest:
+        if self.torque_nm is not None and self.speed_rad_s is not None:
+            raise ValueError("give torque_nm or speed_rad_s, not both")
+        name = self.formation if isinstance(self.formation, str) else None
+        if (self.wob_n is None or (self.torque_nm is None and self.speed_rad_s is None)) and name not in CASE_STUDY:
+            raise ValueError("wob_n and one of torque_nm, speed_rad_s are required for this formation")
+        if self.speed_rad_s is None:
+            for gain in ("kp_nms_per_rad", "ki_nm_per_rad", "torque_limit_nm", "current_speed_rad_s"):
+                if getattr(self, gain) is not None:
+                    raise ValueError(f"{gain} applies only to a speed grid (speed_rad_s)")
+        elif self.current_torque_nm is not None:
+            raise ValueError("current_torque_nm applies only to a torque grid")
+        n_values = len(self.torque_nm or self.speed_rad_s or [0] * 6)
+        n_wobs = len(self.wob_n or [0] * 6)
+        if n_values * n_wobs > MAX_CELLS:
+            raise ValueError(f"the grid has {n_values * n_wobs} cells; at most {MAX_CELLS}")
+        if n_values * n_wobs * self.duration_s * self.sample_hz > MAX_ARCHIVED_SAMPLES:
+            raise ValueError(f"cells x duration_s x sample_hz must be <= {MAX_ARCHIVED_SAMPLES}")
+        return self

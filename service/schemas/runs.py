@@ -1,0 +1,53 @@
+"""Run resources: one stored simulation (a single run or a grid cell of an optimisation)."""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field
+
+
+class RunOut(BaseModel):
+    id: str
+    job_id: str
+    cell_index: int = Field(description="0 for a single run; the grid cell for an optimisation")
+    status: str = Field(description="integration status (success, max_steps, ...)")
+    message: str | None
+    regime: Literal["stuck", "stick_slip", "smooth"]
+    first_slip_s: float | None
+    stick_slip_ended_s: float | None
+    bit_speed_mean_rad_s: float | None
+    bit_speed_max_rad_s: float | None
+    ssi: float | None = Field(description="stick-slip severity index (w_max - w_min) / (2 w_mean)")
+    stick_fraction: float | None
+    period_s: float | None
+    drive_bit_lag_rad: float | None
+    rop_mean_m_per_h: float | None
+    rop_peak_m_per_h: float | None
+    settled_window_s: list[float | None]
+    n_events: int | None
+    drive_kind: str
+    torque_nm: float | None
+    speed_rad_s: float | None
+    wob_n: float
+    duration_s: float
+    sample_hz: float
+    initial_state: str | None
+    formation: str
+    string: str
+    drive: dict[str, Any]
+    model_version: str
+    mcap_url: str | None = Field(description="the archive, or null for a run kept without series")
+    archive_bytes: int | None
+
+
+class RunDetail(RunOut):
+    result: dict[str, Any] = Field(description="the run in the CLI's --json shape")
+    formation_spec: dict[str, Any]
+    string_spec: dict[str, Any]
+
+
+class RunList(BaseModel):
+    runs: list[RunOut]
+    limit: int
+    offset: int

@@ -1,0 +1,62 @@
+"""POST /v1/simulations: the CLI's simulate options as JSON, defaulting to the paper's base case."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from simcore import presets
+
+from .common import FormationIn, SpeedGains, StringIn
+
+MAX_DURATION_S = 3600.0
+MAX_SAMPLE_HZ = 200.0
+MAX_SAMPLES = 360_000  # duration_s * sample_hz: what one run's archive may hold
+
+
+class SimulationRequest(SpeedGains):
+    """One run. ``{}`` is the paper's base case (Wang et al. 2023, Table 1): the ``wang2023``
+    string in ``wang2023_base`` rock, constant torque 9400 N m, WOB 97,347 N, 100 s from rest.
+    A formation given without a string uses ``wang2023_case_study`` (the case-study bit)."""
+
+    string: StringIn | None = Field(
+        None,
+        description="a string preset name, or {kind: lumped, ...}, or {kind: geometry, ...};"
+        " default: wang2023, or wang2023_case_study when a case-study formation is given",
+    )
+    formation: FormationIn = Field("wang2023_base", description="formation preset or custom")
+    torque_nm: float | None = Field(
+        None, gt=0, le=1e6, description="constant drive torque T_m [N m] (default 9400)"
+    )
+    speed_rad_s: float | None = Field(
+        None, gt=0, le=100, description="speed set point of a PI-controlled drive [rad/s]"
+    )
+    speed_rpm: float | None = Field(
+        None, gt=0, le=954, description="speed set point of a PI-controlled drive [r/min]"
+    )
+    wob_n: float = Field(presets.BASE_WOB_N, gt=0, le=2e6, description="weight on bit W [N]")
+    duration_s: float = Field(
+        presets.BASE_DURATION_S, gt=0, le=MAX_DURATION_S, description="simulated time [s]"
+    )
+    sample_hz: float = Field(
+        50.0, ge=0, le=MAX_SAMPLE_HZ, description="archive sample rate [Hz]; 0 keeps no series"
+    )
+    method: Literal["kernel", "reference"] | None = Field(
+        None, description="integrator; default: the compiled kernel when available"
+    )
+
+    @model_validator(mode="after")
+    def _one_drive(self) -> SimulationRequest:
+        given = [n for n in ("torque_nm", "speed_rad_s", "speed_rpm") if getattr(self, n) is not None]
+        if len(given) > 1:
+            raise ValueError(f"give one of torque_nm, speed_rad_s, speed_rpm, not {given}")
+        if self.torque_nm is not None or not given:
+            for gain in ("kp_nms_per_rad", "ki_nm_per_rad", "torque_limit_nm"):
+                if getattr(self, gain) is not None:
+                    raise ValueError(f"{gain} applies only to a speed-controlled drive")
+        if self.duration_s * self.sample_hz > MAX_SAMPLES:
+            raise ValueError(
+                f"sample_hz * duration_s must be <= {MAX_SAMPLES} samples (the archive budget)"
+            )
+        return self

@@ -1,0 +1,248 @@
+"""SQL over the jobs, runs, optimisation_cells and formations tables (no business logic)."""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+from .db import Database, dumps, loads
+
+JOB_COLUMNS = (
+    "id, kind, status, spec, spec_sha256, idempotency_key, epoch_ns, progress, error, result,"
+    " attempts, created_at, started_at, finished_at"
+)
+RUN_COLUMNS = (
+    "id", "job_id", "cell_index", "status", "message", "regime", "first_slip_s",
+    "stick_slip_ended_s", "bit_speed_mean_rad_s", "bit_speed_max_rad_s", "ssi",
+    "stick_fraction", "period_s", "drive_bit_lag_rad", "rop_mean_m_per_h", "rop_peak_m_per_h",
+    "settled_window_start_s", "settled_window_end_s", "n_events", "drive_kind", "torque_nm",
+    "speed_rad_s", "wob_n", "duration_s", "sample_hz", "initial_state", "formation",
+    "formation_spec", "string_name", "string_spec", "drive", "model_version", "archive_path",
+    "archive_bytes", "result",
+)  # fmt: skip
+JSON_RUN_COLUMNS = {"formation_spec", "string_spec", "drive", "result"}
+CELL_COLUMNS = (
+    "job_id", "cell_index", "run_id", "status", "formation", "drive_kind", "torque_nm", "speed_rad_s",
+    "wob_n", "regime", "stick_slip", "robust", "rop_mean_m_per_h", "ssi", "model_version", "cell",
+)  # fmt: skip
+
+
+class IdempotencyConflict(Exception):
+    """The Idempotency-Key was used before with a different body."""
+
+
+class FormationConflict(Exception):
+    """A custom formation reuses a name with different coefficients (or a preset's name)."""
+
+
+def _job(row: dict[str, Any] | None) -> dict[str, Any] | None:
+    if row is None:
+        return None
+    row["spec"] = loads(row["spec"])
+    row["result"] = loads(row["result"])
+    return row
+
+
+def insert_job(
+    db: Database,
+    *,
+    job_id: str,
+    kind: str,
+    spec: dict[str, Any],
+    spec_sha256: str,
+    idempotency_key: str | None,
+    formation: tuple[str, bool, dict[str, Any]],
+) -> tuple[dict[str, Any], bool]:
+    """Store a queued job; with a known key and the same body, return the first job instead.
+
+    Returns ``(job, created)``. Raises IdempotencyConflict or FormationConflict.
+    """
+    name, custom, fspec = formation
+    with db.transaction() as conn:
+        if idempotency_key is not None:
+            found = conn.execute(
+                f"SELECT {JOB_COLUMNS} FROM jobs WHERE idempotency_key = ?", [idempotency_key]
+            )
+            names = [d[0] for d in found.description]
+            hit = found.fetchone()
+            if hit is not None:
+                first = dict(zip(names, hit, strict=True))
+                if first["spec_sha256"] != spec_sha256 or first["kind"] != kind:
+                    raise IdempotencyConflict(idempotency_key)
+                return _job(first), False  # type: ignore[return-value]
+        known = conn.execute("SELECT custom, spec FROM formations WHERE name = ?", [name]).fetchone()
+        if known is None:
+            conn.execute(
+                "INSERT INTO formations (name, custom, spec) VALUES (?, ?, ?)", [name, custom, dumps(fspec)]
+            )
+        elif custom and (not known[0] or loads(known[1]) != fspec):
+            raise FormationConflict(name)
+        conn.execute(
+            "INSERT INTO jobs (id, kind, status, spec, spec_sha256, idempotency_key, epoch_ns)"
+            " VALUES (?, ?, 'queued', ?, ?, ?, ?)",
+            [job_id, kind, dumps(spec), spec_sha256, idempotency_key, time.time_ns()],
+        )
+    job = get_job(db, job_id)
+    assert job is not None
+    return job, True
+
+
+def get_job(db: Database, job_id: str) -> dict[str, Any] | None:
+    return _job(db.row(f"SELECT {JOB_COLUMNS} FROM jobs WHERE id = ?", [job_id]))
+
+
+def run_ids_of(db: Database, job_id: str) -> list[str]:
+    rows = db.rows("SELECT id FROM runs WHERE job_id = ? ORDER BY cell_index", [job_id])
+    return [r["id"] for r in rows]
+
+
+def queued_jobs(db: Database, limit: int) -> list[dict[str, Any]]:
+    rows = db.rows(
+        f"SELECT {JOB_COLUMNS} FROM jobs WHERE status = 'queued' ORDER BY created_at, id LIMIT ?",
+        [limit],
+    )
+    return [_job(r) for r in rows]  # type: ignore[misc]
+
+
+def claim(db: Database, job_id: str) -> bool:
+    """queued -> running; False if someone cancelled it meanwhile."""
+    with db.transaction() as conn:
+        st = conn.execute("SELECT status FROM jobs WHERE id = ?", [job_id]).fetchone()
+        if st is None or st[0] != "queued":
+            return False
+        conn.execute(
+            "UPDATE jobs SET status = 'running', attempts = attempts + 1,"
+            " started_at = current_timestamp WHERE id = ?",
+            [job_id],
+        )
+    return True
+
+
+def requeue_interrupted(db: Database) -> int:
+    """After a crash or restart, jobs left running are queued again."""
+    with db.transaction() as conn:
+        n = conn.execute("SELECT count(*) FROM jobs WHERE status = 'running'").fetchone()[0]
+        conn.execute("UPDATE jobs SET status = 'queued', progress = 0 WHERE status = 'running'")
+    return int(n)
+
+
+def set_progress(db: Database, job_id: str, progress: float) -> None:
+    with db.transaction() as conn:
+        conn.execute(
+            "UPDATE jobs SET progress = ? WHERE id = ? AND status = 'running'", [progress, job_id]
+        )
+
+
+def cancel(db: Database, job_id: str) -> tuple[str, str] | None:
+    """Mark a queued or running job cancelled. Returns (previous status, new status)."""
+    with db.transaction() as conn:
+        st = conn.execute("SELECT status FROM jobs WHERE id = ?", [job_id]).fetchone()
+        if st is None:
+            return None
+        if st[0] in ("queued", "running"):
+            conn.execute(
+                "UPDATE jobs SET status = 'cancelled', error = 'cancelled by request',"
+                " finished_at = current_timestamp WHERE id = ?",
+                [job_id],
+            )
+            return st[0], "cancelled"
+        return st[0], st[0]
+
+
+def finish(
+    db: Database,
+    job_id: str,
+    *,
+    status: str,
+    result: dict[str, Any] | None,
+    error: str | None,
+    runs: list[dict[str, Any]],
+    cells: list[dict[str, Any]],
+) -> bool:
+    """Record a job's outcome with its runs and cells in one transaction.
+
+    Only a job still ``running`` is finished (a cancelled one keeps its status); rows that a
+    previous attempt already stored are kept, not duplicated. Returns whether it was recorded.
+    """
+    with db.transaction() as conn:
+        st = conn.execute("SELECT status FROM jobs WHERE id = ?", [job_id]).fetchone()
+        if st is None or st[0] != "running":
+            return False
+        if runs:
+            marks = ", ".join("?" * len(RUN_COLUMNS))
+            conn.executemany(
+                f"INSERT INTO runs ({', '.join(RUN_COLUMNS)}) VALUES ({marks}) ON CONFLICT DO NOTHING",
+                [
+                    [dumps(r[c]) if c in JSON_RUN_COLUMNS else r[c] for c in RUN_COLUMNS]
+                    for r in runs
+                ],
+            )
+        if cells:
+            marks = ", ".join("?" * len(CELL_COLUMNS))
+            conn.executemany(
+                f"INSERT INTO optimisation_cells ({', '.join(CELL_COLUMNS)}) VALUES ({marks})"
+                " ON CONFLICT DO NOTHING",
+                [[dumps(c[k]) if k == "cell" else c[k] for k in CELL_COLUMNS] for c in cells],
+            )
+        conn.execute(
+            "UPDATE jobs SET status = ?, result = ?, error = ?, finished_at = current_timestamp,"
+            " progress = CASE WHEN ? = 'succeeded' THEN 1.0 ELSE progress END WHERE id = ?",
+            [status, None if result is None else dumps(result), error, status, job_id],
+        )
+    return True
+
+
+def requeue(db: Database, job_id: str, reason: str) -> None:
+    with db.transaction() as conn:
+        conn.execute(
+            "UPDATE jobs SET status = 'queued', error = ? WHERE id = ? AND status = 'running'",
+            [reason, job_id],
+        )
+
+
+# -- runs ---------------------------------------------------------------------------------
+
+
+def _run(row: dict[str, Any] | None) -> dict[str, Any] | None:
+    if row is None:
+        return None
+    for c in JSON_RUN_COLUMNS:
+        row[c] = loads(row[c])
+    return row
+
+
+def get_run(db: Database, run_id: str) -> dict[str, Any] | None:
+    return _run(db.row(f"SELECT {', '.join(RUN_COLUMNS)} FROM runs WHERE id = ?", [run_id]))
+
+
+def list_runs(
+    db: Database,
+    *,
+    formation: str | None,
+    regime: str | None,
+    job_id: str | None,
+    limit: int,
+    offset: int,
+) -> list[dict[str, Any]]:
+    where, params = [], []
+    for col, val in (("formation", formation), ("regime", regime), ("job_id", job_id)):
+        if val is not None:
+            where.append(f"{col} = ?")
+            params.append(val)
+    sql = f"SELECT {', '.join(RUN_COLUMNS)} FROM runs"
+    if where:
+        sql += " WHERE " + " AND ".join(where)
+    sql += " ORDER BY created_at, job_id, cell_index LIMIT ? OFFSET ?"
+    return [_run(r) for r in db.rows(sql, [*params, limit, offset])]  # type: ignore[misc]
+
+
+def formations(db: Database) -> list[dict[str, Any]]:
+    rows = db.rows(
+        "SELECT f.name, f.custom, f.spec,"
+        " (SELECT count(*) FROM runs r WHERE r.formation = f.name) AS n_runs,"
+        " (SELECT count(*) FROM optimisation_cells c WHERE c.formation = f.name) AS n_cells"
+        " FROM formations f ORDER BY f.custom, f.name"
+    )
+    for r in rows:
+        r["spec"] = loads(r["spec"])
+    return rows
