@@ -135,7 +135,7 @@ def tf_messages(
     nsec = (times_ns % 1_000_000_000).tolist()
     parts, cols = [], []
     for i, name in enumerate(names):
-        half = 0.5 * np.asarray(s.angle_rad[index, i], dtype=np.float64)
+        half = 0.5 * _hold_finite(np.asarray(s.angle_rad[:, i], dtype=np.float64))[index]
         qz, qw = (
             encode.float_column(np.sin(half), digits),
             encode.float_column(np.cos(half), digits),
@@ -148,6 +148,16 @@ def tf_messages(
         )
         cols += [sec, nsec, qz[1], qw[1]]
     return encode.fill('{"transforms":[' + ",".join(parts) + "]}", cols, len(index))
+
+
+def _hold_finite(x: np.ndarray) -> np.ndarray:
+    """``x`` with each non-finite value replaced by the last finite one before it (else 0):
+    the 3D view is only a drawing, and foxglove.FrameTransforms has no null."""
+    finite = np.isfinite(x)
+    if finite.all():
+        return x
+    last = np.maximum.accumulate(np.where(finite, np.arange(len(x)), -1))
+    return np.where(last >= 0, x[np.maximum(last, 0)], 0.0)
 
 
 # -- the drawn string ----------------------------------------------------------------------

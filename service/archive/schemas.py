@@ -17,8 +17,9 @@ DIALECT = "https://json-schema.org/draft/2020-12/schema"
 Schema = dict[str, Any]
 
 
-def _number(description: str, *, nullable: bool = False) -> Schema:
-    return {"type": ["number", "null"] if nullable else "number", "description": description}
+def _number(description: str) -> Schema:
+    # null stands for a value that was not finite (JSON has no NaN or Infinity).
+    return {"type": ["number", "null"], "description": description}
 
 
 def _object(title: str, description: str, properties: dict[str, Schema]) -> Schema:
@@ -80,7 +81,7 @@ ROP = _object(
     "Instantaneous rate of penetration (Wang et al. 2023, eq. 6).",
     {
         "rop_m_per_h": _number(
-            "Rate of penetration [m/h]; null if the formation has no ROP model.", nullable=True
+            "Rate of penetration [m/h]; null if the formation has no ROP model."
         )
     },
 )
