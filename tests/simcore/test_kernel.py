@@ -1,0 +1,227 @@
+"""The compiled kernel against the scipy reference path (issue 3).
+
+Agreement at tight tolerance on the benchmark cases: the same events in the same order,
+event times within 1e-4 s, settled means within 1e-4 relative, sampled series close.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from simcore import (
+    Bit,
+    ConstantTorqueDrive,
+    InitialState,
+    OutputOptions,
+    Section,
+    SimulationCase,
+    SolverOptions,
+    SpeedControlledDrive,
+    Status,
+    from_geometry,
+    simulate,
+)
+from simcore.batch import run_batch
+from simcore.presets import soft, wang2023, wang2023_base, wang2023_case_study
+from simcore.raw import sample_times
+from simcore.result import SimulationResult
+
+TIGHT = SolverOptions(rtol=1e-10, atol=1e-12)
+EVENT_TOL_S = 1e-4
+MEAN_RTOL = 1e-4
+
+
+def wang(torque_nm: float) -> SimulationCase:
+    return SimulationCase(
+        wang2023(), wang2023_base(), ConstantTorqueDrive(torque_nm), 97_347.0, 100.0
+    )
+
+
+def soft_case(torque_nm: float, wob_n: float) -> SimulationCase:
+    return SimulationCase(
+        wang2023_case_study(), soft(), ConstantTorqueDrive(torque_nm), wob_n, 300.0
+    )
+
+
+def chain12() -> SimulationCase:
+    string = from_geometry(
+        pipe=Section(3000.0, 0.127, 0.1086, 8, label="pipe"),
+        collar=Section(200.0, 0.1715, 0.0714, 2, label="collar"),
+        drive_inertia_kg_m2=930.0,
+        bit_inertia_kg_m2=100.0,
+        bit=Bit(0.155, 50.0),
+        drive_damping_nms_per_rad=425.0,
+        damping_per_stiffness_s=0.01,
+    )
+    assert string.n_elements == 12
+    return SimulationCase(string, wang2023_base(), ConstantTorqueDrive(9400.0), 97_347.0, 60.0)
+
+
+def speed_case() -> SimulationCase:
+    return SimulationCase(
+        wang2023(),
+        wang2023_base(),
+        SpeedControlledDrive(speed_rad_s=3.0),
+        97_347.0,
+        100.0,
+        initial=InitialState.at_rest(4, 1),
+    )
+
+
+CASES = {
+    "wang2023_T9400": lambda: wang(9400.0),
+    "wang2023_T10000": lambda: wang(10_000.0),
+    "wang2023_T11000": lambda: wang(11_000.0),
+    "soft_T4200_W93k": lambda: soft_case(4200.0, 93_000.0),
+    "soft_T3900_W86k": lambda: soft_case(3900.0, 86_000.0),
+    "speed_pi_3rad_s": speed_case,
+    "chain12_T9400": chain12,
+}
+
+
+def close(a: float | None, b: float | None, rtol: float = MEAN_RTOL, atol: float = 1e-12) -> bool:
+    if a is None or b is None:
+        return a is b
+    return abs(a - b) <= atol + rtol * abs(b)
+
+
+def assert_agree(k: SimulationResult, r: SimulationResult) -> None:
+    assert k.solver.method == "kernel" and r.solver.method == "reference"
+    assert k.status is Status.SUCCESS and r.status is Status.SUCCESS
+    assert [e.kind for e in k.events] == [e.kind for e in r.events]
+    kt = np.array([e.t_s for e in k.events])
+    rt = np.array([e.t_s for e in r.events])
+    assert np.all(np.abs(kt - rt) <= EVENT_TOL_S), np.abs(kt - rt).max()
+    sk, sr = k.summary, r.summary
+    assert sk.regime == sr.regime
+    assert sk.settled_window_s == pytest.approx(sr.settled_window_s, abs=EVENT_TOL_S)
+    for name in (
+        "bit_speed_mean_rad_s",
+        "bit_speed_max_rad_s",
+        "stick_fraction",
+        "rop_mean_m_per_h",
+        "ssi",
+    ):
+        assert close(getattr(sk, name), getattr(sr, name)), name
+    assert close(sk.drive_bit_lag_rad, sr.drive_bit_lag_rad)
+    assert k.solver.reversals == r.solver.reversals
+
+
+@pytest.fixture(scope="module", params=sorted(CASES))
+def pair(request: pytest.FixtureRequest) -> tuple[SimulationResult, SimulationResult]:
+    case = CASES[request.param]()
+    out = OutputOptions(sample_hz=20.0)
+    k = simulate(case, solver=TIGHT, output=out, method="kernel")
+    r = simulate(case, solver=TIGHT, output=out, method="reference")
+    return k, r
+
+
+def test_events_and_settled_means_agree(pair: tuple[SimulationResult, SimulationResult]) -> None:
+    assert_agree(*pair)
+
+
+def test_sampled_series_agree(pair: tuple[SimulationResult, SimulationResult]) -> None:
+    k, r = pair
+    assert k.series is not None and r.series is not None
+    np.testing.assert_array_equal(k.series.t_s, r.series.t_s)
+    np.testing.assert_array_equal(k.series.mode, r.series.mode)
+    scale = max(1.0, float(np.abs(r.series.speed_rad_s).max()))
+    assert np.abs(k.series.speed_rad_s - r.series.speed_rad_s).max() <= 1e-6 * scale
+    assert np.abs(k.series.angle_rad - r.series.angle_rad).max() <= 1e-6 * max(
+        1.0, float(np.abs(r.series.angle_rad).max())
+    )
+    torque_scale = float(np.abs(r.series.link_torque_nm).max())
+    assert np.abs(k.series.link_torque_nm - r.series.link_torque_nm).max() <= 1e-6 * torque_scale
+
+
+def test_segments_agree(pair: tuple[SimulationResult, SimulationResult]) -> None:
+    k, r = pair
+    assert len(k.segments) == len(r.segments)
+    np.testing.assert_array_equal(k.segments["mode"], r.segments["mode"])
+    for name in ("t_start", "t_end"):
+        np.testing.assert_allclose(k.segments[name], r.segments[name], atol=EVENT_TOL_S)
+    for name in ("bit_angle_change_rad", "bit_speed_max_rad_s", "rop_integral_m"):
+        np.testing.assert_allclose(k.segments[name], r.segments[name], rtol=1e-6, atol=1e-9)
+
+
+def test_default_tolerance_agrees_with_reference() -> None:
+    """At the default rtol 1e-6 both take the same steps (same controller, same norm)."""
+    case = wang(10_000.0)
+    k = simulate(case, output=OutputOptions(sample_hz=0.0))
+    r = simulate(case, output=OutputOptions(sample_hz=0.0), method="reference")
+    assert k.solver.method == "kernel"
+    assert abs(k.solver.steps - r.solver.steps) <= 2
+    assert len(k.events) == len(r.events)
+    assert k.solver.rejected_steps is not None and k.solver.rejected_steps >= 0
+    kt = np.array([e.t_s for e in k.events])
+    rt = np.array([e.t_s for e in r.events])
+    assert np.abs(kt - rt).max() < 1e-6
+
+
+def test_samples_fill_the_grid_exactly() -> None:
+    case = wang(10_000.0)
+    out = OutputOptions(sample_hz=7.0)
+    k = simulate(case, output=out)
+    assert k.series is not None
+    np.testing.assert_array_equal(k.series.t_s, sample_times(case.duration_s, 7.0))
+    assert np.all(k.series.speed_rad_s[k.series.mode == 0, -1] == 0.0)
+
+
+def test_break_away_starts_with_static_limit_reached() -> None:
+    """The located break-away is nudged so that |T_e| >= T_s holds when the slip starts."""
+    case = wang(9400.0)
+    k = simulate(case, output=OutputOptions(sample_hz=0.0))
+    slips = [e for e in k.events if e.kind == "slip"]
+    assert len(slips) >= 2
+    # starting a slip a few ulps before the crossing would re-stick at once (zero-length slip)
+    phases = [b.t_s - a.t_s for a, b in zip(k.events, k.events[1:], strict=False)]
+    assert min(phases) > 1e-3
+    assert k.events[0].kind == "slip" and k.events[1].kind == "stick"
+
+
+def test_max_steps_is_a_status() -> None:
+    k = simulate(
+        wang(10_000.0), solver=SolverOptions(max_steps=50), output=OutputOptions(sample_hz=0)
+    )
+    assert k.status is Status.MAX_STEPS
+    assert k.solver.steps <= 51
+
+
+def test_max_step_is_honoured() -> None:
+    case = wang(11_000.0)
+    k = simulate(case, solver=SolverOptions(max_step_s=0.05), output=OutputOptions(sample_hz=0))
+    assert k.status is Status.SUCCESS
+    assert k.solver.steps >= case.duration_s / 0.05
+
+
+def test_energy_audit_falls_back_to_reference() -> None:
+    k = simulate(
+        SimulationCase(wang2023(), wang2023_base(), ConstantTorqueDrive(11_000.0), 97_347.0, 5.0),
+        solver=SolverOptions(energy_audit=True),
+        output=OutputOptions(sample_hz=0),
+    )
+    assert k.solver.method == "reference" and k.energy is not None
+
+
+def test_batch_matches_single_runs_and_reports_progress() -> None:
+    cases = [wang(t) for t in (9400.0, 10_000.0, 11_000.0)] + [soft_case(4200.0, 93_000.0)] * 3
+    seen: list[tuple[int, int]] = []
+    out = run_batch(cases, workers=2, progress=lambda d, t: seen.append((d, t)))
+    assert [o.case for o in out] == cases
+    assert seen and seen[-1] == (len(cases), len(cases))
+    assert all(b[0] > a[0] for a, b in zip(seen, seen[1:], strict=False))
+    for case, o in zip(cases, out, strict=True):
+        single = simulate(case, output=OutputOptions(sample_hz=0.0))
+        assert o.solver.method == "kernel"
+        assert o.summary == single.summary
+        assert o.events == single.events
+        assert o.solver.steps == single.solver.steps
+
+
+def test_batch_reference_path_still_works() -> None:
+    cases = [wang(11_000.0)]
+    ref = run_batch(cases, method="reference", workers=1)
+    ker = run_batch(cases, workers=1)
+    assert ref[0].solver.method == "reference"
+    assert ref[0].summary.regime == ker[0].summary.regime
