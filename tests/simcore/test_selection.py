@@ -1,0 +1,138 @@
+"""Selection strategies on small hand-made grids whose answers are known."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from simcore import ParameterError, presets
+from simcore.boundary import Boundary, BoundaryPoint
+from simcore.selection import STRATEGIES, Limits, SelectionContext, register_strategy, select
+from simcore.sweep import SweepCell, SweepResult
+
+T = (3000.0, 3300.0, 3600.0, 3900.0)
+W = (93e3, 86e3, 79e3)
+
+
+def cell(t: float, w: float, regime: str = "smooth", rop: float = 1.0, peak: float | None = None,
+         robust: bool | None = True, bit_max: float = 5.0) -> SweepCell:
+    return SweepCell(
+        control="torque", value=t, wob_n=w, regime=regime, status="success", message="", initial_state="rest",
+        first_slip_s=0.0, stick_slip_ended_s=None, rop_mean_m_per_h=rop,
+        rop_peak_m_per_h=peak if peak is not None else rop, ssi=0.0, stick_fraction=0.0, period_s=None,
+        bit_speed_mean_rad_s=bit_max, bit_speed_max_rad_s=bit_max, n_events=0,
+        robust=robust if regime == "smooth" else False,
+    )
+
+
+def grid(spec: dict[tuple[float, float], SweepCell]) -> SweepResult:
+    cells = [spec.get((t, w)) or cell(t, w, "stick_slip", rop=0.3, peak=0.9) for w in W for t in T]
+    return SweepResult(control="torque", values=T, wobs_n=W, cells=tuple(cells), formation=presets.soft(),
+                       string=presets.wang2023_case_study(), duration_s=300.0, initial_state="rest", drive={})
+
+
+def ctx(g: SweepResult, **kw) -> SelectionContext:
+    current = kw.pop("current", None) or g.cell(3000.0, 93e3)
+    return SelectionContext(sweep=g, current=current, **kw)
+
+
+def test_min_change_picks_the_nearest_free_cell_in_grid_steps() -> None:
+    # free cells: (3900, 93) is 3 steps away; (3300, 79) is hypot(1, 2) = 2.24 steps away
+    g = grid({(3900.0, 93e3): cell(3900.0, 93e3, rop=1.3), (3300.0, 79e3): cell(3300.0, 79e3, rop=1.0)})
+    sel = select("min_change", ctx(g))
+    rec = sel.recommendation
+    assert rec is not None and rec.cell.key == (3300.0, 79e3)
+    assert rec.distance_grid_steps == pytest.approx(math.hypot(1, 2))
+    # gains against the current point's mean (0.3) and peak (0.9) ROP
+    assert rec.rop_gain_vs_mean_pct == pytest.approx(100 * (1.0 - 0.3) / 0.3)
+    assert rec.rop_gain_vs_peak_pct == pytest.approx(100 * (1.0 - 0.9) / 0.9)
+    assert rec.rop_gain_m_per_h == pytest.approx(0.7)
+    # a target above 1.0 m/h moves the choice to the farther, faster cell
+    rec2 = select("min_change", ctx(g, target_rop_m_per_h=1.2)).recommendation
+    assert rec2 is not None and rec2.cell.key == (3900.0, 93e3)
+
+
+def test_stuck_stick_slip_and_non_robust_cells_are_not_chosen() -> None:
+    g = grid({
+        (3300.0, 93e3): cell(3300.0, 93e3, "stuck", rop=0.0),
+        (3600.0, 93e3): cell(3600.0, 93e3, rop=1.2, robust=False),
+        (3900.0, 93e3): cell(3900.0, 93e3, rop=1.3),
+    })
+    rec = select("min_change", ctx(g)).recommendation
+    assert rec is not None and rec.cell.key == (3900.0, 93e3) and rec.robust
+    assert "robust points only" in rec.note
+    loose = select("min_change", ctx(g, robust_only=False)).recommendation
+    assert loose is not None and loose.cell.key == (3600.0, 93e3)
+    assert "bistable" in loose.note
+
+
+def test_ties_in_distance_go_to_the_higher_rop() -> None:
+    g = grid({(3300.0, 86e3): cell(3300.0, 86e3, rop=0.8), (3000.0, 86e3): cell(3000.0, 86e3, rop=0.7)})
+    # (3000, 86) is 1 step away, (3300, 86) sqrt(2): the nearer wins although its ROP is lower
+    assert select("min_change", ctx(g)).recommendation.cell.key == (3000.0, 86e3)
+    # (3300, 93) and (3000, 86) are both 1 step away: the tie goes to the higher ROP
+    g2 = grid({(3300.0, 93e3): cell(3300.0, 93e3, rop=0.8), (3000.0, 86e3): cell(3000.0, 86e3, rop=0.9)})
+    assert select("min_change", ctx(g2)).recommendation.cell.key == (3000.0, 86e3)
+
+
+def test_no_eligible_cell_gives_none_with_a_reason() -> None:
+    g = grid({(3900.0, 79e3): cell(3900.0, 79e3, rop=0.5)})
+    sel = select("min_change", ctx(g, target_rop_m_per_h=2.0))
+    assert sel.recommendation is None and "no eligible cell" in sel.reason
+
+
+def _boundary(values: dict[float, float]) -> Boundary:
+    pts = tuple(
+        BoundaryPoint("torque", w, "bisected", v, v - 5.0, v, "stick_slip", "smooth", True, 6)
+        for w, v in values.items()
+    )
+    return Boundary("torque", "rest", 5.0, pts)
+
+
+def _free_everywhere_above(edge: dict[float, float]) -> SweepResult:
+    spec = {}
+    for w, b in edge.items():
+        for t in T:
+            if t >= b:
+                spec[(t, w)] = cell(t, w, rop=t / 3000.0 * (w / 93e3), bit_max=t / 700.0)
+    return grid(spec)
+
+
+def test_max_rop_respects_margin_and_limits_and_reports_the_distance() -> None:
+    edge = {93e3: 3550.0, 86e3: 3250.0, 79e3: 2950.0}
+    g = _free_everywhere_above(edge)
+    b = _boundary(edge)
+    best = select("max_rop", ctx(g, boundary=b, safety_margin=100.0)).recommendation
+    assert best is not None and best.cell.key == (3900.0, 93e3)  # highest ROP on the grid
+    assert best.boundary_distance == pytest.approx(350.0)
+    # a margin of 400 N m rules 93 kN out (3900 - 3550 = 350): the best is then at 86 kN
+    rec = select("max_rop", ctx(g, boundary=b, safety_margin=400.0)).recommendation
+    assert rec is not None and rec.cell.key == (3900.0, 86e3) and rec.boundary_distance >= 400.0
+    # a torque limit of 3.7 kN m
+    rec = select("max_rop", ctx(g, boundary=b, safety_margin=0.0, limits=Limits(max_torque_nm=3700.0))).recommendation
+    assert rec is not None and rec.cell.key == (3600.0, 93e3)
+    # a WOB range and a bit-speed limit (bit_max = T / 700: 3600 -> 5.14 rad/s)
+    lim = Limits(max_wob_n=90e3, max_bit_speed_rad_s=5.0)
+    rec = select("max_rop", ctx(g, boundary=b, limits=lim)).recommendation
+    assert rec is not None and rec.cell.key == (3300.0, 86e3)
+    # without a boundary max_rop refuses
+    assert select("max_rop", ctx(g)).recommendation is None
+
+
+def test_registry() -> None:
+    assert {"min_change", "max_rop"} <= set(STRATEGIES)
+    with pytest.raises(ParameterError, match="strategy"):
+        select("nope", ctx(grid({})))
+    register_strategy("first_free", lambda c: STRATEGIES["min_change"](c))
+    try:
+        assert select("first_free", ctx(grid({(3900.0, 93e3): cell(3900.0, 93e3)}))).recommendation is not None
+    finally:
+        del STRATEGIES["first_free"]
+
+
+def test_limits_are_checked_at_construction() -> None:
+    with pytest.raises(ParameterError, match="limits.max_wob_n"):
+        Limits(min_wob_n=90e3, max_wob_n=80e3)
+    with pytest.raises(ParameterError, match="limits.max_torque_nm"):
+        Limits(max_torque_nm=-1.0)
