@@ -36,7 +36,7 @@ import numpy as np
 from .boundary import Boundary
 from .errors import ParameterError, check_nonnegative, check_positive
 from .steady import bit_resisting_torque_nm
-from .sweep import CONTROL_KEYS, SweepCell, SweepResult, finite_or_none
+from .sweep import CONTROL_KEYS, CONTROL_UNITS, SweepCell, SweepResult, finite_or_none
 
 
 @dataclass(frozen=True)
@@ -276,13 +276,14 @@ def max_rop(ctx: SelectionContext) -> Selection:
             continue
         cells.append(c)
     if not cells:
-        return Selection("max_rop", None, f"no eligible cell keeps a margin of {margin:g} from the boundary within the limits", 0, len(ctx.sweep.cells))
+        return Selection("max_rop", None, f"no eligible cell keeps a margin of {margin:g} {CONTROL_UNITS[ctx.sweep.control]} from the boundary within the limits", 0, len(ctx.sweep.cells))
 
     def rank(c: SweepCell) -> tuple[float, float]:
         return (-(c.rop_mean_m_per_h or 0.0), -(boundary_distance(ctx, c)[0] or 0.0))
 
     best = min(cells, key=rank)
-    note = f"highest time-mean ROP keeping a margin of {margin:g} above the {ctx.boundary.criterion} boundary"
+    unit = CONTROL_UNITS[ctx.sweep.control]
+    note = f"highest time-mean ROP keeping a margin of {margin:g} {unit} above the {ctx.boundary.criterion} boundary"
     return Selection("max_rop", _recommend(ctx, "max_rop", best, note), "ok", len(cells), len(ctx.sweep.cells))
 
 
