@@ -193,10 +193,10 @@ def write_mcap(
     )
     h = _MESSAGE_HEADER_SIZE
     for start, stop in _chunk_bounds(sizes, chunk_size):
-        data = messages.data
-        records = b"".join(
-            part for i in range(start, stop) for part in (raw_headers[i * h : (i + 1) * h], data[i])
-        )
+        parts: list[bytes] = [b""] * (2 * (stop - start))
+        parts[0::2] = [raw_headers[i * h : (i + 1) * h] for i in range(start, stop)]
+        parts[1::2] = messages.data[start:stop]
+        records = b"".join(parts)
         compressed = compressor.compress(records)
         t0, t1 = int(log[start:stop].min()), int(log[start:stop].max())
         body = (

@@ -264,6 +264,15 @@ def scene_message(result: SimulationResult, stamp_ns: int) -> bytes:
     return encode.dumps({"deletions": [], "entities": [*entities, axis]}).encode()
 
 
+def scene_messages(result: SimulationResult, stamps_ns: list[int]) -> list[bytes]:
+    """:func:`scene_message` at each time; built once, only the stamps differ."""
+    if not stamps_ns:
+        return []
+    first = scene_message(result, stamps_ns[0])
+    marker = encode.dumps(_stamp(stamps_ns[0])).encode()
+    return [first.replace(marker, encode.dumps(_stamp(t)).encode()) for t in stamps_ns]
+
+
 # -- events and metadata -------------------------------------------------------------------
 
 

@@ -79,11 +79,7 @@ BIT_CONTACT = _object(
 ROP = _object(
     "stickslip.Rop",
     "Instantaneous rate of penetration (Wang et al. 2023, eq. 6).",
-    {
-        "rop_m_per_h": _number(
-            "Rate of penetration [m/h]; null if the formation has no ROP model."
-        )
-    },
+    {"rop_m_per_h": _number("Rate of penetration [m/h]; null if the formation has no ROP model.")},
 )
 
 # -- foxglove.* (from the published reference) -----------------------------------------------

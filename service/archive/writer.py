@@ -209,7 +209,7 @@ def _write(
             np.arange(len(tf_times)),
         ]
     )
-    data: list[bytes] = [messages.scene_message(result, t) for t in scene_times]
+    data: list[bytes] = messages.scene_messages(result, scene_times)
     data += [d for _, d in events]
     data += [msg for row in zip(*sampled, strict=True) for msg in row]
     data += tf

@@ -1,0 +1,124 @@
+"""Cost of the MCAP run archive (issue 6): write time and file size for a 300 s run at the
+default sample rate (50 Hz), against baselines measured in the same process.
+
+Baselines: the simulation of the same run (default integrator), and a plain
+``json.dumps`` of the run's series (every array as a list, standard library). Times are
+CPU-time medians of repeats (the machine is shared); ``save`` includes the fsync and the rename. Lines starting
+with ``#`` are notes; the others are the results the issue asks for.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import statistics
+import tempfile
+import time
+import zlib
+from collections.abc import Callable
+
+from service.archive import ArchiveOptions, save_run_archive, write_run_archive
+from simcore import ConstantTorqueDrive, SimulationCase, SimulationResult, presets, simulate
+from simcore.simulate import default_method
+
+EPOCH_NS = 1_767_225_600_000_000_000
+REPEATS = 7
+
+
+def median_cpu(fn: Callable[[], object], repeats: int = REPEATS) -> float:
+    """Median CPU time of ``fn`` [s] (process time: the 2-core machine is shared)."""
+    times = []
+    for _ in range(repeats):
+        t0 = time.process_time()
+        fn()
+        times.append(time.process_time() - t0)
+    return statistics.median(times)
+
+
+def _json_dump(result: SimulationResult) -> bytes:
+    s = result.series
+    assert s is not None
+    payload = {name: getattr(s, name).tolist() for name in s.__dataclass_fields__}
+    payload["result"] = result.to_dict()
+    return json.dumps(payload).encode()
+
+
+def bench_case(label: str, case: SimulationCase) -> None:
+    method = default_method()
+    simulate(case, method=method)  # warm-up (a compiled kernel loads its cache)
+    sim_s = median_cpu(lambda: simulate(case, method=method))
+    result = simulate(case, method=method)
+    assert result.series is not None
+    n_samples, n_elements = result.series.speed_rad_s.shape
+
+    raw = write_run_archive(result, run_id="bench", epoch_ns=EPOCH_NS)
+    assert raw is not None
+    write_s = median_cpu(lambda: write_run_archive(result, run_id="bench", epoch_ns=EPOCH_NS))
+    with tempfile.TemporaryDirectory() as tmp:
+        save_s = median_cpu(
+            lambda: save_run_archive(result, tmp, run_id="bench", epoch_ns=EPOCH_NS)
+        )
+    dumped = _json_dump(result)
+    dump_s = median_cpu(lambda: _json_dump(result))
+    full = write_run_archive(
+        result,
+        run_id="bench",
+        epoch_ns=EPOCH_NS,
+        options=ArchiveOptions(digits=None, tf_digits=None, tf_hz=None),
+    )
+    assert full is not None
+    full_s = median_cpu(
+        lambda: write_run_archive(
+            result,
+            run_id="bench",
+            epoch_ns=EPOCH_NS,
+            options=ArchiveOptions(digits=None, tf_digits=None, tf_hz=None),
+        ),
+        3,
+    )
+
+    from mcap.reader import make_reader
+
+    summary = make_reader(io.BytesIO(raw)).get_summary()
+    assert summary is not None
+    n_msgs = summary.statistics.message_count
+    index_bytes = sum(c.message_index_length for c in summary.chunk_indexes)
+    print(
+        f"# {label}: {case.duration_s:g} s at 50 Hz, {n_elements} elements, {n_samples} samples, "
+        f"{len(result.events)} events, {n_msgs} messages, method {method}"
+    )
+    print(f"{label} simulate_ms {sim_s * 1e3:.1f}")
+    print(
+        f"{label} archive_write_ms {write_s * 1e3:.1f}  ({write_s / sim_s:.2f} x simulate, "
+        f"{write_s / dump_s:.2f} x json.dumps of the series)"
+    )
+    print(f"{label} archive_save_ms {save_s * 1e3:.1f}  (temp file, fsync, rename)")
+    print(
+        f"{label} archive_kb {len(raw) / 1e3:.0f}  ({len(raw) / len(dumped):.3f} x the json dump of "
+        f"{len(dumped) / 1e3:.0f} kB; {len(zlib.compress(dumped)) / 1e3:.0f} kB zlib'ed)"
+    )
+    print(
+        f"# {label}: message indexes {index_bytes / 1e3:.0f} kB of it (16 B per message, uncompressed "
+        f"by the format); {len(raw) / n_samples:.0f} B per sample"
+    )
+    print(f"{label} json_dump_ms {dump_s * 1e3:.1f}")
+    print(
+        f"{label} archive_full_precision_kb {len(full) / 1e3:.0f}  write_ms {full_s * 1e3:.1f}  "
+        f"(every value round-trips, /tf at 50 Hz)"
+    )
+
+
+def main() -> None:
+    string = presets.wang2023_case_study()
+    bench_case(
+        "soft_stick_slip",
+        SimulationCase(string, presets.soft(), ConstantTorqueDrive(3000.0), 93_000.0, 300.0),
+    )
+    bench_case(
+        "soft_smooth",
+        SimulationCase(string, presets.soft(), ConstantTorqueDrive(3900.0), 86_000.0, 300.0),
+    )
+
+
+if __name__ == "__main__":
+    main()
