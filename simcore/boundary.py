@@ -84,7 +84,11 @@ class Boundary:
         return [p.to_dict() for p in self.points]
 
     def settings(self) -> dict[str, object]:
-        return {"criterion": self.criterion, "tolerance": self.tolerance, "unit": CONTROL_UNITS[self.control]}
+        return {
+            "criterion": self.criterion,
+            "tolerance": self.tolerance,
+            "unit": CONTROL_UNITS[self.control],
+        }
 
 
 def _good(cell: SweepCell, criterion: Criterion) -> bool:
@@ -142,7 +146,9 @@ def locate_boundary(
     if criterion not in CRITERIA:
         raise ParameterError("boundary.criterion", criterion, f"one of {list(CRITERIA)}")
     if criterion == "robust" and any(c.robust is None for c in result.cells):
-        result, _ = check_sweep(result, kick_factor=kick_factor, solver=solver, workers=workers, method=method)
+        result, _ = check_sweep(
+            result, kick_factor=kick_factor, solver=solver, workers=workers, method=method
+        )
     above = "smooth (robust)" if criterion == "robust" else "smooth"
     finished: dict[float, BoundaryPoint] = {}
     rows: list[_Row] = []
@@ -151,13 +157,17 @@ def locate_boundary(
         good = [_good(c, criterion) for c in cells]
         bad = [i for i, g in enumerate(good) if not g]
         if not bad:
-            finished[w] = BoundaryPoint(result.control, w, "below_grid", None, None, cells[0].value, None, above, True, 0)
+            finished[w] = BoundaryPoint(
+                result.control, w, "below_grid", None, None, cells[0].value, None, above, True, 0
+            )
             continue
         i = bad[-1]
         c = cells[i]
         below = _label(c.regime, c.ok, c.robust, criterion)
         if i == len(cells) - 1:
-            finished[w] = BoundaryPoint(result.control, w, "above_grid", None, c.value, None, below, None, not any(good), 0)
+            finished[w] = BoundaryPoint(
+                result.control, w, "above_grid", None, c.value, None, below, None, not any(good), 0
+            )
             continue
         rows.append(_Row(w, c.value, cells[i + 1].value, below, monotone=not any(good[:i])))
 
@@ -173,12 +183,18 @@ def locate_boundary(
         oks = [o.status.ok for o in outcomes]
         robust: list[bool | None] = [None] * len(active)
         if criterion == "robust":
-            verdicts = assess(cases, regimes, kick_factor=kick_factor, solver=solver, workers=workers, method=method)
+            verdicts = assess(
+                cases,
+                regimes,
+                kick_factor=kick_factor,
+                solver=solver,
+                workers=workers,
+                method=method,
+            )
             robust = [v.robust for v in verdicts]
         for r, m, reg, ok, rb in zip(active, mids, regimes, oks, robust, strict=True):
             r.evaluations += 1
-            good = ok and reg == "smooth" and (criterion == "rest" or bool(rb))
-            if good:
+            if ok and reg == "smooth" and (criterion == "rest" or bool(rb)):
                 r.hi = m
             else:
                 r.lo = m
@@ -189,6 +205,17 @@ def locate_boundary(
         active = [r for r in active if r.hi - r.lo > tolerance]
     for r in rows:
         finished[r.wob_n] = BoundaryPoint(
-            result.control, r.wob_n, "bisected", r.hi, r.lo, r.hi, r.below, above, r.monotone, r.evaluations
+            result.control,
+            r.wob_n,
+            "bisected",
+            r.hi,
+            r.lo,
+            r.hi,
+            r.below,
+            above,
+            r.monotone,
+            r.evaluations,
         )
-    return Boundary(result.control, criterion, float(tolerance), tuple(finished[w] for w in result.wobs_n))
+    return Boundary(
+        result.control, criterion, float(tolerance), tuple(finished[w] for w in result.wobs_n)
+    )

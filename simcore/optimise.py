@@ -17,13 +17,13 @@ from dataclasses import dataclass, field, replace
 
 from . import presets
 from .batch import run_batch
-from .boundary import Boundary, locate_boundary
+from .boundary import Boundary, Criterion, locate_boundary
 from .drillstring import DrillString
 from .drive import SpeedControlledDrive
 from .errors import ParameterError, check_nonnegative, check_positive, check_range
 from .formation import Formation
-from .robustness import DEFAULT_KICK_FACTOR, Robustness, assess, check_sweep
 from .result import SimulationResult
+from .robustness import DEFAULT_KICK_FACTOR, Robustness, assess, check_sweep
 from .selection import STRATEGIES, Limits, Recommendation, Selection, SelectionContext, select
 from .sweep import (
     CONTROL_KEYS,
@@ -40,7 +40,9 @@ Progress = Callable[[int, int], None]
 BISECTION_STEPS = 5  # default tolerance: the median grid step / 2**5
 
 
-def grid(start: float, stop: float, step: float, *, field_name: str = "grid", unit: str = "") -> tuple[float, ...]:
+def grid(
+    start: float, stop: float, step: float, *, field_name: str = "grid", unit: str = ""
+) -> tuple[float, ...]:
     """Inclusive arithmetic grid from ``start`` towards ``stop`` (either direction).
 
     ``grid(93e3, 58e3, 7e3)`` is 93, 86, ..., 58 kN. ``stop`` is included when it lies on
@@ -52,7 +54,9 @@ def grid(start: float, stop: float, step: float, *, field_name: str = "grid", un
         check_range(f"{field_name}.{name}", v, -1e12, 1e12, unit)
     n = math.floor(abs(stop - start) / step + 1e-9) + 1
     if n > 10_000:
-        raise ParameterError(f"{field_name}", f"{start:g}:{stop:g}:{step:g}", "at most 10000 points", unit)
+        raise ParameterError(
+            f"{field_name}", f"{start:g}:{stop:g}:{step:g}", "at most 10000 points", unit
+        )
     sign = 1.0 if stop >= start else -1.0
     return tuple(round(start + sign * i * step, 9) for i in range(n))
 
@@ -103,10 +107,16 @@ class OptimisationRequest:
 
     def __post_init__(self) -> None:
         if (self.torques_nm is None) == (self.speeds_rad_s is None):
-            raise ParameterError("torques_nm/speeds_rad_s", "both" if self.torques_nm is not None else "neither", "exactly one of the two")
+            raise ParameterError(
+                "torques_nm/speeds_rad_s",
+                "both" if self.torques_nm is not None else "neither",
+                "exactly one of the two",
+            )
         values, wobs = check_grid(self.control, self.values, self.wobs_n)
         object.__setattr__(self, "wobs_n", wobs)
-        object.__setattr__(self, "torques_nm" if self.control == "torque" else "speeds_rad_s", values)
+        object.__setattr__(
+            self, "torques_nm" if self.control == "torque" else "speeds_rad_s", values
+        )
         check_range("duration_s", self.duration_s, 0.0, 86_400.0, "s", lo_open=True)
         if self.strategy not in STRATEGIES:
             raise ParameterError("strategy", self.strategy, f"one of {sorted(STRATEGIES)}")
@@ -119,7 +129,9 @@ class OptimisationRequest:
             check_nonnegative("safety_margin", self.safety_margin, unit)
         if self.current is not None:
             if len(self.current) != 2:
-                raise ParameterError("current", self.current, f"a pair ({CONTROL_KEYS[self.control]}, wob_n)")
+                raise ParameterError(
+                    "current", self.current, f"a pair ({CONTROL_KEYS[self.control]}, wob_n)"
+                )
             check_grid(self.control, [self.current[0]], [self.current[1]])
             object.__setattr__(self, "current", (float(self.current[0]), float(self.current[1])))
         check_range("kick_factor", self.kick_factor, 1.0, 100.0, lo_open=True)
@@ -146,7 +158,11 @@ class OptimisationRequest:
 
     @property
     def tolerance(self) -> float:
-        return self.boundary_tolerance if self.boundary_tolerance is not None else self.grid_step / 2**BISECTION_STEPS
+        return (
+            self.boundary_tolerance
+            if self.boundary_tolerance is not None
+            else self.grid_step / 2**BISECTION_STEPS
+        )
 
     @property
     def margin(self) -> float:
@@ -258,7 +274,6 @@ def optimise(
     n = len(rq.values) * len(rq.wobs_n)
     per = 4 if rq.robust_only else 1
     phases = _Phases(progress, n * 4 + len(rq.wobs_n) * BISECTION_STEPS * per)
-    kw = {"workers": workers, "method": rq.method}
     swept = sweep(
         rq.string,
         rq.formation,
@@ -269,19 +284,27 @@ def optimise(
         speed_drive=rq.speed_drive,
         progress=phases.phase(n),
         sample_hz=sample_hz,
-        **kw,
+        workers=workers,
+        method=rq.method,
     )
     smooth = sum(c.regime == "smooth" for c in swept.cells)
-    swept, verdicts = check_sweep(swept, kick_factor=rq.kick_factor, progress=phases.phase(3 * smooth), **kw)
-    current = _current_cell(rq, swept, kw)
-    criterion = "robust" if rq.robust_only else "rest"
+    swept, verdicts = check_sweep(
+        swept,
+        kick_factor=rq.kick_factor,
+        progress=phases.phase(3 * smooth),
+        workers=workers,
+        method=rq.method,
+    )
+    current = _current_cell(rq, swept, workers)
+    criterion: Criterion = "robust" if rq.robust_only else "rest"
     boundary = locate_boundary(
         swept,
         tolerance=rq.tolerance,
         criterion=criterion,
         kick_factor=rq.kick_factor,
         progress=phases.phase(len(rq.wobs_n) * BISECTION_STEPS * per),
-        **kw,
+        workers=workers,
+        method=rq.method,
     )
     phases.finish()
     ctx = SelectionContext(
@@ -301,7 +324,10 @@ def optimise(
         "model_version": MODEL_VERSION,
         "formation": rq.formation.to_dict(),
         "string": rq.string.to_dict(),
-        "drive": {"kind": "constant_torque" if rq.control == "torque" else "speed_pi", **swept.drive},
+        "drive": {
+            "kind": "constant_torque" if rq.control == "torque" else "speed_pi",
+            **swept.drive,
+        },
         "initial_state": swept.initial_state,
         "grid": rq.settings(),
         "boundary": boundary.settings(),
@@ -324,16 +350,18 @@ def optimise(
     )
 
 
-def _current_cell(rq: OptimisationRequest, swept: SweepResult, kw: dict) -> SweepCell:
+def _current_cell(rq: OptimisationRequest, swept: SweepResult, workers: int | None) -> SweepCell:
     value, wob = rq.current_point
     try:
         return swept.cell(value, wob)
     except KeyError:
         pass
     case = swept.case_of(value, wob)
-    outcome = run_batch([case], **kw)[0]
+    outcome = run_batch([case], workers=workers, method=rq.method)[0]
     cell = SweepCell.of(outcome)
-    verdict = assess([case], [cell.regime], kick_factor=rq.kick_factor, **kw)[0]
+    verdict = assess(
+        [case], [cell.regime], kick_factor=rq.kick_factor, workers=workers, method=rq.method
+    )[0]
     return replace(cell, robust=verdict.robust, robustness_note=verdict.note)
 
 
@@ -368,6 +396,7 @@ def run_case_study(
     requests = case_study(**overrides)
     out = []
     for i, rq in enumerate(requests):
+
         def report(done: int, total: int, i: int = i) -> None:
             if progress:
                 progress(i * total + done, len(requests) * total)

@@ -29,8 +29,8 @@ from dataclasses import dataclass, replace
 
 from .batch import CellOutcome, run_batch
 from .case import InitialState, SimulationCase
-from .drive import ConstantTorqueDrive
 from .drillstring import DrillString
+from .drive import ConstantTorqueDrive
 from .errors import check_range
 from .formation import Formation
 from .options import SolverOptions
@@ -47,7 +47,11 @@ def rotation_threshold_nm(string: DrillString, formation: Formation, wob_n: floa
     f = formation
     viscous = string.drive_damping_nms_per_rad + string.bit.damping_nms_per_rad
     drop = string.bit.radius_m * wob_n * (f.mu_s - f.mu_c) * f.stribeck_gamma_s_per_rad
-    w = math.log(drop / viscous) / f.stribeck_gamma_s_per_rad if viscous > 0 and drop > viscous else 0.0
+    w = (
+        math.log(drop / viscous) / f.stribeck_gamma_s_per_rad
+        if viscous > 0 and drop > viscous
+        else 0.0
+    )
     return string.drive_damping_nms_per_rad * w + bit_resisting_torque_nm(string, f, wob_n, w)
 
 
@@ -57,7 +61,9 @@ def upper_steady_rotation(case: SimulationCase) -> SteadyRotation | None:
     return found[-1] if found else None
 
 
-def perturbed_cases(case: SimulationCase, *, kick_factor: float = DEFAULT_KICK_FACTOR) -> list[tuple[str, SimulationCase]]:
+def perturbed_cases(
+    case: SimulationCase, *, kick_factor: float = DEFAULT_KICK_FACTOR
+) -> list[tuple[str, SimulationCase]]:
     """The three restarts of the module docstring for one cell ([] if no steady rotation)."""
     check_range("kick_factor", kick_factor, 1.0, 100.0, lo_open=True)
     s = case.string
@@ -69,8 +75,13 @@ def perturbed_cases(case: SimulationCase, *, kick_factor: float = DEFAULT_KICK_F
     # A stalled string at rest is in equilibrium only if every link carries the drive torque.
     stall = InitialState.wound_stall(s, drive_torque, nd)
     stopped = InitialState.steady_rotation(s, w, link, drive_torque, nd, bit_speed_rad_s=0.0)
-    kicked = InitialState.steady_rotation(s, w, link, drive_torque, nd, bit_speed_rad_s=kick_factor * w)
-    return [(label, replace(case, initial=init)) for label, init in (("stall", stall), ("bit stopped", stopped), ("bit kicked", kicked))]
+    kicked = InitialState.steady_rotation(
+        s, w, link, drive_torque, nd, bit_speed_rad_s=kick_factor * w
+    )
+    return [
+        (label, replace(case, initial=init))
+        for label, init in (("stall", stall), ("bit stopped", stopped), ("bit kicked", kicked))
+    ]
 
 
 @dataclass(frozen=True)
@@ -111,10 +122,13 @@ class Robustness:
         }
 
 
-def judge(case: SimulationCase, from_rest: Regime, outcomes: Sequence[tuple[str, CellOutcome]]) -> Robustness:
+def judge(
+    case: SimulationCase, from_rest: Regime, outcomes: Sequence[tuple[str, CellOutcome]]
+) -> Robustness:
     """Combine the from-rest regime and the restarts' outcomes into a verdict."""
     checks = tuple(
-        Check(label, o.case.initial_state.label, o.summary.regime, o.status.value) for label, o in outcomes
+        Check(label, o.case.initial_state.label, o.summary.regime, o.status.value)
+        for label, o in outcomes
     )
     ts = case.static_limit_nm
     steady = upper_steady_rotation(case)
@@ -159,9 +173,16 @@ def assess(
     Returns one :class:`Robustness` per case, in order. Raises ParameterError for a bad
     ``kick_factor``.
     """
-    plans = [perturbed_cases(c, kick_factor=kick_factor) if r == "smooth" else [] for c, r in zip(cases, from_rest, strict=True)]
+    plans = [
+        perturbed_cases(c, kick_factor=kick_factor) if r == "smooth" else []
+        for c, r in zip(cases, from_rest, strict=True)
+    ]
     flat = [pc for plan in plans for _, pc in plan]
-    outcomes = run_batch(flat, solver=solver, workers=workers, method=method, progress=progress) if flat else []
+    outcomes = (
+        run_batch(flat, solver=solver, workers=workers, method=method, progress=progress)
+        if flat
+        else []
+    )
     out, i = [], 0
     for case, regime, plan in zip(cases, from_rest, plans, strict=True):
         got = [(label, outcomes[i + j]) for j, (label, _) in enumerate(plan)]
@@ -189,5 +210,8 @@ def check_sweep(
         method=method,
         progress=progress,
     )
-    cells = [replace(c, robust=v.robust, robustness_note=v.note) for c, v in zip(result.cells, verdicts, strict=True)]
+    cells = [
+        replace(c, robust=v.robust, robustness_note=v.note)
+        for c, v in zip(result.cells, verdicts, strict=True)
+    ]
     return result.with_cells(cells), tuple(verdicts)

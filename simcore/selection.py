@@ -63,7 +63,12 @@ class Limits:
         if self.max_wob_n is not None:
             check_nonnegative("limits.max_wob_n", self.max_wob_n, "N")
             if self.min_wob_n is not None and self.max_wob_n < self.min_wob_n:
-                raise ParameterError("limits.max_wob_n", self.max_wob_n, f">= limits.min_wob_n = {self.min_wob_n:g}", "N")
+                raise ParameterError(
+                    "limits.max_wob_n",
+                    self.max_wob_n,
+                    f">= limits.min_wob_n = {self.min_wob_n:g}",
+                    "N",
+                )
         if self.max_bit_speed_rad_s is not None:
             check_positive("limits.max_bit_speed_rad_s", self.max_bit_speed_rad_s, "rad/s")
 
@@ -74,7 +79,10 @@ class Limits:
             return "WOB below the limit"
         if self.max_wob_n is not None and cell.wob_n > self.max_wob_n:
             return "WOB above the limit"
-        if self.max_bit_speed_rad_s is not None and cell.bit_speed_max_rad_s > self.max_bit_speed_rad_s:
+        if (
+            self.max_bit_speed_rad_s is not None
+            and cell.bit_speed_max_rad_s > self.max_bit_speed_rad_s
+        ):
             return "bit speed above the limit"
         return None
 
@@ -102,7 +110,9 @@ class SelectionContext:
             return cell.value
         s = self.sweep.string
         w = cell.bit_speed_mean_rad_s
-        return s.drive_damping_nms_per_rad * w + bit_resisting_torque_nm(s, self.sweep.formation, cell.wob_n, w)
+        return s.drive_damping_nms_per_rad * w + bit_resisting_torque_nm(
+            s, self.sweep.formation, cell.wob_n, w
+        )
 
 
 @dataclass(frozen=True)
@@ -146,9 +156,13 @@ class Recommendation:
             "surface_torque_nm": self.surface_torque_nm,
             "robust": self.robust,
             "robust_only": self.robust_only,
-            "current": {key: self.current.value, "wob_n": self.current.wob_n, "regime": self.current.regime,
-                        "rop_mean_m_per_h": self.current.rop_mean_m_per_h,
-                        "rop_peak_m_per_h": self.current.rop_peak_m_per_h},
+            "current": {
+                key: self.current.value,
+                "wob_n": self.current.wob_n,
+                "regime": self.current.regime,
+                "rop_mean_m_per_h": self.current.rop_mean_m_per_h,
+                "rop_peak_m_per_h": self.current.rop_peak_m_per_h,
+            },
             "distance_from_current_grid_steps": self.distance_grid_steps,
             "rop_gain_m_per_h": self.rop_gain_m_per_h,
             "rop_gain_vs_current_mean_pct": self.rop_gain_vs_mean_pct,
@@ -228,7 +242,9 @@ def _recommend(ctx: SelectionContext, name: str, cell: SweepCell, note: str) -> 
         strategy=name,
         cell=cell,
         current=cur,
-        distance_grid_steps=math.hypot((cell.value - cur.value) / dx, (cell.wob_n - cur.wob_n) / dw),
+        distance_grid_steps=math.hypot(
+            (cell.value - cur.value) / dx, (cell.wob_n - cur.wob_n) / dw
+        ),
         rop_gain_m_per_h=None if rop is None or rop0 is None else rop - rop0,
         rop_gain_vs_mean_pct=_pct(rop, rop0),
         rop_gain_vs_peak_pct=_pct(rop, cur.rop_peak_m_per_h),
@@ -246,10 +262,20 @@ def min_change(ctx: SelectionContext) -> Selection:
     target_text = f"ROP >= {target:g} m/h" if target is not None else ""
     if target is None:
         target = ctx.current.rop_mean_m_per_h
-        target_text = f"ROP >= the current time-mean ROP ({target:.3g} m/h)" if target is not None else "no ROP target"
+        target_text = (
+            f"ROP >= the current time-mean ROP ({target:.3g} m/h)"
+            if target is not None
+            else "no ROP target"
+        )
     cells = [c for c in ctx.sweep.cells if eligibility(ctx, c, target) is None]
     if not cells:
-        return Selection("min_change", None, f"no eligible cell: none is smooth{' and robust' if ctx.robust_only else ''} with {target_text} within the limits", 0, len(ctx.sweep.cells))
+        return Selection(
+            "min_change",
+            None,
+            f"no eligible cell: none is smooth{' and robust' if ctx.robust_only else ''} with {target_text} within the limits",
+            0,
+            len(ctx.sweep.cells),
+        )
     dx, dw = ctx.grid_steps()
     cur = ctx.current
 
@@ -259,12 +285,20 @@ def min_change(ctx: SelectionContext) -> Selection:
 
     best = min(cells, key=rank)
     note = f"least change from the current point (distance in grid steps) among cells with {target_text}"
-    return Selection("min_change", _recommend(ctx, "min_change", best, note), "ok", len(cells), len(ctx.sweep.cells))
+    return Selection(
+        "min_change",
+        _recommend(ctx, "min_change", best, note),
+        "ok",
+        len(cells),
+        len(ctx.sweep.cells),
+    )
 
 
 def max_rop(ctx: SelectionContext) -> Selection:
     if ctx.boundary is None:
-        return Selection("max_rop", None, "max_rop needs the bisected boundary", 0, len(ctx.sweep.cells))
+        return Selection(
+            "max_rop", None, "max_rop needs the bisected boundary", 0, len(ctx.sweep.cells)
+        )
     target = ctx.target_rop_m_per_h
     margin = ctx.safety_margin
     cells = []
@@ -276,7 +310,13 @@ def max_rop(ctx: SelectionContext) -> Selection:
             continue
         cells.append(c)
     if not cells:
-        return Selection("max_rop", None, f"no eligible cell keeps a margin of {margin:g} {CONTROL_UNITS[ctx.sweep.control]} from the boundary within the limits", 0, len(ctx.sweep.cells))
+        return Selection(
+            "max_rop",
+            None,
+            f"no eligible cell keeps a margin of {margin:g} {CONTROL_UNITS[ctx.sweep.control]} from the boundary within the limits",
+            0,
+            len(ctx.sweep.cells),
+        )
 
     def rank(c: SweepCell) -> tuple[float, float]:
         return (-(c.rop_mean_m_per_h or 0.0), -(boundary_distance(ctx, c)[0] or 0.0))
@@ -284,7 +324,9 @@ def max_rop(ctx: SelectionContext) -> Selection:
     best = min(cells, key=rank)
     unit = CONTROL_UNITS[ctx.sweep.control]
     note = f"highest time-mean ROP keeping a margin of {margin:g} {unit} above the {ctx.boundary.criterion} boundary"
-    return Selection("max_rop", _recommend(ctx, "max_rop", best, note), "ok", len(cells), len(ctx.sweep.cells))
+    return Selection(
+        "max_rop", _recommend(ctx, "max_rop", best, note), "ok", len(cells), len(ctx.sweep.cells)
+    )
 
 
 STRATEGIES: dict[str, Strategy] = {"min_change": min_change, "max_rop": max_rop}

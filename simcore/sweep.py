@@ -25,8 +25,14 @@ from typing import Literal
 
 from .batch import CellOutcome, run_batch
 from .case import MAX_WOB_N, InitialState, SimulationCase
-from .drive import MAX_DRIVE_SPEED_RAD_S, MAX_DRIVE_TORQUE_NM, ConstantTorqueDrive, Drive, SpeedControlledDrive
 from .drillstring import DrillString
+from .drive import (
+    MAX_DRIVE_SPEED_RAD_S,
+    MAX_DRIVE_TORQUE_NM,
+    ConstantTorqueDrive,
+    Drive,
+    SpeedControlledDrive,
+)
 from .errors import ParameterError, check_range
 from .formation import Formation
 from .options import OutputOptions, SolverOptions
@@ -48,7 +54,9 @@ def finite_or_none(v: object) -> object:
     return v
 
 
-def make_drive(control: Control, value: float, speed_drive: SpeedControlledDrive | None = None) -> Drive:
+def make_drive(
+    control: Control, value: float, speed_drive: SpeedControlledDrive | None = None
+) -> Drive:
     """The drive of one cell: a constant torque, or a PI speed loop at ``value`` rad/s."""
     if control == "torque":
         return ConstantTorqueDrive(float(value))
@@ -60,13 +68,18 @@ def control_value(drive: Drive) -> float:
     return drive.torque_nm if isinstance(drive, ConstantTorqueDrive) else drive.speed_rad_s
 
 
-def check_grid(control: str, values: Sequence[float], wobs_n: Sequence[float]) -> tuple[tuple[float, ...], tuple[float, ...]]:
+def check_grid(
+    control: str, values: Sequence[float], wobs_n: Sequence[float]
+) -> tuple[tuple[float, ...], tuple[float, ...]]:
     """Validate a grid at once (field, value and bound in the message); returns the tuples."""
     if control not in CONTROL_KEYS:
         raise ParameterError("control", control, "'torque' or 'speed'")
     key = "speeds_rad_s" if control == "speed" else "torques_nm"
     hi = MAX_DRIVE_TORQUE_NM if control == "torque" else MAX_DRIVE_SPEED_RAD_S
-    vals = tuple(check_range(f"{key}[{i}]", v, 0.0, hi, CONTROL_UNITS[control], lo_open=True) for i, v in enumerate(values))
+    vals = tuple(
+        check_range(f"{key}[{i}]", v, 0.0, hi, CONTROL_UNITS[control], lo_open=True)
+        for i, v in enumerate(values)
+    )
     wobs = tuple(check_range(f"wobs_n[{i}]", w, 0.0, MAX_WOB_N, "N") for i, w in enumerate(wobs_n))
     if not vals:
         raise ParameterError(key, [], "a non-empty list")
@@ -197,7 +210,9 @@ class SweepResult:
         """The cells at one WOB, by increasing control value."""
         return tuple(sorted((c for c in self.cells if c.wob_n == wob_n), key=lambda c: c.value))
 
-    def case_of(self, value: float, wob_n: float, initial: InitialState | None = None) -> SimulationCase:
+    def case_of(
+        self, value: float, wob_n: float, initial: InitialState | None = None
+    ) -> SimulationCase:
         """The case of a point of this sweep (on or off the grid), from this sweep's start."""
         return SimulationCase(
             string=self.string,
@@ -241,7 +256,9 @@ def grid_cases(
     ]
 
 
-def _simulate_full(args: tuple[SimulationCase, SolverOptions, OutputOptions, str | None]) -> SimulationResult:
+def _simulate_full(
+    args: tuple[SimulationCase, SolverOptions, OutputOptions, str | None],
+) -> SimulationResult:
     from .simulate import simulate
 
     case, solver, output, method = args
@@ -319,18 +336,42 @@ def sweep(
         ParameterError: an empty or out-of-range grid, both or neither control given.
     """
     if (torques_nm is None) == (speeds_rad_s is None):
-        raise ParameterError("torques_nm/speeds_rad_s", "both" if torques_nm is not None else "neither", "exactly one of the two")
+        raise ParameterError(
+            "torques_nm/speeds_rad_s",
+            "both" if torques_nm is not None else "neither",
+            "exactly one of the two",
+        )
     control: Control = "torque" if torques_nm is not None else "speed"
-    values, wobs = check_grid(control, torques_nm if torques_nm is not None else speeds_rad_s or (), wobs_n)
+    values, wobs = check_grid(
+        control, torques_nm if torques_nm is not None else speeds_rad_s or (), wobs_n
+    )
     check_range("sample_hz", sample_hz, 0.0, 1000.0, "Hz")
-    cases = grid_cases(string, formation, control, values, wobs, duration_s, initial=initial, speed_drive=speed_drive)
+    cases = grid_cases(
+        string,
+        formation,
+        control,
+        values,
+        wobs,
+        duration_s,
+        initial=initial,
+        speed_drive=speed_drive,
+    )
     results: tuple[SimulationResult, ...] = ()
     if sample_hz > 0:
-        full = run_full(cases, sample_hz=sample_hz, solver=solver, workers=workers, method=method, progress=progress)
+        full = run_full(
+            cases,
+            sample_hz=sample_hz,
+            solver=solver,
+            workers=workers,
+            method=method,
+            progress=progress,
+        )
         outcomes = [CellOutcome.of(r) for r in full]
         results = tuple(full)
     else:
-        outcomes = run_batch(cases, solver=solver, workers=workers, method=method, progress=progress)
+        outcomes = run_batch(
+            cases, solver=solver, workers=workers, method=method, progress=progress
+        )
     drive = make_drive(control, values[0], speed_drive).to_dict()
     drive.pop("torque_nm" if control == "torque" else "speed_rad_s")
     return SweepResult(

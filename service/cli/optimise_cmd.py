@@ -23,33 +23,68 @@ from . import CliError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("optimise", help="sweep torque (or speed) x WOB for a formation and recommend a point")
-    p.add_argument("--formation", required=True, help="formation preset (soft, medium_hard, hard, wang2023_base)")
-    p.add_argument("--preset", help="string preset (default: wang2023_case_study for a case-study formation)")
+    p = sub.add_parser(
+        "optimise", help="sweep torque (or speed) x WOB for a formation and recommend a point"
+    )
+    p.add_argument(
+        "--formation",
+        required=True,
+        help="formation preset (soft, medium_hard, hard, wang2023_base)",
+    )
+    p.add_argument(
+        "--preset", help="string preset (default: wang2023_case_study for a case-study formation)"
+    )
     ctl = p.add_mutually_exclusive_group()
-    ctl.add_argument("--torque", metavar="START:STOP:STEP", help="constant-torque grid [kN m] (default: the paper's)")
-    ctl.add_argument("--speed", metavar="START:STOP:STEP", help="speed-controlled drive grid [rad/s]")
+    ctl.add_argument(
+        "--torque",
+        metavar="START:STOP:STEP",
+        help="constant-torque grid [kN m] (default: the paper's)",
+    )
+    ctl.add_argument(
+        "--speed", metavar="START:STOP:STEP", help="speed-controlled drive grid [rad/s]"
+    )
     p.add_argument("--wob", metavar="START:STOP:STEP", help="WOB grid [kN] (default: the paper's)")
-    p.add_argument("--duration", type=float, default=300.0, metavar="S", help="simulated time per cell [s]")
+    p.add_argument(
+        "--duration", type=float, default=300.0, metavar="S", help="simulated time per cell [s]"
+    )
     _common(p)
-    p.add_argument("--target-rop", type=float, metavar="M_PER_H", help="ROP target [m/h] (min_change default: current ROP)")
-    p.add_argument("--current", metavar="X,WOB", help="current point: torque [kN m] (or speed [rad/s]), WOB [kN]")
+    p.add_argument(
+        "--target-rop",
+        type=float,
+        metavar="M_PER_H",
+        help="ROP target [m/h] (min_change default: current ROP)",
+    )
+    p.add_argument(
+        "--current",
+        metavar="X,WOB",
+        help="current point: torque [kN m] (or speed [rad/s]), WOB [kN]",
+    )
     p.add_argument("--max-torque", type=float, metavar="KN_M", help="maximum surface torque [kN m]")
     p.add_argument("--min-wob", type=float, metavar="KN", help="minimum WOB [kN]")
     p.add_argument("--max-wob", type=float, metavar="KN", help="maximum WOB [kN]")
     p.add_argument("--max-bit-speed", type=float, metavar="RAD_S", help="maximum bit speed [rad/s]")
-    p.add_argument("--margin", type=float, help="max_rop safety margin above the boundary [kN m or rad/s]")
+    p.add_argument(
+        "--margin", type=float, help="max_rop safety margin above the boundary [kN m or rad/s]"
+    )
     p.add_argument("--tolerance", type=float, help="boundary bisection tolerance [kN m or rad/s]")
     p.set_defaults(func=run_optimise)
 
-    c = sub.add_parser("case-study", help="the paper's three formations on its grids (Wang et al. 2023, Section 4)")
+    c = sub.add_parser(
+        "case-study", help="the paper's three formations on its grids (Wang et al. 2023, Section 4)"
+    )
     _common(c)
     c.set_defaults(func=run_case_study)
 
 
 def _common(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--strategy", default="min_change", choices=sorted(STRATEGIES), help="selection strategy")
-    p.add_argument("--allow-non-robust", action="store_true", help="also recommend bistable (non-robust) points")
+    p.add_argument(
+        "--strategy", default="min_change", choices=sorted(STRATEGIES), help="selection strategy"
+    )
+    p.add_argument(
+        "--allow-non-robust",
+        action="store_true",
+        help="also recommend bistable (non-robust) points",
+    )
     p.add_argument("--method", choices=("kernel", "reference"), default=None, help="integrator")
     p.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -73,7 +108,9 @@ def parse_range(field: str, text: str, scale: float, unit: str) -> tuple[float, 
         raise ParameterError(field, text, "finite numbers", unit)
     if nums[2] <= 0:
         raise ParameterError(f"{field}.step", nums[2], "> 0", unit)
-    return tuple(round(v * scale, 6) for v in grid(nums[0], nums[1], nums[2], field_name=field, unit=unit))
+    return tuple(
+        round(v * scale, 6) for v in grid(nums[0], nums[1], nums[2], field_name=field, unit=unit)
+    )
 
 
 def _positive(field: str, value: float | None, unit: str) -> None:
@@ -92,7 +129,9 @@ def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
     elif paper is not None:
         torques, speeds = paper.torques_nm, None
     else:
-        raise CliError(f"--torque or --speed is required for formation {args.formation!r} (no paper grid)")
+        raise CliError(
+            f"--torque or --speed is required for formation {args.formation!r} (no paper grid)"
+        )
     if args.wob is not None:
         wobs = parse_range("--wob", args.wob, 1000.0, "kN")
     elif paper is not None:
@@ -106,7 +145,9 @@ def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
         try:
             x, w = (float(b) for b in bits)
         except ValueError:
-            raise CliError(f"--current = {args.current!r} is not X,WOB (kN m or rad/s, kN)") from None
+            raise CliError(
+                f"--current = {args.current!r} is not X,WOB (kN m or rad/s, kN)"
+            ) from None
         current = (x * scale, kn_to_n(w))
     for name, v, unit in (
         ("--max-torque", args.max_torque, "kN m"),
@@ -184,13 +225,18 @@ def format_table(r: OptimisationResult) -> str:
     rows = []
     for w in s.wobs_n:
         by_value = {c.value: c for c in s.row(w)}
-        rows.append([f"{n_to_kn(w):g}"] + [_cell_text(by_value[v], by_value[v].key == chosen) for v in s.values])
+        rows.append(
+            [f"{n_to_kn(w):g}"]
+            + [_cell_text(by_value[v], by_value[v].key == chosen) for v in s.values]
+        )
     width = max(12, *(len(x) for row in rows for x in row[1:]), *(len(c) for c in cols))
     first = max(len(head), *(len(row[0]) for row in rows))
     lines = [head.ljust(first) + " " + " ".join(c.rjust(width) for c in cols)]
     lines += [row[0].ljust(first) + " " + " ".join(x.rjust(width) for x in row[1:]) for row in rows]
-    lines.append("cells: time-mean ROP [m/h] of the settled state; * smooth from rest but not robust "
-                 "(bistable); [ ] recommended")
+    lines.append(
+        "cells: time-mean ROP [m/h] of the settled state; * smooth from rest but not robust "
+        "(bistable); [ ] recommended"
+    )
     return "\n".join(lines)
 
 
@@ -208,8 +254,10 @@ def format_boundary(r: OptimisationResult) -> str:
     for p in b.points:
         wob = f"{n_to_kn(p.wob_n):g} kN"
         if p.status == "bisected":
-            lines.append(f"  {wob}: {_x(p.value, torque)} ({p.below} below, {p.above} above"
-                         f"{'' if p.monotone else '; row not monotone, last transition'})")
+            lines.append(
+                f"  {wob}: {_x(p.value, torque)} ({p.below} below, {p.above} above"
+                f"{'' if p.monotone else '; row not monotone, last transition'})"
+            )
         elif p.status == "below_grid":
             lines.append(f"  {wob}: below the grid ({p.above} from {_x(p.upper, torque)} up)")
         else:
@@ -229,19 +277,25 @@ def format_recommendation(r: OptimisationResult) -> str:
     c, cur = rec.cell, rec.current
     cur_text = "stick-slip" if cur.regime == "stick_slip" else cur.regime
     dist = rec.boundary_distance
-    bound = "distance to the boundary unknown" if dist is None else (
-        f"{'>= ' if rec.boundary_distance_is_lower_bound else ''}{_x(dist, torque)} above the "
-        f"{r.boundary.criterion} boundary at this WOB"
+    bound = (
+        "distance to the boundary unknown"
+        if dist is None
+        else (
+            f"{'>= ' if rec.boundary_distance_is_lower_bound else ''}{_x(dist, torque)} above the "
+            f"{r.boundary.criterion} boundary at this WOB"
+        )
     )
-    return "\n".join([
-        f"recommendation ({rec.strategy}): {_x(c.value, torque)}, WOB {n_to_kn(c.wob_n):g} kN -> "
-        f"ROP {c.rop_mean_m_per_h:.3f} m/h ({'robust' if c.robust else 'not robust'})",
-        f"  current {_x(cur.value, torque)}, WOB {n_to_kn(cur.wob_n):g} kN ({cur_text}): "
-        f"ROP mean {cur.rop_mean_m_per_h or 0:.3f} m/h, peak {cur.rop_peak_m_per_h or 0:.3f} m/h",
-        f"  gain {_pct(rec.rop_gain_vs_mean_pct)} vs current mean ROP, {_pct(rec.rop_gain_vs_peak_pct)} vs "
-        f"current peak ROP; {rec.distance_grid_steps:.2f} grid steps from the current point; {bound}",
-        f"  {rec.note}",
-    ])
+    return "\n".join(
+        [
+            f"recommendation ({rec.strategy}): {_x(c.value, torque)}, WOB {n_to_kn(c.wob_n):g} kN -> "
+            f"ROP {c.rop_mean_m_per_h:.3f} m/h ({'robust' if c.robust else 'not robust'})",
+            f"  current {_x(cur.value, torque)}, WOB {n_to_kn(cur.wob_n):g} kN ({cur_text}): "
+            f"ROP mean {cur.rop_mean_m_per_h or 0:.3f} m/h, peak {cur.rop_peak_m_per_h or 0:.3f} m/h",
+            f"  gain {_pct(rec.rop_gain_vs_mean_pct)} vs current mean ROP, {_pct(rec.rop_gain_vs_peak_pct)} vs "
+            f"current peak ROP; {rec.distance_grid_steps:.2f} grid steps from the current point; {bound}",
+            f"  {rec.note}",
+        ]
+    )
 
 
 def format_result(r: OptimisationResult) -> str:
@@ -280,10 +334,13 @@ def run_optimise(args: argparse.Namespace) -> int:
 
 def run_case_study(args: argparse.Namespace) -> int:
     _positive("--workers", args.workers, "")
-    requests = case_study(strategy=args.strategy, robust_only=not args.allow_non_robust, method=args.method)
+    requests = case_study(
+        strategy=args.strategy, robust_only=not args.allow_non_robust, method=args.method
+    )
     bar = progress_bar()
     results = []
     for i, rq in enumerate(requests):
+
         def report(done: int, total: int, i: int = i) -> None:
             if bar:  # each formation is a third of the bar; its own total is an estimate
                 bar(i * 1000 + round(1000 * done / max(total, 1)), 1000 * len(requests))
@@ -294,4 +351,3 @@ def run_case_study(args: argparse.Namespace) -> int:
     else:
         print("\n\n".join(format_result(r) for r in results))
     return 0
-

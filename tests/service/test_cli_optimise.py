@@ -27,14 +27,33 @@ def _strict_json(text: str) -> object:
 
 
 def test_optimise_json_is_si_and_has_the_shape(capsys: pytest.CaptureFixture[str]) -> None:
-    rc = main(["optimise", "--formation", "soft", "--torque", "3.0:4.2:0.6", "--wob", "93:79:14",
-               "--duration", "100", "--json"])
+    rc = main(
+        [
+            "optimise",
+            "--formation",
+            "soft",
+            "--torque",
+            "3.0:4.2:0.6",
+            "--wob",
+            "93:79:14",
+            "--duration",
+            "100",
+            "--json",
+        ]
+    )
     out = capsys.readouterr()
     assert rc == 0, out.err
     assert out.err == ""  # no progress bar when stderr is not a terminal
     d = _strict_json(out.out)
     assert d["formation"] == "soft"
-    assert sorted(c["torque_nm"] for c in d["cells"]) == [3000.0, 3000.0, 3600.0, 3600.0, 4200.0, 4200.0]
+    assert sorted(c["torque_nm"] for c in d["cells"]) == [
+        3000.0,
+        3000.0,
+        3600.0,
+        3600.0,
+        4200.0,
+        4200.0,
+    ]
     assert {c["wob_n"] for c in d["cells"]} == {93000.0, 79000.0}
     for c in d["cells"]:
         assert c["regime"] in ("stuck", "stick_slip", "smooth")
@@ -48,8 +67,25 @@ def test_optimise_json_is_si_and_has_the_shape(capsys: pytest.CaptureFixture[str
 
 
 def test_optimise_table_like_the_papers(capsys: pytest.CaptureFixture[str]) -> None:
-    rc = main(["optimise", "--formation", "soft", "--torque", "3.0:4.2:0.6", "--wob", "93:79:14",
-               "--duration", "100", "--strategy", "max_rop", "--max-torque", "4", "--margin", "0.1"])
+    rc = main(
+        [
+            "optimise",
+            "--formation",
+            "soft",
+            "--torque",
+            "3.0:4.2:0.6",
+            "--wob",
+            "93:79:14",
+            "--duration",
+            "100",
+            "--strategy",
+            "max_rop",
+            "--max-torque",
+            "4",
+            "--margin",
+            "0.1",
+        ]
+    )
     out = capsys.readouterr().out
     assert rc == 0
     lines = out.splitlines()
@@ -73,19 +109,41 @@ def test_optimise_table_like_the_papers(capsys: pytest.CaptureFixture[str]) -> N
         (["--current", "3"], "--current"),
     ],
 )
-def test_bad_input_exits_2_naming_the_field(capsys: pytest.CaptureFixture[str], args, needle) -> None:
+def test_bad_input_exits_2_naming_the_field(
+    capsys: pytest.CaptureFixture[str], args, needle
+) -> None:
     rc = main(["optimise", "--formation", "soft", "--duration", "10", *args])
     err = capsys.readouterr().err
     assert rc == 2
     assert needle in err
 
 
-def test_unknown_formation_exits_2_and_max_rop_says_why_it_has_no_answer(capsys: pytest.CaptureFixture[str]) -> None:
+def test_unknown_formation_exits_2_and_max_rop_says_why_it_has_no_answer(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
     assert main(["optimise", "--formation", "granite"]) == 2
     assert "formation" in capsys.readouterr().err
-    assert main(["optimise", "--formation", "soft", "--torque", "3:3.6:0.6", "--wob", "93", "--duration", "30",
-                 "--strategy", "max_rop"]) == 0
-    assert "no recommendation: no eligible cell keeps a margin of 600 N m" in capsys.readouterr().out
+    assert (
+        main(
+            [
+                "optimise",
+                "--formation",
+                "soft",
+                "--torque",
+                "3:3.6:0.6",
+                "--wob",
+                "93",
+                "--duration",
+                "30",
+                "--strategy",
+                "max_rop",
+            ]
+        )
+        == 0
+    )
+    assert (
+        "no recommendation: no eligible cell keeps a margin of 600 N m" in capsys.readouterr().out
+    )
 
 
 def test_case_study_json_through_the_console_script() -> None:

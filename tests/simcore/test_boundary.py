@@ -22,14 +22,21 @@ def _last_transition(cells):
 
 @pytest.mark.parametrize("wob", [93e3, 86e3])
 def test_bisected_boundary_lies_between_neighbouring_cells_of_a_dense_sweep(wob) -> None:
-    coarse = sweep(STRING, SOFT, torques_nm=[3000.0, 3300.0, 3600.0, 3900.0], wobs_n=[wob], duration_s=DURATION)
+    coarse = sweep(
+        STRING, SOFT, torques_nm=[3000.0, 3300.0, 3600.0, 3900.0], wobs_n=[wob], duration_s=DURATION
+    )
     tol = 5.0
     b = locate_boundary(coarse, tolerance=tol)
     p = b.at(wob)
     assert p.status == "bisected" and p.width <= tol and p.evaluations >= 5
     assert p.below == "stick_slip" and p.above == "smooth"
-    dense = sweep(STRING, SOFT, torques_nm=[p.lower + k * 20.0 - 200.0 for k in range(21)], wobs_n=[wob],
-                  duration_s=DURATION)
+    dense = sweep(
+        STRING,
+        SOFT,
+        torques_nm=[p.lower + k * 20.0 - 200.0 for k in range(21)],
+        wobs_n=[wob],
+        duration_s=DURATION,
+    )
     lo, hi = _last_transition(dense.row(wob))
     assert lo < p.upper <= hi
     assert lo <= p.lower < hi

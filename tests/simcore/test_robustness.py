@@ -5,8 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from simcore import ConstantTorqueDrive, OutputOptions, SimulationCase, simulate
-from simcore import presets
+from simcore import ConstantTorqueDrive, OutputOptions, SimulationCase, presets, simulate
 from simcore.robustness import assess, check_sweep, perturbed_cases, rotation_threshold_nm
 from simcore.sweep import sweep
 
@@ -17,13 +16,20 @@ T_S = SOFT.mu_s * STRING.bit.radius_m * WOB  # 4015.7 N m
 
 
 def _case(torque: float, duration: float = 100.0) -> SimulationCase:
-    return SimulationCase(string=STRING, formation=SOFT, drive=ConstantTorqueDrive(torque), wob_n=WOB,
-                          duration_s=duration)
+    return SimulationCase(
+        string=STRING,
+        formation=SOFT,
+        drive=ConstantTorqueDrive(torque),
+        wob_n=WOB,
+        duration_s=duration,
+    )
 
 
 def test_rotation_threshold_is_the_minimum_of_the_steady_torque_balance() -> None:
     w = np.linspace(1e-4, 20.0, 200_001)
-    f = (STRING.drive_damping_nms_per_rad + STRING.bit.damping_nms_per_rad) * w + STRING.bit.radius_m * WOB * (
+    f = (
+        STRING.drive_damping_nms_per_rad + STRING.bit.damping_nms_per_rad
+    ) * w + STRING.bit.radius_m * WOB * (
         SOFT.mu_c + (SOFT.mu_s - SOFT.mu_c) * np.exp(-SOFT.stribeck_gamma_s_per_rad * w)
     )
     assert rotation_threshold_nm(STRING, SOFT, WOB) == pytest.approx(float(f.min()), rel=1e-6)

@@ -15,21 +15,50 @@ T = (3000.0, 3300.0, 3600.0, 3900.0)
 W = (93e3, 86e3, 79e3)
 
 
-def cell(t: float, w: float, regime: str = "smooth", rop: float = 1.0, peak: float | None = None,
-         robust: bool | None = True, bit_max: float = 5.0) -> SweepCell:
+def cell(
+    t: float,
+    w: float,
+    regime: str = "smooth",
+    rop: float = 1.0,
+    peak: float | None = None,
+    robust: bool | None = True,
+    bit_max: float = 5.0,
+) -> SweepCell:
     return SweepCell(
-        control="torque", value=t, wob_n=w, regime=regime, status="success", message="", initial_state="rest",
-        first_slip_s=0.0, stick_slip_ended_s=None, rop_mean_m_per_h=rop,
-        rop_peak_m_per_h=peak if peak is not None else rop, ssi=0.0, stick_fraction=0.0, period_s=None,
-        bit_speed_mean_rad_s=bit_max, bit_speed_max_rad_s=bit_max, n_events=0,
+        control="torque",
+        value=t,
+        wob_n=w,
+        regime=regime,
+        status="success",
+        message="",
+        initial_state="rest",
+        first_slip_s=0.0,
+        stick_slip_ended_s=None,
+        rop_mean_m_per_h=rop,
+        rop_peak_m_per_h=peak if peak is not None else rop,
+        ssi=0.0,
+        stick_fraction=0.0,
+        period_s=None,
+        bit_speed_mean_rad_s=bit_max,
+        bit_speed_max_rad_s=bit_max,
+        n_events=0,
         robust=robust if regime == "smooth" else False,
     )
 
 
 def grid(spec: dict[tuple[float, float], SweepCell]) -> SweepResult:
     cells = [spec.get((t, w)) or cell(t, w, "stick_slip", rop=0.3, peak=0.9) for w in W for t in T]
-    return SweepResult(control="torque", values=T, wobs_n=W, cells=tuple(cells), formation=presets.soft(),
-                       string=presets.wang2023_case_study(), duration_s=300.0, initial_state="rest", drive={})
+    return SweepResult(
+        control="torque",
+        values=T,
+        wobs_n=W,
+        cells=tuple(cells),
+        formation=presets.soft(),
+        string=presets.wang2023_case_study(),
+        duration_s=300.0,
+        initial_state="rest",
+        drive={},
+    )
 
 
 def ctx(g: SweepResult, **kw) -> SelectionContext:
@@ -39,7 +68,9 @@ def ctx(g: SweepResult, **kw) -> SelectionContext:
 
 def test_min_change_picks_the_nearest_free_cell_in_grid_steps() -> None:
     # free cells: (3900, 93) is 3 steps away; (3300, 79) is hypot(1, 2) = 2.24 steps away
-    g = grid({(3900.0, 93e3): cell(3900.0, 93e3, rop=1.3), (3300.0, 79e3): cell(3300.0, 79e3, rop=1.0)})
+    g = grid(
+        {(3900.0, 93e3): cell(3900.0, 93e3, rop=1.3), (3300.0, 79e3): cell(3300.0, 79e3, rop=1.0)}
+    )
     sel = select("min_change", ctx(g))
     rec = sel.recommendation
     assert rec is not None and rec.cell.key == (3300.0, 79e3)
@@ -54,11 +85,13 @@ def test_min_change_picks_the_nearest_free_cell_in_grid_steps() -> None:
 
 
 def test_stuck_stick_slip_and_non_robust_cells_are_not_chosen() -> None:
-    g = grid({
-        (3300.0, 93e3): cell(3300.0, 93e3, "stuck", rop=0.0),
-        (3600.0, 93e3): cell(3600.0, 93e3, rop=1.2, robust=False),
-        (3900.0, 93e3): cell(3900.0, 93e3, rop=1.3),
-    })
+    g = grid(
+        {
+            (3300.0, 93e3): cell(3300.0, 93e3, "stuck", rop=0.0),
+            (3600.0, 93e3): cell(3600.0, 93e3, rop=1.2, robust=False),
+            (3900.0, 93e3): cell(3900.0, 93e3, rop=1.3),
+        }
+    )
     rec = select("min_change", ctx(g)).recommendation
     assert rec is not None and rec.cell.key == (3900.0, 93e3) and rec.robust
     assert "robust points only" in rec.note
@@ -68,11 +101,15 @@ def test_stuck_stick_slip_and_non_robust_cells_are_not_chosen() -> None:
 
 
 def test_ties_in_distance_go_to_the_higher_rop() -> None:
-    g = grid({(3300.0, 86e3): cell(3300.0, 86e3, rop=0.8), (3000.0, 86e3): cell(3000.0, 86e3, rop=0.7)})
+    g = grid(
+        {(3300.0, 86e3): cell(3300.0, 86e3, rop=0.8), (3000.0, 86e3): cell(3000.0, 86e3, rop=0.7)}
+    )
     # (3000, 86) is 1 step away, (3300, 86) sqrt(2): the nearer wins although its ROP is lower
     assert select("min_change", ctx(g)).recommendation.cell.key == (3000.0, 86e3)
     # (3300, 93) and (3000, 86) are both 1 step away: the tie goes to the higher ROP
-    g2 = grid({(3300.0, 93e3): cell(3300.0, 93e3, rop=0.8), (3000.0, 86e3): cell(3000.0, 86e3, rop=0.9)})
+    g2 = grid(
+        {(3300.0, 93e3): cell(3300.0, 93e3, rop=0.8), (3000.0, 86e3): cell(3000.0, 86e3, rop=0.9)}
+    )
     assert select("min_change", ctx(g2)).recommendation.cell.key == (3000.0, 86e3)
 
 
@@ -110,7 +147,9 @@ def test_max_rop_respects_margin_and_limits_and_reports_the_distance() -> None:
     rec = select("max_rop", ctx(g, boundary=b, safety_margin=400.0)).recommendation
     assert rec is not None and rec.cell.key == (3900.0, 86e3) and rec.boundary_distance >= 400.0
     # a torque limit of 3.7 kN m
-    rec = select("max_rop", ctx(g, boundary=b, safety_margin=0.0, limits=Limits(max_torque_nm=3700.0))).recommendation
+    rec = select(
+        "max_rop", ctx(g, boundary=b, safety_margin=0.0, limits=Limits(max_torque_nm=3700.0))
+    ).recommendation
     assert rec is not None and rec.cell.key == (3600.0, 93e3)
     # a WOB range and a bit-speed limit (bit_max = T / 700: 3600 -> 5.14 rad/s)
     lim = Limits(max_wob_n=90e3, max_bit_speed_rad_s=5.0)
@@ -126,7 +165,10 @@ def test_registry() -> None:
         select("nope", ctx(grid({})))
     register_strategy("first_free", lambda c: STRATEGIES["min_change"](c))
     try:
-        assert select("first_free", ctx(grid({(3900.0, 93e3): cell(3900.0, 93e3)}))).recommendation is not None
+        assert (
+            select("first_free", ctx(grid({(3900.0, 93e3): cell(3900.0, 93e3)}))).recommendation
+            is not None
+        )
     finally:
         del STRATEGIES["first_free"]
 

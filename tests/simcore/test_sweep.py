@@ -4,8 +4,14 @@ from __future__ import annotations
 
 import pytest
 
-from simcore import ConstantTorqueDrive, OutputOptions, ParameterError, SimulationCase, simulate
-from simcore import presets
+from simcore import (
+    ConstantTorqueDrive,
+    OutputOptions,
+    ParameterError,
+    SimulationCase,
+    presets,
+    simulate,
+)
 from simcore.optimise import case_study
 from simcore.sweep import sweep
 
@@ -15,7 +21,15 @@ def case_study_sweeps():
     """The paper's three grids (model.md section 7), 300 s per cell, from rest."""
     out = []
     for rq in case_study():
-        out.append(sweep(rq.string, rq.formation, torques_nm=rq.torques_nm, wobs_n=rq.wobs_n, duration_s=300.0))
+        out.append(
+            sweep(
+                rq.string,
+                rq.formation,
+                torques_nm=rq.torques_nm,
+                wobs_n=rq.wobs_n,
+                duration_s=300.0,
+            )
+        )
     return out
 
 
@@ -48,7 +62,11 @@ def test_rop_rises_with_torque_among_free_cells(case_study_sweeps) -> None:
     for s in case_study_sweeps:
         for w in s.wobs_n:
             rops = [c.rop_mean_m_per_h for c in s.row(w) if _free(c)]
-            assert all(b > a for a, b in zip(rops, rops[1:], strict=False)), (s.formation.name, w, rops)
+            assert all(b > a for a, b in zip(rops, rops[1:], strict=False)), (
+                s.formation.name,
+                w,
+                rops,
+            )
             # smooth rotation: the peak is the mean, and the bit turns faster with more torque
             for c in s.row(w):
                 if _free(c):
@@ -66,13 +84,33 @@ def test_rop_falls_with_formation_hardness(case_study_sweeps) -> None:
 def test_cells_match_single_runs_and_progress_counts() -> None:
     string, formation = presets.wang2023_case_study(), presets.soft()
     calls = []
-    s = sweep(string, formation, torques_nm=[3000.0, 4200.0], wobs_n=[93e3, 58e3], duration_s=60.0,
-              progress=lambda d, t: calls.append((d, t)), workers=1)
-    assert [c.key for c in s.cells] == [(3000.0, 93e3), (4200.0, 93e3), (3000.0, 58e3), (4200.0, 58e3)]
+    s = sweep(
+        string,
+        formation,
+        torques_nm=[3000.0, 4200.0],
+        wobs_n=[93e3, 58e3],
+        duration_s=60.0,
+        progress=lambda d, t: calls.append((d, t)),
+        workers=1,
+    )
+    assert [c.key for c in s.cells] == [
+        (3000.0, 93e3),
+        (4200.0, 93e3),
+        (3000.0, 58e3),
+        (4200.0, 58e3),
+    ]
     assert calls[-1] == (4, 4) and [d for d, _ in calls] == sorted(d for d, _ in calls)
     for c in s.cells:
-        one = simulate(SimulationCase(string=string, formation=formation, drive=ConstantTorqueDrive(c.value),
-                                      wob_n=c.wob_n, duration_s=60.0), output=OutputOptions(sample_hz=0.0))
+        one = simulate(
+            SimulationCase(
+                string=string,
+                formation=formation,
+                drive=ConstantTorqueDrive(c.value),
+                wob_n=c.wob_n,
+                duration_s=60.0,
+            ),
+            output=OutputOptions(sample_hz=0.0),
+        )
         assert c.regime == one.summary.regime
         assert c.rop_mean_m_per_h == pytest.approx(one.summary.rop_mean_m_per_h, rel=1e-9)
         assert c.initial_state == "rest"
@@ -80,8 +118,14 @@ def test_cells_match_single_runs_and_progress_counts() -> None:
 
 
 def test_sample_hz_keeps_each_cells_full_result() -> None:
-    s = sweep(presets.wang2023_case_study(), presets.soft(), torques_nm=[3000.0, 4200.0], wobs_n=[93e3],
-              duration_s=20.0, sample_hz=10.0)
+    s = sweep(
+        presets.wang2023_case_study(),
+        presets.soft(),
+        torques_nm=[3000.0, 4200.0],
+        wobs_n=[93e3],
+        duration_s=20.0,
+        sample_hz=10.0,
+    )
     assert len(s.results) == 2
     for c, r in zip(s.cells, s.results, strict=True):
         assert r.series is not None and len(r.series) == 201
@@ -89,8 +133,13 @@ def test_sample_hz_keeps_each_cells_full_result() -> None:
 
 
 def test_speed_sweep_and_json_keys() -> None:
-    s = sweep(presets.wang2023_case_study(), presets.soft(), speeds_rad_s=[2.0, 6.0], wobs_n=[80e3],
-              duration_s=300.0)
+    s = sweep(
+        presets.wang2023_case_study(),
+        presets.soft(),
+        speeds_rad_s=[2.0, 6.0],
+        wobs_n=[80e3],
+        duration_s=300.0,
+    )
     assert s.control == "speed"
     d = s.cells[0].to_dict()
     assert d["speed_rad_s"] == 2.0 and "torque_nm" not in d
@@ -108,7 +157,10 @@ def test_speed_sweep_and_json_keys() -> None:
         ({"torques_nm": [-1.0], "wobs_n": [9e4]}, "torques_nm[0]"),
         ({"torques_nm": [3000.0], "wobs_n": [9e4, -5.0]}, "wobs_n[1]"),
         ({"torques_nm": [3000.0, 3000.0], "wobs_n": [9e4]}, "torques_nm"),
-        ({"torques_nm": [3000.0], "speeds_rad_s": [1.0], "wobs_n": [9e4]}, "torques_nm/speeds_rad_s"),
+        (
+            {"torques_nm": [3000.0], "speeds_rad_s": [1.0], "wobs_n": [9e4]},
+            "torques_nm/speeds_rad_s",
+        ),
     ],
 )
 def test_bad_grids_raise_naming_the_field(kwargs, field) -> None:
