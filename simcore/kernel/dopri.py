@@ -220,10 +220,10 @@ def dopri_step(fp, mode, s, y, h, K, ynew, ytmp, rtol, atol, ns):
 
 @njit(cache=True, nogil=True)
 def dense_coefficients(K, Q, ns):
-    """``Q = K^T P``: the quartic interpolant of the last accepted step."""
-    for i in range(ns):
-        for j in range(4):
-            Q[i, j] = (
+    """``Q = (K^T P)^T``, shape ``(4, ns)``: the quartic interpolant of the last step."""
+    for j in range(4):
+        for i in range(ns):
+            Q[j, i] = (
                 K[0, i] * P[0, j]
                 + K[2, i] * P[2, j]
                 + K[3, i] * P[3, j]
@@ -237,7 +237,13 @@ def dense_coefficients(K, Q, ns):
 def dense_at(Q, y_old, t_old, h, t, c):
     """Component ``c`` of the interpolant at time ``t``."""
     x = (t - t_old) / h
-    return y_old[c] + h * (x * (Q[c, 0] + x * (Q[c, 1] + x * (Q[c, 2] + x * Q[c, 3]))))
+    return y_old[c] + h * (x * (Q[0, c] + x * (Q[1, c] + x * (Q[2, c] + x * Q[3, c]))))
+
+
+@njit(cache=True, nogil=True)
+def dense_x(Q, y_old, h, x, c):
+    """Component ``c`` of the interpolant at the step fraction ``x = (t - t_old) / h``."""
+    return y_old[c] + h * (x * (Q[0, c] + x * (Q[1, c] + x * (Q[2, c] + x * Q[3, c]))))
 
 
 @njit(cache=True, nogil=True)

@@ -42,6 +42,7 @@ from .dopri import (
     STICK,
     bit_torque,
     dense_at,
+    dense_x,
     dense_bit_torque,
     dense_coefficients,
     dopri_step,
@@ -115,6 +116,25 @@ def _rop(fp, w):
 
 
 @njit(cache=True, nogil=True)
+def _gauss(fp, Q, y_old, t_old, h, inv_h, lo, hi, ib, wmax, wmin, rop):
+    """Fold ``[lo, hi]`` (inside one step) into a row: speed extremes, ROP by 4-point GL."""
+    half = 0.5 * (hi - lo)
+    mid = 0.5 * (hi + lo)
+    for q in range(4):
+        w = dense_x(Q, y_old, h, (mid + half * GL_X[q] - t_old) * inv_h, ib)
+        wmax = max(wmax, w)
+        wmin = min(wmin, w)
+        rop += half * GL_W[q] * _rop(fp, w)
+    w = dense_x(Q, y_old, h, (lo - t_old) * inv_h, ib)
+    wmax = max(wmax, w)
+    wmin = min(wmin, w)
+    w = dense_x(Q, y_old, h, (hi - t_old) * inv_h, ib)
+    wmax = max(wmax, w)
+    wmin = min(wmin, w)
+    return wmax, wmin, rop
+
+
+@njit(cache=True, nogil=True)
 def _grow_rows(rows, n_rows):
     if n_rows < rows.shape[0]:
         return rows
@@ -144,7 +164,7 @@ def run_hybrid(
     atol,
     max_step,
     max_steps,
-    sample_hz,
+    sample_t,
     sample_y,
     sample_mode,
     sample_dir,
@@ -152,8 +172,9 @@ def run_hybrid(
     """Integrate one run. Returns ``(event_t, event_kind, rows, final_y, stats, floats)``.
 
     ``event_t``/``event_kind``/``rows`` are buffers, valid up to ``stats[S_EVENTS]`` and
-    ``stats[S_ROWS]``; ``floats = [final_direction, t_stop]``. Samples are written into
-    ``sample_y``/``sample_mode``/``sample_dir`` (``stats[S_SAMPLES]`` of them).
+    ``stats[S_ROWS]``; ``floats = [final_direction, t_stop]``. The states at the times
+    ``sample_t`` (ascending) are written into ``sample_y``/``sample_mode``/``sample_dir``
+    (``stats[S_SAMPLES]`` of them).
     """
     n = int(fp[F_N])
     ns = 2 * n + int(fp[F_N_DRIVE_STATES])
@@ -164,7 +185,7 @@ def run_hybrid(
     n_samples = sample_y.shape[0]
 
     K = np.empty((7, ns))
-    Q = np.empty((ns, 4))
+    Q = np.empty((4, ns))
     y = y0.copy()
     ynew = np.empty(ns)
     ytmp = np.empty(ns)
@@ -259,6 +280,7 @@ def run_hybrid(
                 t_stop = t
                 break
             dense_coefficients(K, Q, ns)
+            inv_h = 1.0 / h
             if mode == STICK:
                 g_new = abs(bit_torque(fp, ynew)) - ts_lim
                 crossed = g_old <= 0.0 and g_new >= 0.0
@@ -281,11 +303,16 @@ def run_hybrid(
                 last = t_new >= t_end
             # samples in [t, t1) (and t1 itself at the end of the run)
             while nxt < n_samples:
-                ts = nxt / sample_hz
+                ts = sample_t[nxt]
                 if not (ts < t1 or (last and ts <= t1)):
                     break
+                x = (ts - t) * inv_h
+                x2 = x * x
+                x3 = x2 * x
+                x4 = x3 * x
+                row = sample_y[nxt]
                 for c in range(ns):
-                    sample_y[nxt, c] = dense_at(Q, y, t, h, ts, c)
+                    row[c] = y[c] + h * (Q[0, c] * x + Q[1, c] * x2 + Q[2, c] * x3 + Q[3, c] * x4)
                 if mode == STICK:
                     sample_y[nxt, ib] = 0.0
                 sample_mode[nxt] = mode
@@ -297,18 +324,10 @@ def run_hybrid(
                 split_pending = False
                 if mode == SLIP:
                     if t_split > lo:
-                        half = 0.5 * (t_split - lo)
-                        mid = 0.5 * (t_split + lo)
-                        for q in range(4):
-                            w = dense_at(Q, y, t, h, mid + half * GL_X[q], ib)
-                            row_wmax = max(row_wmax, w)
-                            row_wmin = min(row_wmin, w)
-                            row_rop += half * GL_W[q] * _rop(fp, w)
-                        for tq in (lo, t_split):
-                            w = dense_at(Q, y, t, h, tq, ib)
-                            row_wmax = max(row_wmax, w)
-                            row_wmin = min(row_wmin, w)
-                    phi_split = dense_at(Q, y, t, h, t_split, ia)
+                        row_wmax, row_wmin, row_rop = _gauss(
+                            fp, Q, y, t, h, inv_h, lo, t_split, ib, row_wmax, row_wmin, row_rop
+                        )
+                    phi_split = dense_x(Q, y, h, (t_split - t) * inv_h, ia)
                     rows = _grow_rows(rows, n_rows)
                     rows[n_rows, 0] = row_a
                     rows[n_rows, 1] = t_split
@@ -332,18 +351,10 @@ def run_hybrid(
                     n_rows += 1
                 row_a = t_split
             if mode == SLIP and t1 > lo:
-                half = 0.5 * (t1 - lo)
-                mid = 0.5 * (t1 + lo)
-                for q in range(4):
-                    w = dense_at(Q, y, t, h, mid + half * GL_X[q], ib)
-                    row_wmax = max(row_wmax, w)
-                    row_wmin = min(row_wmin, w)
-                    row_rop += half * GL_W[q] * _rop(fp, w)
-                for tq in (lo, t1):
-                    w = dense_at(Q, y, t, h, tq, ib)
-                    row_wmax = max(row_wmax, w)
-                    row_wmin = min(row_wmin, w)
-                phi_end = dense_at(Q, y, t, h, t1, ia)
+                row_wmax, row_wmin, row_rop = _gauss(
+                    fp, Q, y, t, h, inv_h, lo, t1, ib, row_wmax, row_wmin, row_rop
+                )
+                phi_end = dense_x(Q, y, h, (t1 - t) * inv_h, ia)
             if crossed:
                 for c in range(ns):
                     ye[c] = dense_at(Q, y, t, h, te, c)
@@ -429,6 +440,7 @@ def run_cells(fp_all, fp_off, y0_all, y0_off, t_end, t_split, rtol, atol, max_st
     its statistics ``stats[c]`` and ``floats[c]``.
     """
     nc = t_end.shape[0]
+    no_t = np.empty(0)
     no_y = np.empty((0, 1))
     no_mode = np.empty(0, dtype=np.int8)
     no_dir = np.empty(0)
@@ -450,7 +462,7 @@ def run_cells(fp_all, fp_off, y0_all, y0_off, t_end, t_split, rtol, atol, max_st
             atol,
             max_step,
             max_steps,
-            1.0,
+            no_t,
             no_y,
             no_mode,
             no_dir,

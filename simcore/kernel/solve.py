@@ -129,7 +129,6 @@ def solve_kernel(case: SimulationCase, solver: SolverOptions, output: OutputOpti
     sy = np.empty((count, ns))
     sm = np.empty(count, dtype=np.int8)
     sd = np.empty(count)
-    hz = float(output.sample_hz) if count else 1.0
     ev_t, ev_k, rows, y, stats, floats = run_hybrid(
         fp,
         y0,
@@ -139,7 +138,7 @@ def solve_kernel(case: SimulationCase, solver: SolverOptions, output: OutputOpti
         float(solver.atol),
         float(solver.max_step_s),
         int(solver.max_steps),
-        hz,
+        ts,
         sy,
         sm,
         sd,
