@@ -68,7 +68,9 @@ def case_study_cells() -> list[SimulationCase]:
         for i in range(6):
             for j in range(6):
                 out.append(
-                    SimulationCase(string, f, ConstantTorqueDrive(t0 + 300.0 * i), w0 - dw * j, 300.0)
+                    SimulationCase(
+                        string, f, ConstantTorqueDrive(t0 + 300.0 * i), w0 - dw * j, 300.0
+                    )
                 )
     return out
 
@@ -131,7 +133,9 @@ def bench_batch() -> None:
     run_batch(subset, method="reference", workers=1)
     ref_per_cell = (time.process_time() - c0) / len(subset)
     ref_ms = ref_per_cell * len(cells) * 1e3 / hundreds
-    regimes = {r: sum(o.summary.regime == r for o in out) for r in ("stuck", "stick_slip", "smooth")}
+    regimes = {
+        r: sum(o.summary.regime == r for o in out) for r in ("stuck", "stick_slip", "smooth")
+    }
     line(f"case_study_batch_{len(cells)}x300s", wall * 1e3 / hundreds, ref_ms)
     print(
         f"# batch: {len(cells)} cells (soft, medium_hard, hard x 36) x 300 s on "
@@ -154,12 +158,16 @@ def geometry_case(n_pipe: int, n_collar: int, duration_s: float) -> SimulationCa
         drive_damping_nms_per_rad=425.0,
         damping_per_stiffness_s=0.01,
     )
-    return SimulationCase(string, wang2023_base(), ConstantTorqueDrive(9400.0), 97_347.0, duration_s)
+    return SimulationCase(
+        string, wang2023_base(), ConstantTorqueDrive(9400.0), 97_347.0, duration_s
+    )
 
 
 def bench_scaling() -> None:
     for d in (100.0, 1000.0):
-        case = SimulationCase(wang2023(), wang2023_base(), ConstantTorqueDrive(10_000.0), 97_347.0, d)
+        case = SimulationCase(
+            wang2023(), wang2023_base(), ConstantTorqueDrive(10_000.0), 97_347.0, d
+        )
         raw = integrator("kernel", case)()
         t = cpu_of(integrator("kernel", case), 11)
         print(
@@ -236,7 +244,11 @@ def bench_cold_start() -> None:
         times = []
         for _ in range(3):
             res = subprocess.run(
-                [sys.executable, "-c", COLD_SNIPPET], capture_output=True, text=True, env=env, check=True
+                [sys.executable, "-c", COLD_SNIPPET],
+                capture_output=True,
+                text=True,
+                env=env,
+                check=True,
             )
             times.append(float(res.stdout.strip().splitlines()[-1]))
     print(f"cold_start_s={statistics.median(times[1:]):.2f} uncached_s={times[0]:.2f}", flush=True)
