@@ -178,3 +178,54 @@ def test_limits_are_checked_at_construction() -> None:
         Limits(min_wob_n=90e3, max_wob_n=80e3)
     with pytest.raises(ParameterError, match="limits.max_torque_nm"):
         Limits(max_torque_nm=-1.0)
+
+
+# -- through optimise() ------------------------------------------------------------------
+
+
+def test_case_study_requests_have_the_papers_grids() -> None:
+    from simcore.optimise import case_study, grid
+
+    soft, medium, hard = case_study()
+    assert soft.torques_nm == (3000.0, 3300.0, 3600.0, 3900.0, 4200.0, 4500.0)
+    assert soft.wobs_n == (93e3, 86e3, 79e3, 72e3, 65e3, 58e3)
+    assert medium.torques_nm[0] == 5000.0 and medium.torques_nm[-1] == 6500.0
+    assert hard.torques_nm[0] == 6000.0 and hard.torques_nm[-1] == 7500.0
+    assert medium.wobs_n == hard.wobs_n == (93e3, 89e3, 85e3, 81e3, 77e3, 73e3)
+    assert soft.current_point == (3000.0, 93e3) and soft.robust_only
+    assert soft.string.name == "wang2023_case_study"
+    assert grid(1.0, 2.0, 0.3) == (1.0, 1.3, 1.6, 1.9)
+
+
+def test_optimise_keeps_full_results_and_provenance_and_simulates_an_off_grid_current_point() -> (
+    None
+):
+    import json
+
+    from simcore import MODEL_VERSION
+    from simcore.optimise import OptimisationRequest, optimise
+
+    rq = OptimisationRequest(
+        formation=presets.soft(),
+        string=presets.wang2023_case_study(),
+        torques_nm=(3600.0, 4200.0),
+        wobs_n=(93e3,),
+        duration_s=60.0,
+        current=(3100.0, 93e3),
+    )
+    r = optimise(rq, sample_hz=5.0, workers=1)
+    assert len(r.cell_results) == 2 and all(x.series is not None for x in r.cell_results)
+    assert r.current.value == 3100.0 and r.current.regime == "stick_slip"
+    assert r.recommendation is not None and r.recommendation.cell.key == (4200.0, 93e3)
+    assert r.provenance["model_version"] == MODEL_VERSION
+    assert r.provenance["grid"]["torques_nm"] == [3600.0, 4200.0]
+    assert r.provenance["initial_state"] == "rest"
+    json.dumps(r.to_dict(), allow_nan=False)
+    with pytest.raises(ParameterError, match="strategy"):
+        OptimisationRequest(
+            formation=presets.soft(),
+            string=presets.wang2023_case_study(),
+            torques_nm=(3600.0,),
+            wobs_n=(93e3,),
+            strategy="greedy",
+        )
