@@ -69,6 +69,15 @@ def speed_case() -> SimulationCase:
     )
 
 
+def reversal_case() -> SimulationCase:
+    """The bit kicked backwards against a wound string: it reverses once, then stick-slips."""
+    string = wang2023()
+    init = InitialState.steady_rotation(string, 2.0, 13_000.0, bit_speed_rad_s=-1.0)
+    return SimulationCase(
+        string, wang2023_base(), ConstantTorqueDrive(10_000.0), 97_347.0, 30.0, initial=init
+    )
+
+
 CASES = {
     "wang2023_T9400": lambda: wang(9400.0),
     "wang2023_T10000": lambda: wang(10_000.0),
@@ -77,6 +86,7 @@ CASES = {
     "soft_T3900_W86k": lambda: soft_case(3900.0, 86_000.0),
     "speed_pi_3rad_s": speed_case,
     "chain12_T9400": chain12,
+    "reversal": reversal_case,
 }
 
 
@@ -143,6 +153,11 @@ def test_segments_agree(pair: tuple[SimulationResult, SimulationResult]) -> None
         np.testing.assert_allclose(k.segments[name], r.segments[name], atol=EVENT_TOL_S)
     for name in ("bit_angle_change_rad", "bit_speed_max_rad_s", "rop_integral_m"):
         np.testing.assert_allclose(k.segments[name], r.segments[name], rtol=1e-6, atol=1e-9)
+
+
+def test_reversal_is_counted() -> None:
+    k = simulate(reversal_case(), output=OutputOptions(sample_hz=0.0))
+    assert k.solver.reversals == 1
 
 
 def test_default_tolerance_agrees_with_reference() -> None:
