@@ -12,6 +12,7 @@ import io
 import os
 import re
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
 from typing import IO
 
@@ -108,12 +109,26 @@ def save_run_archive(
     Raises:
         ValueError: as :func:`write_run_archive`. OSError: the file system failed.
     """
-    final = Path(directory) / archive_filename(run_id)
+
+    def write(f: IO[bytes]) -> None:
+        write_run_archive(result, run_id=run_id, epoch_ns=epoch_ns, stream=f, options=options)
+
+    return _atomic_write(Path(directory) / archive_filename(run_id), write)
+
+
+def save_archive_bytes(
+    data: bytes, directory: str | os.PathLike[str], *, run_id: str | int
+) -> Path:
+    """Store an archive built elsewhere (e.g. by a worker) as :func:`save_run_archive` does."""
+    return _atomic_write(Path(directory) / archive_filename(run_id), lambda f: f.write(data))
+
+
+def _atomic_write(final: Path, write: Callable[[IO[bytes]], object]) -> Path:
     fd, tmp_name = tempfile.mkstemp(dir=final.parent, prefix=f".{final.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "wb") as f:
             os.fchmod(f.fileno(), 0o644)  # mkstemp makes it 0600; the archive is not secret
-            write_run_archive(result, run_id=run_id, epoch_ns=epoch_ns, stream=f, options=options)
+            write(f)
             f.flush()
             os.fsync(f.fileno())
         os.replace(tmp_name, final)

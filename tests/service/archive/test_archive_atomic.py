@@ -9,7 +9,12 @@ from pathlib import Path
 import pytest
 
 import service.archive.container as container
-from service.archive import archive_filename, save_run_archive, write_run_archive
+from service.archive import (
+    archive_filename,
+    save_archive_bytes,
+    save_run_archive,
+    write_run_archive,
+)
 from simcore import SimulationResult
 
 from .conftest import EPOCH_NS, read_archive
@@ -105,3 +110,16 @@ def test_run_ids_that_could_escape_the_directory_are_refused(
 def test_archive_filename() -> None:
     assert archive_filename(42) == "run-42.mcap"
     assert archive_filename("3f2a-b_c") == "run-3f2a-b_c.mcap"
+
+
+def test_save_archive_bytes_is_atomic_too(tmp_path: Path, stick_slip_run: SimulationResult) -> None:
+    data = write_run_archive(stick_slip_run, run_id="9", epoch_ns=EPOCH_NS)
+    assert data is not None
+    path = save_archive_bytes(data, tmp_path, run_id="9")
+    assert path.read_bytes() == data and os.listdir(tmp_path) == ["run-9.mcap"]
+
+    with pytest.raises(TypeError):
+        save_archive_bytes(object(), tmp_path, run_id="10")  # type: ignore[arg-type]
+    assert os.listdir(tmp_path) == ["run-9.mcap"]
+    with pytest.raises(ValueError, match="run_id"):
+        save_archive_bytes(data, tmp_path, run_id="../9")
