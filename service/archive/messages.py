@@ -189,7 +189,7 @@ def scene_message(result: SimulationResult, stamp_ns: int) -> bytes:
     spacing = min(gaps) if gaps else 1.0
     height, radius = 0.7 * spacing, 0.25 * spacing
     stamp, forever = _stamp(stamp_ns), {"sec": 0, "nsec": 0}
-    empty = {
+    empty: dict[str, list[object]] = {
         "metadata": [],
         "arrows": [],
         "spheres": [],
