@@ -5,9 +5,10 @@ a point qualifies when every stored result of it (of the current model version, 
 successfully) rotates smoothly and, for optimisation cells, passed the robustness check.
 
 ``max_rop``: the qualifying point of highest mean ROP. ``min_change``: the qualifying point
-nearest to the current one (relative change of control value plus of WOB; by default the
-paper's starting point, the lowest control value at the highest WOB stored), with at least
-the target ROP, ties to the higher ROP.
+nearest to the current one, in grid steps (the median spacing of the stored control values
+and WOBs) as simcore.selection measures it; the current point is by default the paper's
+starting point (the lowest control value at the highest WOB stored) and the target ROP by
+default that point's stored ROP; ties go to the higher ROP.
 """
 
 from __future__ import annotations
@@ -78,14 +79,28 @@ def recommend(
         params["c0"] = current_control
         params["w0"] = current_wob_n
         sql = POINTS + """
-        , origin AS (
-            SELECT coalesce($c0, (SELECT min(control) FROM points WHERE drive_kind = $kind)) AS c0,
-                   coalesce($w0, (SELECT max(wob_n) FROM points WHERE drive_kind = $kind)) AS w0
+        , kind_points AS (SELECT * FROM points WHERE drive_kind = $kind),
+        origin AS (
+            SELECT coalesce($c0, (SELECT min(control) FROM kind_points)) AS c0,
+                   coalesce($w0, (SELECT max(wob_n) FROM kind_points)) AS w0
+        ),
+        steps AS (
+            SELECT
+              (SELECT median(d) FROM (SELECT control - lag(control) OVER (ORDER BY control) AS d
+                                      FROM (SELECT DISTINCT control FROM kind_points))
+               WHERE d > 0) AS dc,
+              (SELECT median(d) FROM (SELECT wob_n - lag(wob_n) OVER (ORDER BY wob_n) AS d
+                                      FROM (SELECT DISTINCT wob_n FROM kind_points))
+               WHERE d > 0) AS dw
+        ),
+        target AS (
+            SELECT coalesce($target, (SELECT p.rop_mean_m_per_h FROM kind_points p, origin o
+                                      WHERE p.control = o.c0 AND p.wob_n = o.w0)) AS rop
         )
-        SELECT p.*, abs(p.control - o.c0) / o.c0 + abs(p.wob_n - o.w0) / o.w0 AS change
-        FROM points p, origin o
-        WHERE p.drive_kind = $kind AND p.smooth
-          AND ($target IS NULL OR p.rop_mean_m_per_h >= $target)
+        SELECT p.*, abs(p.control - o.c0) / coalesce(s.dc, o.c0)
+                    + abs(p.wob_n - o.w0) / coalesce(s.dw, o.w0) AS change
+        FROM kind_points p, origin o, steps s, target t
+        WHERE p.smooth AND (t.rop IS NULL OR p.rop_mean_m_per_h >= t.rop)
         ORDER BY change, rop_mean_m_per_h DESC NULLS LAST, control LIMIT 1"""
     row = db.row(sql, params)
     if row is None:
@@ -100,7 +115,7 @@ def recommend(
         "wob_n": row["wob_n"],
         "rop_mean_m_per_h": row["rop_mean_m_per_h"],
         "regime": "smooth",
-        "relative_change": row["change"],
+        "change_grid_steps": row["change"],
         "job_ids": list(row["job_ids"]),
         "run_ids": list(row["run_ids"] or []),
         "n_results": int(row["n"]),

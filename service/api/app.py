@@ -10,7 +10,7 @@ from fastapi.middleware.cors import CORSMiddleware
 
 from ..config import Settings
 from ..db import Database
-from ..jobs.executors import make_executor
+from ..jobs.executors import Executor, make_executor
 from ..jobs.runner import JobRunner
 from ..migrate import current_version, head_version
 from . import errors
@@ -30,7 +30,7 @@ class SchemaOutOfDate(RuntimeError):
     pass
 
 
-def build_state(settings: Settings) -> AppState:
+def build_state(settings: Settings, executor: Executor | None = None) -> AppState:
     """Open the database (which must be migrated), the executor and the runner; re-queue
     jobs a previous process left running."""
     settings.data_dir.mkdir(parents=True, exist_ok=True)
@@ -42,19 +42,23 @@ def build_state(settings: Settings) -> AppState:
             f"database {settings.db_path} is at schema version {have}, head is {head}:"
             f" run `stickslip migrate --data-dir {settings.data_dir}`"
         )
-    executor = make_executor(settings.executor, settings.workers)
+    owns = executor is None
+    executor = executor or make_executor(settings.executor, settings.workers)
     runner = JobRunner(
         db, executor, settings.archive_dir, in_flight=settings.in_flight_limit, poll_s=settings.poll_interval_s
     )
     runner.recover()
-    return AppState(settings=settings, db=db, executor=executor, runner=runner)
+    return AppState(settings=settings, db=db, executor=executor, runner=runner, owns_executor=owns)
 
 
-def create_app(settings: Settings | None = None, *, start_runner: bool = True) -> FastAPI:
+def create_app(
+    settings: Settings | None = None, *, start_runner: bool = True, executor: Executor | None = None
+) -> FastAPI:
     """The app. With ``start_runner=False`` jobs wait until ``app.state.stickslip.runner.drain()``
-    (tests); the caller then closes ``app.state.stickslip``."""
+    (tests); the caller then closes ``app.state.stickslip``. An ``executor`` passed in (tests
+    share one pool) is not closed with the app."""
     settings = settings or Settings()
-    state = build_state(settings)
+    state = build_state(settings, executor)
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:

@@ -16,8 +16,10 @@ class AppState:
     db: Database
     executor: Executor
     runner: JobRunner
+    owns_executor: bool = True
 
     def close(self) -> None:
         self.runner.stop()
-        self.executor.close()
+        if self.owns_executor:
+            self.executor.close()
         self.db.close()

@@ -1,0 +1,172 @@
+"""Bad input, limits and access: 400, 401, 413, 422 naming the field, idempotency, CORS."""
+
+from __future__ import annotations
+
+import pytest
+
+BASE = {"torque_nm": 10000, "wob_n": 97347, "duration_s": 100}
+
+
+def field_of(r) -> str:
+    assert r.status_code == 422, r.text
+    body = r.json()
+    assert body["message"]
+    return ".".join(str(p) for p in body["detail"][0]["loc"])
+
+
+def test_the_issue_example_and_an_empty_body_are_complete_requests(service) -> None:
+    for body in (BASE, {}, {"formation": "soft"}):
+        r = service.client.post("/v1/simulations", json=body)
+        assert r.status_code == 202, r.text
+        assert r.json()["status"] == "queued"
+        assert r.headers["location"] == f"/v1/jobs/{r.json()['id']}"
+    job = service.client.get(f"/v1/jobs/{r.json()['id']}").json()
+    assert job["status"] == "queued" and job["progress"] == 0 and job["run_ids"] == []
+
+
+def test_no_body_at_all_is_the_base_case(service) -> None:
+    r = service.client.post("/v1/simulations")
+    assert r.status_code == 202, r.text
+
+
+@pytest.mark.parametrize(
+    ("body", "field"),
+    [
+        ({"wob_n": -1}, "wob_n"),
+        ({"duration_s": 0}, "duration_s"),
+        ({"duration_s": 1e9}, "duration_s"),
+        ({"sample_hz": 5000}, "sample_hz"),
+        ({"torque_nm": "lots"}, "torque_nm"),
+        ({"formation": "granite"}, "formation"),
+        ({"string": "wang2023", "formation": {"name": "x", "mu_c": 0.5, "mu_s": 9}}, "formation"),
+        ({"string": {"kind": "lumped", "drive_inertia_kg_m2": 1, "pipe_inertia_kg_m2": [1],
+                     "collar_inertia_kg_m2": [1], "bit_inertia_kg_m2": 1,
+                     "stiffness_nm_per_rad": [1, 1], "damping_nms_per_rad": [1, 1, 1]}},
+         "string.stiffness_nm_per_rad"),
+        ({"unknown_field": 1}, "unknown_field"),
+    ],
+)  # fmt: skip
+def test_422_names_the_field(service, body, field) -> None:
+    r = service.client.post("/v1/simulations", json=body)
+    assert field in field_of(r)
+
+
+def test_a_physics_bound_is_422_naming_the_field(service) -> None:
+    # mu_s < mu_c passes the schema's per-field bounds; simcore refuses it and names it
+    r = service.client.post("/v1/simulations", json={"formation": {"name": "odd", "mu_c": 0.6, "mu_s": 0.5}})
+    assert field_of(r) == "body.formation.mu_s"
+    assert "mu_c" in r.json()["message"]
+
+
+def test_two_drives_at_once_are_refused(service) -> None:
+    r = service.client.post("/v1/simulations", json={"torque_nm": 9000, "speed_rpm": 60})
+    assert r.status_code == 422 and "speed_rpm" in r.json()["message"]
+
+
+def test_malformed_json_is_400(service) -> None:
+    r = service.client.post(
+        "/v1/simulations", content=b'{"torque_nm": 1', headers={"content-type": "application/json"}
+    )
+    assert r.status_code == 400
+    assert "malformed JSON" in r.json()["detail"]
+
+
+def test_body_limit_is_413(make_service) -> None:
+    svc = make_service(max_body_bytes=2048)
+    big = {"torque_nm": 9000, "padding": "x" * 5000}
+    assert svc.client.post("/v1/simulations", json=big).status_code == 413
+    # also without a content-length (chunked): the middleware counts the bytes
+    async def chunks():
+        yield b'{"torque_nm": 9000, "x": "'
+        for _ in range(10):
+            yield b"y" * 500
+        yield b'"}'
+
+    r = svc.client.post("/v1/simulations", content=chunks(), headers={"content-type": "application/json"})
+    assert r.status_code == 413
+
+
+def test_bearer_token_guards_every_mutating_request(make_service) -> None:
+    svc = make_service(api_token="s3cret")
+    assert svc.client.post("/v1/simulations", json=BASE).status_code == 401
+    assert svc.client.post("/v1/optimisations", json={}).status_code == 401
+    bad = {"Authorization": "Bearer nope"}
+    assert svc.client.post("/v1/simulations", json=BASE, headers=bad).status_code == 401
+    good = {"Authorization": "Bearer s3cret"}
+    r = svc.client.post("/v1/simulations", json=BASE, headers=good)
+    assert r.status_code == 202
+    job = r.json()["id"]
+    assert svc.client.delete(f"/v1/jobs/{job}").status_code == 401
+    assert svc.client.get(f"/v1/jobs/{job}").status_code == 200  # reading needs no token
+    assert svc.client.delete(f"/v1/jobs/{job}", headers=good).json()["status"] == "cancelled"
+
+
+def test_idempotency_key(service) -> None:
+    key = {"Idempotency-Key": "abc-123"}
+    first = service.client.post("/v1/simulations", json=BASE, headers=key)
+    again = service.client.post("/v1/simulations", json=dict(reversed(BASE.items())), headers=key)
+    assert first.status_code == again.status_code == 202
+    assert first.json()["id"] == again.json()["id"]
+    other = service.client.post("/v1/simulations", json={**BASE, "wob_n": 90000}, headers=key)
+    assert field_of(other) == "header.Idempotency-Key"
+    kind = service.client.post("/v1/optimisations", json={"formation": "soft"}, headers=key)
+    assert kind.status_code == 422
+    n = service.state.db.row("SELECT count(*) AS n FROM jobs")["n"]
+    assert n == 1
+
+
+def test_a_custom_formation_cannot_take_a_preset_name_or_change_coefficients(service) -> None:
+    custom = {"name": "shale", "mu_c": 0.3, "mu_s": 0.5}
+    assert service.client.post("/v1/simulations", json={"formation": custom}).status_code == 202
+    assert service.client.post("/v1/simulations", json={"formation": custom}).status_code == 202
+    changed = service.client.post("/v1/simulations", json={"formation": {**custom, "mu_s": 0.6}})
+    assert field_of(changed) == "body.formation.name"
+    preset = service.client.post("/v1/simulations", json={"formation": {**custom, "name": "soft"}})
+    assert field_of(preset) == "body.formation.name"
+    names = {f["name"]: f["custom"] for f in service.client.get("/v1/formations").json()["formations"]}
+    assert names == {"wang2023_base": False, "soft": False, "medium_hard": False, "hard": False, "shale": True}
+
+
+def test_optimisation_input(service) -> None:
+    ok = {"formation": "soft", "torque_nm": [3000, 3600, 4200, 4500], "wob_n": [93000, 72000, 58000], "duration_s": 300}
+    assert service.client.post("/v1/optimisations", json=ok).status_code == 202
+    assert service.client.post("/v1/optimisations", json={"formation": "hard"}).status_code == 202  # paper's grid
+    r = service.client.post("/v1/optimisations", json={"formation": "wang2023_base"})
+    assert r.status_code == 422 and "wob_n" in r.json()["message"]
+    big = {"formation": "soft", "torque_nm": list(range(1000, 1100)), "wob_n": list(range(50000, 50100))}
+    assert "cells" in service.client.post("/v1/optimisations", json=big).json()["message"]
+    r = service.client.post("/v1/optimisations", json={**ok, "torque_nm": [3000, -1]})
+    assert field_of(r) == "body.torque_nm.1"
+
+
+def test_unknown_ids_are_404(service) -> None:
+    for url in ("/v1/jobs/nope", "/v1/jobs/nope/events", "/v1/runs/nope", "/v1/runs/nope/mcap",
+                "/v1/runs/nope/layout", "/v1/formations/granite/recommendation"):  # fmt: skip
+        r = service.client.get(url)
+        assert r.status_code == 404, url
+        assert r.json()["detail"]
+    assert service.client.delete("/v1/jobs/nope").status_code == 404
+
+
+def test_health_and_docs(service) -> None:
+    assert service.client.get("/healthz").json() == {"status": "ok"}
+    ready = service.client.get("/readyz")
+    assert ready.status_code == 200 and ready.json()["schema_version"] == ready.json()["schema_head"]
+    assert service.client.get("/docs").status_code == 200
+    spec = service.client.get("/openapi.json").json()
+    post = spec["paths"]["/v1/simulations"]["post"]
+    assert {"202", "400", "401", "413", "422"} <= set(post["responses"])
+    wob = spec["components"]["schemas"]["SimulationRequest"]["properties"]["wob_n"]
+    assert wob["exclusiveMinimum"] == 0 and "[N]" in wob["description"]
+
+
+def test_cors_preflight_for_a_range_request(service) -> None:
+    r = service.client.request(
+        "OPTIONS",
+        "/v1/runs/x/mcap",
+        headers={"Origin": "https://app.foxglove.dev", "Access-Control-Request-Method": "GET",
+                 "Access-Control-Request-Headers": "range"},
+    )  # fmt: skip
+    assert r.status_code == 200
+    assert r.headers["access-control-allow-origin"] == "*"
+    assert "range" in r.headers["access-control-allow-headers"].lower()

@@ -1,0 +1,173 @@
+"""Jobs on both executors (local process pool, Dask cluster on 127.0.0.1), drained
+deterministically: results, runs, archives, cells, recommendations, cancel, restart."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from mcap.reader import make_reader
+
+from service import store
+from service.jobs.model import run_id_for
+
+BASE = {"torque_nm": 10000, "wob_n": 97347, "duration_s": 100}
+SMALL_OPT = {"formation": "soft", "torque_nm": [3000, 4500], "wob_n": [93000, 58000], "duration_s": 150,
+             "sample_hz": 10}  # fmt: skip
+
+
+def submit(svc, path: str, body: dict) -> str:
+    r = svc.client.post(path, json=body)
+    assert r.status_code == 202, r.text
+    return r.json()["id"]
+
+
+def job(svc, job_id: str) -> dict:
+    r = svc.client.get(f"/v1/jobs/{job_id}")
+    assert r.status_code == 200
+    return r.json()
+
+
+def test_simulation_job(make_service, executor_spec) -> None:
+    svc = make_service(executor_spec)
+    jid = submit(svc, "/v1/simulations", BASE)
+    svc.drain()
+    j = job(svc, jid)
+    assert j["status"] == "succeeded", j["error"]
+    assert j["progress"] == 1.0 and j["attempts"] == 1
+    assert j["run_ids"] == [run_id_for(jid, 0)]
+    # the result has the CLI's --json field names (the paper's base case sticks and slips)
+    assert j["result"]["regime"] == "stick_slip" and j["result"]["drive"]["torque_nm"] == 10000
+    assert {"ssi", "period_s", "events", "solver", "run_id"} <= set(j["result"])
+    run = svc.client.get(f"/v1/runs/{j['run_ids'][0]}").json()
+    assert run["regime"] == j["result"]["regime"] and run["ssi"] == j["result"]["ssi"]
+    assert run["formation"] == "wang2023_base" and run["string"] == "wang2023"
+    assert run["model_version"].startswith("stickslip-model/")
+    assert run["result"]["events"] == j["result"]["events"]
+    data = svc.client.get(run["mcap_url"]).content
+    assert len(data) == run["archive_bytes"]
+    path = svc.settings.archive_dir / f"run-{run['id']}.mcap"
+    assert path.read_bytes() == data
+    with open(path, "rb") as f:
+        meta = list(make_reader(f).iter_metadata())
+    assert meta, "archive has its metadata record"
+    assert not list(svc.settings.archive_dir.glob(".*.tmp"))
+    part = svc.client.get(run["mcap_url"], headers={"Range": "bytes=100-199", "Origin": "http://x"})
+    assert part.status_code == 206 and part.content == data[100:200]
+    assert part.headers["content-range"] == f"bytes 100-199/{len(data)}"
+    assert part.headers["access-control-allow-origin"] == "*"
+    layout = svc.client.get(f"/v1/runs/{run['id']}/layout").json()
+    assert "bit" in json.dumps(layout)
+    listed = svc.client.get("/v1/runs", params={"job": jid}).json()["runs"]
+    assert [r["id"] for r in listed] == j["run_ids"]
+    assert svc.client.get("/v1/runs", params={"regime": "smooth"}).json()["runs"] == []
+    events = svc.client.get(f"/v1/jobs/{jid}/events")
+    assert events.headers["content-type"].startswith("text/event-stream")
+    assert "event: end" in events.text and '"succeeded"' in events.text
+
+
+def test_optimisation_job_archives_cells_and_recommends(make_service, executor_spec) -> None:
+    svc = make_service(executor_spec)
+    before = svc.client.get("/v1/formations/soft/recommendation")
+    assert before.status_code == 404 and "POST /v1/optimisations" in before.json()["detail"]
+    jid = submit(svc, "/v1/optimisations", SMALL_OPT)
+    svc.drain()
+    j = job(svc, jid)
+    assert j["status"] == "succeeded", j["error"]
+    res = j["result"]
+    assert {"formation", "cells", "boundary", "recommendation", "provenance"} <= set(res)
+    assert len(res["cells"]) == 4 and len(j["run_ids"]) == 4
+    assert j["run_ids"] == [run_id_for(jid, i) for i in range(4)]
+    for rid in j["run_ids"]:
+        assert (svc.settings.archive_dir / f"run-{rid}.mcap").is_file()
+    cells = svc.state.db.rows("SELECT * FROM optimisation_cells WHERE job_id = ? ORDER BY cell_index", [jid])
+    assert [c["regime"] for c in cells] == [c["regime"] for c in res["cells"]]
+    rec = svc.client.get("/v1/formations/soft/recommendation").json()
+    # the stored grid supports the same point as simcore's own selection (min_change)
+    assert (rec["torque_nm"], rec["wob_n"]) == (res["recommendation"]["torque_nm"], res["recommendation"]["wob_n"])
+    assert rec["regime"] == "smooth" and jid in rec["job_ids"] and rec["run_ids"]
+    best = svc.client.get("/v1/formations/soft/recommendation", params={"strategy": "max_rop"}).json()
+    smooth = [c for c in res["cells"] if c["regime"] == "smooth" and c["robust"]]
+    assert best["rop_mean_m_per_h"] == pytest.approx(max(c["rop_mean_m_per_h"] for c in smooth))
+    soft = next(f for f in svc.client.get("/v1/formations").json()["formations"] if f["name"] == "soft")
+    assert soft["n_runs"] == 4 and soft["n_cells"] == 4
+
+
+def test_cells_without_archives_still_recommend(service) -> None:
+    jid = submit(service, "/v1/optimisations", {**SMALL_OPT, "sample_hz": 0})
+    service.drain()
+    j = job(service, jid)
+    assert j["status"] == "succeeded" and j["run_ids"] == []
+    rec = service.client.get("/v1/formations/soft/recommendation").json()
+    assert rec["run_ids"] == [] and rec["job_ids"] == [jid]
+
+
+def test_cancel_a_queued_job_it_never_starts(service) -> None:
+    jid = submit(service, "/v1/simulations", BASE)
+    r = service.client.delete(f"/v1/jobs/{jid}")
+    assert r.status_code == 200 and r.json()["status"] == "cancelled"
+    service.drain()
+    j = job(service, jid)
+    assert j["status"] == "cancelled" and j["attempts"] == 0 and j["run_ids"] == []
+
+
+def test_cancel_a_running_optimisation(make_service, executor_spec) -> None:
+    svc = make_service(executor_spec)
+    grid = {"formation": "soft", "torque_nm": [3000 + 100 * i for i in range(16)],
+            "wob_n": [93000, 86000, 79000, 72000, 65000], "duration_s": 300, "sample_hz": 5}  # fmt: skip
+    jid = submit(svc, "/v1/optimisations", grid)
+    svc.state.runner.step()  # claimed and handed to a worker
+    assert job(svc, jid)["status"] == "running"
+    assert svc.client.delete(f"/v1/jobs/{jid}").json()["status"] == "cancelled"
+    svc.drain()
+    j = job(svc, jid)
+    assert j["status"] == "cancelled" and j["run_ids"] == []
+    assert not list(svc.settings.archive_dir.glob("*.mcap"))
+    # a finished job is left alone by DELETE
+    done = submit(svc, "/v1/simulations", {**BASE, "sample_hz": 0})
+    svc.drain()
+    after = svc.client.delete(f"/v1/jobs/{done}").json()
+    assert after["status"] == "succeeded", after
+
+
+def test_restart_re_runs_interrupted_jobs_without_loss_or_duplicates(make_service, tmp_path: Path) -> None:
+    data = tmp_path / "restart"
+    first = make_service(data_dir=data, own_pool=True)
+    ids = [submit(first, "/v1/simulations", {**BASE, "wob_n": 90000 + i}) for i in range(3)]
+    opt = submit(first, "/v1/optimisations", SMALL_OPT)
+    first.state.runner.step()  # all four claimed: 'running' in the database
+    assert {job(first, i)["status"] for i in [*ids, opt]} == {"running"}
+    # a crash after an archive was renamed but before its row was committed leaves a file
+    orphan = first.settings.archive_dir / f"run-{run_id_for(ids[0], 0)}.mcap"
+    orphan.parent.mkdir(parents=True, exist_ok=True)
+    orphan.write_bytes(b"partial attempt")
+    for proc in list(first.state.executor._pool._processes.values()):  # the workers die
+        proc.kill()
+    first.state.executor.close()  # ... and the API process with them: nothing is harvested
+    first.state.db.close()
+    first.state.close = lambda: None  # already closed
+
+    second = make_service(data_dir=data)
+    second.drain()
+    for i in [*ids, opt]:
+        j = job(second, i)
+        assert j["status"] == "succeeded" and j["attempts"] == 2, j
+    rows = second.state.db.rows("SELECT id, job_id, count(*) OVER (PARTITION BY id) AS n FROM runs")
+    assert len(rows) == 3 + 4 and all(r["n"] == 1 for r in rows)
+    assert orphan.read_bytes().startswith(b"\x89MCAP")
+    files = sorted(p.name for p in second.settings.archive_dir.iterdir())
+    assert files == sorted(f"run-{r['id']}.mcap" for r in rows)
+    n_cells = second.state.db.row("SELECT count(*) AS n FROM optimisation_cells")["n"]
+    assert n_cells == 4
+
+
+def test_a_failing_task_records_its_error(service) -> None:
+    # a spec that passed validation once but cannot run (e.g. written by an older version)
+    jid = submit(service, "/v1/simulations", BASE)
+    with service.state.db.transaction() as conn:
+        conn.execute("UPDATE jobs SET spec = ? WHERE id = ?", [json.dumps({"wob_n": "heavy"}), jid])
+    service.drain()
+    j = job(service, jid)
+    assert j["status"] == "failed" and "wob_n" in j["error"]
+    assert store.run_ids_of(service.state.db, jid) == []
