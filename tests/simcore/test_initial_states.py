@@ -102,3 +102,20 @@ def test_a_run_ending_in_stick_is_stuck_only_if_it_never_breaks_away(
     r = simulate(base_case(torque, duration_s=duration), method=method)
     assert r.final.mode == 0  # both end with the bit at rest
     assert r.summary.regime == regime
+
+
+@pytest.mark.parametrize(
+    ("torque", "duration"), [(10_000.0, 12.0), (9400.0, 12.0), (9400.0, 40.0), (6000.0, 50.0)]
+)
+def test_closed_form_lookahead_agrees_with_integration(torque: float, duration: float) -> None:
+    from simcore.lookahead import breaks_away_later
+    from simcore.model import ChainModel
+
+    case = base_case(torque, duration_s=duration)
+    r = simulate(case, output=OutputOptions(sample_hz=0.0))
+    assert r.final.mode == 0
+    y = np.concatenate([r.final.angle_rad, r.final.speed_rad_s])
+    m = ChainModel.from_case(case)
+    linear = breaks_away_later(y, m, method="linear")
+    assert linear == breaks_away_later(y, m, method="integrate")
+    assert linear == (r.summary.regime == "stick_slip")
