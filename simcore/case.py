@@ -106,10 +106,8 @@ class SimulationCase:
             )
         n = self.string.n_elements
         nd = self.drive.n_states
-        if self.initial is None:
-            object.__setattr__(self, "initial", InitialState.at_rest(n, nd))
-        init = self.initial
-        assert init is not None
+        init = self.initial if self.initial is not None else InitialState.at_rest(n, nd)
+        object.__setattr__(self, "initial", init)
         if len(init.angle_rad) != n or len(init.speed_rad_s) != n:
             raise ParameterError(
                 "initial.angle_rad", len(init.angle_rad), f"of length n_elements = {n}"
@@ -125,8 +123,12 @@ class SimulationCase:
 
     @property
     def initial_state(self) -> InitialState:
-        assert self.initial is not None
-        return self.initial
+        """The initial state (``__post_init__`` fills in rest when none was given)."""
+        return (
+            self.initial
+            if self.initial is not None
+            else InitialState.at_rest(self.string.n_elements)
+        )
 
     @property
     def static_limit_nm(self) -> float:

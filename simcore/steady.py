@@ -26,7 +26,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .drillstring import DrillString
-from .drive import ConstantTorqueDrive, Drive, SpeedControlledDrive
+from .drive import Drive, SpeedControlledDrive
 from .formation import Formation
 
 
@@ -79,7 +79,6 @@ def steady_rotations(
         if torque > drive.torque_limit_nm:
             return ()
         return (_steady(string, formation, wob_n, w, link, torque, drive),)
-    assert isinstance(drive, ConstantTorqueDrive)
     t_m = drive.torque_nm
 
     def balance(w: float) -> float:
@@ -165,8 +164,7 @@ def linearised_matrix(
                 a[sp + i, sp + link + 1] -= sign * c[link] / j[i]
     a[sp, sp] -= drive_damping / j[0]
     a[sp + n - 1, sp + n - 1] -= bit_damping / j[n - 1]
-    if pi:
-        assert isinstance(drive, SpeedControlledDrive)
+    if isinstance(drive, SpeedControlledDrive):
         a[sp, size - 1] = 1.0 / j[0]  # T_m = kp e + z
         a[size - 1, sp] = -drive.ki_nm_per_rad  # dz/dt = ki (w_set - w_0)
     return a
