@@ -1,6 +1,6 @@
-# The verbs people type. Everything installs into .venv from PyPI (and npm for the
-# MCAP TypeScript reader used by the tests).
-PYTHON ?= python3.11
+# The verbs people type. Everything installs into .venv from PyPI, and the MCAP
+# TypeScript reader the archive tests use into tests/js/node_modules from npm.
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(VENV)/bin/pip
@@ -20,10 +20,13 @@ $(VENV)/.installed-test: $(VENV)/.installed pyproject.toml
 	$(PIP) install -q -e '.[test,lint]'
 	touch $@
 
+tests/js/node_modules/.installed: tests/js/package.json tests/js/package-lock.json
+	cd tests/js && npm ci --no-audit --no-fund --silent
+	touch $@
+
 install: $(VENV)/.installed
 
-install-test: $(VENV)/.installed-test
-	@if [ -f tests/js/package.json ]; then cd tests/js && npm install --no-audit --no-fund --silent; fi
+install-test: $(VENV)/.installed-test tests/js/node_modules/.installed
 
 run: install
 	$(VENV)/bin/stickslip migrate --data-dir $(DATA_DIR)
@@ -41,4 +44,4 @@ bench: install-test
 	$(PY) -m bench
 
 clean:
-	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache
+	rm -rf $(VENV) tests/js/node_modules .pytest_cache .mypy_cache .ruff_cache
