@@ -21,6 +21,7 @@ import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -29,6 +30,8 @@ from .options import OutputOptions, SolverOptions
 from .result import Event, SimulationResult, SolverStats, Status, Summary
 
 Progress = Callable[[int, int], None]
+
+T = TypeVar("T")
 
 MAX_CHUNK_CELLS = 64  # progress is reported at least this often
 
@@ -95,22 +98,61 @@ def _run_pool(
     method: str,
     progress: Progress | None,
 ) -> list[CellOutcome]:
-    total = len(cases)
-    args = [(c, solver, method) for c in cases]
-    out: list[CellOutcome] = []
+    return _in_processes(_run_one, [(c, solver, method) for c in cases], workers, progress)
+
+
+def _in_processes(
+    fn: Callable[[Any], T], args: list[Any], workers: int, progress: Progress | None
+) -> list[T]:
+    """``[fn(a) for a in args]`` over a process pool of ``workers``, in order, with progress."""
+    total = len(args)
+    out: list[T] = []
     if workers <= 1 or total <= 1:
-        for i, a in enumerate(args):
-            out.append(_run_one(a))
+        for a in args:
+            out.append(fn(a))
             if progress:
-                progress(i + 1, total)
+                progress(len(out), total)
         return out
     chunksize = max(1, total // (8 * workers))
     with ProcessPoolExecutor(max_workers=min(workers, total)) as pool:
-        for i, res in enumerate(pool.map(_run_one, args, chunksize=chunksize)):
+        for res in pool.map(fn, args, chunksize=chunksize):
             out.append(res)
             if progress:
-                progress(i + 1, total)
+                progress(len(out), total)
     return out
+
+
+def _simulate_full(
+    args: tuple[SimulationCase, SolverOptions, OutputOptions, str | None],
+) -> SimulationResult:
+    from .simulate import simulate
+
+    case, solver, output, method = args
+    return simulate(case, solver=solver, output=output, method=method)
+
+
+def run_full(
+    cases: Sequence[SimulationCase],
+    *,
+    sample_hz: float,
+    solver: SolverOptions | None = None,
+    workers: int | None = None,
+    method: str | None = None,
+    progress: Progress | None = None,
+) -> list[SimulationResult]:
+    """Like :func:`run_batch` but keeping every run's full result, sampled at ``sample_hz``.
+
+    One run per task in a process pool (memory: what the runs keep).
+
+    Raises:
+        ParameterError: a sample budget a run cannot keep, or an unknown method.
+    """
+    solver = solver or SolverOptions()
+    output = OutputOptions(sample_hz=sample_hz)
+    for c in cases:
+        output.check_budget(c.duration_s, c.string.n_elements)
+    args = [(c, solver, output, method) for c in cases]
+    return _in_processes(_simulate_full, args, workers or os.cpu_count() or 1, progress)
 
 
 @dataclass(frozen=True)

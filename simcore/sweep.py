@@ -11,19 +11,17 @@ speed. The control variable is either the motor torque of a
 Cells run in parallel through :func:`simcore.batch.run_batch`. With ``sample_hz > 0`` the
 full :class:`~simcore.result.SimulationResult` of every cell (time series included) is
 kept too, for callers that archive each cell as a run; ``run_batch`` drops time series by
-design, so those sweeps go through :func:`simulate` in a process pool of their own.
+design, so those sweeps go through :func:`simcore.batch.run_full`.
 """
 
 from __future__ import annotations
 
 import math
-import os
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
 from typing import Literal
 
-from .batch import CellOutcome, run_batch
+from .batch import CellOutcome, run_batch, run_full
 from .case import MAX_WOB_N, InitialState, SimulationCase
 from .drillstring import DrillString
 from .drive import (
@@ -35,7 +33,7 @@ from .drive import (
 )
 from .errors import ParameterError, check_range
 from .formation import Formation
-from .options import OutputOptions, SolverOptions
+from .options import SolverOptions
 from .result import Regime, SimulationResult
 
 Control = Literal["torque", "speed"]
@@ -254,47 +252,6 @@ def grid_cases(
         for w in wobs_n
         for v in values
     ]
-
-
-def _simulate_full(
-    args: tuple[SimulationCase, SolverOptions, OutputOptions, str | None],
-) -> SimulationResult:
-    from .simulate import simulate
-
-    case, solver, output, method = args
-    return simulate(case, solver=solver, output=output, method=method)
-
-
-def run_full(
-    cases: Sequence[SimulationCase],
-    *,
-    sample_hz: float,
-    solver: SolverOptions | None = None,
-    workers: int | None = None,
-    method: str | None = None,
-    progress: Progress | None = None,
-) -> list[SimulationResult]:
-    """Like ``run_batch`` but keeping every run's full result, sampled at ``sample_hz``."""
-    solver = solver or SolverOptions()
-    output = OutputOptions(sample_hz=sample_hz)
-    for c in cases:
-        output.check_budget(c.duration_s, c.string.n_elements)
-    args = [(c, solver, output, method) for c in cases]
-    workers = workers or os.cpu_count() or 1
-    total = len(args)
-    out: list[SimulationResult] = []
-    if workers <= 1 or total <= 1:
-        for a in args:
-            out.append(_simulate_full(a))
-            if progress:
-                progress(len(out), total)
-        return out
-    with ProcessPoolExecutor(max_workers=min(workers, total)) as pool:
-        for r in pool.map(_simulate_full, args):
-            out.append(r)
-            if progress:
-                progress(len(out), total)
-    return out
 
 
 def sweep(
