@@ -5,7 +5,7 @@ a point qualifies when every stored result of it (of the current model version, 
 successfully) rotates smoothly and, for optimisation cells, passed the robustness check.
 
 ``max_rop``: the qualifying point of highest mean ROP. ``min_change``: the qualifying point
-nearest to the current one, in grid steps (the median spacing of the stored control values
+nearest to the current one, in grid steps (Euclidean, in units of the median spacing of the stored control values
 and WOBs) as simcore.selection measures it; the current point is by default the paper's
 starting point (the lowest control value at the highest WOB stored) and the target ROP by
 default that point's stored ROP; ties go to the higher ROP.
@@ -97,8 +97,9 @@ def recommend(
             SELECT coalesce($target, (SELECT p.rop_mean_m_per_h FROM kind_points p, origin o
                                       WHERE p.control = o.c0 AND p.wob_n = o.w0)) AS rop
         )
-        SELECT p.*, abs(p.control - o.c0) / coalesce(s.dc, o.c0)
-                    + abs(p.wob_n - o.w0) / coalesce(s.dw, o.w0) AS change
+        SELECT p.*, round(sqrt(pow((p.control - o.c0) / coalesce(s.dc, greatest(o.c0, 1)), 2)
+                               + pow((p.wob_n - o.w0) / coalesce(s.dw, greatest(o.w0, 1)), 2)), 9)
+                    AS change
         FROM kind_points p, origin o, steps s, target t
         WHERE p.smooth AND (t.rop IS NULL OR p.rop_mean_m_per_h >= t.rop)
         ORDER BY change, rop_mean_m_per_h DESC NULLS LAST, control LIMIT 1"""
