@@ -25,7 +25,9 @@ class Settings(BaseSettings):
     workers: int = Field(2, ge=1, le=256, description="size of the local process pool")
     api_token: str | None = Field(None, description="bearer token required on mutating requests")
     max_body_bytes: int = Field(1_000_000, ge=1024, description="larger request bodies get 413")
-    max_in_flight: int = Field(0, ge=0, description="jobs handed to the executor at once; 0: 2 x workers")
+    max_in_flight: int = Field(
+        0, ge=0, description="jobs handed to the executor at once; 0: 2 x workers"
+    )
     poll_interval_s: float = Field(0.05, gt=0, le=5)
     migrations_dir: Path = Field(REPO_ROOT / "migrations")
 

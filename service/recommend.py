@@ -47,7 +47,10 @@ WITH raw AS (
 
 
 def count_points(db: Database, formation: str) -> int:
-    row = db.row(POINTS + "SELECT count(*) AS n FROM points", {"formation": formation, "model": simcore.MODEL_VERSION})
+    row = db.row(
+        POINTS + "SELECT count(*) AS n FROM points",
+        {"formation": formation, "model": simcore.MODEL_VERSION},
+    )
     return int(row["n"]) if row else 0
 
 
@@ -63,22 +66,29 @@ def recommend(
 ) -> dict[str, Any] | None:
     params: dict[str, Any] = {"formation": formation, "model": simcore.MODEL_VERSION}
     if drive_kind is None:
-        kinds = db.rows(POINTS + "SELECT DISTINCT drive_kind FROM points ORDER BY drive_kind", params)
+        kinds = db.rows(
+            POINTS + "SELECT DISTINCT drive_kind FROM points ORDER BY drive_kind", params
+        )
         if not kinds:
             return None
         drive_kind = kinds[0]["drive_kind"]  # constant_torque sorts first: the paper's drive
     params["kind"] = drive_kind
     params["target"] = target_rop_m_per_h
     if strategy == "max_rop":
-        sql = POINTS + """
+        sql = (
+            POINTS
+            + """
         SELECT *, NULL AS change FROM points
         WHERE drive_kind = $kind AND smooth
           AND ($target IS NULL OR rop_mean_m_per_h >= $target)
         ORDER BY rop_mean_m_per_h DESC NULLS LAST, control, wob_n DESC LIMIT 1"""
+        )
     else:
         params["c0"] = current_control
         params["w0"] = current_wob_n
-        sql = POINTS + """
+        sql = (
+            POINTS
+            + """
         , kind_points AS (SELECT * FROM points WHERE drive_kind = $kind),
         origin AS (
             SELECT coalesce($c0, (SELECT min(control) FROM kind_points)) AS c0,
@@ -103,6 +113,7 @@ def recommend(
         FROM kind_points p, origin o, steps s, target t
         WHERE p.smooth AND (t.rop IS NULL OR p.rop_mean_m_per_h >= t.rop)
         ORDER BY change, rop_mean_m_per_h DESC NULLS LAST, control LIMIT 1"""
+        )
     row = db.row(sql, params)
     if row is None:
         return None

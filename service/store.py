@@ -70,10 +70,13 @@ def insert_job(
                 if first["spec_sha256"] != spec_sha256 or first["kind"] != kind:
                     raise IdempotencyConflict(idempotency_key)
                 return _job(first), False  # type: ignore[return-value]
-        known = conn.execute("SELECT custom, spec FROM formations WHERE name = ?", [name]).fetchone()
+        known = conn.execute(
+            "SELECT custom, spec FROM formations WHERE name = ?", [name]
+        ).fetchone()
         if known is None:
             conn.execute(
-                "INSERT INTO formations (name, custom, spec) VALUES (?, ?, ?)", [name, custom, dumps(fspec)]
+                "INSERT INTO formations (name, custom, spec) VALUES (?, ?, ?)",
+                [name, custom, dumps(fspec)],
             )
         elif custom and (not known[0] or loads(known[1]) != fspec):
             raise FormationConflict(name)

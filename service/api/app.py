@@ -45,7 +45,11 @@ def build_state(settings: Settings, executor: Executor | None = None) -> AppStat
     owns = executor is None
     executor = executor or make_executor(settings.executor, settings.workers)
     runner = JobRunner(
-        db, executor, settings.archive_dir, in_flight=settings.in_flight_limit, poll_s=settings.poll_interval_s
+        db,
+        executor,
+        settings.archive_dir,
+        in_flight=settings.in_flight_limit,
+        poll_s=settings.poll_interval_s,
     )
     runner.recover()
     return AppState(settings=settings, db=db, executor=executor, runner=runner, owns_executor=owns)
@@ -75,13 +79,21 @@ def create_app(
     errors.install(app)
     for module in (simulations, optimisations, jobs, runs, formations, health):
         app.include_router(module.router)
-    app.add_middleware(GuardMiddleware, max_body_bytes=settings.max_body_bytes, token=settings.api_token)
+    app.add_middleware(
+        GuardMiddleware, max_body_bytes=settings.max_body_bytes, token=settings.api_token
+    )
     # Viewers (Foxglove, Lichtblick) open an archive by URL from their own origin, with Range.
     app.add_middleware(
         CORSMiddleware,
         allow_origins=["*"],
         allow_methods=["GET", "HEAD", "OPTIONS", "POST", "DELETE"],
         allow_headers=["Range", "Authorization", "Content-Type", "Idempotency-Key"],
-        expose_headers=["Content-Range", "Accept-Ranges", "Content-Length", "Content-Disposition", "ETag"],
+        expose_headers=[
+            "Content-Range",
+            "Accept-Ranges",
+            "Content-Length",
+            "Content-Disposition",
+            "ETag",
+        ],
     )
     return app

@@ -56,7 +56,9 @@ def require_token(
     header = f"Bearer {credentials.credentials}" if credentials else None
     if not token_ok(settings.api_token, header):
         raise HTTPException(
-            status.HTTP_401_UNAUTHORIZED, "missing or wrong bearer token", {"WWW-Authenticate": "Bearer"}
+            status.HTTP_401_UNAUTHORIZED,
+            "missing or wrong bearer token",
+            {"WWW-Authenticate": "Bearer"},
         )
 
 

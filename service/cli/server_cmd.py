@@ -84,7 +84,9 @@ def _simulation_body(args: argparse.Namespace, grid: bool = False) -> dict[str, 
     if args.string:
         body["string"] = args.string
     if args.formation:
-        body["formation"] = json.loads(args.formation) if args.formation.startswith("{") else args.formation
+        body["formation"] = (
+            json.loads(args.formation) if args.formation.startswith("{") else args.formation
+        )
     return body
 
 
@@ -123,7 +125,9 @@ def cmd_submit(args: argparse.Namespace) -> int:
 
 def cmd_recommend(args: argparse.Namespace) -> int:
     with _client(args) as client:
-        r = client.get(f"/v1/formations/{args.formation}/recommendation", params={"strategy": args.strategy})
+        r = client.get(
+            f"/v1/formations/{args.formation}/recommendation", params={"strategy": args.strategy}
+        )
     if r.status_code != 200:
         print(f"stickslip recommend: {r.json().get('detail', r.text)}", file=sys.stderr)
         return 1
@@ -132,7 +136,9 @@ def cmd_recommend(args: argparse.Namespace) -> int:
 
 
 def _remote(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--url", default="http://127.0.0.1:8000", help="the service (default %(default)s)")
+    p.add_argument(
+        "--url", default="http://127.0.0.1:8000", help="the service (default %(default)s)"
+    )
     p.add_argument("--token", default=None, help="bearer token (STICKSLIP_API_TOKEN of the server)")
 
 
@@ -141,18 +147,24 @@ def register(subparsers: Any) -> None:
     p.add_argument("--host", default=None, help="bind address (default 127.0.0.1)")
     p.add_argument("--port", type=int, default=None, help="port (default 8000)")
     p.add_argument("--data-dir", default=None, help="DuckDB file and archives (default ./data)")
-    p.add_argument("--log-level", default="info", choices=("critical", "error", "warning", "info", "debug"))
+    p.add_argument(
+        "--log-level", default="info", choices=("critical", "error", "warning", "info", "debug")
+    )
     p.set_defaults(func=cmd_serve)
 
     p = subparsers.add_parser("migrate", help="apply the database migrations")
     p.add_argument("--data-dir", default=None, help="DuckDB file and archives (default ./data)")
     p.set_defaults(func=cmd_migrate)
 
-    p = subparsers.add_parser("submit", help="submit a simulation or optimisation to a running service")
+    p = subparsers.add_parser(
+        "submit", help="submit a simulation or optimisation to a running service"
+    )
     p.add_argument("kind", choices=("simulate", "optimise"))
     p.add_argument("--string", help="string preset")
     p.add_argument("--formation", help="formation preset, or a custom one as JSON")
-    p.add_argument("--torque", dest="torque_nm", help="torque [N m] (optimise: comma-separated grid)")
+    p.add_argument(
+        "--torque", dest="torque_nm", help="torque [N m] (optimise: comma-separated grid)"
+    )
     p.add_argument("--speed", dest="speed_rad_s", help="set speed [rad/s] (optimise: grid)")
     p.add_argument("--speed-rpm", dest="speed_rpm", type=float, help="set speed [r/min] (simulate)")
     p.add_argument("--wob", dest="wob_n", help="weight on bit [N] (optimise: grid)")
@@ -166,7 +178,9 @@ def register(subparsers: Any) -> None:
     _remote(p)
     p.set_defaults(func=cmd_submit)
 
-    p = subparsers.add_parser("recommend", help="ask a running service for a formation's best parameters")
+    p = subparsers.add_parser(
+        "recommend", help="ask a running service for a formation's best parameters"
+    )
     p.add_argument("--formation", required=True)
     p.add_argument("--strategy", choices=("min_change", "max_rop"), default="min_change")
     _remote(p)

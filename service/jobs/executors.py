@@ -140,7 +140,9 @@ class DaskExecutor:
         from distributed import Variable
 
         try:
-            return float(Variable(f"stickslip-progress-{job_id}", client=self.client).get(timeout=0.5))
+            return float(
+                Variable(f"stickslip-progress-{job_id}", client=self.client).get(timeout=0.5)
+            )
         except Exception:
             return None
 

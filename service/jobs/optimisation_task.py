@@ -52,7 +52,9 @@ def build_request(req: OptimisationRequest) -> opt.OptimisationRequest:
     )
 
 
-def cell_row(job: JobSpec, index: int, cell: Any, run_id: str | None, formation: str) -> dict[str, Any]:
+def cell_row(
+    job: JobSpec, index: int, cell: Any, run_id: str | None, formation: str
+) -> dict[str, Any]:
     d = clean(cell.to_dict())
     torque = cell.control == "torque"
     return {

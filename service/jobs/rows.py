@@ -39,7 +39,9 @@ def clean(value: Any) -> Any:
     return finite(value)
 
 
-def run_row(result: SimulationResult, *, run_id: str, job_id: str, cell_index: int, sample_hz: float) -> dict[str, Any]:
+def run_row(
+    result: SimulationResult, *, run_id: str, job_id: str, cell_index: int, sample_hz: float
+) -> dict[str, Any]:
     case = result.case
     summary = result.summary.to_dict()
     drive = case.drive

@@ -71,7 +71,13 @@ def write_atomically(directory: Path, name: str, data: bytes) -> Path:
 
 class JobRunner:
     def __init__(
-        self, db: Database, executor: Executor, archive_dir: Path, *, in_flight: int, poll_s: float = 0.05
+        self,
+        db: Database,
+        executor: Executor,
+        archive_dir: Path,
+        *,
+        in_flight: int,
+        poll_s: float = 0.05,
     ) -> None:
         self.db = db
         self.executor = executor
@@ -150,8 +156,12 @@ class JobRunner:
         for job in store.queued_jobs(self.db, free):
             if not store.claim(self.db, job["id"]):
                 continue
-            spec = JobSpec(job_id=job["id"], kind=job["kind"], spec=job["spec"], epoch_ns=int(job["epoch_ns"]))
-            future = self.executor.submit(spec, with_channel=job["kind"] == JobKind.optimisation.value)
+            spec = JobSpec(
+                job_id=job["id"], kind=job["kind"], spec=job["spec"], epoch_ns=int(job["epoch_ns"])
+            )
+            future = self.executor.submit(
+                spec, with_channel=job["kind"] == JobKind.optimisation.value
+            )
             self._inflight[job["id"]] = InFlight(job["id"], job["kind"], future, time.monotonic())
             self._progress[job["id"]] = 0.0
 
@@ -190,12 +200,16 @@ class JobRunner:
         if job["attempts"] < MAX_ATTEMPTS:
             store.requeue(self.db, job_id, reason)
         else:
-            store.finish(self.db, job_id, status="failed", result=None, error=reason, runs=[], cells=[])
+            store.finish(
+                self.db, job_id, status="failed", result=None, error=reason, runs=[], cells=[]
+            )
 
     def _store(self, job_id: str, outcome: TaskOutcome) -> None:
         if outcome.cancelled or not outcome.ok:
             status = "cancelled" if outcome.cancelled else "failed"
-            store.finish(self.db, job_id, status=status, result=None, error=outcome.error, runs=[], cells=[])
+            store.finish(
+                self.db, job_id, status=status, result=None, error=outcome.error, runs=[], cells=[]
+            )
             return
         job = store.get_job(self.db, job_id)
         if job is None or job["status"] != "running":
@@ -217,7 +231,13 @@ class JobRunner:
             return
         result = dict(outcome.result or {})
         recorded = store.finish(
-            self.db, job_id, status="succeeded", result=result, error=None, runs=rows, cells=outcome.cells
+            self.db,
+            job_id,
+            status="succeeded",
+            result=result,
+            error=None,
+            runs=rows,
+            cells=outcome.cells,
         )
         if not recorded:  # cancelled between the check and the commit: drop its files
             for path in written:

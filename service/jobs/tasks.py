@@ -59,14 +59,18 @@ def archive_bytes(result: Any, run_id: str, epoch_ns: int) -> bytes | None:
 
 def outcome_of_run(result: Any, *, job: JobSpec, cell_index: int, sample_hz: float) -> RunOutcome:
     run_id = run_id_for(job.job_id, cell_index)
-    row = run_row(result, run_id=run_id, job_id=job.job_id, cell_index=cell_index, sample_hz=sample_hz)
+    row = run_row(
+        result, run_id=run_id, job_id=job.job_id, cell_index=cell_index, sample_hz=sample_hz
+    )
     data = archive_bytes(result, run_id, job.epoch_ns) if sample_hz > 0 else None
     return RunOutcome(run_id=run_id, cell_index=cell_index, row=row, archive=data)
 
 
 def _simulation(job: JobSpec) -> TaskOutcome:
     req = SimulationRequest.model_validate(job.spec)
-    result = simulate(case_of(req), output=OutputOptions(sample_hz=req.sample_hz), method=req.method)
+    result = simulate(
+        case_of(req), output=OutputOptions(sample_hz=req.sample_hz), method=req.method
+    )
     run = outcome_of_run(result, job=job, cell_index=0, sample_hz=req.sample_hz)
     body = clean(result.to_dict())
     body["run_id"] = run.run_id

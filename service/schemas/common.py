@@ -42,14 +42,18 @@ class LumpedString(Strict):
     collar_inertia_kg_m2: list[Inertia] = Field(min_length=1, max_length=MAX_INTERIOR)
     bit_inertia_kg_m2: Inertia
     stiffness_nm_per_rad: list[Stiffness] = Field(
-        min_length=2, max_length=MAX_ELEMENTS - 1, description="k of each link [N m/rad], N - 1 of them"
+        min_length=2,
+        max_length=MAX_ELEMENTS - 1,
+        description="k of each link [N m/rad], N - 1 of them",
     )
     damping_nms_per_rad: list[Damping] = Field(
         min_length=2, max_length=MAX_ELEMENTS - 1, description="c of each link [N m s/rad], N - 1"
     )
     drive_damping_nms_per_rad: Damping = Field(425.0, description="c_r of the drive [N m s/rad]")
     bit_radius_m: float = Field(0.155, gt=0, le=1, description="bit radius R_b [m]")
-    bit_damping_nms_per_rad: Damping = Field(50.0, description="bit viscous coefficient c_b [N m s/rad]")
+    bit_damping_nms_per_rad: Damping = Field(
+        50.0, description="bit viscous coefficient c_b [N m s/rad]"
+    )
 
 
 class SectionIn(Strict):
@@ -75,12 +79,12 @@ class GeometryString(Strict):
     bit_radius_m: float = Field(0.155, gt=0, le=1, description="bit radius R_b [m]")
     bit_damping_nms_per_rad: Damping = 50.0
     drive_damping_nms_per_rad: Damping = 425.0
-    damping_per_stiffness_s: float = Field(0.2, ge=0, le=100, description="beta of c_i = beta k_i [s]")
+    damping_per_stiffness_s: float = Field(
+        0.2, ge=0, le=100, description="beta of c_i = beta k_i [s]"
+    )
 
 
-StringIn = (
-    StringPreset | Annotated[LumpedString | GeometryString, Field(discriminator="kind")]
-)
+StringIn = StringPreset | Annotated[LumpedString | GeometryString, Field(discriminator="kind")]
 
 
 class RopIn(Strict):
@@ -101,7 +105,9 @@ class CustomFormation(Strict):
     name: Name
     mu_c: float = Field(gt=0, le=2, description="Coulomb (dynamic) friction coefficient")
     mu_s: float = Field(gt=0, le=2, description="static friction coefficient, >= mu_c")
-    stribeck_gamma_s_per_rad: float = Field(0.9, gt=0, le=1000, description="Stribeck decay [s/rad]")
+    stribeck_gamma_s_per_rad: float = Field(
+        0.9, gt=0, le=1000, description="Stribeck decay [s/rad]"
+    )
     rop: RopIn | None = None
 
 
@@ -111,6 +117,12 @@ FormationIn = FormationPreset | CustomFormation
 class SpeedGains(Strict):
     """Gains of the speed-controlled drive (used only with a speed set point)."""
 
-    kp_nms_per_rad: float | None = Field(None, gt=0, le=1e8, description="PI proportional gain [N m s/rad]")
-    ki_nm_per_rad: float | None = Field(None, ge=0, le=1e8, description="PI integral gain [N m/rad]")
-    torque_limit_nm: float | None = Field(None, gt=0, le=1e6, description="drive torque limit [N m]")
+    kp_nms_per_rad: float | None = Field(
+        None, gt=0, le=1e8, description="PI proportional gain [N m s/rad]"
+    )
+    ki_nm_per_rad: float | None = Field(
+        None, ge=0, le=1e8, description="PI integral gain [N m/rad]"
+    )
+    torque_limit_nm: float | None = Field(
+        None, gt=0, le=1e6, description="drive torque limit [N m]"
+    )

@@ -27,7 +27,9 @@ def _doc(model: type[BaseModel], text: str) -> dict[str, Any]:
 
 
 BAD_JSON = {400: _doc(ErrorBody, "Malformed JSON body")}
-UNAUTHORIZED = {401: _doc(ErrorBody, "Missing or wrong bearer token (when STICKSLIP_API_TOKEN is set)")}
+UNAUTHORIZED = {
+    401: _doc(ErrorBody, "Missing or wrong bearer token (when STICKSLIP_API_TOKEN is set)")
+}
 NOT_FOUND = {404: _doc(ErrorBody, "No such resource")}
 TOO_LARGE = {413: _doc(ErrorBody, "Request body larger than the limit")}
 INVALID = {422: _doc(ValidationBody, "A field is out of its bound; `detail[].loc` names it")}

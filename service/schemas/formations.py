@@ -31,7 +31,9 @@ class RecommendationOut(BaseModel):
     wob_n: float = Field(description="weight on bit [N]")
     rop_mean_m_per_h: float | None = Field(description="settled mean ROP [m/h]")
     regime: Literal["smooth"]
-    change_grid_steps: float | None = Field(description="min_change: distance from the current point in grid steps")
+    change_grid_steps: float | None = Field(
+        description="min_change: distance from the current point in grid steps"
+    )
     job_ids: list[str] = Field(description="jobs whose results support it")
     run_ids: list[str] = Field(description="archived runs at this point")
     n_results: int

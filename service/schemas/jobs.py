@@ -12,7 +12,9 @@ Status = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 
 class JobAccepted(BaseModel):
     id: str = Field(description="job id (server-generated)")
-    status: Status = Field(description="'queued' for a new job; an Idempotency-Key replay shows the first job's")
+    status: Status = Field(
+        description="'queued' for a new job; an Idempotency-Key replay shows the first job's"
+    )
 
 
 class JobOut(BaseModel):

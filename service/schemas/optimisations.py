@@ -19,10 +19,14 @@ Wob = Annotated[float, Field(gt=0, le=2e6, description="weight on bit [N]")]
 
 
 class LimitsIn(Strict):
-    max_torque_nm: float | None = Field(None, gt=0, le=1e6, description="maximum surface torque [N m]")
+    max_torque_nm: float | None = Field(
+        None, gt=0, le=1e6, description="maximum surface torque [N m]"
+    )
     min_wob_n: float | None = Field(None, ge=0, le=2e6, description="minimum WOB [N]")
     max_wob_n: float | None = Field(None, ge=0, le=2e6, description="maximum WOB [N]")
-    max_bit_speed_rad_s: float | None = Field(None, gt=0, le=100, description="maximum bit speed [rad/s]")
+    max_bit_speed_rad_s: float | None = Field(
+        None, gt=0, le=100, description="maximum bit speed [rad/s]"
+    )
 
 
 class OptimisationRequest(SpeedGains):
@@ -35,19 +39,30 @@ class OptimisationRequest(SpeedGains):
 
     formation: FormationIn = Field("soft", description="formation preset or custom")
     string: StringIn | None = Field(None, description="string preset, lumped or geometry")
-    torque_nm: list[Torque] | None = Field(None, min_length=1, max_length=100, description="torque grid [N m]")
-    speed_rad_s: list[Speed] | None = Field(None, min_length=1, max_length=100, description="set-speed grid [rad/s]")
+    torque_nm: list[Torque] | None = Field(
+        None, min_length=1, max_length=100, description="torque grid [N m]"
+    )
+    speed_rad_s: list[Speed] | None = Field(
+        None, min_length=1, max_length=100, description="set-speed grid [rad/s]"
+    )
     wob_n: list[Wob] | None = Field(None, min_length=1, max_length=100, description="WOB grid [N]")
-    duration_s: float = Field(300.0, gt=0, le=MAX_DURATION_S, description="simulated time per cell [s]")
+    duration_s: float = Field(
+        300.0, gt=0, le=MAX_DURATION_S, description="simulated time per cell [s]"
+    )
     strategy: Literal["min_change", "max_rop"] = "min_change"
     target_rop_m_per_h: float | None = Field(None, ge=0, le=1000, description="ROP target [m/h]")
     current_torque_nm: float | None = Field(None, gt=0, le=1e6, description="current torque [N m]")
-    current_speed_rad_s: float | None = Field(None, gt=0, le=100, description="current set speed [rad/s]")
+    current_speed_rad_s: float | None = Field(
+        None, gt=0, le=100, description="current set speed [rad/s]"
+    )
     current_wob_n: float | None = Field(None, gt=0, le=2e6, description="current WOB [N]")
     limits: LimitsIn = Field(default_factory=LimitsIn)
     robust_only: bool = Field(True, description="recommend only points robust to a stall and kicks")
     sample_hz: float = Field(
-        0.0, ge=0, le=200, description="when > 0, every grid cell is archived as a run at this rate [Hz]"
+        0.0,
+        ge=0,
+        le=200,
+        description="when > 0, every grid cell is archived as a run at this rate [Hz]",
     )
     method: Literal["kernel", "reference"] | None = None
 
@@ -56,10 +71,19 @@ class OptimisationRequest(SpeedGains):
         if self.torque_nm is not None and self.speed_rad_s is not None:
             raise ValueError("give torque_nm or speed_rad_s, not both")
         name = self.formation if isinstance(self.formation, str) else None
-        if (self.wob_n is None or (self.torque_nm is None and self.speed_rad_s is None)) and name not in CASE_STUDY:
-            raise ValueError("wob_n and one of torque_nm, speed_rad_s are required for this formation")
+        if (
+            self.wob_n is None or (self.torque_nm is None and self.speed_rad_s is None)
+        ) and name not in CASE_STUDY:
+            raise ValueError(
+                "wob_n and one of torque_nm, speed_rad_s are required for this formation"
+            )
         if self.speed_rad_s is None:
-            for gain in ("kp_nms_per_rad", "ki_nm_per_rad", "torque_limit_nm", "current_speed_rad_s"):
+            for gain in (
+                "kp_nms_per_rad",
+                "ki_nm_per_rad",
+                "torque_limit_nm",
+                "current_speed_rad_s",
+            ):
                 if getattr(self, gain) is not None:
                     raise ValueError(f"{gain} applies only to a speed grid (speed_rad_s)")
         elif self.current_torque_nm is not None:

@@ -48,7 +48,9 @@ class SimulationRequest(SpeedGains):
 
     @model_validator(mode="after")
     def _one_drive(self) -> SimulationRequest:
-        given = [n for n in ("torque_nm", "speed_rad_s", "speed_rpm") if getattr(self, n) is not None]
+        given = [
+            n for n in ("torque_nm", "speed_rad_s", "speed_rpm") if getattr(self, n) is not None
+        ]
         if len(given) > 1:
             raise ValueError(f"give one of torque_nm, speed_rad_s, speed_rpm, not {given}")
         if self.torque_nm is not None or not given:

@@ -7,7 +7,6 @@ import json
 import subprocess
 import time
 from concurrent.futures import ThreadPoolExecutor
-from pathlib import Path
 
 import httpx
 import pytest
@@ -37,7 +36,10 @@ def test_submit_poll_fetch_recommend(server: Server) -> None:
         assert whole.status_code == 200 and whole.content[:8] == b"\x89MCAP0\r\n"
         assert len(whole.content) == run["archive_bytes"]
         n = len(whole.content)
-        tail = c.get(run["mcap_url"], headers={"Range": f"bytes={n - 1000}-", "Origin": "https://app.foxglove.dev"})
+        tail = c.get(
+            run["mcap_url"],
+            headers={"Range": f"bytes={n - 1000}-", "Origin": "https://app.foxglove.dev"},
+        )
         assert tail.status_code == 206 and tail.content == whole.content[-1000:]
         assert tail.headers["content-range"] == f"bytes {n - 1000}-{n - 1}/{n}"
         assert tail.headers["access-control-allow-origin"] == "*"
@@ -109,7 +111,9 @@ def test_kill_hard_mid_job_then_restart(server: Server) -> None:
     server.start()  # same data directory: interrupted jobs are queued again
     with httpx.Client(base_url=server.url, timeout=30) as c:
         jobs = wait_for(c, ids, timeout_s=240)
-        assert [jobs[j]["status"] for j in ids] == ["succeeded"] * len(ids), [jobs[j]["error"] for j in ids]
+        assert [jobs[j]["status"] for j in ids] == ["succeeded"] * len(ids), [
+            jobs[j]["error"] for j in ids
+        ]
         runs = c.get("/v1/runs", params={"limit": 1000}).json()["runs"]
     expected = {j: (1 if i < len(sims) else 12) for i, j in enumerate(ids)}
     by_job: dict[str, list[str]] = {}
@@ -123,5 +127,7 @@ def test_kill_hard_mid_job_then_restart(server: Server) -> None:
     assert files == {f"run-{r['id']}.mcap": r["archive_bytes"] for r in runs}
     # a temp file of an attempt killed mid-write may remain; it never has a final name
     assert all(p.name.endswith(".tmp") for p in archive.iterdir() if p.name.startswith("."))
-    print(f"\nkilled with states {before}; after restart attempts "
-          f"{[jobs[j]['attempts'] for j in ids]}")
+    print(
+        f"\nkilled with states {before}; after restart attempts "
+        f"{[jobs[j]['attempts'] for j in ids]}"
+    )

@@ -66,7 +66,9 @@ class AsgiClient:
 
     async def _send(self, method: str, url: str, **kw: object) -> httpx.Response:
         transport = httpx.ASGITransport(app=self.app)  # type: ignore[arg-type]
-        async with httpx.AsyncClient(transport=transport, base_url="http://test", headers=self.headers) as c:
+        async with httpx.AsyncClient(
+            transport=transport, base_url="http://test", headers=self.headers
+        ) as c:
             r = await c.request(method, url, **kw)  # type: ignore[arg-type]
             await r.aread()
             return r

@@ -53,7 +53,9 @@ def test_422_names_the_field(service, body, field) -> None:
 
 def test_a_physics_bound_is_422_naming_the_field(service) -> None:
     # mu_s < mu_c passes the schema's per-field bounds; simcore refuses it and names it
-    r = service.client.post("/v1/simulations", json={"formation": {"name": "odd", "mu_c": 0.6, "mu_s": 0.5}})
+    r = service.client.post(
+        "/v1/simulations", json={"formation": {"name": "odd", "mu_c": 0.6, "mu_s": 0.5}}
+    )
     assert field_of(r) == "body.formation.mu_s"
     assert "mu_c" in r.json()["message"]
 
@@ -75,6 +77,7 @@ def test_body_limit_is_413(make_service) -> None:
     svc = make_service(max_body_bytes=2048)
     big = {"torque_nm": 9000, "padding": "x" * 5000}
     assert svc.client.post("/v1/simulations", json=big).status_code == 413
+
     # also without a content-length (chunked): the middleware counts the bytes
     async def chunks():
         yield b'{"torque_nm": 9000, "x": "'
@@ -82,7 +85,9 @@ def test_body_limit_is_413(make_service) -> None:
             yield b"y" * 500
         yield b'"}'
 
-    r = svc.client.post("/v1/simulations", content=chunks(), headers={"content-type": "application/json"})
+    r = svc.client.post(
+        "/v1/simulations", content=chunks(), headers={"content-type": "application/json"}
+    )
     assert r.status_code == 413
 
 
@@ -123,17 +128,36 @@ def test_a_custom_formation_cannot_take_a_preset_name_or_change_coefficients(ser
     assert field_of(changed) == "body.formation.name"
     preset = service.client.post("/v1/simulations", json={"formation": {**custom, "name": "soft"}})
     assert field_of(preset) == "body.formation.name"
-    names = {f["name"]: f["custom"] for f in service.client.get("/v1/formations").json()["formations"]}
-    assert names == {"wang2023_base": False, "soft": False, "medium_hard": False, "hard": False, "shale": True}
+    names = {
+        f["name"]: f["custom"] for f in service.client.get("/v1/formations").json()["formations"]
+    }
+    assert names == {
+        "wang2023_base": False,
+        "soft": False,
+        "medium_hard": False,
+        "hard": False,
+        "shale": True,
+    }
 
 
 def test_optimisation_input(service) -> None:
-    ok = {"formation": "soft", "torque_nm": [3000, 3600, 4200, 4500], "wob_n": [93000, 72000, 58000], "duration_s": 300}
+    ok = {
+        "formation": "soft",
+        "torque_nm": [3000, 3600, 4200, 4500],
+        "wob_n": [93000, 72000, 58000],
+        "duration_s": 300,
+    }
     assert service.client.post("/v1/optimisations", json=ok).status_code == 202
-    assert service.client.post("/v1/optimisations", json={"formation": "hard"}).status_code == 202  # paper's grid
+    assert (
+        service.client.post("/v1/optimisations", json={"formation": "hard"}).status_code == 202
+    )  # paper's grid
     r = service.client.post("/v1/optimisations", json={"formation": "wang2023_base"})
     assert r.status_code == 422 and "wob_n" in r.json()["message"]
-    big = {"formation": "soft", "torque_nm": list(range(1000, 1100)), "wob_n": list(range(50000, 50100))}
+    big = {
+        "formation": "soft",
+        "torque_nm": list(range(1000, 1100)),
+        "wob_n": list(range(50000, 50100)),
+    }
     assert "cells" in service.client.post("/v1/optimisations", json=big).json()["message"]
     r = service.client.post("/v1/optimisations", json={**ok, "torque_nm": [3000, -1]})
     assert field_of(r) == "body.torque_nm.1"
@@ -151,7 +175,9 @@ def test_unknown_ids_are_404(service) -> None:
 def test_health_and_docs(service) -> None:
     assert service.client.get("/healthz").json() == {"status": "ok"}
     ready = service.client.get("/readyz")
-    assert ready.status_code == 200 and ready.json()["schema_version"] == ready.json()["schema_head"]
+    assert (
+        ready.status_code == 200 and ready.json()["schema_version"] == ready.json()["schema_head"]
+    )
     assert service.client.get("/docs").status_code == 200
     spec = service.client.get("/openapi.json").json()
     post = spec["paths"]["/v1/simulations"]["post"]

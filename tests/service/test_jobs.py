@@ -81,16 +81,25 @@ def test_optimisation_job_archives_cells_and_recommends(make_service, executor_s
     assert j["run_ids"] == [run_id_for(jid, i) for i in range(4)]
     for rid in j["run_ids"]:
         assert (svc.settings.archive_dir / f"run-{rid}.mcap").is_file()
-    cells = svc.state.db.rows("SELECT * FROM optimisation_cells WHERE job_id = ? ORDER BY cell_index", [jid])
+    cells = svc.state.db.rows(
+        "SELECT * FROM optimisation_cells WHERE job_id = ? ORDER BY cell_index", [jid]
+    )
     assert [c["regime"] for c in cells] == [c["regime"] for c in res["cells"]]
     rec = svc.client.get("/v1/formations/soft/recommendation").json()
     # the stored grid supports the same point as simcore's own selection (min_change)
-    assert (rec["torque_nm"], rec["wob_n"]) == (res["recommendation"]["torque_nm"], res["recommendation"]["wob_n"])
+    assert (rec["torque_nm"], rec["wob_n"]) == (
+        res["recommendation"]["torque_nm"],
+        res["recommendation"]["wob_n"],
+    )
     assert rec["regime"] == "smooth" and jid in rec["job_ids"] and rec["run_ids"]
-    best = svc.client.get("/v1/formations/soft/recommendation", params={"strategy": "max_rop"}).json()
+    best = svc.client.get(
+        "/v1/formations/soft/recommendation", params={"strategy": "max_rop"}
+    ).json()
     smooth = [c for c in res["cells"] if c["regime"] == "smooth" and c["robust"]]
     assert best["rop_mean_m_per_h"] == pytest.approx(max(c["rop_mean_m_per_h"] for c in smooth))
-    soft = next(f for f in svc.client.get("/v1/formations").json()["formations"] if f["name"] == "soft")
+    soft = next(
+        f for f in svc.client.get("/v1/formations").json()["formations"] if f["name"] == "soft"
+    )
     assert soft["n_runs"] == 4 and soft["n_cells"] == 4
 
 
@@ -131,7 +140,9 @@ def test_cancel_a_running_optimisation(make_service, executor_spec) -> None:
     assert after["status"] == "succeeded", after
 
 
-def test_restart_re_runs_interrupted_jobs_without_loss_or_duplicates(make_service, tmp_path: Path) -> None:
+def test_restart_re_runs_interrupted_jobs_without_loss_or_duplicates(
+    make_service, tmp_path: Path
+) -> None:
     data = tmp_path / "restart"
     first = make_service(data_dir=data, own_pool=True)
     ids = [submit(first, "/v1/simulations", {**BASE, "wob_n": 90000 + i}) for i in range(3)]

@@ -31,11 +31,15 @@ EXPECTED = {
 
 
 def columns(db: Database, table: str) -> set[str]:
-    rows = db.rows("SELECT column_name FROM information_schema.columns WHERE table_name = ?", [table])
+    rows = db.rows(
+        "SELECT column_name FROM information_schema.columns WHERE table_name = ?", [table]
+    )
     return {r["column_name"] for r in rows}
 
 
-def test_empty_file_to_head_with_the_cli(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_empty_file_to_head_with_the_cli(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     assert main(["migrate", "--data-dir", str(tmp_path)]) == 0
     assert "applied 0001_" in capsys.readouterr().out
     db = Database(tmp_path / "stickslip.duckdb")

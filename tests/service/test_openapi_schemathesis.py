@@ -45,12 +45,12 @@ def test_no_5xx_and_no_undocumented_status(make_service, mode) -> None:
         @given(case=op.as_strategy(generation_mode=mode))
         @settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list(HealthCheck),
                   derandomize=True, database=None)  # fmt: skip
-        def check(case) -> None:
+        def check(case, label: str = op.label) -> None:
             response = case.call_and_validate(
                 headers={"Authorization": f"Bearer {TOKEN}"},
                 excluded_checks=[schemathesis.checks.positive_data_acceptance],
             )
-            seen.setdefault(op.label, set()).add(response.status_code)
+            seen.setdefault(label, set()).add(response.status_code)
 
         try:
             check()

@@ -21,7 +21,9 @@ IdempotencyKey = Annotated[
 ]
 
 
-def submit(state: AppState, kind: str, request: BaseModel, key: str | None, response: Response) -> JobAccepted:
+def submit(
+    state: AppState, kind: str, request: BaseModel, key: str | None, response: Response
+) -> JobAccepted:
     job, _created = accept(state.db, kind=kind, request=request, idempotency_key=key)
     state.runner.wake()
     response.headers["Location"] = f"/v1/jobs/{job['id']}"

@@ -19,7 +19,10 @@ router = APIRouter(prefix="/v1/formations", tags=["formations"])
 
 PAPER_GRIDS = {  # Wang et al. 2023, Section 4 (model.md section 7)
     "soft": ([3000, 3300, 3600, 3900, 4200, 4500], [93000, 86000, 79000, 72000, 65000, 58000]),
-    "medium_hard": ([5000, 5300, 5600, 5900, 6200, 6500], [93000, 89000, 85000, 81000, 77000, 73000]),
+    "medium_hard": (
+        [5000, 5300, 5600, 5900, 6200, 6500],
+        [93000, 89000, 85000, 81000, 77000, 73000],
+    ),
     "hard": ([6000, 6300, 6600, 6900, 7200, 7500], [93000, 89000, 85000, 81000, 77000, 73000]),
 }
 
@@ -51,15 +54,26 @@ def get_recommendation(
     name: str,
     db: DbDep,
     strategy: Annotated[Literal["max_rop", "min_change"], Query()] = "min_change",
-    drive: Annotated[Literal["constant_torque", "speed_pi"] | None, Query(description="drive kind")] = None,
-    current_control: Annotated[float | None, Query(gt=0, le=1e6, description="min_change: current torque [N m] or set speed [rad/s]")] = None,
-    current_wob_n: Annotated[float | None, Query(gt=0, le=2e6, description="min_change: current WOB [N]")] = None,
-    target_rop_m_per_h: Annotated[float | None, Query(ge=0, le=1000, description="ROP floor [m/h]")] = None,
+    drive: Annotated[
+        Literal["constant_torque", "speed_pi"] | None, Query(description="drive kind")
+    ] = None,
+    current_control: Annotated[
+        float | None,
+        Query(gt=0, le=1e6, description="min_change: current torque [N m] or set speed [rad/s]"),
+    ] = None,
+    current_wob_n: Annotated[
+        float | None, Query(gt=0, le=2e6, description="min_change: current WOB [N]")
+    ] = None,
+    target_rop_m_per_h: Annotated[
+        float | None, Query(ge=0, le=1000, description="ROP floor [m/h]")
+    ] = None,
 ) -> RecommendationOut:
     """The best parameters the stored results support; 404 says what to run when none do."""
     known = name in presets.FORMATIONS or any(r["name"] == name for r in store.formations(db))
     if not known:
-        raise HTTPException(status.HTTP_404_NOT_FOUND, f"unknown formation {name!r}; see GET /v1/formations")
+        raise HTTPException(
+            status.HTTP_404_NOT_FOUND, f"unknown formation {name!r}; see GET /v1/formations"
+        )
     rec = recommend(db, name, strategy=strategy, drive_kind=drive, current_control=current_control,
                     current_wob_n=current_wob_n, target_rop_m_per_h=target_rop_m_per_h)  # fmt: skip
     if rec is None:

@@ -49,7 +49,12 @@ def get_job(job_id: str, state: StateDep) -> JobOut:
     return job_view(state, job_id)
 
 
-@router.delete("/{job_id}", response_model=JobOut, responses={**NOT_FOUND, **UNAUTHORIZED}, dependencies=[Authorized])
+@router.delete(
+    "/{job_id}",
+    response_model=JobOut,
+    responses={**NOT_FOUND, **UNAUTHORIZED},
+    dependencies=[Authorized],
+)
 def cancel_job(job_id: str, state: StateDep) -> JobOut:
     """Cancel: a queued job never starts; a running one stops soon (an optimisation at its
     next cell, a single run's result is discarded). A finished job is left as it is."""
@@ -65,7 +70,12 @@ async def _events(state: AppState, job_id: str) -> AsyncIterator[str]:
         now = (view.status, round(view.progress, 4))
         if now != last:
             last = now
-            data = {"id": view.id, "status": view.status, "progress": view.progress, "error": view.error}
+            data = {
+                "id": view.id,
+                "status": view.status,
+                "progress": view.progress,
+                "error": view.error,
+            }
             yield f"event: progress\ndata: {json.dumps(data)}\n\n"
         if view.status in ("succeeded", "failed", "cancelled"):
             yield f"event: end\ndata: {json.dumps({'id': view.id, 'status': view.status})}\n\n"
@@ -85,5 +95,7 @@ def job_events(job_id: str, state: StateDep) -> StreamingResponse:
     """Progress as Server-Sent Events: `progress` on every change, `end` when finished."""
     job_view(state, job_id)  # 404 before the stream starts
     return StreamingResponse(
-        _events(state, job_id), media_type="text/event-stream", headers={"Cache-Control": "no-cache"}
+        _events(state, job_id),
+        media_type="text/event-stream",
+        headers={"Cache-Control": "no-cache"},
     )

@@ -13,10 +13,17 @@ from ._submit import IdempotencyKey, submit
 
 router = APIRouter(prefix="/v1/optimisations", tags=["optimisations"], dependencies=[Authorized])
 
-EXAMPLE = {"formation": "soft", "torque_nm": [3000, 3600, 4200, 4500], "wob_n": [93000, 72000, 58000], "duration_s": 300}
+EXAMPLE = {
+    "formation": "soft",
+    "torque_nm": [3000, 3600, 4200, 4500],
+    "wob_n": [93000, 72000, 58000],
+    "duration_s": 300,
+}
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, response_model=JobAccepted, responses=MUTATING)
+@router.post(
+    "", status_code=status.HTTP_202_ACCEPTED, response_model=JobAccepted, responses=MUTATING
+)
 def create_optimisation(
     state: StateDep,
     response: Response,

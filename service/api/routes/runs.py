@@ -10,7 +10,7 @@ from fastapi.responses import FileResponse
 
 from ... import store
 from ...archive.layout import suggested_layout
-from ...schemas.errors import ErrorBody, NOT_FOUND
+from ...schemas.errors import NOT_FOUND, ErrorBody
 from ...schemas.runs import RunDetail, RunList, RunOut
 from ..deps import StateDep
 from ..state import AppState
@@ -46,7 +46,9 @@ def list_runs(
     offset: Annotated[int, Query(ge=0, le=10_000_000)] = 0,
 ) -> RunList:
     """Stored runs, oldest first, filtered by formation, regime or job."""
-    rows = store.list_runs(state.db, formation=formation, regime=regime, job_id=job, limit=limit, offset=offset)
+    rows = store.list_runs(
+        state.db, formation=formation, regime=regime, job_id=job, limit=limit, offset=offset
+    )
     return RunList(runs=[_out(r) for r in rows], limit=limit, offset=offset)
 
 
@@ -58,7 +60,10 @@ def get_run(run_id: str, state: StateDep) -> RunOut:
 
 def archive_file(state: AppState, row: dict[str, Any]) -> Path:
     if not row["archive_path"]:
-        raise HTTPException(status.HTTP_404_NOT_FOUND, f"run {row['id']} was kept without series (sample_hz 0): no archive")
+        raise HTTPException(
+            status.HTTP_404_NOT_FOUND,
+            f"run {row['id']} was kept without series (sample_hz 0): no archive",
+        )
     root = state.settings.data_dir.resolve()
     path = (root / row["archive_path"]).resolve()
     if root not in path.parents or not path.is_file():
@@ -71,7 +76,10 @@ def archive_file(state: AppState, row: dict[str, Any]) -> Path:
     response_class=FileResponse,
     responses={
         200: {"content": {"application/octet-stream": {}}, "description": "the run's MCAP file"},
-        206: {"content": {"application/octet-stream": {}}, "description": "the requested byte range"},
+        206: {
+            "content": {"application/octet-stream": {}},
+            "description": "the requested byte range",
+        },
         416: {"model": ErrorBody, "description": "Range not satisfiable"},
         **NOT_FOUND,
     },

@@ -16,7 +16,9 @@ router = APIRouter(prefix="/v1/simulations", tags=["simulations"], dependencies=
 EXAMPLE = {"torque_nm": 10000, "wob_n": 97347, "duration_s": 100}
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, response_model=JobAccepted, responses=MUTATING)
+@router.post(
+    "", status_code=status.HTTP_202_ACCEPTED, response_model=JobAccepted, responses=MUTATING
+)
 def create_simulation(
     state: StateDep,
     response: Response,
