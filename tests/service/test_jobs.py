@@ -182,3 +182,32 @@ def test_a_failing_task_records_its_error(service) -> None:
     j = job(service, jid)
     assert j["status"] == "failed" and "wob_n" in j["error"]
     assert store.run_ids_of(service.state.db, jid) == []
+
+
+class FlagAfter:
+    """A channel whose cancel flag goes up after ``n`` progress reports."""
+
+    def __init__(self, n: int) -> None:
+        self.n = n
+        self.reports: list[float] = []
+
+    def report(self, fraction: float) -> None:
+        self.reports.append(fraction)
+
+    def cancelled(self) -> bool:
+        return len(self.reports) >= self.n
+
+
+def test_an_optimisation_task_stops_at_the_next_cell_once_cancelled() -> None:
+    from service.jobs.model import JobSpec
+    from service.jobs.tasks import run_job
+
+    spec = JobSpec(
+        job_id="a" * 32, kind="optimisation", spec={**SMALL_OPT, "sample_hz": 0}, epoch_ns=0
+    )
+    channel = FlagAfter(2)
+    outcome = run_job(spec, channel)
+    assert outcome.cancelled and not outcome.ok and outcome.runs == []
+    assert len(channel.reports) == 2  # no cell ran after the flag was seen
+    full = run_job(spec, FlagAfter(10**6))
+    assert full.ok and len(full.cells) == 4 and 0 < max(channel.reports) < 1

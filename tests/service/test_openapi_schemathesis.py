@@ -33,6 +33,24 @@ def test_schema_has_every_resource(service) -> None:
             "/v1/formations/{name}/recommendation", "/healthz", "/readyz"} <= paths  # fmt: skip
 
 
+def exercise(op, mode: GenerationMode, seen: dict[str, set[int]]) -> None:
+    @given(case=op.as_strategy(generation_mode=mode))
+    @settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list(HealthCheck),
+              derandomize=True, database=None)  # fmt: skip
+    def check(case) -> None:
+        response = case.call_and_validate(
+            headers={"Authorization": f"Bearer {TOKEN}"},
+            excluded_checks=[schemathesis.checks.positive_data_acceptance],
+        )
+        seen.setdefault(op.label, set()).add(response.status_code)
+
+    try:
+        check()
+    except Unsatisfiable:
+        # an operation without parameters or body has no invalid request to generate
+        assert mode is GenerationMode.NEGATIVE, op.label
+
+
 @pytest.mark.parametrize("mode", [GenerationMode.POSITIVE, GenerationMode.NEGATIVE])
 def test_no_5xx_and_no_undocumented_status(make_service, mode) -> None:
     # with a token set, schemathesis also checks that a wrong one is refused (401)
@@ -41,20 +59,5 @@ def test_no_5xx_and_no_undocumented_status(make_service, mode) -> None:
     for op in operations(service.app):
         if op.path.endswith("/events"):  # streams until a job ends; covered by the job tests
             continue
-
-        @given(case=op.as_strategy(generation_mode=mode))
-        @settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list(HealthCheck),
-                  derandomize=True, database=None)  # fmt: skip
-        def check(case, label: str = op.label) -> None:
-            response = case.call_and_validate(
-                headers={"Authorization": f"Bearer {TOKEN}"},
-                excluded_checks=[schemathesis.checks.positive_data_acceptance],
-            )
-            seen.setdefault(label, set()).add(response.status_code)
-
-        try:
-            check()
-        except Unsatisfiable:
-            # an operation without parameters or body has no invalid request to generate
-            assert mode is GenerationMode.NEGATIVE, op.label
+        exercise(op, mode, seen)
     assert len(seen) >= 5, seen
