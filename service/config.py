@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from functools import cached_property
 from pathlib import Path
 
@@ -22,7 +23,12 @@ class Settings(BaseSettings):
     executor: str = Field(
         "local", description="'local' (a process pool) or 'dask://HOST:PORT' (a Dask scheduler)"
     )
-    workers: int = Field(2, ge=1, le=256, description="size of the local process pool")
+    workers: int = Field(
+        default_factory=lambda: os.cpu_count() or 2,
+        ge=1,
+        le=256,
+        description="size of the local process pool",
+    )
     api_token: str | None = Field(None, description="bearer token required on mutating requests")
     max_body_bytes: int = Field(1_000_000, ge=1024, description="larger request bodies get 413")
     max_in_flight: int = Field(

@@ -159,9 +159,14 @@ class JobRunner:
             spec = JobSpec(
                 job_id=job["id"], kind=job["kind"], spec=job["spec"], epoch_ns=int(job["epoch_ns"])
             )
-            future = self.executor.submit(
-                spec, with_channel=job["kind"] == JobKind.optimisation.value
-            )
+            try:
+                future = self.executor.submit(
+                    spec, with_channel=job["kind"] == JobKind.optimisation.value
+                )
+            except Exception as exc:  # executor unreachable: back to the queue, retried later
+                log.warning("could not submit job %s: %s", job["id"], exc)
+                store.requeue(self.db, job["id"], f"could not submit: {exc}")
+                return
             self._inflight[job["id"]] = InFlight(job["id"], job["kind"], future, time.monotonic())
             self._progress[job["id"]] = 0.0
 
