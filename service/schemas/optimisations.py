@@ -9,6 +9,9 @@ from pydantic import Field, model_validator
 from .common import FormationIn, SpeedGains, Strict, StringIn
 
 MAX_CELLS = 400
+# Grid cells are archived like any run, at a coarser rate than a single simulation's 50 Hz:
+# a sweep is read for its summaries, and 10 Hz still resolves a 5-10 s stick-slip cycle.
+DEFAULT_CELL_SAMPLE_HZ = 10.0
 MAX_DURATION_S = 3600.0
 MAX_ARCHIVED_SAMPLES = 4_000_000  # cells x duration_s x sample_hz
 CASE_STUDY = ("soft", "medium_hard", "hard")
@@ -59,10 +62,11 @@ class OptimisationRequest(SpeedGains):
     limits: LimitsIn = Field(default_factory=LimitsIn)
     robust_only: bool = Field(True, description="recommend only points robust to a stall and kicks")
     sample_hz: float = Field(
-        0.0,
+        DEFAULT_CELL_SAMPLE_HZ,
         ge=0,
         le=200,
-        description="when > 0, every grid cell is archived as a run at this rate [Hz]",
+        description="every grid cell is archived as a run (an MCAP file) sampled at this rate"
+        " [Hz]; 0 keeps only the cell summaries",
     )
     method: Literal["kernel", "reference"] | None = None
 

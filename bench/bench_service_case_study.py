@@ -1,0 +1,127 @@
+"""The paper's whole case study through the service, archives included.
+
+Starts a real ``stickslip serve`` (uvicorn, local pool of 2 workers) on 127.0.0.1 with a
+fresh data folder, submits the three case-study optimisations (3 formations x 36 cells x
+300 s, every cell archived as an MCAP run at the default cell rate), and waits until all
+three jobs have succeeded. Baseline, measured in the same run: the same three
+optimisations in-process on all cores with no service and no archives
+(``simcore.optimise.run_case_study``). The target is 20 s end to end on 2 cores.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import httpx
+
+REPEATS = 3
+TARGET_S = 20.0
+FORMATIONS = ("soft", "medium_hard", "hard")
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _serve(data_dir: Path) -> tuple[subprocess.Popen[bytes], str]:
+    exe = str(Path(sys.executable).parent / "stickslip")
+    env = {**os.environ, "STICKSLIP_WORKERS": str(os.cpu_count() or 2)}
+    subprocess.run(
+        [exe, "migrate", "--data-dir", str(data_dir)], check=True, env=env, capture_output=True
+    )
+    port = _free_port()
+    proc = subprocess.Popen(
+        [exe, "serve", "--host", "127.0.0.1", "--port", str(port), "--data-dir", str(data_dir),
+         "--log-level", "warning"],
+        env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True,
+    )  # fmt: skip
+    url = f"http://127.0.0.1:{port}"
+    deadline = time.monotonic() + 60.0
+    while time.monotonic() < deadline:
+        try:
+            if httpx.get(f"{url}/readyz", timeout=1.0).status_code == 200:
+                return proc, url
+        except httpx.HTTPError:
+            time.sleep(0.1)
+    os.killpg(proc.pid, signal.SIGKILL)
+    raise TimeoutError("the server did not become ready")
+
+
+def _through_service(url: str, sample_hz: float | None) -> tuple[float, int, int]:
+    """Seconds from the first POST to the last job's success; runs and archive bytes."""
+    t0 = time.perf_counter()
+    with httpx.Client(base_url=url, timeout=30.0) as client:
+        ids = []
+        for name in FORMATIONS:
+            body: dict[str, object] = {"formation": name}
+            if sample_hz is not None:
+                body["sample_hz"] = sample_hz
+            r = client.post("/v1/optimisations", json=body)
+            r.raise_for_status()
+            ids.append(r.json()["id"])
+        pending = set(ids)
+        run_ids: list[str] = []
+        while pending:
+            for jid in list(pending):
+                job = client.get(f"/v1/jobs/{jid}").json()
+                if job["status"] in ("failed", "cancelled"):
+                    raise RuntimeError(f"job {jid} {job['status']}: {job['error']}")
+                if job["status"] == "succeeded":
+                    pending.discard(jid)
+                    run_ids += job["run_ids"]
+            time.sleep(0.05)
+        elapsed = time.perf_counter() - t0
+        size = 0
+        for rid in run_ids:
+            size += int(client.get(f"/v1/runs/{rid}").json()["archive_bytes"])
+    return elapsed, len(run_ids), size
+
+
+def _in_process() -> float:
+    from simcore.optimise import run_case_study
+
+    t0 = time.perf_counter()
+    run_case_study()
+    return time.perf_counter() - t0
+
+
+def _measure(sample_hz: float | None, label: str) -> None:
+    service_s, baseline_s = [], []
+    runs = size = 0
+    for _ in range(REPEATS):
+        baseline_s.append(_in_process())
+        with tempfile.TemporaryDirectory(prefix="stickslip-bench-") as tmp:
+            proc, url = _serve(Path(tmp))
+            try:
+                elapsed, runs, size = _through_service(url, sample_hz)
+                service_s.append(elapsed)
+            finally:
+                os.killpg(proc.pid, signal.SIGTERM)
+                proc.wait(timeout=30)
+    s, b = statistics.median(service_s), statistics.median(baseline_s)
+    print(
+        f"{label}: end_to_end_s={s:.2f} in_process_no_archive_s={b:.2f} "
+        f"ratio={s / b:.1f} runs={runs} archive_mb={size / 1e6:.1f} "
+        f"target_s={TARGET_S:g} {'met' if s <= TARGET_S else 'MISSED'}"
+    )
+    print(f"# medians of {REPEATS}; service runs: {', '.join(f'{x:.2f}' for x in service_s)} s")
+
+
+def main() -> None:
+    _in_process()  # load the compiled kernel's cache once, outside the timings
+    _measure(None, "case_study_service_default_cell_rate")
+    _measure(50.0, "case_study_service_cells_at_50hz")
+
+
+if __name__ == "__main__":
+    main()
