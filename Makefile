@@ -13,7 +13,7 @@ PORT ?= 8000
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install -q --upgrade pip
-	$(PIP) install -q -e .
+	$(PIP) install -q -e '.[dask]'
 	touch $@
 
 $(VENV)/.installed-test: $(VENV)/.installed pyproject.toml
