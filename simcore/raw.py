@@ -25,8 +25,8 @@ class RawRun:
     Attributes:
         event_t: times of the mode switches, ascending [s].
         event_kind: ``EVENT_SLIP`` (break-away) or ``EVENT_STICK`` per event.
-        segments: one row per interval of constant mode, split at ``t_split``
-            (:data:`simcore.result.SEGMENT_DTYPE`).
+        segments: one row per interval of constant mode, split at the times of
+            :func:`split_times` (:data:`simcore.result.SEGMENT_DTYPE`).
         sample_t: the sample times [s].
         sample_y: the state at each sample time, shape ``(T, n_states)``.
         sample_mode: bit mode at each sample (0 stick, 1 slip).
@@ -58,6 +58,22 @@ class RawRun:
     def __post_init__(self) -> None:
         if self.segments.dtype != SEGMENT_DTYPE:
             raise TypeError("segments must use SEGMENT_DTYPE")
+
+
+STATS_GRID_INTERVALS = 64
+
+
+def split_times(duration_s: float, settled_fraction: float) -> np.ndarray:
+    """Times at which every integrator closes a statistics row, ascending, inside (0, T).
+
+    A regular grid of ``STATS_GRID_INTERVALS`` intervals plus the settled-window candidate
+    start ``(1 - settled_fraction) T``: the settled window of a run then starts on a row
+    boundary (an event time or one of these), to within ``T / 64``, wherever it falls.
+    """
+    grid = duration_s * np.arange(1, STATS_GRID_INTERVALS) / STATS_GRID_INTERVALS
+    start = (1.0 - settled_fraction) * duration_s
+    times = np.unique(np.concatenate([grid, [start]]))
+    return times[(times > 0.0) & (times < duration_s)]
 
 
 def sample_times(duration_s: float, sample_hz: float) -> np.ndarray:
