@@ -66,8 +66,11 @@ def build_series(raw: RawRun, m: ChainModel) -> Series:
 def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOptions) -> Summary:
     t_end = case.duration_s
     stuck_for_good = raw.final_mode != SLIP and not breaks_away_later(raw.final_y, m)
-    regime, ended = classify(raw.event_t, raw.event_kind, t_end, raw.final_mode, stuck_for_good)
-    t_w = window_start(t_end, output.settled_fraction, ended)
+    verdict = classify(
+        raw.event_t, raw.event_kind, t_end, raw.final_mode, stuck_for_good, output.settled_fraction
+    )
+    regime, ended = verdict.regime, verdict.stick_slip_ended_s
+    t_w = window_start(raw.segments, verdict.settled_after_s)
     stats = window_stats(raw.segments, t_w, t_end)
     slips = raw.event_t[raw.event_kind == EVENT_SLIP]
     has_rop = case.formation.rop is not None
@@ -85,6 +88,7 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
         rop_mean_m_per_h=stats["rop_mean_m_per_h"] if has_rop else None,
         rop_peak_m_per_h=float(rop_of(np.asarray(stats["max"]), m)) if has_rop else None,
         settled_window_s=(t_w, t_end),
+        settled=verdict.settled,
         n_events=len(raw.event_t),
     )
 

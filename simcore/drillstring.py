@@ -27,6 +27,13 @@ from .errors import (
 MAX_ELEMENTS = 1000
 
 
+def _sequence(field: str, values: object) -> tuple[float, ...]:
+    """The values as a tuple (checked one by one later), refusing a non-sequence."""
+    if isinstance(values, str | bytes) or not isinstance(values, Sequence | np.ndarray):
+        raise ParameterError(field, values, "a list of numbers")
+    return tuple(values)
+
+
 @dataclass(frozen=True)
 class Bit:
     """The bit: radius (for the bit-rock torque ``R_b W mu``) and its viscous coefficient."""
@@ -132,20 +139,16 @@ class DrillString:
         name: str = "custom",
     ) -> DrillString:
         """A chain from lumped values per element and per link (as in Table 1 of the paper)."""
-        inertia = (
-            (float(drive_inertia_kg_m2),)
-            + tuple(float(x) for x in pipe_inertia_kg_m2)
-            + tuple(float(x) for x in collar_inertia_kg_m2)
-            + (float(bit_inertia_kg_m2),)
-        )
+        pipe = _sequence("string.pipe_inertia_kg_m2", pipe_inertia_kg_m2)
+        collar = _sequence("string.collar_inertia_kg_m2", collar_inertia_kg_m2)
         return cls(
-            inertia_kg_m2=inertia,
-            stiffness_nm_per_rad=tuple(float(x) for x in stiffness_nm_per_rad),
-            damping_nms_per_rad=tuple(float(x) for x in damping_nms_per_rad),
-            drive_damping_nms_per_rad=float(drive_damping_nms_per_rad),
+            inertia_kg_m2=(drive_inertia_kg_m2, *pipe, *collar, bit_inertia_kg_m2),
+            stiffness_nm_per_rad=_sequence("string.stiffness_nm_per_rad", stiffness_nm_per_rad),
+            damping_nms_per_rad=_sequence("string.damping_nms_per_rad", damping_nms_per_rad),
+            drive_damping_nms_per_rad=drive_damping_nms_per_rad,
             bit=bit,
-            n_pipe=len(pipe_inertia_kg_m2),
-            n_collar=len(collar_inertia_kg_m2),
+            n_pipe=len(pipe),
+            n_collar=len(collar),
             name=name,
         )
 

@@ -8,6 +8,7 @@ instead; see :mod:`simcore.result`).
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Sequence
 
 
@@ -26,10 +27,17 @@ class ParameterError(ValueError):
         self.bound = bound
         self.unit = unit
         u = f" {unit}" if unit else ""
-        super().__init__(f"{field} = {value!r}{u} is out of range: must be {bound}{u}")
+        # A wrong kind of value is "invalid"; a number past its bound is "out of range".
+        what = (
+            "invalid" if bound.startswith(("a ", "an ", "one of", "the fields")) else "out of range"
+        )
+        super().__init__(f"{field} = {value!r}{u} is {what}: must be {bound}{u}")
 
 
 def check_finite(field: str, value: float, unit: str = "") -> float:
+    # bool is an int to Python, but true/false is no torque or length.
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ParameterError(field, value, "a number", unit)
     v = float(value)
     if not math.isfinite(v):
         raise ParameterError(field, value, "a finite number", unit)

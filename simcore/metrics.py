@@ -1,18 +1,29 @@
 """Stick-slip metrics: pure functions of a run's events and segment statistics.
 
-Regime of the settled state (the three outcomes of model.md section 3 kept apart):
+Regime of the settled state (the three outcomes of model.md section 3 kept apart). The
+stationary stage before the first break-away counts as a stick phase.
 
 * ``stuck``: the bit ends at rest and, left alone, never breaks away again (the motor
   torque is held by static friction; decided by :mod:`simcore.lookahead`);
 * ``smooth``: the bit ends slipping, and its current slip phase has lasted at least
   ``max(SMOOTH_MIN_S, 2 x the longest earlier slip phase)`` (a dying transient has ended);
-* ``stick_slip``: otherwise (stick-slip goes on to the end).
+* ``stick_slip``: otherwise: stick-slip goes on to the end, or the run ended too soon to
+  show otherwise (the conservative reading, flagged ``settled = False``).
 
-The settled window, over which every time average is taken, is
-``[max((1 - settled_fraction) T, stick_slip_ended_s), T]``.
+``settled`` says whether the run was long enough to trust the regime: always for
+``stuck`` and ``smooth``; for ``stick_slip`` when at least two break-aways fall in the
+settled window (a sustained cycle, with a measurable period).
+
+The settled window, over which every time average is taken, is ``[t_w, T]``. Its start
+is ``(1 - settled_fraction) T`` (the second half of the run by default), and for a
+``smooth`` run no earlier than ``t_b + min(margin, (T - t_b) / 2)`` after its last
+break-away ``t_b`` (the spin-up after the break-away is not the settled state). It is
+snapped down to the nearest statistics-row boundary (:func:`simcore.raw.split_times`).
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -22,25 +33,42 @@ from .result import Regime
 SMOOTH_MIN_S = 10.0
 
 
+@dataclass(frozen=True)
+class Classification:
+    regime: Regime
+    stick_slip_ended_s: float | None
+    settled_after_s: float  # the settled window may not start before this
+    settled: bool
+
+
 def classify(
     event_t: np.ndarray,
     event_kind: np.ndarray,
     duration_s: float,
     final_mode: int,
     stuck_for_good: bool,
-) -> tuple[Regime, float | None]:
-    """``(regime, stick_slip_ended_s)`` from the event list and the final mode."""
-    if final_mode == 0:
-        return ("stuck" if stuck_for_good else "stick_slip"), None
+    settled_fraction: float = 0.5,
+) -> Classification:
+    """The regime of the settled state from the event list and the final mode."""
+    start = (1.0 - settled_fraction) * duration_s
     sticks = event_t[event_kind == EVENT_STICK]
     slips = event_t[event_kind == EVENT_SLIP]
-    if len(sticks) == 0:
-        return "smooth", None
+    if final_mode == 0:
+        if stuck_for_good:
+            return Classification("stuck", None, start, True)
+        sustained = int(np.count_nonzero(slips >= start)) >= 2
+        return Classification("stick_slip", None, start, sustained)
+    if len(slips) == 0:  # started turning and never stuck
+        return Classification("smooth", None, start, True)
     last_breakaway = float(slips[-1])
-    longest = longest_slip_phase_s(event_t, event_kind)
-    if duration_s - last_breakaway >= max(SMOOTH_MIN_S, 2.0 * longest):
-        return "smooth", last_breakaway
-    return "stick_slip", None
+    margin = max(SMOOTH_MIN_S, 2.0 * longest_slip_phase_s(event_t, event_kind))
+    slipping_for = duration_s - last_breakaway
+    if slipping_for >= margin:
+        ended = last_breakaway if len(sticks) else None
+        after = max(start, last_breakaway + min(margin, 0.5 * slipping_for))
+        return Classification("smooth", ended, after, True)
+    sustained = int(np.count_nonzero(slips >= start)) >= 2
+    return Classification("stick_slip", None, start, sustained)
 
 
 def longest_slip_phase_s(event_t: np.ndarray, event_kind: np.ndarray) -> float:
@@ -54,11 +82,11 @@ def longest_slip_phase_s(event_t: np.ndarray, event_kind: np.ndarray) -> float:
     return longest
 
 
-def window_start(
-    duration_s: float, settled_fraction: float, stick_slip_ended_s: float | None
-) -> float:
-    start = (1.0 - settled_fraction) * duration_s
-    return max(start, stick_slip_ended_s) if stick_slip_ended_s is not None else start
+def window_start(segments: np.ndarray, settled_after_s: float) -> float:
+    """The settled window's start: the last row boundary at or before ``settled_after_s``."""
+    starts = segments["t_start"]
+    below = starts[starts <= settled_after_s + 1e-12]
+    return float(below.max()) if len(below) else settled_after_s
 
 
 def window_stats(segments: np.ndarray, t_w: float, t_end: float) -> dict[str, float]:

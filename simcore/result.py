@@ -90,9 +90,10 @@ class Series:
 class Summary:
     """Settled-state summary; every time average is time-weighted over the settled window.
 
-    The settled window is ``[t_w, t_end]`` with ``t_w = max((1 - settled_fraction) T,
-    stick_slip_ended_s)`` (the second half of the run by default; a run that settled to
-    smooth rotation is measured only after its last stick).
+    The settled window ``[t_w, t_end]`` is the second half of the run by default; a run
+    that settled to smooth rotation is measured only once the spin-up after its last
+    break-away is over. ``settled`` is False when the run was too short to trust the
+    regime (see :mod:`simcore.metrics`).
     """
 
     regime: Regime
@@ -108,6 +109,7 @@ class Summary:
     rop_peak_m_per_h: float | None
     settled_window_s: tuple[float, float]
     n_events: int
+    settled: bool = True
 
     def to_dict(self) -> dict[str, object]:
         d = asdict(self)

@@ -11,6 +11,7 @@ Unknown keys are refused with the field named.
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Mapping
 from typing import Any
 
@@ -21,13 +22,21 @@ from .geometry import Section, from_geometry
 from .presets import formation_preset, string_preset
 
 
-def _call(cls: Any, field: str, data: Mapping[str, Any]) -> Any:
+def _call(cls: Any, field: str, data: Any) -> Any:
+    """``cls(**data)``, refusing a non-object or unknown / missing keys with the field named."""
     if not isinstance(data, Mapping):
         raise ParameterError(field, data, "an object")
     try:
-        return cls(**data)
+        inspect.signature(cls).bind(**data)
     except TypeError as exc:
         raise ParameterError(field, sorted(data), f"the fields of {cls.__name__} ({exc})") from None
+    return cls(**data)
+
+
+def _object(field: str, data: Any) -> dict[str, Any]:
+    if not isinstance(data, Mapping):
+        raise ParameterError(field, data, "an object")
+    return dict(data)
 
 
 def string_from_dict(data: Mapping[str, Any]) -> DrillString:
@@ -39,18 +48,23 @@ def string_from_dict(data: Mapping[str, Any]) -> DrillString:
     if kind == "preset":
         return string_preset(str(body))
     if kind == "lumped":
-        body = dict(body)
+        body = _object("string.lumped", body)
         bit = Bit(
             radius_m=body.pop("bit_radius_m", 0.155),
             damping_nms_per_rad=body.pop("bit_damping_nms_per_rad", 50.0),
         )
         return _call(DrillString.from_lumped, "string.lumped", {**body, "bit": bit})
     if kind == "geometry":
-        body = dict(body)
-        pipe = _call(Section, "string.geometry.pipe", {"label": "pipe", **body.pop("pipe", {})})
-        collar = _call(
-            Section, "string.geometry.collar", {"label": "collar", **body.pop("collar", {})}
-        )
+        body = _object("string.geometry", body)
+        sections = {
+            part: _call(
+                Section,
+                f"string.geometry.{part}",
+                {"label": part, **_object(f"string.geometry.{part}", body.pop(part, {}))},
+            )
+            for part in ("pipe", "collar")
+        }
+        pipe, collar = sections["pipe"], sections["collar"]
         bit = Bit(
             radius_m=body.pop("bit_radius_m", 0.10795),
             damping_nms_per_rad=body.pop("bit_damping_nms_per_rad", 50.0),
@@ -62,11 +76,9 @@ def string_from_dict(data: Mapping[str, Any]) -> DrillString:
 
 
 def formation_from_dict(data: Mapping[str, Any]) -> Formation:
-    if not isinstance(data, Mapping):
-        raise ParameterError("formation", data, "an object")
-    if set(data) == {"preset"}:
-        return formation_preset(str(data["preset"]))
-    body = dict(data)
+    body = _object("formation", data)
+    if set(body) == {"preset"}:
+        return formation_preset(str(body["preset"]))
     rop = body.pop("rop", None)
     body.setdefault("name", "custom")
     rop_obj = _call(RopParameters, "formation.rop", rop) if rop is not None else None

@@ -23,13 +23,33 @@ def test_classify_sorts_the_three_outcomes() -> None:
         (19.0, EVENT_SLIP),
     )
     assert longest_slip_phase_s(t, k) == 5.0
-    # Slipping since 19 s: 81 s > max(10 s, 2 x 5 s) at 100 s, so stick-slip has ended.
-    assert classify(t, k, 100.0, 1, False) == ("smooth", 19.0)
-    # At 25 s the current slip is only 6 s old: still stick-slip.
-    assert classify(t, k, 25.0, 1, False) == ("stick_slip", None)
-    assert classify(t[:4], k[:4], 100.0, 0, True) == ("stuck", None)
-    assert classify(t[:4], k[:4], 100.0, 0, False) == ("stick_slip", None)
-    assert classify(t[:1], k[:1], 100.0, 1, False) == ("smooth", None)
+    # Slipping since 19 s: 81 s > max(10 s, 2 x 5 s) at 100 s, so stick-slip has ended;
+    # the window starts after the spin-up, min(10 s, 81 s / 2) past the break-away.
+    c = classify(t, k, 100.0, 1, False)
+    assert (c.regime, c.stick_slip_ended_s, c.settled) == ("smooth", 19.0, True)
+    assert c.settled_after_s == 50.0  # the second half still starts later than 19 + 10
+    c = classify(t, k, 30.0, 1, False)
+    assert (c.regime, c.settled_after_s) == ("smooth", 19.0 + 5.5)  # (30 - 19) / 2 < 10
+    # At 25 s the current slip is only 6 s old: still stick-slip, and not a sustained cycle.
+    c = classify(t, k, 25.0, 1, False)
+    assert (c.regime, c.stick_slip_ended_s, c.settled) == ("stick_slip", None, False)
+    assert classify(t[:4], k[:4], 100.0, 0, True).regime == "stuck"
+    assert classify(t[:4], k[:4], 100.0, 0, False).regime == "stick_slip"
+
+
+def test_the_stationary_stage_counts_as_a_stick() -> None:
+    t, k = events((5.0, EVENT_SLIP))
+    # 3 s after the first break-away the run has not shown that it rotates smoothly.
+    c = classify(t, k, 8.0, 1, False)
+    assert (c.regime, c.settled) == ("stick_slip", False)
+    c = classify(t, k, 100.0, 1, False)
+    assert (c.regime, c.stick_slip_ended_s, c.settled) == ("smooth", None, True)
+    # Ended before the first break-away, which the lookahead says will come: not settled.
+    c = classify(t[:0], k[:0], 3.0, 0, False)
+    assert (c.regime, c.settled) == ("stick_slip", False)
+    assert classify(t[:0], k[:0], 3.0, 0, True).regime == "stuck"
+    # A string started turning that never sticks is smooth from the start.
+    assert classify(t[:0], k[:0], 3.0, 1, False).regime == "smooth"
 
 
 def test_window_stats_are_time_weighted() -> None:

@@ -66,3 +66,48 @@ def test_sustained_stick_slip_metrics() -> None:
     assert s.bit_speed_max_rad_s > 2.0 * s.bit_speed_mean_rad_s
     slips = [e.t_s for e in r.events if e.kind == "slip" and e.t_s >= s.settled_window_s[0]]
     assert s.period_s == pytest.approx(np.mean(np.diff(slips)))
+
+
+def test_short_runs_are_not_called_settled() -> None:
+    from simcore import ConstantTorqueDrive, SimulationCase, presets
+
+    soft = SimulationCase(
+        string=presets.wang2023_case_study(),
+        formation=presets.soft(),
+        drive=ConstantTorqueDrive(3000.0),
+        wob_n=93_000.0,
+        duration_s=8.0,
+    )
+    s = simulate(soft).summary
+    assert s.first_slip_s is not None and s.first_slip_s < 8.0
+    assert s.regime == "stick_slip" and not s.settled  # 300 s shows sustained stick-slip
+    s = simulate(base_case(11_000.0, duration_s=3.0)).summary
+    assert s.first_slip_s is None and s.regime == "stick_slip" and not s.settled
+    s = simulate(base_case(11_000.0)).summary
+    assert s.regime == "smooth" and s.settled
+
+
+def test_the_settled_window_leaves_out_the_spin_up() -> None:
+    """Soft, 2.5 kN m at 62 kN: stick-slip ends near 85 s; a 120 s run must not measure
+    the spin-up after the last break-away as the settled state."""
+    from simcore import ConstantTorqueDrive, SimulationCase, presets
+
+    def run(duration: float):
+        return simulate(
+            SimulationCase(
+                string=presets.wang2023_case_study(),
+                formation=presets.soft(),
+                drive=ConstantTorqueDrive(2500.0),
+                wob_n=62_000.0,
+                duration_s=duration,
+            )
+        ).summary
+
+    long, short = run(300.0), run(120.0)
+    assert long.regime == short.regime == "smooth"
+    assert short.stick_slip_ended_s is not None and short.stick_slip_ended_s > 60.0
+    assert short.settled_window_s[0] >= short.stick_slip_ended_s + 5.0
+    # Still oscillating after 120 s (the transient decays slowly), but no longer from rest.
+    assert short.rop_mean_m_per_h is not None and long.rop_mean_m_per_h is not None
+    assert short.rop_mean_m_per_h > 0.8 * long.rop_mean_m_per_h
+    assert long.ssi is not None and long.ssi < 0.01

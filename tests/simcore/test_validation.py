@@ -106,3 +106,57 @@ def test_unknown_method_is_refused() -> None:
     )
     with pytest.raises(ParameterError, match="method"):
         simulate(case, method="euler")
+
+
+@pytest.mark.parametrize(
+    ("make", "needle"),
+    [
+        (
+            lambda: formation_from_dict({"mu_c": "a", "mu_s": 0.4}),
+            "formation.mu_c = 'a' is invalid: must be a number",
+        ),
+        (
+            lambda: formation_from_dict({"mu_c": True, "mu_s": 0.4}),
+            "formation.mu_c = True is invalid",
+        ),
+        (
+            lambda: formation_from_dict(
+                {"mu_c": 0.1, "mu_s": 0.4, "stribeck_gamma_s_per_rad": None}
+            ),
+            "formation.stribeck_gamma_s_per_rad = None",
+        ),
+        (lambda: formation_from_dict([1]), "formation = [1] is invalid: must be an object"),
+        (lambda: string_from_dict({"lumped": [1, 2]}), "string.lumped = [1, 2] is invalid"),
+        (
+            lambda: string_from_dict({"geometry": {"pipe": [1]}}),
+            "string.geometry.pipe = [1] is invalid",
+        ),
+        (
+            lambda: string_from_dict(
+                {
+                    "geometry": {
+                        "pipe": {
+                            "length_m": "1e3",
+                            "outer_diameter_m": 0.127,
+                            "inner_diameter_m": 0.1,
+                            "n_elements": 3,
+                        }
+                    }
+                }
+            ),
+            "pipe.length_m = '1e3' m is invalid: must be a number",
+        ),
+        (
+            lambda: lumped(pipe_inertia_kg_m2=5.0),
+            "string.pipe_inertia_kg_m2 = 5.0 is invalid: must be a list",
+        ),
+        (
+            lambda: lumped(drive_inertia_kg_m2="x"),
+            r"string.inertia_kg_m2[0] = 'x' kg m^2 is invalid",
+        ),
+    ],
+)
+def test_values_of_the_wrong_kind_are_refused_by_name(make, needle: str) -> None:
+    with pytest.raises(ParameterError) as info:
+        make()
+    assert needle in str(info.value), str(info.value)
