@@ -142,9 +142,8 @@ class OptimisationRequest:
 
     @property
     def values(self) -> tuple[float, ...]:
-        v = self.torques_nm if self.torques_nm is not None else self.speeds_rad_s
-        assert v is not None
-        return v
+        # __post_init__ guarantees exactly one of the two grids.
+        return self.torques_nm if self.torques_nm is not None else self.speeds_rad_s or ()
 
     @property
     def grid_step(self) -> float:

@@ -113,9 +113,11 @@ def parse_range(field: str, text: str, scale: float, unit: str) -> tuple[float, 
     )
 
 
-def _positive(field: str, value: float | None, unit: str) -> None:
-    if value is not None and not (math.isfinite(value) and value > 0):
-        raise ParameterError(field, value, "> 0", unit)
+def _positive(field: str, value: float | None, unit: str, *, zero_ok: bool = False) -> None:
+    if value is None:
+        return
+    if not math.isfinite(value) or value < 0 or (value == 0 and not zero_ok):
+        raise ParameterError(field, value, ">= 0" if zero_ok else "> 0", unit)
 
 
 def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
@@ -155,9 +157,7 @@ def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
         ("--margin", args.margin, "kN m or rad/s"),
         ("--tolerance", args.tolerance, "kN m or rad/s"),
     ):
-        if name == "--margin" and v == 0:
-            continue
-        _positive(name, v, unit)
+        _positive(name, v, unit, zero_ok=name == "--margin")
     limits = Limits(
         max_torque_nm=knm_to_nm(args.max_torque) if args.max_torque is not None else None,
         min_wob_n=kn_to_n(args.min_wob) if args.min_wob is not None else None,
