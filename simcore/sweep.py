@@ -115,6 +115,7 @@ class SweepCell:
     bit_speed_mean_rad_s: float
     bit_speed_max_rad_s: float
     n_events: int
+    settled: bool = True
     method: str = ""
     robust: bool | None = None
     robustness_note: str | None = None
@@ -141,6 +142,7 @@ class SweepCell:
             bit_speed_mean_rad_s=s.bit_speed_mean_rad_s,
             bit_speed_max_rad_s=s.bit_speed_max_rad_s,
             n_events=s.n_events,
+            settled=s.settled,
             method=outcome.solver.method,
         )
 
@@ -169,6 +171,7 @@ class SweepCell:
             "bit_speed_mean_rad_s",
             "bit_speed_max_rad_s",
             "n_events",
+            "settled",
             "method",
             "robust",
             "robustness_note",
