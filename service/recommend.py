@@ -1,8 +1,21 @@
-"""Recommendations per formation: SQL over the stored runs and optimisation cells.
+"""Recommendations per formation: SQL over the stored optimisation cells and simulation runs.
 
-Points are grouped by operating point (drive kind, torque or set speed, WOB) across jobs;
-a point qualifies when every stored result of it (of the current model version, integrated
-successfully) rotates smoothly and, for optimisation cells, passed the robustness check.
+Points are grouped by operating point (drive kind, torque or set speed, WOB) across jobs.
+Two kinds of evidence are stored, and they do not say the same thing:
+
+* an optimisation cell (its archived run, if any, found through ``run_id``) was swept from
+  rest and, when smooth, checked for robustness (smooth again after a stall, with the bit
+  stopped and after a kick): ``robust`` is TRUE, FALSE, or NULL (not checked);
+* a standalone simulation run started from rest once: it cannot tell a robust point from
+  one of two coexisting outcomes, so its robustness is unknown (NULL).
+
+With ``robust_only`` (the default, as in an optimisation job) a point qualifies when every
+stored result of it (of the current model version, integrated successfully) rotates
+smoothly, no result found it not robust and at least one optimisation cell found it
+robust; so a stored job's own grid gives the job's own recommendation, and simulation runs
+alone never qualify a point. Without it, a point qualifies when every result is smooth.
+The answer says which kinds of result it rests on (``n_cells``, ``n_simulation_runs``,
+``basis``).
 
 ``max_rop``: the qualifying point of highest mean ROP. ``min_change``: the qualifying point
 nearest to the current one, in grid steps (Euclidean, in units of the median spacing of the stored control values
@@ -22,25 +35,34 @@ from .db import Database
 Strategy = Literal["max_rop", "min_change"]
 
 POINTS = """
-WITH raw AS (
+WITH cells AS (
+    SELECT c.job_id, r.id AS run_id, c.drive_kind, c.torque_nm, c.speed_rad_s, c.wob_n,
+           c.regime, c.rop_mean_m_per_h, c.robust, TRUE AS is_cell
+    FROM optimisation_cells c LEFT JOIN runs r ON r.id = c.run_id
+    WHERE c.formation = $formation AND c.status = 'success' AND c.model_version = $model
+), simulations AS (
     SELECT job_id, id AS run_id, drive_kind, torque_nm, speed_rad_s, wob_n, regime,
-           rop_mean_m_per_h, TRUE AS robust
-    FROM runs WHERE formation = $formation AND status = 'success' AND model_version = $model
-    UNION ALL
-    SELECT job_id, NULL, drive_kind, torque_nm, speed_rad_s, wob_n, regime,
-           rop_mean_m_per_h, coalesce(robust, TRUE)
-    FROM optimisation_cells
+           rop_mean_m_per_h, CAST(NULL AS BOOLEAN) AS robust, FALSE AS is_cell
+    FROM runs r
     WHERE formation = $formation AND status = 'success' AND model_version = $model
-      AND run_id IS NULL
+      AND NOT EXISTS (SELECT 1 FROM optimisation_cells c WHERE c.run_id = r.id)
+), raw AS (
+    SELECT * FROM cells UNION ALL SELECT * FROM simulations
 ), points AS (
     SELECT drive_kind,
            CASE WHEN drive_kind = 'constant_torque' THEN torque_nm ELSE speed_rad_s END AS control,
            wob_n,
-           bool_and(regime = 'smooth' AND robust) AS smooth,
+           bool_and(regime = 'smooth') AND (NOT $robust_only OR (
+               coalesce(bool_or(robust), FALSE) AND NOT coalesce(bool_or(NOT robust), FALSE)
+           )) AS smooth,
+           CASE WHEN coalesce(bool_or(NOT robust), FALSE) THEN FALSE
+                WHEN coalesce(bool_or(robust), FALSE) THEN TRUE END AS robust,
            avg(rop_mean_m_per_h) AS rop_mean_m_per_h,
            list(DISTINCT job_id ORDER BY job_id) AS job_ids,
            list(run_id ORDER BY run_id) FILTER (WHERE run_id IS NOT NULL) AS run_ids,
-           count(*) AS n
+           count(*) AS n,
+           count(*) FILTER (WHERE is_cell) AS n_cells,
+           count(*) FILTER (WHERE NOT is_cell) AS n_simulation_runs
     FROM raw GROUP BY ALL
 )
 """
@@ -49,7 +71,7 @@ WITH raw AS (
 def count_points(db: Database, formation: str) -> int:
     row = db.row(
         POINTS + "SELECT count(*) AS n FROM points",
-        {"formation": formation, "model": simcore.MODEL_VERSION},
+        {"formation": formation, "model": simcore.MODEL_VERSION, "robust_only": True},
     )
     return int(row["n"]) if row else 0
 
@@ -63,8 +85,14 @@ def recommend(
     current_control: float | None = None,
     current_wob_n: float | None = None,
     target_rop_m_per_h: float | None = None,
+    robust_only: bool = True,
 ) -> dict[str, Any] | None:
-    params: dict[str, Any] = {"formation": formation, "model": simcore.MODEL_VERSION}
+    """The qualifying point the strategy picks, or None when no stored point qualifies."""
+    params: dict[str, Any] = {
+        "formation": formation,
+        "model": simcore.MODEL_VERSION,
+        "robust_only": robust_only,
+    }
     if drive_kind is None:
         kinds = db.rows(
             POINTS + "SELECT DISTINCT drive_kind FROM points ORDER BY drive_kind", params
@@ -131,5 +159,25 @@ def recommend(
         "job_ids": list(row["job_ids"]),
         "run_ids": list(row["run_ids"] or []),
         "n_results": int(row["n"]),
+        "n_cells": int(row["n_cells"]),
+        "n_simulation_runs": int(row["n_simulation_runs"]),
+        "robust": row["robust"],
+        "robust_only": robust_only,
+        "basis": basis(int(row["n_cells"]), int(row["n_simulation_runs"]), row["robust"]),
         "model_version": simcore.MODEL_VERSION,
     }
+
+
+def basis(n_cells: int, n_runs: int, robust: bool | None) -> str:
+    """Where a recommendation comes from, in words."""
+    parts = []
+    if n_cells:
+        checked = {
+            True: "robust: smooth from rest and after a stall, a stopped bit and a kick",
+            False: "not robust: smooth from rest only, it may be bistable",
+            None: "robustness not checked",
+        }[robust]
+        parts.append(f"{n_cells} optimisation cell(s) ({checked})")
+    if n_runs:
+        parts.append(f"{n_runs} simulation run(s) from rest (robustness not checked)")
+    return " and ".join(parts)

@@ -36,5 +36,15 @@ class RecommendationOut(BaseModel):
     )
     job_ids: list[str] = Field(description="jobs whose results support it")
     run_ids: list[str] = Field(description="archived runs at this point")
-    n_results: int
+    n_results: int = Field(description="stored results at this point (cells and runs)")
+    n_cells: int = Field(description="of which optimisation cells (checked for robustness)")
+    n_simulation_runs: int = Field(
+        description="of which standalone simulation runs (from rest: robustness unknown)"
+    )
+    robust: bool | None = Field(
+        description="true: an optimisation found the point robust (smooth from rest and after"
+        " a stall and kicks) and none found it not robust; null: not checked"
+    )
+    robust_only: bool = Field(description="whether only robust points were considered")
+    basis: str = Field(description="which stored results the recommendation rests on, in words")
     model_version: str

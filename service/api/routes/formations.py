@@ -67,6 +67,13 @@ def get_recommendation(
     target_rop_m_per_h: Annotated[
         float | None, Query(ge=0, le=1000, description="ROP floor [m/h]")
     ] = None,
+    robust_only: Annotated[
+        bool,
+        Query(
+            description="only points an optimisation found robust (the default, as in a job);"
+            " false also admits points known only as smooth from rest (e.g. simulation runs)"
+        ),
+    ] = True,
 ) -> RecommendationOut:
     """The best parameters the stored results support; 404 says what to run when none do."""
     known = name in presets.FORMATIONS or any(r["name"] == name for r in store.formations(db))
@@ -75,13 +82,16 @@ def get_recommendation(
             status.HTTP_404_NOT_FOUND, f"unknown formation {name!r}; see GET /v1/formations"
         )
     rec = recommend(db, name, strategy=strategy, drive_kind=drive, current_control=current_control,
-                    current_wob_n=current_wob_n, target_rop_m_per_h=target_rop_m_per_h)  # fmt: skip
+                    current_wob_n=current_wob_n, target_rop_m_per_h=target_rop_m_per_h,
+                    robust_only=robust_only)  # fmt: skip
     if rec is None:
         n = count_points(db, name)
         raise HTTPException(
             status.HTTP_404_NOT_FOUND,
             f"no stored result in formation {name!r} qualifies ({n} operating points stored, none"
-            f" smooth and robust{' at the target ROP' if target_rop_m_per_h else ''}). To get one,"
-            f" run {what_to_run(name)}, or simulations at higher torque and lower WOB.",
+            f" smooth{' and robust' if robust_only else ''}"
+            f"{' at the target ROP' if target_rop_m_per_h else ''}; simulation runs are not"
+            f" checked for robustness, so only optimisation cells count unless robust_only=false)."
+            f" To get one, run {what_to_run(name)}.",
         )
     return RecommendationOut(**rec)
