@@ -85,6 +85,9 @@ class JobRunner:
         self.in_flight_limit = in_flight
         self.poll_s = poll_s
         self._inflight: dict[str, InFlight] = {}
+        # jobs whose outcome could not be stored nor their retry recorded (the database
+        # failed twice): settled again on the next rounds, so none stays 'running'
+        self._unsettled: dict[str, str] = {}
         self._progress: dict[str, float] = {}
         self._lock = threading.RLock()
         self._wake = threading.Event()
@@ -127,7 +130,8 @@ class JobRunner:
             self._harvest()
             self._refresh_progress()
             self._claim()
-            return bool(self._inflight) or bool(store.queued_jobs(self.db, 1))
+            busy = bool(self._inflight) or bool(self._unsettled)
+            return busy or bool(store.queued_jobs(self.db, 1))
 
     def drain(self, timeout_s: float = 120.0) -> None:
         """Run until no job is queued or in flight (tests; like arq's burst mode)."""
@@ -180,6 +184,8 @@ class JobRunner:
                 store.set_progress(self.db, job_id, p)
 
     def _harvest(self) -> None:
+        for job_id, reason in list(self._unsettled.items()):
+            self._settle(job_id, reason)
         for job_id, flight in list(self._inflight.items()):
             if not flight.future.done():
                 continue
@@ -195,8 +201,22 @@ class JobRunner:
                 continue
             finally:
                 self.executor.forget(job_id)
-            self._store(job_id, outcome)
+            try:
+                self._store(job_id, outcome)
+            except Exception as exc:  # the database refused: files are gone, retry the job
+                log.exception("could not store the outcome of job %s", job_id)
+                self._settle(job_id, f"could not store the result: {type(exc).__name__}: {exc}")
             self._progress.pop(job_id, None)
+
+    def _settle(self, job_id: str, reason: str) -> None:
+        """Requeue or fail a job whose outcome was lost; if even that fails, try next round."""
+        try:
+            self._retry_or_fail(job_id, reason)
+        except Exception:
+            log.exception("could not requeue job %s; trying again", job_id)
+            self._unsettled[job_id] = reason
+        else:
+            self._unsettled.pop(job_id, None)
 
     def _retry_or_fail(self, job_id: str, reason: str) -> None:
         job = store.get_job(self.db, job_id)
@@ -220,6 +240,13 @@ class JobRunner:
         if job is None or job["status"] != "running":
             return  # cancelled while it ran: discard the result
         written: list[Path] = []
+        try:
+            self._store_runs(job_id, outcome, written)
+        except BaseException:
+            _unlink(written)  # no row will point to them
+            raise
+
+    def _store_runs(self, job_id: str, outcome: TaskOutcome, written: list[Path]) -> None:
         rows = []
         try:
             for run in outcome.runs:
@@ -231,6 +258,8 @@ class JobRunner:
                     row["archive_bytes"] = len(run.archive)
                 rows.append(row)
         except (OSError, ValueError) as exc:
+            _unlink(written)
+            written.clear()
             store.finish(self.db, job_id, status="failed", result=None,
                          error=f"archive failed: {exc}", runs=[], cells=[])  # fmt: skip
             return
@@ -245,6 +274,10 @@ class JobRunner:
             cells=outcome.cells,
         )
         if not recorded:  # cancelled between the check and the commit: drop its files
-            for path in written:
-                with contextlib.suppress(FileNotFoundError):
-                    path.unlink()
+            _unlink(written)
+
+
+def _unlink(paths: list[Path]) -> None:
+    for path in paths:
+        with contextlib.suppress(FileNotFoundError):
+            path.unlink()

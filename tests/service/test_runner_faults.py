@@ -1,0 +1,72 @@
+"""The runner when things around a job fail: the database refuses an outcome, the executor
+refuses a job. Real DuckDB files and real archives; the executor is the shared local pool
+behind a thin wrapper that injects the fault."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from service.jobs.model import run_id_for
+
+from .test_jobs import BASE, job, submit
+
+
+class Corrupting:
+    """The pool, but the first ``n`` outcomes carry a run row DuckDB refuses (a regime its
+    CHECK constraint does not allow), as a task of another version might return."""
+
+    def __init__(self, pool: Any, n: int) -> None:
+        self.pool = pool
+        self.n = n
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.pool, name)
+
+    def submit(self, job: Any, **kw: Any) -> Any:
+        future = self.pool.submit(job, **kw)
+        outer = self
+
+        class Future:
+            def done(self) -> bool:
+                return future.done()
+
+            def cancel(self) -> bool:
+                return future.cancel()
+
+            def result(self) -> Any:
+                outcome = future.result()
+                if outer.n > 0 and outcome.runs:
+                    outer.n -= 1
+                    outcome.runs[0].row["regime"] = "wobbly"
+                return outcome
+
+        return Future()
+
+
+def test_an_outcome_the_database_refuses_is_retried_and_leaves_no_file(make_service) -> None:
+    svc = make_service()
+    svc.state.runner.executor = Corrupting(svc.state.executor, 1)
+    jid = submit(svc, "/v1/simulations", {**BASE, "sample_hz": 10})
+    archive = svc.settings.archive_dir / f"run-{run_id_for(jid, 0)}.mcap"
+    svc.state.runner.step()
+    while job(svc, jid)["attempts"] == 1 and job(svc, jid)["status"] == "running":
+        svc.state.runner.step()
+    first = job(svc, jid)
+    assert first["status"] in ("queued", "running") and "could not store" in first["error"], first
+    assert not archive.exists()  # the refused attempt's archive was removed
+    svc.drain()
+    j = job(svc, jid)
+    assert j["status"] == "succeeded" and j["attempts"] == 2, j
+    assert archive.is_file() and j["run_ids"] == [run_id_for(jid, 0)]
+    assert not list(svc.settings.archive_dir.glob(".*.tmp"))
+
+
+def test_an_outcome_refused_every_time_fails_the_job(make_service) -> None:
+    svc = make_service()
+    svc.state.runner.executor = Corrupting(svc.state.executor, 10)
+    jid = submit(svc, "/v1/simulations", {**BASE, "duration_s": 20, "sample_hz": 10})
+    svc.drain()
+    j = job(svc, jid)
+    assert j["status"] == "failed" and j["attempts"] == 3, j
+    assert "could not store" in j["error"] and "Constraint" in j["error"]
+    assert j["run_ids"] == [] and list(svc.settings.archive_dir.glob("*")) == []
