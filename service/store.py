@@ -195,6 +195,16 @@ def finish(
     return True
 
 
+def release(db: Database, job_id: str, reason: str) -> None:
+    """Undo a claim the executor refused: running -> queued, and the attempt not counted."""
+    with db.transaction() as conn:
+        conn.execute(
+            "UPDATE jobs SET status = 'queued', error = ?, attempts = greatest(attempts - 1, 0),"
+            " started_at = NULL WHERE id = ? AND status = 'running'",
+            [reason, job_id],
+        )
+
+
 def requeue(db: Database, job_id: str, reason: str) -> None:
     with db.transaction() as conn:
         conn.execute(

@@ -35,6 +35,7 @@ from .model import JobKind, JobSpec, TaskOutcome
 
 log = logging.getLogger("stickslip.jobs")
 MAX_ATTEMPTS = 3
+MAX_SUBMIT_BACKOFF_S = 30.0
 
 
 @dataclass
@@ -78,12 +79,18 @@ class JobRunner:
         *,
         in_flight: int,
         poll_s: float = 0.05,
+        submit_backoff_s: float = 0.5,
     ) -> None:
         self.db = db
         self.executor = executor
         self.archive_dir = archive_dir
         self.in_flight_limit = in_flight
         self.poll_s = poll_s
+        # an executor that refuses jobs (a Dask scheduler gone, a pool that cannot start) is
+        # asked again after a delay that doubles up to MAX_SUBMIT_BACKOFF_S, not every round
+        self.submit_backoff_s = submit_backoff_s
+        self._backoff_s = 0.0
+        self._next_submit = 0.0
         self._inflight: dict[str, InFlight] = {}
         # jobs whose outcome could not be stored nor their retry recorded (the database
         # failed twice): settled again on the next rounds, so none stays 'running'
@@ -155,7 +162,7 @@ class JobRunner:
     # -- internals ------------------------------------------------------------------------
     def _claim(self) -> None:
         free = self.in_flight_limit - len(self._inflight)
-        if free <= 0:
+        if free <= 0 or time.monotonic() < self._next_submit:
             return
         for job in store.queued_jobs(self.db, free):
             if not store.claim(self.db, job["id"]):
@@ -168,9 +175,16 @@ class JobRunner:
                     spec, with_channel=job["kind"] == JobKind.optimisation.value
                 )
             except Exception as exc:  # executor unreachable: back to the queue, retried later
-                log.warning("could not submit job %s: %s", job["id"], exc)
-                store.requeue(self.db, job["id"], f"could not submit: {exc}")
+                self._backoff_s = min(
+                    MAX_SUBMIT_BACKOFF_S, 2 * self._backoff_s or self.submit_backoff_s
+                )
+                self._next_submit = time.monotonic() + self._backoff_s
+                log.warning("could not submit job %s (%s); trying again in %.1f s",
+                            job["id"], exc, self._backoff_s)  # fmt: skip
+                # not an attempt: the job never ran, so it must not use up its retries
+                store.release(self.db, job["id"], f"could not submit: {exc}")
                 return
+            self._backoff_s = 0.0
             self._inflight[job["id"]] = InFlight(job["id"], job["kind"], future, time.monotonic())
             self._progress[job["id"]] = 0.0
 

@@ -70,3 +70,44 @@ def test_an_outcome_refused_every_time_fails_the_job(make_service) -> None:
     assert j["status"] == "failed" and j["attempts"] == 3, j
     assert "could not store" in j["error"] and "Constraint" in j["error"]
     assert j["run_ids"] == [] and list(svc.settings.archive_dir.glob("*")) == []
+
+
+class Refusing:
+    """The pool, but ``submit`` raises while ``refuse`` is set (an executor unreachable)."""
+
+    def __init__(self, pool: Any) -> None:
+        self.pool = pool
+        self.refuse = True
+        self.calls = 0
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.pool, name)
+
+    def submit(self, job: Any, **kw: Any) -> Any:
+        self.calls += 1
+        if self.refuse:
+            raise OSError("executor unreachable")
+        return self.pool.submit(job, **kw)
+
+
+def test_a_refused_submission_is_no_attempt_and_is_retried_with_back_off(make_service) -> None:
+    import time
+
+    svc = make_service()
+    runner = svc.state.runner
+    runner.executor = refusing = Refusing(svc.state.executor)
+    runner.submit_backoff_s = 0.1
+    jid = submit(svc, "/v1/simulations", {**BASE, "sample_hz": 0})
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < 1.0:  # the serving loop's rounds, faster than it polls
+        runner.step()
+        time.sleep(0.005)
+    # asked at about 0, 0.1, 0.3, 0.7 s (doubling), not on every one of ~150 rounds
+    assert 2 <= refusing.calls <= 5, refusing.calls
+    j = job(svc, jid)
+    assert j["status"] == "queued" and j["attempts"] == 0, j
+    assert "could not submit" in j["error"]
+    refusing.refuse = False
+    svc.drain()
+    j = job(svc, jid)
+    assert j["status"] == "succeeded" and j["attempts"] == 1, j
