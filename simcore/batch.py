@@ -173,6 +173,7 @@ def _run_kernel(
     from .kernel.hybrid import run_cells
     from .kernel.solve import pack_model
     from .model import ChainModel
+    from .raw import split_times
     from .reference import initial_vector
 
     total = len(cases)
@@ -181,7 +182,7 @@ def _run_kernel(
     fps = [pack_model(m) for m in models]
     y0s = [initial_vector(c, m) for c, m in zip(cases, models, strict=True)]
     t_end = np.array([float(c.duration_s) for c in cases])
-    t_split = (1.0 - output.settled_fraction) * t_end
+    splits = [split_times(float(t), output.settled_fraction) for t in t_end]
 
     size = max(1, min(MAX_CHUNK_CELLS, math.ceil(total / (4 * workers))))
     bounds = [(i, min(i + size, total)) for i in range(0, total, size)]
@@ -189,6 +190,7 @@ def _run_kernel(
     def compute(lo: int, hi: int) -> _Chunk:
         fp_off = np.cumsum([0] + [f.size for f in fps[lo:hi]]).astype(np.int64)
         y_off = np.cumsum([0] + [y.size for y in y0s[lo:hi]]).astype(np.int64)
+        split_off = np.cumsum([0] + [sp.size for sp in splits[lo:hi]]).astype(np.int64)
         wall0, cpu0 = time.perf_counter(), time.thread_time()
         res = run_cells(
             np.concatenate(fps[lo:hi]),
@@ -196,7 +198,8 @@ def _run_kernel(
             np.concatenate(y0s[lo:hi]),
             y_off,
             t_end[lo:hi],
-            t_split[lo:hi],
+            np.concatenate(splits[lo:hi]),
+            split_off,
             float(solver.rtol),
             float(solver.atol),
             float(solver.max_step_s),

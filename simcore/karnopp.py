@@ -21,7 +21,7 @@ from scipy.integrate import solve_ivp
 from .case import SLIP, STICK, SimulationCase
 from .model import ChainModel, derivatives, link_torques
 from .options import OutputOptions, SolverOptions
-from .raw import EVENT_SLIP, EVENT_STICK, RawRun, sample_times
+from .raw import EVENT_SLIP, EVENT_STICK, RawRun, sample_times, split_times
 from .reference import initial_vector
 from .result import Status
 from .segments import SegmentBuilder
@@ -71,7 +71,7 @@ def solve_karnopp_band(
     bounds = np.concatenate([[0], switch, [len(sol.t) - 1]])
     builder = SegmentBuilder(
         m,
-        (1.0 - output.settled_fraction) * t_end,
+        split_times(t_end, output.settled_fraction),
         sample_times(t_end, output.sample_hz),
         m.n_states,
     )

@@ -23,7 +23,7 @@ from scipy.integrate import solve_ivp
 from .case import SLIP, STICK, SimulationCase
 from .model import ZERO_CROSSING_RAD_S, ChainModel, derivatives, link_torques, power_terms
 from .options import OutputOptions, SolverOptions
-from .raw import EVENT_SLIP, EVENT_STICK, RawRun, sample_times
+from .raw import EVENT_SLIP, EVENT_STICK, RawRun, sample_times, split_times
 from .result import Status
 from .segments import SegmentBuilder
 
@@ -55,9 +55,8 @@ def solve_reference(case: SimulationCase, solver: SolverOptions, output: OutputO
     if audit:
         y = np.concatenate([y, np.zeros(3)])
     t_end = case.duration_s
-    t_split = (1.0 - output.settled_fraction) * t_end
     ts = sample_times(t_end, output.sample_hz)
-    builder = SegmentBuilder(m, t_split, ts, ns)
+    builder = SegmentBuilder(m, split_times(t_end, output.settled_fraction), ts, ns)
 
     mode, s, broke_away = initial_mode(y, m)
     ev_t: list[float] = [0.0] if broke_away else []

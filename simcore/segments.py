@@ -2,10 +2,11 @@
 
 An integrator that has a continuous extension of its solution over an interval of
 constant bit mode hands it here. The builder keeps the samples that fall in the
-interval and one statistics row per interval (split at the settled-window candidate
-``t_split``): the bit's angle change (its exact time integral of speed), its speed
-extremes, and the ROP integral by 4-point Gauss-Legendre quadrature on every solver
-step, so that time averages are time-weighted, not averages of solver points.
+interval and statistics rows (one per interval, split at every time of
+:func:`simcore.raw.split_times` inside it): the bit's angle change (its exact time
+integral of speed), its speed extremes (located on each step's quartic interpolant by
+:func:`speed_extremes`), and the ROP integral by 4-point Gauss-Legendre quadrature on every
+solver step, so that time averages are time-weighted, not averages of solver points.
 """
 
 from __future__ import annotations
@@ -22,11 +23,109 @@ _GL_X, _GL_W = np.polynomial.legendre.leggauss(4)
 
 Dense = Callable[[np.ndarray | float], np.ndarray]
 
+NEWTON_ITERATIONS = 60
+# a root located to dx misses the extreme by |w''| (h dx)^2 / 2: nothing at this dx
+X_TOL = 1e-12
+
+
+def speed_extremes(
+    y_old: np.ndarray, h: np.ndarray, q: np.ndarray, x_lo: np.ndarray, x_hi: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Max and min of ``w(x) = y_old + h (q0 x + q1 x^2 + q2 x^3 + q3 x^4)`` on ``[x_lo, x_hi]``.
+
+    Vectorised over pieces (``y_old, h, x_lo, x_hi`` shape ``(k,)``, ``q`` shape ``(k, 4)``):
+    the ends and the roots of the cubic ``w' / h`` inside, each bracketed on a piece
+    where the cubic is monotone (cut at the roots of its derivative, closed form) and
+    found by Newton's method safeguarded by bisection. The same algorithm as the kernel's
+    :func:`simcore.kernel.extremes.fold_extremes`.
+    """
+    q0, q1, q2, q3 = (q[:, j] for j in range(4))
+
+    def w(x: np.ndarray) -> np.ndarray:
+        return y_old + h * (x * (q0 + x * (q1 + x * (q2 + x * q3))))
+
+    w_lo, w_hi = w(x_lo), w(x_hi)
+    wmax, wmin = np.maximum(w_lo, w_hi), np.minimum(w_lo, w_hi)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # turning points of the cubic: roots of 6 q3 x^2 + 3 q2 x + q1 (stable formula)
+        a, b = 6.0 * q3, 3.0 * q2
+        disc = b * b - 4.0 * a * q1
+        real = disc >= 0.0
+        qq = -0.5 * (b + np.copysign(np.sqrt(np.where(real, disc, 0.0)), b))
+        r1 = np.where(real & (a != 0.0), qq / a, np.inf)
+        r2 = np.where(real & (qq != 0.0), q1 / qq, np.inf)
+    r1, r2 = np.minimum(r1, r2), np.maximum(r1, r2)
+    c1 = np.where((x_lo < r1) & (r1 < x_hi), r1, x_lo)
+    c2 = np.where((c1 < r2) & (r2 < x_hi), r2, c1)
+    u = np.concatenate([x_lo, c1, c2])
+    v = np.concatenate([c1, c2, x_hi])
+    idx = np.tile(np.arange(len(x_lo)), 3)
+    qs = (np.tile(q0, 3), np.tile(q1, 3), np.tile(q2, 3), np.tile(q3, 3))
+    pu = qs[0] + u * (2.0 * qs[1] + u * (3.0 * qs[2] + u * 4.0 * qs[3]))
+    pv = qs[0] + v * (2.0 * qs[1] + v * (3.0 * qs[2] + v * 4.0 * qs[3]))
+    sel = ((pu > 0.0) & (pv < 0.0)) | ((pu < 0.0) & (pv > 0.0))
+    if not np.any(sel):
+        return wmax, wmin
+    u, v, pu, idx = u[sel], v[sel], pu[sel], idx[sel]
+    k0, k1, k2, k3 = (c[sel] for c in qs)
+    x = 0.5 * (u + v)
+    for _ in range(NEWTON_ITERATIONS):
+        p = k0 + x * (2.0 * k1 + x * (3.0 * k2 + x * 4.0 * k3))
+        same = (p > 0.0) == (pu > 0.0)
+        u = np.where(same, x, u)
+        v = np.where(same, v, x)
+        dp = 2.0 * k1 + x * (6.0 * k2 + x * 12.0 * k3)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xn = x - p / dp
+        xn = np.where((u < xn) & (xn < v), xn, 0.5 * (u + v))
+        xn = np.where(p == 0.0, x, xn)
+        done = bool(np.all(np.abs(xn - x) <= X_TOL))
+        x = xn
+        if done:
+            break
+    w_root = y_old[idx] + h[idx] * (x * (k0 + x * (k1 + x * (k2 + x * k3))))
+    np.maximum.at(wmax, idx, w_root)
+    np.minimum.at(wmin, idx, w_root)
+    return wmax, wmin
+
+
+def _located_extremes(
+    dense: Dense, lo: np.ndarray, hi: np.ndarray, c: int
+) -> tuple[float, float] | None:
+    """Extremes of component ``c`` over the pieces ``[lo_i, hi_i]``, each inside one step.
+
+    Reads scipy's ``OdeSolution.interpolants`` (``RkDenseOutput``: ``t_old, h, y_old, Q``);
+    None if ``dense`` has none with a quartic ``Q`` (the caller then keeps node sampling).
+    """
+    interps = getattr(dense, "interpolants", None)
+    knots = getattr(dense, "ts", None)
+    if interps is None or knots is None or len(interps) == 0:
+        return None
+    step = np.searchsorted(np.asarray(knots), 0.5 * (lo + hi), side="right") - 1
+    step = np.clip(step, 0, len(interps) - 1)
+    pieces = [
+        (i, interps[j])
+        for i, j in enumerate(step)
+        if getattr(interps[j], "Q", None) is not None and interps[j].Q.shape[1] == 4
+    ]
+    if not pieces:
+        return None
+    keep = np.array([i for i, _ in pieces])
+    t_old = np.array([d.t_old for _, d in pieces])
+    h = np.array([d.h for _, d in pieces])
+    y_old = np.array([d.y_old[c] for _, d in pieces])
+    q = np.array([d.Q[c] for _, d in pieces])
+    wmax, wmin = speed_extremes(y_old, h, q, (lo[keep] - t_old) / h, (hi[keep] - t_old) / h)
+    return float(wmax.max()), float(wmin.min())
+
 
 class SegmentBuilder:
-    def __init__(self, m: ChainModel, t_split: float, sample_t: np.ndarray, n_states: int) -> None:
+    def __init__(
+        self, m: ChainModel, splits: np.ndarray, sample_t: np.ndarray, n_states: int
+    ) -> None:
+        """``splits``: the times of :func:`simcore.raw.split_times` (ascending)."""
         self._m = m
-        self._t_split = t_split
+        self._splits = np.asarray(splits, dtype=np.float64)
         self._ts = sample_t
         self._ns = n_states
         self._next = 0  # index of the next sample to take
@@ -40,11 +139,11 @@ class SegmentBuilder:
     ) -> None:
         """Record the interval ``[a, b]`` of constant ``mode`` described by ``dense``."""
         self._take_samples(dense, a, b, mode, direction, last)
-        if a < self._t_split < b:
-            self._row(dense, a, self._t_split, mode)
-            self._row(dense, self._t_split, b, mode)
-        else:
-            self._row(dense, a, b, mode)
+        sp = self._splits
+        inside = sp[np.searchsorted(sp, a, side="right") : np.searchsorted(sp, b, side="left")]
+        bounds = [a, *inside.tolist(), b]
+        for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
+            self._row(dense, lo, hi, mode)
 
     def _take_samples(
         self, dense: Dense, a: float, b: float, mode: int, direction: float, last: bool
@@ -79,12 +178,14 @@ class SegmentBuilder:
         w_ends = ends[2 * n - 1]
         angle_change = float(ends[n - 1, -1] - ends[n - 1, 0])
         w_all = np.concatenate([w_nodes.ravel(), w_ends])
+        w_max, w_min = float(w_all.max()), float(w_all.min())
+        located = _located_extremes(dense, lo, hi, 2 * n - 1)
+        if located is not None:
+            w_max, w_min = max(w_max, located[0]), min(w_min, located[1])
         rop_integral_m = (
             float(np.sum(half[:, None] * _GL_W[None, :] * rop_of(w_nodes, self._m))) / 3600.0
         )
-        self._rows.append(
-            (a, b, mode, angle_change, float(w_all.max()), float(w_all.min()), rop_integral_m)
-        )
+        self._rows.append((a, b, mode, angle_change, w_max, w_min, rop_integral_m))
 
     # -- results -------------------------------------------------------------------------
     def segments(self) -> np.ndarray:

@@ -11,8 +11,9 @@ The same semantics as :mod:`simcore.reference` (model.md section 2), step by ste
   holds in floating point;
 * at a switch ``w_b`` is set to exactly 0 and, after a stick, the bit angle is the one held;
   a bit that reaches zero speed with ``|T_e| >= T_s`` reverses (counted, not an event);
-* samples at ``i / sample_hz`` and the per-interval statistics (split at ``t_split``;
-  4-point Gauss-Legendre of the interpolant on every step) follow
+* samples at ``i / sample_hz`` and the per-interval statistics (split at every time of
+  :func:`simcore.raw.split_times`; ROP by 4-point Gauss-Legendre of the interpolant on
+  every step, speed extremes located on it by :mod:`simcore.kernel.extremes`) follow
   :class:`simcore.segments.SegmentBuilder`.
 
 Nothing is allocated per step: the sample arrays come in preallocated for the known
@@ -49,6 +50,7 @@ from .dopri import (
     initial_step,
     rhs,
 )
+from .extremes import fold_extremes
 
 EVENT_STICK = 0
 EVENT_SLIP = 1
@@ -116,8 +118,8 @@ def _rop(fp, w):
 
 
 @njit(cache=True, nogil=True)
-def _gauss(fp, Q, y_old, t_old, h, inv_h, lo, hi, ib, wmax, wmin, rop):
-    """Fold ``[lo, hi]`` (inside one step) into a row: speed extremes, ROP by 4-point GL."""
+def _fold(fp, Q, y_old, t_old, h, inv_h, lo, hi, ib, wmax, wmin, rop):
+    """Fold ``[lo, hi]`` (inside one step) into a row: located speed extremes, ROP by 4-point GL."""
     half = 0.5 * (hi - lo)
     mid = 0.5 * (hi + lo)
     for q in range(4):
@@ -125,12 +127,9 @@ def _gauss(fp, Q, y_old, t_old, h, inv_h, lo, hi, ib, wmax, wmin, rop):
         wmax = max(wmax, w)
         wmin = min(wmin, w)
         rop += half * GL_W[q] * _rop(fp, w)
-    w = dense_x(Q, y_old, h, (lo - t_old) * inv_h, ib)
-    wmax = max(wmax, w)
-    wmin = min(wmin, w)
-    w = dense_x(Q, y_old, h, (hi - t_old) * inv_h, ib)
-    wmax = max(wmax, w)
-    wmin = min(wmin, w)
+    wmax, wmin = fold_extremes(
+        Q, y_old, h, ib, (lo - t_old) * inv_h, (hi - t_old) * inv_h, wmax, wmin
+    )
     return wmax, wmin, rop
 
 
@@ -159,7 +158,7 @@ def run_hybrid(
     fp,
     y0,
     t_end,
-    t_split,
+    splits,
     rtol,
     atol,
     max_step,
@@ -171,6 +170,8 @@ def run_hybrid(
 ):
     """Integrate one run. Returns ``(event_t, event_kind, rows, final_y, stats, floats)``.
 
+    Statistics rows are closed at every mode switch and at every time of ``splits``
+    (ascending, inside ``(0, t_end)``: :func:`simcore.raw.split_times`).
     ``event_t``/``event_kind``/``rows`` are buffers, valid up to ``stats[S_EVENTS]`` and
     ``stats[S_ROWS]``; ``floats = [final_direction, t_stop]``. The states at the times
     ``sample_t`` (ascending) are written into ``sample_y``/``sample_mode``/``sample_dir``
@@ -183,6 +184,8 @@ def run_hybrid(
     ts_lim = fp[F_STATIC_LIMIT]
     zc = fp[F_ZERO_CROSSING]
     n_samples = sample_y.shape[0]
+    n_splits = splits.shape[0]
+    isp = 0  # the next split time
 
     K = np.empty((7, ns))
     Q = np.empty((4, ns))
@@ -233,7 +236,8 @@ def run_hybrid(
         row_wmin = np.inf
         row_rop = 0.0
         phi_end = y[ia]
-        split_pending = a < t_split
+        while isp < n_splits and splits[isp] <= a:
+            isp += 1  # a split time at the interval's start closes nothing
         g_old = abs(bit_torque(fp, y)) - ts_lim if mode == STICK else s * y[ib] + zc
         event = False
         te = t_end
@@ -320,38 +324,35 @@ def run_hybrid(
                 nxt += 1
             # statistics
             lo = t
-            if split_pending and t_split < t1:
-                split_pending = False
+            # close a row at every split time this step crosses (a step may cross several)
+            while isp < n_splits and splits[isp] < t1:
+                sp = splits[isp]
+                isp += 1
+                rows = _grow_rows(rows, n_rows)
+                rows[n_rows, 0] = row_a
+                rows[n_rows, 1] = sp
+                rows[n_rows, 2] = mode
                 if mode == SLIP:
-                    if t_split > lo:
-                        row_wmax, row_wmin, row_rop = _gauss(
-                            fp, Q, y, t, h, inv_h, lo, t_split, ib, row_wmax, row_wmin, row_rop
+                    if sp > lo:
+                        row_wmax, row_wmin, row_rop = _fold(
+                            fp, Q, y, t, h, inv_h, lo, sp, ib, row_wmax, row_wmin, row_rop
                         )
-                    phi_split = dense_x(Q, y, h, (t_split - t) * inv_h, ia)
-                    rows = _grow_rows(rows, n_rows)
-                    rows[n_rows, 0] = row_a
-                    rows[n_rows, 1] = t_split
-                    rows[n_rows, 2] = mode
+                    phi_split = dense_x(Q, y, h, (sp - t) * inv_h, ia)
                     rows[n_rows, 3] = phi_split - row_phi
                     rows[n_rows, 4] = row_wmax
                     rows[n_rows, 5] = row_wmin
                     rows[n_rows, 6] = row_rop / 3600.0
-                    n_rows += 1
                     row_phi = phi_split
                     row_wmax = -np.inf
                     row_wmin = np.inf
                     row_rop = 0.0
-                    lo = t_split
+                    lo = sp
                 else:
-                    rows = _grow_rows(rows, n_rows)
-                    rows[n_rows, 0] = row_a
-                    rows[n_rows, 1] = t_split
-                    rows[n_rows, 2] = mode
                     rows[n_rows, 3:] = 0.0
-                    n_rows += 1
-                row_a = t_split
+                n_rows += 1
+                row_a = sp
             if mode == SLIP and t1 > lo:
-                row_wmax, row_wmin, row_rop = _gauss(
+                row_wmax, row_wmin, row_rop = _fold(
                     fp, Q, y, t, h, inv_h, lo, t1, ib, row_wmax, row_wmin, row_rop
                 )
                 phi_end = dense_x(Q, y, h, (t1 - t) * inv_h, ia)
@@ -431,8 +432,12 @@ def run_hybrid(
 
 
 @njit(cache=True, nogil=True)
-def run_cells(fp_all, fp_off, y0_all, y0_off, t_end, t_split, rtol, atol, max_step, max_steps):
+def run_cells(
+    fp_all, fp_off, y0_all, y0_off, t_end, split_all, split_off, rtol, atol, max_step, max_steps
+):
     """Run many cells (no samples) in one call; outputs concatenated with offsets.
+
+    Cell ``c`` closes statistics rows at ``split_all[split_off[c]:split_off[c + 1]]``.
 
     Returns ``(event_t, event_kind, event_off, rows, row_off, final_y, stats, floats)``:
     cell ``c``'s events are ``event_t[event_off[c]:event_off[c + 1]]``, its rows
@@ -457,7 +462,7 @@ def run_cells(fp_all, fp_off, y0_all, y0_off, t_end, t_split, rtol, atol, max_st
             fp_all[fp_off[c] : fp_off[c + 1]],
             y0_all[y0_off[c] : y0_off[c + 1]],
             t_end[c],
-            t_split[c],
+            split_all[split_off[c] : split_off[c + 1]],
             rtol,
             atol,
             max_step,

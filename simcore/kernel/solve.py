@@ -8,7 +8,7 @@ from .. import model as model_module
 from ..case import SimulationCase
 from ..model import ChainModel
 from ..options import OutputOptions, SolverOptions
-from ..raw import RawRun, sample_times
+from ..raw import RawRun, sample_times, split_times
 from ..reference import initial_vector
 from ..result import SEGMENT_DTYPE, Status
 from .dopri import F_HEADER, F_ZERO_CROSSING
@@ -123,7 +123,7 @@ def solve_kernel(case: SimulationCase, solver: SolverOptions, output: OutputOpti
     fp = pack_model(m)
     y0 = initial_vector(case, m)
     t_end = float(case.duration_s)
-    t_split = (1.0 - output.settled_fraction) * t_end
+    splits = split_times(t_end, output.settled_fraction)
     ts = sample_times(t_end, output.sample_hz)
     count = ts.shape[0]
     sy = np.empty((count, ns))
@@ -133,7 +133,7 @@ def solve_kernel(case: SimulationCase, solver: SolverOptions, output: OutputOpti
         fp,
         y0,
         t_end,
-        t_split,
+        splits,
         float(solver.rtol),
         float(solver.atol),
         float(solver.max_step_s),

@@ -1,7 +1,9 @@
 """The compiled kernel against the scipy reference path (issue 3).
 
 Agreement at tight tolerance on the benchmark cases: the same events in the same order,
-event times within 1e-4 s, settled means within 1e-4 relative, sampled series close.
+event times within 1e-4 s, settled means within 1e-4 relative, sampled series close, and
+the same statistics rows (split on the grid of :func:`simcore.raw.split_times`) with the
+same located speed extremes.
 """
 
 from __future__ import annotations
@@ -23,13 +25,20 @@ from simcore import (
     simulate,
 )
 from simcore.batch import run_batch
-from simcore.presets import soft, wang2023, wang2023_base, wang2023_case_study
-from simcore.raw import sample_times
+from simcore.kernel.hybrid import run_cells
+from simcore.kernel.solve import pack_model, solve_kernel
+from simcore.model import ChainModel
+from simcore.presets import medium_hard, soft, wang2023, wang2023_base, wang2023_case_study
+from simcore.raw import sample_times, split_times
+from simcore.reference import initial_vector
 from simcore.result import SimulationResult
 
 TIGHT = SolverOptions(rtol=1e-10, atol=1e-12)
 EVENT_TOL_S = 1e-4
 MEAN_RTOL = 1e-4
+# located speed extremes of the two paths, at rtol 1e-10 (node sampling differed by ~5e-7;
+# the PI case's drive saturates, a kink in the right-hand side that costs the most)
+EXTREME_RTOL = 5e-9
 
 
 def wang(torque_nm: float) -> SimulationCase:
@@ -69,6 +78,12 @@ def speed_case() -> SimulationCase:
     )
 
 
+def speed_pi_limited_case() -> SimulationCase:
+    """A reviewer's case: PI drive at its torque limit, medium-hard rock, 30 s."""
+    drive = SpeedControlledDrive(speed_rad_s=2.7373, torque_limit_nm=3531.77)
+    return SimulationCase(wang2023_case_study(), medium_hard(), drive, 34_500.0, 30.0)
+
+
 def reversal_case() -> SimulationCase:
     """The bit kicked backwards against a wound string: it reverses once, then stick-slips."""
     string = wang2023()
@@ -85,6 +100,7 @@ CASES = {
     "soft_T4200_W93k": lambda: soft_case(4200.0, 93_000.0),
     "soft_T3900_W86k": lambda: soft_case(3900.0, 86_000.0),
     "speed_pi_3rad_s": speed_case,
+    "speed_pi_limited": speed_pi_limited_case,
     "chain12_T9400": chain12,
     "reversal": reversal_case,
 }
@@ -151,8 +167,66 @@ def test_segments_agree(pair: tuple[SimulationResult, SimulationResult]) -> None
     np.testing.assert_array_equal(k.segments["mode"], r.segments["mode"])
     for name in ("t_start", "t_end"):
         np.testing.assert_allclose(k.segments[name], r.segments[name], atol=EVENT_TOL_S)
-    for name in ("bit_angle_change_rad", "bit_speed_max_rad_s", "rop_integral_m"):
+    for name in ("bit_angle_change_rad", "rop_integral_m"):
         np.testing.assert_allclose(k.segments[name], r.segments[name], rtol=1e-6, atol=1e-9)
+    for name in ("bit_speed_max_rad_s", "bit_speed_min_rad_s"):
+        np.testing.assert_allclose(
+            k.segments[name], r.segments[name], rtol=EXTREME_RTOL, atol=1e-9, err_msg=name
+        )
+
+
+def test_both_close_rows_at_every_split_time(
+    pair: tuple[SimulationResult, SimulationResult],
+) -> None:
+    k, r = pair
+    splits = split_times(k.case.duration_s, k.output_options.settled_fraction)
+    for res in (k, r):
+        assert np.all(np.isin(splits, res.segments["t_end"]))
+        assert np.all(np.isin(splits, res.segments["t_start"]))
+    # a split time is exact, not located: both paths carry the same float
+    ks = k.segments["t_end"][np.isin(k.segments["t_end"], splits)]
+    rs = r.segments["t_end"][np.isin(r.segments["t_end"], splits)]
+    np.testing.assert_array_equal(ks, rs)
+
+
+def test_settled_extremes_agree_on_the_pi_case() -> None:
+    """The reviewer's case: node sampling gave max 3.2004681 vs 3.2004665 (5e-7 apart)."""
+    case = speed_pi_limited_case()
+    out = OutputOptions(sample_hz=1000.0)
+    k = simulate(case, solver=TIGHT, output=out, method="kernel")
+    r = simulate(case, solver=TIGHT, output=out, method="reference")
+    sk, sr = k.summary, r.summary
+    assert sk.bit_speed_max_rad_s == pytest.approx(sr.bit_speed_max_rad_s, rel=EXTREME_RTOL)
+    for name in ("ssi", "rop_peak_m_per_h"):
+        a, b = getattr(sk, name), getattr(sr, name)
+        assert (a is None and b is None) or a == pytest.approx(b, rel=1e-8), name
+    # the located max bounds the 1 kHz samples of the settled window, and is close to them
+    assert k.series is not None
+    t_w = sk.settled_window_s[0]
+    sampled = float(k.series.speed_rad_s[k.series.t_s >= t_w, -1].max())
+    assert sampled - 1e-9 <= sk.bit_speed_max_rad_s <= sampled + 1e-5
+
+
+def test_run_cells_rows_equal_single_runs() -> None:
+    """The batch call closes rows on each cell's own split grid, bitwise as a single run."""
+    cases = [wang(9400.0), soft_case(4200.0, 93_000.0), speed_pi_limited_case()]
+    models = [ChainModel.from_case(c) for c in cases]
+    fps = [pack_model(m) for m in models]
+    y0s = [initial_vector(c, m) for c, m in zip(cases, models, strict=True)]
+    splits = [split_times(c.duration_s, 0.5) for c in cases]
+    off = [np.cumsum([0] + [a.size for a in arrs]).astype(np.int64) for arrs in (fps, y0s, splits)]
+    opts = SolverOptions()
+    res = run_cells(
+        np.concatenate(fps), off[0], np.concatenate(y0s), off[1],
+        np.array([c.duration_s for c in cases]), np.concatenate(splits), off[2],
+        opts.rtol, opts.atol, opts.max_step_s, opts.max_steps,
+    )  # fmt: skip
+    rows, row_off = res[3], res[4]
+    for i, case in enumerate(cases):
+        single = solve_kernel(case, opts, OutputOptions(sample_hz=0.0))
+        got = rows[row_off[i] : row_off[i + 1]]
+        for j, name in enumerate(single.segments.dtype.names or ()):
+            np.testing.assert_array_equal(got[:, j], single.segments[name], err_msg=name)
 
 
 def test_reversal_is_counted() -> None:
