@@ -3,14 +3,21 @@
 Both run the same top-level :func:`service.jobs.tasks.run_job` and hand back futures with
 ``done()``, ``result()`` and ``cancel()``. Each also offers a *channel* per job, a small
 picklable object the task uses to report progress and to see a cancellation flag between
-cells: a ``multiprocessing`` manager dict for the pool, Dask ``Variable``/``Event`` objects
+cells: shared-memory arrays made before the pool for the pool, Dask ``Variable``/``Event`` objects
 on a cluster. Nothing else is shared: no database, no filesystem.
 """
 
 from __future__ import annotations
 
 import contextlib
+import ctypes
+import itertools
 import multiprocessing
+import os
+import signal
+import sys
+import threading
+import time
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any, Protocol
 
@@ -29,19 +36,63 @@ class Executor(Protocol):
 
 # -- local process pool -------------------------------------------------------------------
 
+SLOTS = 1024  # channels alive at once (jobs handed to the pool and not yet harvested)
+_SHARED: tuple[Any, Any, Any] | None = None  # in a pool worker: (owner, progress, cancel)
 
-class ManagerChannel:
-    """Progress and cancel flag in a manager dict shared with the pool's processes."""
 
-    def __init__(self, shared: Any, job_id: str) -> None:
-        self.shared = shared
-        self.job_id = job_id
+class SlotChannel:
+    """Progress and cancel flag of one job in shared-memory arrays made before the pool.
+
+    The arrays reach the workers through the pool's initializer (no server process, unlike
+    a ``multiprocessing.Manager``); the channel itself is just ``(slot, token)``. A slot is
+    reused after its job is forgotten; the token tells a stale task that it is no longer
+    wanted, which it reads as a cancellation."""
+
+    def __init__(self, slot: int, token: int) -> None:
+        self.slot = slot
+        self.token = token
 
     def report(self, fraction: float) -> None:
-        self.shared[f"p:{self.job_id}"] = float(fraction)
+        if _SHARED is not None and _SHARED[0][self.slot] == self.token:
+            _SHARED[1][self.slot] = float(fraction)
 
     def cancelled(self) -> bool:
-        return bool(self.shared.get(f"c:{self.job_id}", False))
+        if _SHARED is None:
+            return False
+        owner, _, cancel = _SHARED
+        return owner[self.slot] != self.token or bool(cancel[self.slot])
+
+
+PR_SET_PDEATHSIG = 1
+
+
+def _worker_init(parent_pid: int, owner: Any, progress: Any, cancel: Any) -> None:
+    """Pool initializer: the shared channel arrays, and exit when the API process dies."""
+    global _SHARED
+    _SHARED = (owner, progress, cancel)
+    die_with_parent(parent_pid)
+
+
+def die_with_parent(parent_pid: int, poll_s: float = 0.5) -> None:
+    """Make this process exit when ``parent_pid`` dies, even by SIGKILL.
+
+    On Linux the kernel sends SIGKILL at the parent's death (``prctl(PR_SET_PDEATHSIG)``);
+    everywhere a daemon thread polls ``os.getppid()``, which changes when the process is
+    re-parented (the portable fallback, and a guard for the race before prctl ran)."""
+    if sys.platform.startswith("linux"):
+        with contextlib.suppress(OSError, AttributeError):
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    if os.getppid() != parent_pid:
+        os._exit(1)
+
+    def watch() -> None:
+        while True:
+            time.sleep(poll_s)
+            if os.getppid() != parent_pid:
+                os._exit(1)
+
+    threading.Thread(target=watch, name="stickslip-parent-watch", daemon=True).start()
 
 
 class LocalExecutor:
@@ -50,51 +101,65 @@ class LocalExecutor:
     def __init__(self, workers: int) -> None:
         self.workers = workers
         self._ctx = multiprocessing.get_context("spawn")
-        self._pool = ProcessPoolExecutor(max_workers=workers, mp_context=self._ctx)
-        self._manager: Any = None
-        self._shared: Any = None
+        self._owner = self._ctx.RawArray("q", SLOTS)
+        self._progress = self._ctx.RawArray("d", SLOTS)
+        self._cancel = self._ctx.RawArray("b", SLOTS)
+        self._free = list(range(SLOTS - 1, -1, -1))
+        self._slots: dict[str, tuple[int, int]] = {}
+        self._tokens = itertools.count(1)
+        self._lock = threading.Lock()
+        self._pool = self._new_pool()
 
-    def _channel(self, job_id: str) -> ManagerChannel:
-        if self._manager is None:
-            self._manager = self._ctx.Manager()
-            self._shared = self._manager.dict()
-        self._shared[f"p:{job_id}"] = 0.0
-        return ManagerChannel(self._shared, job_id)
+    def _new_pool(self) -> ProcessPoolExecutor:
+        return ProcessPoolExecutor(
+            max_workers=self.workers,
+            mp_context=self._ctx,
+            initializer=_worker_init,
+            initargs=(os.getpid(), self._owner, self._progress, self._cancel),
+        )
+
+    def _channel(self, job_id: str) -> SlotChannel:
+        with self._lock:
+            if job_id in self._slots:
+                slot, token = self._slots[job_id]
+            else:
+                if not self._free:
+                    raise RuntimeError(f"all {SLOTS} job channels are in use")
+                slot, token = self._free.pop(), next(self._tokens)
+                self._slots[job_id] = (slot, token)
+            self._progress[slot] = 0.0
+            self._cancel[slot] = 0
+            self._owner[slot] = token
+        return SlotChannel(slot, token)
 
     def submit(self, job: JobSpec, *, with_channel: bool) -> Any:
         channel = self._channel(job.job_id) if with_channel else None
         return self._pool.submit(run_job, job, channel)
 
     def progress(self, job_id: str) -> float | None:
-        if self._shared is None:
-            return None
-        with contextlib.suppress(Exception):
-            return self._shared.get(f"p:{job_id}")
-        return None
+        held = self._slots.get(job_id)
+        return None if held is None else float(self._progress[held[0]])
 
     def cancel(self, job_id: str, future: Any) -> None:
         future.cancel()  # a job still waiting in the pool's queue never starts
-        if self._shared is not None:
-            with contextlib.suppress(Exception):
-                self._shared[f"c:{job_id}"] = True
+        held = self._slots.get(job_id)
+        if held is not None:
+            self._cancel[held[0]] = 1
 
     def forget(self, job_id: str) -> None:
-        if self._shared is not None:
-            with contextlib.suppress(Exception):
-                self._shared.pop(f"p:{job_id}", None)
-                self._shared.pop(f"c:{job_id}", None)
+        with self._lock:
+            held = self._slots.pop(job_id, None)
+            if held is not None:
+                self._owner[held[0]] = 0
+                self._free.append(held[0])
 
     def reset(self) -> None:
         """Replace a broken pool (a worker process died)."""
         self._pool.shutdown(wait=False, cancel_futures=True)
-        self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=self._ctx)
+        self._pool = self._new_pool()
 
     def close(self) -> None:
         self._pool.shutdown(wait=True, cancel_futures=True)
-        if self._manager is not None:
-            self._manager.shutdown()
-            self._manager = None
-            self._shared = None
 
 
 # -- Dask distributed ---------------------------------------------------------------------
