@@ -91,11 +91,12 @@ def speed_extremes(
 
 def _located_extremes(
     dense: Dense, lo: np.ndarray, hi: np.ndarray, c: int
-) -> tuple[float, float] | None:
-    """Extremes of component ``c`` over the pieces ``[lo_i, hi_i]``, each inside one step.
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """Extremes of component ``c`` on each piece ``[lo_i, hi_i]`` (each inside one step).
 
-    Reads scipy's ``OdeSolution.interpolants`` (``RkDenseOutput``: ``t_old, h, y_old, Q``);
-    None if ``dense`` has none with a quartic ``Q`` (the caller then keeps node sampling).
+    Reads scipy's ``OdeSolution.interpolants`` (``RkDenseOutput``: ``t_old, h, y_old, Q``).
+    A piece whose interpolant has no quartic ``Q`` gets ``(-inf, inf)`` (the caller keeps
+    node sampling there); None if ``dense`` has no interpolants at all.
     """
     interps = getattr(dense, "interpolants", None)
     knots = getattr(dense, "ts", None)
@@ -103,20 +104,24 @@ def _located_extremes(
         return None
     step = np.searchsorted(np.asarray(knots), 0.5 * (lo + hi), side="right") - 1
     step = np.clip(step, 0, len(interps) - 1)
+    wmax = np.full(len(lo), -np.inf)
+    wmin = np.full(len(lo), np.inf)
     pieces = [
         (i, interps[j])
         for i, j in enumerate(step)
         if getattr(interps[j], "Q", None) is not None and interps[j].Q.shape[1] == 4
     ]
     if not pieces:
-        return None
+        return wmax, wmin
     keep = np.array([i for i, _ in pieces])
     t_old = np.array([d.t_old for _, d in pieces])
     h = np.array([d.h for _, d in pieces])
     y_old = np.array([d.y_old[c] for _, d in pieces])
     q = np.array([d.Q[c] for _, d in pieces])
-    wmax, wmin = speed_extremes(y_old, h, q, (lo[keep] - t_old) / h, (hi[keep] - t_old) / h)
-    return float(wmax.max()), float(wmin.min())
+    wmax[keep], wmin[keep] = speed_extremes(
+        y_old, h, q, (lo[keep] - t_old) / h, (hi[keep] - t_old) / h
+    )
+    return wmax, wmin
 
 
 class SegmentBuilder:
@@ -141,9 +146,12 @@ class SegmentBuilder:
         self._take_samples(dense, a, b, mode, direction, last)
         sp = self._splits
         inside = sp[np.searchsorted(sp, a, side="right") : np.searchsorted(sp, b, side="left")]
-        bounds = [a, *inside.tolist(), b]
-        for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
-            self._row(dense, lo, hi, mode)
+        bounds = np.concatenate([[a], inside, [b]])
+        if mode == STICK or b <= a:
+            for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
+                self._rows.append((float(lo), float(hi), mode, 0.0, 0.0, 0.0, 0.0))
+        else:
+            self._slip_rows(dense, bounds, mode)
 
     def _take_samples(
         self, dense: Dense, a: float, b: float, mode: int, direction: float, last: bool
@@ -161,31 +169,42 @@ class SegmentBuilder:
         self._dir.append(np.full(i1 - i0, direction))
         self._next = i1
 
-    def _row(self, dense: Dense, a: float, b: float, mode: int) -> None:
+    def _slip_rows(self, dense: Dense, bounds: np.ndarray, mode: int) -> None:
+        """One row per ``[bounds[i], bounds[i + 1]]``, all pieces of the interval at once."""
         n = self._m.n
-        if mode == STICK or b <= a:
-            self._rows.append((a, b, mode, 0.0, 0.0, 0.0, 0.0))
-            return
+        ib = 2 * n - 1
         # Quadrature per solver step: the dense output is a polynomial on each step.
         knots = np.asarray(getattr(dense, "ts", np.empty(0)), dtype=np.float64)
-        inner: np.ndarray = knots[(knots > a) & (knots < b)]
-        grid = np.concatenate([[a], np.sort(inner), [b]])
+        inner = knots[(knots > bounds[0]) & (knots < bounds[-1])]
+        grid = np.unique(np.concatenate([bounds, inner]))
         lo, hi = grid[:-1], grid[1:]
+        first = np.searchsorted(lo, bounds[:-1])  # each row's first piece
         half = 0.5 * (hi - lo)
         nodes = (0.5 * (hi + lo))[:, None] + half[:, None] * _GL_X[None, :]
-        w_nodes = np.asarray(dense(nodes.ravel()))[2 * n - 1].reshape(nodes.shape)
+        w_nodes = np.asarray(dense(nodes.ravel()))[ib].reshape(nodes.shape)
         ends = np.asarray(dense(grid))
-        w_ends = ends[2 * n - 1]
-        angle_change = float(ends[n - 1, -1] - ends[n - 1, 0])
-        w_all = np.concatenate([w_nodes.ravel(), w_ends])
-        w_max, w_min = float(w_all.max()), float(w_all.min())
-        located = _located_extremes(dense, lo, hi, 2 * n - 1)
+        phi = ends[n - 1][np.searchsorted(grid, bounds)]
+        w_max = np.maximum(w_nodes.max(axis=1), np.maximum(ends[ib, :-1], ends[ib, 1:]))
+        w_min = np.minimum(w_nodes.min(axis=1), np.minimum(ends[ib, :-1], ends[ib, 1:]))
+        located = _located_extremes(dense, lo, hi, ib)
         if located is not None:
-            w_max, w_min = max(w_max, located[0]), min(w_min, located[1])
-        rop_integral_m = (
-            float(np.sum(half[:, None] * _GL_W[None, :] * rop_of(w_nodes, self._m))) / 3600.0
-        )
-        self._rows.append((a, b, mode, angle_change, w_max, w_min, rop_integral_m))
+            w_max, w_min = np.maximum(w_max, located[0]), np.minimum(w_min, located[1])
+        rop = np.sum(half[:, None] * _GL_W[None, :] * rop_of(w_nodes, self._m), axis=1)
+        row_max = np.maximum.reduceat(w_max, first)
+        row_min = np.minimum.reduceat(w_min, first)
+        row_rop = np.add.reduceat(rop, first) / 3600.0
+        for i in range(len(bounds) - 1):
+            self._rows.append(
+                (
+                    float(bounds[i]),
+                    float(bounds[i + 1]),
+                    mode,
+                    float(phi[i + 1] - phi[i]),
+                    float(row_max[i]),
+                    float(row_min[i]),
+                    float(row_rop[i]),
+                )
+            )
 
     # -- results -------------------------------------------------------------------------
     def segments(self) -> np.ndarray:
