@@ -29,7 +29,10 @@ MAX_INTERIOR = MAX_ELEMENTS - 2
 
 
 class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    """Request models: unknown fields refused, and no coercion: ``true`` or ``"5000"`` is not
+    a number (an int is still a float); a wrong type is a 422 naming the field."""
+
+    model_config = ConfigDict(extra="forbid", strict=True)
 
 
 class LumpedString(Strict):

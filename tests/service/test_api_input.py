@@ -196,3 +196,30 @@ def test_cors_preflight_for_a_range_request(service) -> None:
     assert r.status_code == 200
     assert r.headers["access-control-allow-origin"] == "*"
     assert "range" in r.headers["access-control-allow-headers"].lower()
+
+
+@pytest.mark.parametrize(
+    ("path", "body", "field"),
+    [
+        ("/v1/simulations", {"torque_nm": True}, "torque_nm"),
+        ("/v1/simulations", {"torque_nm": "5000"}, "torque_nm"),
+        ("/v1/simulations", {"wob_n": False}, "wob_n"),
+        ("/v1/simulations", {"sample_hz": "10"}, "sample_hz"),
+        ("/v1/simulations", {"formation": {"name": "x", "mu_c": "0.3", "mu_s": 0.5}}, "formation"),
+        ("/v1/optimisations", {"formation": "soft", "torque_nm": [3000, True]}, "torque_nm.1"),
+        ("/v1/optimisations", {"formation": "soft", "duration_s": "300"}, "duration_s"),
+        ("/v1/optimisations", {"formation": "soft", "robust_only": "yes"}, "robust_only"),
+        ("/v1/optimisations", {"formation": "soft", "limits": {"max_torque_nm": True}},
+         "limits.max_torque_nm"),
+    ],
+)  # fmt: skip
+def test_booleans_and_numeric_strings_are_not_numbers(service, path, body, field) -> None:
+    r = service.client.post(path, json=body)
+    assert field_of(r).startswith(f"body.{field}"), r.json()
+
+
+def test_ints_are_still_numbers(service) -> None:
+    r = service.client.post("/v1/simulations", json={"torque_nm": 5000, "wob_n": 90000})
+    assert r.status_code == 202, r.text
+    spec = service.state.db.row("SELECT spec FROM jobs WHERE id = ?", [r.json()["id"]])
+    assert '"torque_nm":5000.0' in spec["spec"].replace(" ", "")
