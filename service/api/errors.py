@@ -11,6 +11,7 @@ from fastapi.responses import JSONResponse
 from simcore import ParameterError
 
 from .. import store
+from ..schemas.common import FieldError
 
 
 def _field(loc: Any) -> str:
@@ -30,9 +31,17 @@ async def on_validation_error(request: Request, exc: RequestValidationError) -> 
         if e.get("type") == "json_invalid":
             reason = (e.get("ctx") or {}).get("error", "could not be parsed")
             return JSONResponse({"detail": f"malformed JSON body: {reason}"}, status_code=400)
-    clean = [{"loc": [p if isinstance(p, int) else str(p) for p in e.get("loc", ())] or ["body"],
-              "msg": str(e.get("msg", "")), "type": str(e.get("type", "value_error"))} for e in errors]  # fmt: skip
+    clean = [{"loc": _loc(e), "msg": str(e.get("msg", "")),
+              "type": str(e.get("type", "value_error"))} for e in errors]  # fmt: skip
     return invalid(clean)
+
+
+def _loc(error: dict[str, Any]) -> list[str | int]:
+    loc = [p if isinstance(p, int) else str(p) for p in error.get("loc", ())] or ["body"]
+    cause = (error.get("ctx") or {}).get("error")
+    if isinstance(cause, FieldError):  # a rule across fields: name the field it blames
+        loc = [*loc, *cause.field.split(".")]
+    return loc
 
 
 async def on_parameter_error(request: Request, exc: ParameterError) -> JSONResponse:

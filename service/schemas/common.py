@@ -35,6 +35,14 @@ class Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True)
 
 
+class FieldError(ValueError):
+    """A rule across fields, broken; ``field`` (dotted) is the one to blame in the 422."""
+
+    def __init__(self, field: str, message: str) -> None:
+        super().__init__(message)
+        self.field = field
+
+
 class LumpedString(Strict):
     """A chain given element by element (drive, pipe elements, collar elements, bit)."""
 

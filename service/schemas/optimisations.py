@@ -6,7 +6,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
-from .common import FormationIn, SpeedGains, Strict, StringIn
+from .common import FieldError, FormationIn, SpeedGains, Strict, StringIn
 
 MAX_CELLS = 400
 # Grid cells are archived like any run, at a coarser rate than a single simulation's 50 Hz:
@@ -73,13 +73,14 @@ class OptimisationRequest(SpeedGains):
     @model_validator(mode="after")
     def _grid(self) -> OptimisationRequest:
         if self.torque_nm is not None and self.speed_rad_s is not None:
-            raise ValueError("give torque_nm or speed_rad_s, not both")
+            raise FieldError("speed_rad_s", "give torque_nm or speed_rad_s, not both")
         name = self.formation if isinstance(self.formation, str) else None
         if (
             self.wob_n is None or (self.torque_nm is None and self.speed_rad_s is None)
         ) and name not in CASE_STUDY:
-            raise ValueError(
-                "wob_n and one of torque_nm, speed_rad_s are required for this formation"
+            raise FieldError(
+                "wob_n" if self.wob_n is None else "torque_nm",
+                "wob_n and one of torque_nm, speed_rad_s are required for this formation",
             )
         if self.speed_rad_s is None:
             for gain in (
@@ -89,13 +90,19 @@ class OptimisationRequest(SpeedGains):
                 "current_speed_rad_s",
             ):
                 if getattr(self, gain) is not None:
-                    raise ValueError(f"{gain} applies only to a speed grid (speed_rad_s)")
+                    raise FieldError(gain, f"{gain} applies only to a speed grid (speed_rad_s)")
         elif self.current_torque_nm is not None:
-            raise ValueError("current_torque_nm applies only to a torque grid")
+            raise FieldError("current_torque_nm", "current_torque_nm applies only to a torque grid")
         n_values = len(self.torque_nm or self.speed_rad_s or [0] * 6)
         n_wobs = len(self.wob_n or [0] * 6)
+        grid = "speed_rad_s" if self.speed_rad_s is not None else "torque_nm"
         if n_values * n_wobs > MAX_CELLS:
-            raise ValueError(f"the grid has {n_values * n_wobs} cells; at most {MAX_CELLS}")
+            raise FieldError(
+                grid if n_values >= n_wobs else "wob_n",
+                f"the grid has {n_values * n_wobs} cells; at most {MAX_CELLS}",
+            )
         if n_values * n_wobs * self.duration_s * self.sample_hz > MAX_ARCHIVED_SAMPLES:
-            raise ValueError(f"cells x duration_s x sample_hz must be <= {MAX_ARCHIVED_SAMPLES}")
+            raise FieldError(
+                "sample_hz", f"cells x duration_s x sample_hz must be <= {MAX_ARCHIVED_SAMPLES}"
+            )
         return self

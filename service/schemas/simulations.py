@@ -8,7 +8,7 @@ from pydantic import Field, model_validator
 
 from simcore import presets
 
-from .common import FormationIn, SpeedGains, StringIn
+from .common import FieldError, FormationIn, SpeedGains, StringIn
 
 MAX_DURATION_S = 3600.0
 MAX_SAMPLE_HZ = 200.0
@@ -52,13 +52,16 @@ class SimulationRequest(SpeedGains):
             n for n in ("torque_nm", "speed_rad_s", "speed_rpm") if getattr(self, n) is not None
         ]
         if len(given) > 1:
-            raise ValueError(f"give one of torque_nm, speed_rad_s, speed_rpm, not {given}")
+            raise FieldError(
+                given[1], f"give one of torque_nm, speed_rad_s, speed_rpm, not {given}"
+            )
         if self.torque_nm is not None or not given:
             for gain in ("kp_nms_per_rad", "ki_nm_per_rad", "torque_limit_nm"):
                 if getattr(self, gain) is not None:
-                    raise ValueError(f"{gain} applies only to a speed-controlled drive")
+                    raise FieldError(gain, f"{gain} applies only to a speed-controlled drive")
         if self.duration_s * self.sample_hz > MAX_SAMPLES:
-            raise ValueError(
-                f"sample_hz * duration_s must be <= {MAX_SAMPLES} samples (the archive budget)"
+            raise FieldError(
+                "sample_hz",
+                f"sample_hz * duration_s must be <= {MAX_SAMPLES} samples (the archive budget)",
             )
         return self

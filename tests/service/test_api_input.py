@@ -223,3 +223,25 @@ def test_ints_are_still_numbers(service) -> None:
     assert r.status_code == 202, r.text
     spec = service.state.db.row("SELECT spec FROM jobs WHERE id = ?", [r.json()["id"]])
     assert '"torque_nm":5000.0' in spec["spec"].replace(" ", "")
+
+
+@pytest.mark.parametrize(
+    ("path", "body", "field"),
+    [
+        ("/v1/simulations", {"torque_nm": 9000, "speed_rpm": 60}, "speed_rpm"),
+        ("/v1/simulations", {"torque_nm": 9000, "kp_nms_per_rad": 5}, "kp_nms_per_rad"),
+        ("/v1/simulations", {"duration_s": 3600, "sample_hz": 200}, "sample_hz"),
+        ("/v1/optimisations", {"formation": "wang2023_base"}, "wob_n"),
+        ("/v1/optimisations", {"formation": "wang2023_base", "wob_n": [9e4]}, "torque_nm"),
+        ("/v1/optimisations", {"torque_nm": [3000], "speed_rad_s": [5]}, "speed_rad_s"),
+        ("/v1/optimisations", {"torque_nm": [3000], "current_speed_rad_s": 5},
+         "current_speed_rad_s"),
+        ("/v1/optimisations", {"torque_nm": list(range(1000, 1100)),
+                               "wob_n": list(range(50000, 50005))}, "torque_nm"),
+        ("/v1/optimisations", {"duration_s": 3600, "sample_hz": 200}, "sample_hz"),
+    ],
+)  # fmt: skip
+def test_a_cross_field_rule_names_its_field(service, path, body, field) -> None:
+    r = service.client.post(path, json=body)
+    assert field_of(r) == f"body.{field}", r.json()
+    assert r.json()["message"].startswith(f"{field}: ")
