@@ -171,9 +171,8 @@ def _run_kernel(
 ) -> list[CellOutcome]:
     from .assemble import summarize
     from .kernel.hybrid import run_cells
-    from .kernel.solve import pack_model
+    from .kernel.solve import cached_split_times, pack_model
     from .model import ChainModel
-    from .raw import split_times
     from .reference import initial_vector
 
     total = len(cases)
@@ -182,7 +181,7 @@ def _run_kernel(
     fps = [pack_model(m) for m in models]
     y0s = [initial_vector(c, m) for c, m in zip(cases, models, strict=True)]
     t_end = np.array([float(c.duration_s) for c in cases])
-    splits = [split_times(float(t), output.settled_fraction) for t in t_end]
+    splits = [cached_split_times(float(t), float(output.settled_fraction)) for t in t_end]
 
     size = max(1, min(MAX_CHUNK_CELLS, math.ceil(total / (4 * workers))))
     bounds = [(i, min(i + size, total)) for i in range(0, total, size)]

@@ -78,16 +78,19 @@ def _turning(Q, y_old, h, c, x_lo, x_hi, wmax, wmin):
             r1 = q / a
         if q != 0.0:
             r2 = k / q
-    lo = min(r1, r2)
-    hi = max(r1, r2)
+    c1 = min(r1, r2)
+    if not (x_lo < c1 < x_hi):
+        c1 = x_lo
+    c2 = max(r1, r2)
+    if not (c1 < c2 < x_hi):
+        c2 = c1
+    # one call site: the three pieces [x_lo, c1], [c1, c2], [c2, x_hi] (some may be empty)
     u = x_lo
-    if x_lo < lo < x_hi:
-        wmax, wmin = _piece(Q, y_old, h, c, u, lo, wmax, wmin)
-        u = lo
-    if u < hi < x_hi:
-        wmax, wmin = _piece(Q, y_old, h, c, u, hi, wmax, wmin)
-        u = hi
-    return _piece(Q, y_old, h, c, u, x_hi, wmax, wmin)
+    for k in range(3):
+        v = c1 if k == 0 else (c2 if k == 1 else x_hi)
+        wmax, wmin = _piece(Q, y_old, h, c, u, v, wmax, wmin)
+        u = v
+    return wmax, wmin
 
 
 @njit(cache=True, nogil=True)

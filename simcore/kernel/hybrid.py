@@ -195,7 +195,7 @@ def run_hybrid(
     ye = np.empty(ns)
     ev_t = np.empty(16)
     ev_k = np.empty(16, dtype=np.int8)
-    rows = np.empty((16, N_ROW))
+    rows = np.empty((n_splits + 16, N_ROW))  # a row per split time, and some events
     stats = np.zeros(N_STATS, dtype=np.int64)
     n_ev = 0
     n_rows = 0

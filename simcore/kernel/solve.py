@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from .. import model as model_module
@@ -28,6 +30,16 @@ from .hybrid import (
     STEP_FAILED,
     run_hybrid,
 )
+
+
+@lru_cache(maxsize=64)
+def cached_split_times(duration_s: float, settled_fraction: float) -> np.ndarray:
+    """:func:`simcore.raw.split_times`, kept: a sweep asks for the same few grids again and again.
+
+    Shared between calls, so never to be written to; it stays writeable because numba
+    compiles a read-only array argument as another type (another specialisation to cache).
+    """
+    return split_times(duration_s, settled_fraction)
 
 
 def pack_model(m: ChainModel) -> np.ndarray:
@@ -123,7 +135,7 @@ def solve_kernel(case: SimulationCase, solver: SolverOptions, output: OutputOpti
     fp = pack_model(m)
     y0 = initial_vector(case, m)
     t_end = float(case.duration_s)
-    splits = split_times(t_end, output.settled_fraction)
+    splits = cached_split_times(t_end, float(output.settled_fraction))
     ts = sample_times(t_end, output.sample_hz)
     count = ts.shape[0]
     sy = np.empty((count, ns))
