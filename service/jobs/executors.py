@@ -159,7 +159,14 @@ class LocalExecutor:
         self._pool = self._new_pool()
 
     def close(self) -> None:
-        self._pool.shutdown(wait=True, cancel_futures=True)
+        """Stop now: jobs in flight are dropped, not waited for (their results would be
+        thrown away; the runner re-queues them at the next start)."""
+        procs = list((self._pool._processes or {}).values())  # no public way to reach them
+        self._pool.shutdown(wait=False, cancel_futures=True)
+        for proc in procs:
+            proc.terminate()
+        for proc in procs:
+            proc.join(timeout=5)
 
 
 # -- Dask distributed ---------------------------------------------------------------------

@@ -72,3 +72,21 @@ def test_workers_exit_when_the_server_is_killed_hard(server: Server) -> None:
     for k in left:  # do not leak them into the rest of the session
         os.kill(k, signal.SIGKILL)
     assert not left, f"processes outlived the server: {left}"
+
+
+def test_sigterm_exits_promptly_and_the_jobs_finish_after_restart(server: Server) -> None:
+    from .conftest import wait_for
+
+    ids = [running(server, {**LONG, "duration_s": 900, "wob_n": 95000 + i}) for i in range(2)]
+    assert server.proc is not None
+    t0 = time.monotonic()
+    os.kill(server.proc.pid, signal.SIGTERM)  # as `docker stop` does: the server only
+    server.proc.wait(timeout=30)
+    took = time.monotonic() - t0
+    server.proc = None
+    assert took < 5, f"took {took:.1f} s to exit on SIGTERM"
+    server.start()
+    with httpx.Client(base_url=server.url, timeout=30) as c:
+        jobs = wait_for(c, ids, timeout_s=120)
+    assert [jobs[j]["status"] for j in ids] == ["succeeded"] * 2, jobs
+    assert all(jobs[j]["attempts"] == 2 for j in ids)
