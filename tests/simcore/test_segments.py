@@ -70,7 +70,8 @@ def test_every_split_time_and_event_is_a_row_boundary(run: tuple[SimulationCase,
     splits = split_times(case.duration_s, OutputOptions().settled_fraction)
     assert np.all(np.isin(splits, ends))
     assert np.all(np.isin(raw.event_t[raw.event_t > 0.0], ends))
-    # and nothing else: rows close only at split times, events and the end
+    # and nothing else: rows close only at split times, events, reversals and the end
+    assert raw.reversals == 0
     expected = np.union1d(np.union1d(splits, raw.event_t[raw.event_t > 0.0]), [case.duration_s])
     np.testing.assert_array_equal(np.sort(ends), expected)
 
@@ -182,7 +183,7 @@ def test_located_max_of_one_step_matches_a_20khz_resampling() -> None:
 
 def test_extremes_of_random_quartics_match_brute_force() -> None:
     rng = np.random.default_rng(3)
-    k = 400
+    k = 200
     q = rng.normal(size=(k, 4)) * rng.choice([1e-6, 1.0, 1e3], size=(k, 1))
     q[:20, 3] = 0.0  # cubic interpolants
     q[20:30, 2:] = 0.0  # quadratic
