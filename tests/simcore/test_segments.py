@@ -47,7 +47,11 @@ INTEGRATORS = {"kernel": solve_kernel, "reference": solve_reference}
 CASES = {"stick_slip": stick_slip_case, "pi": pi_case}
 
 
-@pytest.fixture(scope="module", params=[(c, i) for c in sorted(CASES) for i in INTEGRATORS])
+@pytest.fixture(
+    scope="module",
+    params=[(c, i) for c in sorted(CASES) for i in INTEGRATORS],
+    ids=lambda p: f"{p[0]}-{p[1]}",
+)
 def run(request: pytest.FixtureRequest) -> tuple[SimulationCase, RawRun]:
     case_name, integrator = request.param
     case = CASES[case_name]()
