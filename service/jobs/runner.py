@@ -18,8 +18,6 @@ from __future__ import annotations
 
 import contextlib
 import logging
-import os
-import tempfile
 import threading
 import time
 from concurrent.futures.process import BrokenProcessPool
@@ -28,7 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from .. import store
-from ..archive.writer import archive_filename
+from ..archive.writer import archive_filename, save_archive_bytes
 from ..db import Database
 from .executors import Executor
 from .model import JobKind, JobSpec, TaskOutcome
@@ -44,30 +42,6 @@ class InFlight:
     kind: str
     future: Any
     started: float
-
-
-def write_atomically(directory: Path, name: str, data: bytes) -> Path:
-    """Write ``data`` to ``directory/name`` via a temporary file, fsync and rename."""
-    directory.mkdir(parents=True, exist_ok=True)
-    final = directory / name
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, final)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
-    with contextlib.suppress(OSError):
-        dfd = os.open(directory, os.O_RDONLY)
-        try:
-            os.fsync(dfd)
-        finally:
-            os.close(dfd)
-    return final
 
 
 class JobRunner:
@@ -267,7 +241,10 @@ class JobRunner:
                 row = dict(run.row)
                 if run.archive is not None:
                     name = archive_filename(run.run_id)
-                    written.append(write_atomically(self.archive_dir, name, run.archive))
+                    self.archive_dir.mkdir(parents=True, exist_ok=True)
+                    written.append(
+                        save_archive_bytes(run.archive, self.archive_dir, run_id=run.run_id)
+                    )
                     row["archive_path"] = f"archive/{name}"
                     row["archive_bytes"] = len(run.archive)
                 rows.append(row)

@@ -53,6 +53,7 @@ def test_simulation_job(make_service, executor_spec) -> None:
         meta = list(make_reader(f).iter_metadata())
     assert meta, "archive has its metadata record"
     assert not list(svc.settings.archive_dir.glob(".*.tmp"))
+    assert path.stat().st_mode & 0o777 == 0o644  # readable by a file server or a viewer
     part = svc.client.get(run["mcap_url"], headers={"Range": "bytes=100-199", "Origin": "http://x"})
     assert part.status_code == 206 and part.content == data[100:200]
     assert part.headers["content-range"] == f"bytes 100-199/{len(data)}"
@@ -209,5 +210,6 @@ def test_an_optimisation_task_stops_at_the_next_cell_once_cancelled() -> None:
     outcome = run_job(spec, channel)
     assert outcome.cancelled and not outcome.ok and outcome.runs == []
     assert len(channel.reports) == 2  # no cell ran after the flag was seen
-    full = run_job(spec, FlagAfter(10**6))
-    assert full.ok and len(full.cells) == 4 and 0 < max(channel.reports) < 1
+    uncancelled = FlagAfter(10**6)
+    full = run_job(spec, uncancelled)
+    assert full.ok and len(full.cells) == 4 and 0 < max(uncancelled.reports) < 1
