@@ -33,7 +33,7 @@ def migrated(data_dir: Path) -> Path:
 def dask_address() -> Iterator[str]:
     distributed = pytest.importorskip("distributed")
     cluster = distributed.LocalCluster(
-        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=":0"
     )
     try:
         yield "dask://" + cluster.scheduler_address.removeprefix("tcp://")
