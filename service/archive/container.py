@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import struct
 import zlib
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import IO
 
@@ -118,7 +118,9 @@ def _chunk_bounds(sizes: np.ndarray, chunk_size: int) -> list[tuple[int, int]]:
     bounds, start, base = [], 0, 0
     n = len(sizes)
     while start < n:
-        stop = int(np.searchsorted(ends, base + chunk_size, side="right"))
+        # the key in the array's dtype: a Python int would make numpy convert all of ``ends``
+        # on every call (quadratic: seconds for a 3600 s run at 100 Hz)
+        stop = int(np.searchsorted(ends, ends.dtype.type(base + chunk_size), side="right"))
         stop = max(stop, start + 1)
         bounds.append((start, stop))
         base = int(ends[stop - 1])
@@ -137,8 +139,12 @@ def write_mcap(
     profile: str = "",
     chunk_size: int = 1 << 20,
     zstd_level: int = 3,
+    between_chunks: Callable[[], None] | None = None,
 ) -> int:
     """Write a complete MCAP file to ``out``; returns the number of bytes written.
+
+    ``between_chunks()`` is called before each chunk; what it raises stops the write (and
+    is raised from here: ``out`` then holds a partial file).
 
     Raises:
         ValueError: messages not in time order, or on an unknown channel.
@@ -193,6 +199,8 @@ def write_mcap(
     )
     h = _MESSAGE_HEADER_SIZE
     for start, stop in _chunk_bounds(sizes, chunk_size):
+        if between_chunks is not None:
+            between_chunks()
         parts: list[bytes] = [b""] * (2 * (stop - start))
         parts[0::2] = [raw_headers[i * h : (i + 1) * h] for i in range(start, stop)]
         parts[1::2] = messages.data[start:stop]

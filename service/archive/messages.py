@@ -7,6 +7,7 @@ Each function turns part of a :class:`simcore.SimulationResult` into encoded JSO
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -75,13 +76,18 @@ def _stamp(ns: int) -> dict[str, int]:
 # -- sampled channels ----------------------------------------------------------------------
 
 
-def element_messages(result: SimulationResult, digits: int | None) -> list[list[bytes]]:
-    """Per element, the messages of its state channel (drive first, bit last)."""
+def element_messages(
+    result: SimulationResult, digits: int | None, between: Callable[[], None] | None = None
+) -> list[list[bytes]]:
+    """Per element, the messages of its state channel (drive first, bit last);
+    ``between()`` is called before each element's (it may raise to stop)."""
     s = result.series
     assert s is not None
     n_t, n_el = s.speed_rad_s.shape
     out = []
     for i in range(n_el):
+        if between is not None:
+            between()
         cols = [s.angle_rad[:, i], s.speed_rad_s[:, i], s.accel_rad_s2[:, i]]
         keys = ["angle_rad", "speed_rad_s", "accel_rad_s2"]
         if i == 0:

@@ -20,6 +20,7 @@ import numpy as np
 
 from simcore import SimulationResult
 
+from ..jobs.model import JobCancelled
 from . import messages
 from .channels import (
     CONTACT_CHANNEL,
@@ -59,6 +60,7 @@ def write_run_archive(
     epoch_ns: int,
     stream: IO[bytes] | None = None,
     options: ArchiveOptions | None = None,
+    should_stop: Callable[[], bool] | None = None,
 ) -> bytes | None:
     """Write the MCAP archive of ``result``.
 
@@ -68,12 +70,15 @@ def write_run_archive(
         epoch_ns: log time of simulated time 0 [ns since the Unix epoch], fixed per run.
         stream: a binary stream to write to; ``None`` returns the archive as bytes.
         options: digits, scene period and chunk size (defaults: :class:`ArchiveOptions`).
+        should_stop: asked between channels and between chunks; once it returns True the
+            write is abandoned (a large archive takes seconds: a cancelled job stops soon).
 
     Returns:
         The archive's bytes if ``stream`` is ``None``, else ``None``.
 
     Raises:
         ValueError: the result has no sampled series, or a bad ``run_id`` or ``epoch_ns``.
+        JobCancelled: ``should_stop()`` returned True (``stream`` then holds a partial file).
     """
     archive_filename(run_id)
     if result.series is None or len(result.series) == 0:
@@ -81,12 +86,21 @@ def write_run_archive(
     if not 0 <= int(epoch_ns) < 2**62:
         raise ValueError(f"epoch_ns must be in [0, 2**62), got {epoch_ns!r}")
     options = options or ArchiveOptions()
+    check = _checkpoint(should_stop)
     if stream is None:
         buffer = io.BytesIO()
-        _write(result, buffer, str(run_id), int(epoch_ns), options)
+        _write(result, buffer, str(run_id), int(epoch_ns), options, check)
         return buffer.getvalue()
-    _write(result, stream, str(run_id), int(epoch_ns), options)
+    _write(result, stream, str(run_id), int(epoch_ns), options, check)
     return None
+
+
+def _checkpoint(should_stop: Callable[[], bool] | None) -> Callable[[], None]:
+    def check() -> None:
+        if should_stop is not None and should_stop():
+            raise JobCancelled("archive write stopped: the job was cancelled")
+
+    return check
 
 
 def save_run_archive(
@@ -96,22 +110,26 @@ def save_run_archive(
     run_id: str | int,
     epoch_ns: int,
     options: ArchiveOptions | None = None,
+    should_stop: Callable[[], bool] | None = None,
 ) -> Path:
     """Write the archive to ``directory/run-<id>.mcap``, atomically.
 
     It is written to a temporary file in the same directory, fsync'ed and renamed over the
     final name (then the directory is fsync'ed), so a crash or an error never leaves a
-    partial file under the final name; on error the temporary file is removed.
+    partial file under the final name; on error (or once ``should_stop()`` says so) the
+    temporary file is removed.
 
     Returns:
         The final path.
 
     Raises:
         ValueError: as :func:`write_run_archive`. OSError: the file system failed.
+        JobCancelled: ``should_stop()`` returned True; no file is left behind.
     """
 
     def write(f: IO[bytes]) -> None:
-        write_run_archive(result, run_id=run_id, epoch_ns=epoch_ns, stream=f, options=options)
+        write_run_archive(result, run_id=run_id, epoch_ns=epoch_ns, stream=f, options=options,
+                          should_stop=should_stop)  # fmt: skip
 
     return _atomic_write(Path(directory) / archive_filename(run_id), write)
 
@@ -155,7 +173,12 @@ def _fsync_directory(directory: Path) -> None:
 
 
 def _write(
-    result: SimulationResult, stream: IO[bytes], run_id: str, epoch_ns: int, options: ArchiveOptions
+    result: SimulationResult,
+    stream: IO[bytes],
+    run_id: str,
+    epoch_ns: int,
+    options: ArchiveOptions,
+    check: Callable[[], None],
 ) -> None:
     series = result.series
     assert series is not None
@@ -186,16 +209,20 @@ def _write(
     ids = {spec.topic: i for i, spec in enumerate(specs, start=1)}
 
     # Every sampled channel at every sample time; /tf at every ``tf_step``-th sample.
-    sampled = [
-        *messages.element_messages(result, digits),
-        messages.contact_messages(result, digits),
-        messages.rop_messages(result, digits),
-    ]
+    # ``check()`` between channels: each is a pass over every sample (about 0.5 s per channel
+    # of a 3600 s run at 100 Hz).
+    sampled = [*messages.element_messages(result, digits, between=check)]
+    check()
+    sampled.append(messages.contact_messages(result, digits))
+    check()
+    sampled.append(messages.rop_messages(result, digits))
+    check()
     sampled_ids = [ids[spec.topic] for spec in specs[: len(sampled)]]
     n_t, n_c = len(times), len(sampled)
     tf_index = np.arange(0, n_t, _tf_step(result, options))
     tf_times = times[tf_index]
     tf = messages.tf_messages(result, tf_index, tf_times, options.tf_digits)
+    check()
     events = messages.event_messages(result, epoch_ns)
     scene_times = _scene_times(times, options.scene_period_s)
 
@@ -228,6 +255,7 @@ def _write(
     data += [d for _, d in events]
     data += [msg for row in zip(*sampled, strict=True) for msg in row]
     data += tf
+    check()
     order = np.argsort(log, kind="stable")
     ordered = Messages(
         channel_id=channel[order],
@@ -237,6 +265,7 @@ def _write(
         data=[data[i] for i in order.tolist()],
     )
     metadata = messages.run_metadata(result, run_id=run_id, epoch_ns=epoch_ns, options=options)
+    check()
     write_mcap(
         stream,
         schemas=schemas,
@@ -246,6 +275,7 @@ def _write(
         library=LIBRARY,
         profile=PROFILE,
         chunk_size=options.chunk_size_bytes,
+        between_chunks=check,
     )
 
 

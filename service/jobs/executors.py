@@ -1,9 +1,9 @@
 """Where tasks run: a local process pool (the default) or a Dask distributed cluster.
 
 Both run the same top-level :func:`service.jobs.tasks.run_job` and hand back futures with
-``done()``, ``result()`` and ``cancel()``. Each also offers a *channel* per job, a small
-picklable object the task uses to report progress and to see a cancellation flag between
-cells: shared-memory arrays made before the pool for the pool, Dask ``Variable``/``Event`` objects
+``done()``, ``result()`` and ``cancel()``. Each also gives every job a *channel*, a small
+picklable object the task uses to report progress and to see a cancellation flag (between
+cells, after a simulation, between an archive's chunks): shared-memory arrays made before the pool for the pool, Dask ``Variable``/``Event`` objects
 on a cluster. Nothing else is shared: no database, no filesystem.
 """
 
@@ -26,7 +26,7 @@ from .tasks import run_job
 
 
 class Executor(Protocol):
-    def submit(self, job: JobSpec, *, with_channel: bool) -> Any: ...
+    def submit(self, job: JobSpec) -> Any: ...
     def progress(self, job_id: str) -> float | None: ...
     def cancel(self, job_id: str, future: Any) -> None: ...
     def forget(self, job_id: str) -> None: ...
@@ -132,9 +132,8 @@ class LocalExecutor:
             self._owner[slot] = token
         return SlotChannel(slot, token)
 
-    def submit(self, job: JobSpec, *, with_channel: bool) -> Any:
-        channel = self._channel(job.job_id) if with_channel else None
-        return self._pool.submit(run_job, job, channel)
+    def submit(self, job: JobSpec) -> Any:
+        return self._pool.submit(run_job, job, self._channel(job.job_id))
 
     def progress(self, job_id: str) -> float | None:
         held = self._slots.get(job_id)
@@ -198,15 +197,12 @@ class DaskExecutor:
         self.address = "tcp://" + address.removeprefix("dask://")
         self.client = Client(self.address, timeout="20s", set_as_default=False)
 
-    def submit(self, job: JobSpec, *, with_channel: bool) -> Any:
+    def submit(self, job: JobSpec) -> Any:
         from distributed import Variable
 
-        channel = None
-        if with_channel:
-            Variable(f"stickslip-progress-{job.job_id}", client=self.client).set(0.0)
-            channel = DaskChannel(job.job_id)
+        Variable(f"stickslip-progress-{job.job_id}", client=self.client).set(0.0)
         # pure=False: a re-run after a restart must run again, not reuse a cached result
-        return self.client.submit(run_job, job, channel, pure=False, retries=0)
+        return self.client.submit(run_job, job, DaskChannel(job.job_id), pure=False, retries=0)
 
     def progress(self, job_id: str) -> float | None:
         from distributed import Variable
@@ -219,11 +215,13 @@ class DaskExecutor:
             return None
 
     def cancel(self, job_id: str, future: Any) -> None:
+        """Raise the job's flag; the task sees it (at its start if it has not started) and
+        returns a cancelled outcome. The future is not cancelled: Dask cannot stop a running
+        task, a cancelled future would be harvested while the task still ran on, and
+        ``forget`` would then clear the flag that task was waiting to see."""
         from distributed import Event
 
         Event(f"stickslip-cancel-{job_id}", client=self.client).set()
-        with contextlib.suppress(Exception):
-            future.cancel()
 
     def forget(self, job_id: str) -> None:
         from distributed import Event, Variable

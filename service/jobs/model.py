@@ -37,6 +37,10 @@ def run_id_for(job_id: str, cell_index: int) -> str:
     return uuid.uuid5(_RUN_NS, f"{job_id}/{cell_index}").hex
 
 
+class JobCancelled(Exception):
+    """Raised inside a task (or the archive writer it calls) once its job was cancelled."""
+
+
 @dataclass(frozen=True)
 class JobSpec:
     """What a worker needs, all plain data (picklable, JSON-able)."""

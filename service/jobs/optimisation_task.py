@@ -84,7 +84,7 @@ def presets_model_version() -> str:
 
 
 def run_optimisation(job: JobSpec, channel: Any) -> TaskOutcome:
-    from .tasks import JobCancelled, outcome_of_run
+    from .tasks import JobCancelled, outcome_of_run, raise_if_cancelled, stop_check
 
     req = OptimisationRequest.model_validate(job.spec)
     request = build_request(req)
@@ -100,10 +100,15 @@ def run_optimisation(job: JobSpec, channel: Any) -> TaskOutcome:
     # one process per job: the executor already spreads jobs over the workers
     result = opt.optimise(request, progress=progress, workers=1, sample_hz=req.sample_hz)
     name = request.formation.name
-    runs = [
-        outcome_of_run(r, job=job, cell_index=i, sample_hz=req.sample_hz)
-        for i, r in enumerate(result.cell_results)
-    ]
+    should_stop = stop_check(channel)
+    runs = []
+    for i, r in enumerate(result.cell_results):
+        raise_if_cancelled(channel)  # archiving every cell takes a while too
+        runs.append(
+            outcome_of_run(
+                r, job=job, cell_index=i, sample_hz=req.sample_hz, should_stop=should_stop
+            )
+        )
     cells = [
         cell_row(job, i, c, run_id_for(job.job_id, i) if i < len(runs) else None, name)
         for i, c in enumerate(result.cells)

@@ -29,7 +29,7 @@ from .. import store
 from ..archive.writer import archive_filename, save_archive_bytes
 from ..db import Database
 from .executors import Executor
-from .model import JobKind, JobSpec, TaskOutcome
+from .model import JobSpec, TaskOutcome
 
 log = logging.getLogger("stickslip.jobs")
 MAX_ATTEMPTS = 3
@@ -145,9 +145,7 @@ class JobRunner:
                 job_id=job["id"], kind=job["kind"], spec=job["spec"], epoch_ns=int(job["epoch_ns"])
             )
             try:
-                future = self.executor.submit(
-                    spec, with_channel=job["kind"] == JobKind.optimisation.value
-                )
+                future = self.executor.submit(spec)
             except Exception as exc:  # executor unreachable: back to the queue, retried later
                 self._backoff_s = min(
                     MAX_SUBMIT_BACKOFF_S, 2 * self._backoff_s or self.submit_backoff_s
@@ -163,9 +161,7 @@ class JobRunner:
             self._progress[job["id"]] = 0.0
 
     def _refresh_progress(self) -> None:
-        for job_id, flight in self._inflight.items():
-            if flight.kind != JobKind.optimisation.value:
-                continue
+        for job_id in self._inflight:
             p = self.executor.progress(job_id)
             if p is not None and p != self._progress.get(job_id):
                 self._progress[job_id] = p

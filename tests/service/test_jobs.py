@@ -4,6 +4,7 @@ deterministically: results, runs, archives, cells, recommendations, cancel, rest
 from __future__ import annotations
 
 import json
+import time
 from pathlib import Path
 
 import pytest
@@ -139,6 +140,36 @@ def test_cancel_a_running_optimisation(make_service, executor_spec) -> None:
     svc.drain()
     after = svc.client.delete(f"/v1/jobs/{done}").json()
     assert after["status"] == "succeeded", after
+
+
+# about 1 s to simulate and 10 s to archive (360 000 samples, the archive budget)
+LONG = {"duration_s": 3600, "sample_hz": 100}
+
+
+def test_cancel_a_running_simulation_while_its_archive_is_built(
+    make_service, executor_spec
+) -> None:
+    svc = make_service(executor_spec)
+    runner = svc.state.runner
+    jid = submit(svc, "/v1/simulations", LONG)
+    deadline = time.monotonic() + 30
+    while not runner.progress(jid):  # 0.5 once simulate returned: the archive is being built
+        assert time.monotonic() < deadline, "the simulation did not finish"
+        runner.step()
+        time.sleep(0.02)
+    cancelled_at = time.monotonic()
+    assert svc.client.delete(f"/v1/jobs/{jid}").json()["status"] == "cancelled"
+    svc.drain()  # returns once the task handed back its outcome: its worker is free
+    assert time.monotonic() - cancelled_at < 1.5
+    j = job(svc, jid)
+    assert j["status"] == "cancelled" and j["run_ids"] == [] and j["attempts"] == 1
+    assert store.run_ids_of(svc.state.db, jid) == []
+    archive = svc.settings.archive_dir
+    assert not archive.exists() or list(archive.iterdir()) == []
+    quick = submit(svc, "/v1/simulations", {**BASE, "sample_hz": 0})
+    started = time.monotonic()
+    svc.drain()
+    assert job(svc, quick)["status"] == "succeeded" and time.monotonic() - started < 5
 
 
 def test_restart_re_runs_interrupted_jobs_without_loss_or_duplicates(

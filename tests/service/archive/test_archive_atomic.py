@@ -123,3 +123,41 @@ def test_save_archive_bytes_is_atomic_too(tmp_path: Path, stick_slip_run: Simula
     assert os.listdir(tmp_path) == ["run-9.mcap"]
     with pytest.raises(ValueError, match="run_id"):
         save_archive_bytes(data, tmp_path, run_id="../9")
+
+
+class StopAfter:
+    """``should_stop`` that says yes from its ``n``-th question on, counting the questions."""
+
+    def __init__(self, n: int) -> None:
+        self.n = n
+        self.asked = 0
+
+    def __call__(self) -> bool:
+        self.asked += 1
+        return self.asked >= self.n
+
+
+def test_should_stop_is_asked_between_channels_and_chunks(
+    tmp_path: Path, stick_slip_run: SimulationResult
+) -> None:
+    from service.archive import ArchiveOptions
+    from service.jobs.model import JobCancelled
+
+    small_chunks = ArchiveOptions(chunk_size_bytes=16 * 1024)
+    never = StopAfter(10**9)
+    data = write_run_archive(
+        stick_slip_run, run_id="10", epoch_ns=EPOCH_NS, options=small_chunks, should_stop=never
+    )
+    assert data == write_run_archive(
+        stick_slip_run, run_id="10", epoch_ns=EPOCH_NS, options=small_chunks
+    )
+    n_chunks = len(read_archive(data).summary.chunk_indexes)
+    n_elements = stick_slip_run.series.speed_rad_s.shape[1]
+    assert n_chunks > 3 and never.asked >= n_elements + n_chunks
+    # stopped at the last question (the last chunk) or at the first: nothing is left behind
+    for n in (never.asked, 1):
+        stop = StopAfter(n)
+        with pytest.raises(JobCancelled):
+            save_run_archive(stick_slip_run, tmp_path, run_id="10", epoch_ns=EPOCH_NS,
+                             options=small_chunks, should_stop=stop)  # fmt: skip
+        assert stop.asked == n and os.listdir(tmp_path) == []
