@@ -249,6 +249,12 @@ def list_runs(
     return [_run(r) for r in db.rows(sql, [*params, limit, offset])]  # type: ignore[misc]
 
 
+def archive_references(db: Database) -> tuple[set[str], set[str]]:
+    """``(archive_path values, run ids)`` of every stored run: what the archive sweep keeps."""
+    rows = db.rows("SELECT id, archive_path FROM runs")
+    return {r["archive_path"] for r in rows if r["archive_path"]}, {r["id"] for r in rows}
+
+
 def formations(db: Database) -> list[dict[str, Any]]:
     rows = db.rows(
         "SELECT f.name, f.custom, f.spec,"

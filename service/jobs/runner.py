@@ -11,13 +11,16 @@ Durability: a job is ``queued`` in DuckDB before the client hears of it. On star
 archives are written under a temporary name and renamed; then one transaction inserts its
 runs and cells (``ON CONFLICT DO NOTHING`` on run ids derived from job id and cell index)
 and marks the job finished. A crash before that commit re-runs the job and rewrites the
-same files under the same names; a crash after it finds the job finished.
+same files under the same names; a crash after it finds the job finished. A crash
+between the rename and the commit of a job that is then cancelled, or in the middle of a
+write, leaves a file no row points to: :meth:`JobRunner.recover` sweeps those at start-up.
 """
 
 from __future__ import annotations
 
 import contextlib
 import logging
+import re
 import threading
 import time
 from concurrent.futures.process import BrokenProcessPool
@@ -34,6 +37,10 @@ from .model import JobSpec, TaskOutcome
 log = logging.getLogger("stickslip.jobs")
 MAX_ATTEMPTS = 3
 MAX_SUBMIT_BACKOFF_S = 30.0
+# what the archive folder holds: run-<id>.mcap and temporary files named ".*.tmp" (those of
+# save_archive_bytes are ".run-<id>.mcap.<random>.tmp"); the sweep touches nothing else
+_ARCHIVE = re.compile(r"run-(?P<id>[A-Za-z0-9][A-Za-z0-9_-]{0,127})\.mcap")
+_TEMPORARY = re.compile(r"\..+\.tmp")
 
 
 @dataclass
@@ -77,10 +84,46 @@ class JobRunner:
 
     # -- lifecycle ------------------------------------------------------------------------
     def recover(self) -> int:
+        """At start-up, before :meth:`start`: re-queue the jobs a previous process left
+        running and sweep the archive folder (:meth:`sweep_archives`). Returns how many
+        jobs were re-queued."""
         n = store.requeue_interrupted(self.db)
         if n:
             log.warning("re-queued %d job(s) interrupted by a restart", n)
+        self.sweep_archives()
         return n
+
+    def sweep_archives(self) -> list[Path]:
+        """Remove leftover temporary archive files (``.*.tmp``) and archives that no run row
+        points to (orphans of attempts killed between the rename and the commit; a re-run
+        writes them again). A file a row points to, by its archive path or by its run id,
+        is never removed; nor is any file the runner does not write. Only safe while no job
+        is being stored, i.e. before the runner starts. Returns the removed paths."""
+        if not self.archive_dir.is_dir():
+            return []
+        paths, run_ids = store.archive_references(self.db)
+        kept = {Path(p).name for p in paths}
+        removed = []
+        for path in sorted(self.archive_dir.iterdir()):
+            if path.is_symlink() or not path.is_file():
+                continue
+            archive = _ARCHIVE.fullmatch(path.name)
+            if archive is not None:
+                if path.name in kept or archive["id"] in run_ids:
+                    continue
+            elif not _TEMPORARY.fullmatch(path.name):
+                continue
+            try:
+                path.unlink()
+            except FileNotFoundError:
+                continue
+            except OSError as exc:
+                log.warning("could not remove leftover archive file %s: %s", path, exc)
+                continue
+            log.warning("removed leftover archive file %s (%s)", path,
+                        "no run row points to it" if archive else "an unfinished write")  # fmt: skip
+            removed.append(path)
+        return removed
 
     def start(self) -> None:
         self._thread = threading.Thread(target=self._loop, name="stickslip-runner", daemon=True)
