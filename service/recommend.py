@@ -17,6 +17,10 @@ alone never qualify a point. Without it, a point qualifies when every result is 
 The answer says which kinds of result it rests on (``n_cells``, ``n_simulation_runs``,
 ``basis``).
 
+A result that ended too soon to trust its regime (``settled`` FALSE: a stick-slip verdict
+without a sustained cycle) says nothing about its point and is left out; one stored before
+``settled`` was recorded (NULL) is kept, see ``migrations/0002_settled.sql``.
+
 ``max_rop``: the qualifying point of highest mean ROP. ``min_change``: the qualifying point
 nearest to the current one, in grid steps (Euclidean, in units of the median spacing of the stored control values
 and WOBs) as simcore.selection measures it; the current point is by default the paper's
@@ -40,11 +44,13 @@ WITH cells AS (
            c.regime, c.rop_mean_m_per_h, c.robust, TRUE AS is_cell
     FROM optimisation_cells c LEFT JOIN runs r ON r.id = c.run_id
     WHERE c.formation = $formation AND c.status = 'success' AND c.model_version = $model
+      AND c.settled IS NOT FALSE
 ), simulations AS (
     SELECT job_id, id AS run_id, drive_kind, torque_nm, speed_rad_s, wob_n, regime,
            rop_mean_m_per_h, CAST(NULL AS BOOLEAN) AS robust, FALSE AS is_cell
     FROM runs r
     WHERE formation = $formation AND status = 'success' AND model_version = $model
+      AND settled IS NOT FALSE
       AND NOT EXISTS (SELECT 1 FROM optimisation_cells c WHERE c.run_id = r.id)
 ), raw AS (
     SELECT * FROM cells UNION ALL SELECT * FROM simulations

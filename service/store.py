@@ -15,7 +15,7 @@ RUN_COLUMNS = (
     "id", "job_id", "cell_index", "status", "message", "regime", "first_slip_s",
     "stick_slip_ended_s", "bit_speed_mean_rad_s", "bit_speed_max_rad_s", "ssi",
     "stick_fraction", "period_s", "drive_bit_lag_rad", "rop_mean_m_per_h", "rop_peak_m_per_h",
-    "settled_window_start_s", "settled_window_end_s", "n_events", "drive_kind", "torque_nm",
+    "settled_window_start_s", "settled_window_end_s", "n_events", "settled", "drive_kind", "torque_nm",
     "speed_rad_s", "wob_n", "duration_s", "sample_hz", "initial_state", "formation",
     "formation_spec", "string_name", "string_spec", "drive", "model_version", "archive_path",
     "archive_bytes", "result",
@@ -23,7 +23,8 @@ RUN_COLUMNS = (
 JSON_RUN_COLUMNS = {"formation_spec", "string_spec", "drive", "result"}
 CELL_COLUMNS = (
     "job_id", "cell_index", "run_id", "status", "formation", "drive_kind", "torque_nm", "speed_rad_s",
-    "wob_n", "regime", "stick_slip", "robust", "rop_mean_m_per_h", "ssi", "model_version", "cell",
+    "wob_n", "regime", "stick_slip", "robust", "rop_mean_m_per_h", "ssi", "settled", "model_version",
+    "cell",
 )  # fmt: skip
 
 

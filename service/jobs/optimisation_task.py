@@ -72,6 +72,7 @@ def cell_row(
         "robust": cell.robust,
         "rop_mean_m_per_h": d["rop_mean_m_per_h"],
         "ssi": d["ssi"],
+        "settled": bool(cell.settled),
         "model_version": presets_model_version(),
         "cell": d,
     }

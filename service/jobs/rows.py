@@ -21,6 +21,7 @@ SUMMARY_COLUMNS = (
     "rop_mean_m_per_h",
     "rop_peak_m_per_h",
     "n_events",
+    "settled",
 )
 
 

@@ -26,6 +26,11 @@ class RunOut(BaseModel):
     rop_peak_m_per_h: float | None
     settled_window_s: list[float | None]
     n_events: int | None
+    settled: bool | None = Field(
+        description="false when the run ended too soon to trust its regime (a stick-slip"
+        " verdict without a sustained cycle in the settled window); null for runs stored"
+        " before this was recorded"
+    )
     drive_kind: str
     torque_nm: float | None
     speed_rad_s: float | None

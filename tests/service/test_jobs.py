@@ -105,13 +105,38 @@ def test_optimisation_job_archives_cells_and_recommends(make_service, executor_s
     assert soft["n_runs"] == 4 and soft["n_cells"] == 4
 
 
-def test_cells_without_archives_still_recommend(service) -> None:
+def test_cells_without_archives_still_recommend_and_unsettled_runs_say_nothing(service) -> None:
     jid = submit(service, "/v1/optimisations", {**SMALL_OPT, "sample_hz": 0})
     service.drain()
     j = job(service, jid)
     assert j["status"] == "succeeded" and j["run_ids"] == []
     rec = service.client.get("/v1/formations/soft/recommendation").json()
     assert rec["run_ids"] == [] and rec["job_ids"] == [jid]
+    cells = service.state.db.rows("SELECT settled FROM optimisation_cells WHERE job_id = ?", [jid])
+    assert [c["settled"] for c in cells] == [c["settled"] for c in j["result"]["cells"]]
+    assert all(c["settled"] for c in cells)  # 150 s is long enough on this grid
+    # a run at the recommended point that ended too soon: still sticking, so 'stick_slip'
+    # by the conservative reading, flagged not settled
+    point = {"torque_nm": rec["torque_nm"], "wob_n": rec["wob_n"]}
+    short = submit(service, "/v1/simulations", {"formation": "soft", "string": "wang2023_case_study",
+                                                **point, "duration_s": 5, "sample_hz": 0})  # fmt: skip
+    service.drain()
+    rid = job(service, short)["run_ids"][0]
+    run = service.client.get(f"/v1/runs/{rid}").json()
+    assert run["regime"] == "stick_slip" and run["settled"] is False
+    assert run["result"]["settled"] is False
+    listed = service.client.get("/v1/runs", params={"job": short}).json()["runs"]
+    assert [r["settled"] for r in listed] == [False]
+    again = service.client.get("/v1/formations/soft/recommendation").json()
+    assert again == rec  # the short run says nothing about the point
+    # the same row as if stored before migration 0002 (settled unknown) is kept, as then:
+    # its stick-slip verdict disqualifies the point
+    with service.state.db.transaction() as conn:
+        conn.execute("UPDATE runs SET settled = NULL WHERE id = ?", [rid])
+    assert service.client.get(f"/v1/runs/{rid}").json()["settled"] is None
+    unknown = service.client.get("/v1/formations/soft/recommendation")
+    chosen = None if unknown.status_code == 404 else unknown.json()
+    assert chosen is None or (chosen["torque_nm"], chosen["wob_n"]) != tuple(point.values())
 
 
 def test_cancel_a_queued_job_it_never_starts(service) -> None:

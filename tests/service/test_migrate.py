@@ -20,11 +20,11 @@ EXPECTED = {
     "runs": {"id", "job_id", "cell_index", "status", "regime", "first_slip_s", "stick_slip_ended_s",
              "bit_speed_mean_rad_s", "bit_speed_max_rad_s", "ssi", "stick_fraction", "period_s",
              "drive_bit_lag_rad", "rop_mean_m_per_h", "rop_peak_m_per_h", "settled_window_start_s",
-             "settled_window_end_s", "n_events", "drive_kind", "torque_nm", "speed_rad_s", "wob_n",
+             "settled_window_end_s", "n_events", "settled", "drive_kind", "torque_nm", "speed_rad_s", "wob_n",
              "duration_s", "sample_hz", "formation", "string_name", "drive", "model_version",
              "archive_path"},
     "optimisation_cells": {"job_id", "cell_index", "run_id", "formation", "torque_nm", "wob_n",
-                           "regime", "rop_mean_m_per_h", "model_version", "cell"},
+                           "regime", "rop_mean_m_per_h", "settled", "model_version", "cell"},
     "formations": {"name", "custom", "spec"},
     "schema_version": {"version", "name", "applied_at"},
 }  # fmt: skip
@@ -53,6 +53,33 @@ def test_empty_file_to_head_with_the_cli(
         db.close()
     assert main(["migrate", "--data-dir", str(tmp_path)]) == 0  # idempotent
     assert "applied" not in capsys.readouterr().out
+
+
+def test_a_version_1_database_with_rows_migrates_settled_unknown(tmp_path: Path) -> None:
+    first = tmp_path / "v1"
+    first.mkdir()
+    shutil.copy(MIGRATIONS / "0001_jobs_runs_cells.sql", first)
+    db = Database(tmp_path / "db.duckdb")
+    try:
+        migrate(db, first)
+        with db.transaction() as conn:
+            conn.execute(
+                "INSERT INTO runs (id, job_id, cell_index, status, regime, drive_kind, wob_n,"
+                " duration_s, sample_hz, formation, formation_spec, string_name, string_spec,"
+                " drive, model_version, result) VALUES ('r', 'j', 0, 'success', 'stick_slip',"
+                " 'constant_torque', 1, 1, 0, 'soft', '{}', 's', '{}', '{}', 'm', '{}')"
+            )
+            conn.execute(
+                "INSERT INTO optimisation_cells (job_id, cell_index, status, formation,"
+                " drive_kind, wob_n, model_version, cell)"
+                " VALUES ('j', 0, 'success', 'soft', 'constant_torque', 1, 'm', '{}')"
+            )
+        assert [m.name for m in migrate(db, MIGRATIONS)][0] == "settled"
+        assert current_version(db) == head_version(MIGRATIONS)
+        assert db.row("SELECT settled FROM runs WHERE id = 'r'") == {"settled": None}
+        assert db.row("SELECT settled FROM optimisation_cells") == {"settled": None}
+    finally:
+        db.close()
 
 
 def test_a_failing_migration_leaves_the_previous_version(tmp_path: Path) -> None:
