@@ -5,12 +5,12 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from fastapi import APIRouter, HTTPException, Query, status
+from fastapi import APIRouter, Header, HTTPException, Query, status
 from fastapi.responses import FileResponse
 
 from ... import store
 from ...archive.layout import suggested_layout
-from ...schemas.errors import NOT_FOUND, ErrorBody
+from ...schemas.errors import NOT_FOUND
 from ...schemas.runs import RunDetail, RunList, RunOut
 from ..deps import StateDep
 from ..state import AppState
@@ -77,15 +77,33 @@ def archive_file(state: AppState, row: dict[str, Any]) -> Path:
     responses={
         200: {"content": {"application/octet-stream": {}}, "description": "the run's MCAP file"},
         206: {
-            "content": {"application/octet-stream": {}},
-            "description": "the requested byte range",
+            "content": {"application/octet-stream": {}, "multipart/byteranges": {}},
+            "description": "the requested byte range (several ranges: multipart/byteranges)",
         },
-        416: {"model": ErrorBody, "description": "Range not satisfiable"},
+        400: {"content": {"text/plain": {}}, "description": "Malformed Range header"},
+        416: {
+            "content": {"text/plain": {}},
+            "description": "Range not satisfiable (`Content-Range: bytes */SIZE`, no body)",
+        },
         **NOT_FOUND,
     },
 )
-def get_run_mcap(run_id: str, state: StateDep) -> FileResponse:
-    """The run's MCAP archive. Supports `Range` (206) and CORS, so viewers open it by URL."""
+def get_run_mcap(
+    run_id: str,
+    state: StateDep,
+    byte_range: Annotated[
+        str | None,
+        Header(
+            alias="Range",
+            max_length=1000,
+            description="bytes=START-END, bytes=START-, bytes=-SUFFIX, or several, comma-separated",
+        ),
+    ] = None,  # fmt: skip
+) -> FileResponse:
+    """The run's MCAP archive. Supports `Range` (206) and CORS, so viewers open it by URL.
+
+    The `Range` header is read by the file response itself; it is declared so that clients
+    (and schemathesis) know it."""
     path = archive_file(state, _run(state, run_id))
     return FileResponse(path, media_type="application/octet-stream", filename=path.name)
 
