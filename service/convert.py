@@ -7,17 +7,14 @@ a 422 before anything is queued) and by the worker task that runs it.
 from __future__ import annotations
 
 from simcore import (
-    Bit,
     ConstantTorqueDrive,
     DrillString,
     Formation,
-    RopParameters,
-    Section,
     SimulationCase,
     SpeedControlledDrive,
-    from_geometry,
     presets,
 )
+from simcore.spec import formation_from_dict, string_from_dict
 
 from .schemas.common import CustomFormation, GeometryString, LumpedString
 from .schemas.simulations import SimulationRequest
@@ -26,14 +23,7 @@ from .schemas.simulations import SimulationRequest
 def formation_of(spec: str | CustomFormation) -> Formation:
     if isinstance(spec, str):
         return presets.formation_preset(spec)
-    rop = RopParameters(**spec.rop.model_dump()) if spec.rop else None
-    return Formation(
-        spec.name,
-        mu_c=spec.mu_c,
-        mu_s=spec.mu_s,
-        stribeck_gamma_s_per_rad=spec.stribeck_gamma_s_per_rad,
-        rop=rop,
-    )
+    return formation_from_dict(spec.model_dump())
 
 
 def formation_name(spec: str | CustomFormation) -> str:
@@ -41,32 +31,13 @@ def formation_name(spec: str | CustomFormation) -> str:
 
 
 def string_of(spec: str | LumpedString | GeometryString | None, formation: str) -> DrillString:
+    """The request's string; lumped and geometric ones go through :mod:`simcore.spec`, the
+    same conversion the CLI's ``--string-json`` uses."""
     if spec is None:
         return presets.string_preset(presets.default_string_for(formation))
     if isinstance(spec, str):
         return presets.string_preset(spec)
-    if isinstance(spec, LumpedString):
-        return DrillString.from_lumped(
-            drive_inertia_kg_m2=spec.drive_inertia_kg_m2,
-            pipe_inertia_kg_m2=spec.pipe_inertia_kg_m2,
-            collar_inertia_kg_m2=spec.collar_inertia_kg_m2,
-            bit_inertia_kg_m2=spec.bit_inertia_kg_m2,
-            stiffness_nm_per_rad=spec.stiffness_nm_per_rad,
-            damping_nms_per_rad=spec.damping_nms_per_rad,
-            drive_damping_nms_per_rad=spec.drive_damping_nms_per_rad,
-            bit=Bit(radius_m=spec.bit_radius_m, damping_nms_per_rad=spec.bit_damping_nms_per_rad),
-            name=spec.name,
-        )
-    return from_geometry(
-        pipe=Section(**spec.pipe.model_dump(), label="string.pipe"),
-        collar=Section(**spec.collar.model_dump(), label="string.collar"),
-        drive_inertia_kg_m2=spec.drive_inertia_kg_m2,
-        bit_inertia_kg_m2=spec.bit_inertia_kg_m2,
-        bit=Bit(radius_m=spec.bit_radius_m, damping_nms_per_rad=spec.bit_damping_nms_per_rad),
-        drive_damping_nms_per_rad=spec.drive_damping_nms_per_rad,
-        damping_per_stiffness_s=spec.damping_per_stiffness_s,
-        name=spec.name,
-    )
+    return string_from_dict({spec.kind: spec.model_dump(exclude={"kind"})})
 
 
 def drive_of(req: SimulationRequest) -> ConstantTorqueDrive | SpeedControlledDrive:

@@ -60,7 +60,10 @@ def string_from_dict(data: Mapping[str, Any]) -> DrillString:
             part: _call(
                 Section,
                 f"string.geometry.{part}",
-                {"label": part, **_object(f"string.geometry.{part}", body.pop(part, {}))},
+                {
+                    "label": f"string.{part}",
+                    **_object(f"string.geometry.{part}", body.pop(part, {})),
+                },
             )
             for part in ("pipe", "collar")
         }
