@@ -42,6 +42,20 @@ def cached_split_times(duration_s: float, settled_fraction: float) -> np.ndarray
     return split_times(duration_s, settled_fraction)
 
 
+@lru_cache(maxsize=64)
+def cached_sample_times(duration_s: float, sample_hz: float) -> np.ndarray:
+    """:func:`simcore.raw.sample_times`, kept like the split grid (read, never written)."""
+    return sample_times(duration_s, sample_hz)
+
+
+@lru_cache(maxsize=256)
+def packed_case(case: SimulationCase) -> tuple[int, np.ndarray, np.ndarray]:
+    """``(n_states, flat model, initial state)`` of a case; a sweep's repeats and a service
+    worker's re-runs ask for the same few cases again. Read, never written, by the kernel."""
+    m = ChainModel.from_case(case)
+    return m.n_states, pack_model(m), initial_vector(case, m)
+
+
 def pack_model(m: ChainModel) -> np.ndarray:
     """The flat float64 layout the compiled code reads (see :mod:`simcore.kernel.dopri`)."""
     n = m.n
@@ -107,6 +121,7 @@ def raw_run(
         st, sy, sm, sd = np.empty(0), np.empty((0, n_states)), np.empty(0, np.int8), np.empty(0)
     else:
         st, sy, sm, sd = (a[:taken] for a in samples)
+        st = st.copy()  # the time grid is shared between runs (cached_sample_times)
     return RawRun(
         event_t=ev_t,
         event_kind=ev_k,
@@ -130,13 +145,10 @@ def raw_run(
 
 def solve_kernel(case: SimulationCase, solver: SolverOptions, output: OutputOptions) -> RawRun:
     """Integrate ``case`` with the compiled kernel (hybrid friction, no energy audit)."""
-    m = ChainModel.from_case(case)
-    ns = m.n_states
-    fp = pack_model(m)
-    y0 = initial_vector(case, m)
+    ns, fp, y0 = packed_case(case)
     t_end = float(case.duration_s)
     splits = cached_split_times(t_end, float(output.settled_fraction))
-    ts = sample_times(t_end, output.sample_hz)
+    ts = cached_sample_times(t_end, float(output.sample_hz))
     count = ts.shape[0]
     sy = np.empty((count, ns))
     sm = np.empty(count, dtype=np.int8)
