@@ -13,7 +13,11 @@ Two stages (see :mod:`simcore.studies.calibrate_equations` and
 Uncertainties: the linear stage's ``s^2 (A^T A)^-1``; the search stage's Gauss-Newton
 covariance ``s^2 (J^T J)^-1`` at the optimum, ``s^2`` the residual sum over its degrees of
 freedom. simcore never starts processes: ``map_fn`` is the caller's (``map`` by default; a
-process pool's or a Dask client's map for parallel runs).
+process pool's or a Dask client's map for parallel runs). Every simulation goes through it,
+the single ones too (a local step, the best fit's run): a caller that keeps its own process
+free (the service's coordinator) runs none itself. ``keep_best`` makes what the caller keeps
+of the best fit's run where that run ran (an archive encoded on a worker), so its series
+need not travel back.
 """
 
 from __future__ import annotations
@@ -41,6 +45,7 @@ from .calibrate_windows import WindowSpread, split_windows, spread
 
 MapFn = Callable[[Callable[[Any], Any], Iterable[Any]], Iterable[Any]]
 Progress = Callable[[float], None]
+Keep = Callable[[SimulationResult], object]
 JACOBIAN_STEP = 5e-3  # of each parameter's range: above the sampled figures' granularity
 COMPARED = ("period_s", "oscillation_period_s", "stick_fraction")
 FLAT = 1e-9  # a Jacobian column this small: the residuals do not see the parameter
@@ -112,8 +117,10 @@ class Calibration:
         loss: the search's final sum of squared residuals (None without a search stage).
         evaluations: simulations run.
         linear: the equations-of-motion stage.
-        best: the best fit's run (warm-up and window), for an archive.
+        best: the best fit's run (warm-up and window), for an archive; without its series
+            when ``keep_best`` was given (they stayed where the run ran).
         windows: the calibration repeated on windows of the record (None: not asked).
+        kept: what ``keep_best`` made of the best fit's run (None: not asked).
     """
 
     case: SimulationCase
@@ -125,6 +132,7 @@ class Calibration:
     window_s: tuple[float, float]
     best: SimulationResult
     windows: WindowSpread | None = None
+    kept: object = None
 
     @property
     def values(self) -> dict[str, float]:
@@ -181,13 +189,38 @@ def _search_std(jac: np.ndarray, r0: np.ndarray, widths: np.ndarray) -> np.ndarr
     return std
 
 
-def _jacobian(obj: Objective, x: np.ndarray, r0: np.ndarray, map_fn: MapFn) -> np.ndarray:
+def _one(map_fn: MapFn, fn: Callable[[Any], Any], item: Any) -> Any:
+    """``fn(item)`` where ``map_fn`` runs its batches (a local step is a batch of one)."""
+    return next(iter(map_fn(fn, [item])))
+
+
+def _jacobian(obj: Objective, x: np.ndarray, map_fn: MapFn) -> tuple[np.ndarray, np.ndarray]:
+    """The residuals at ``x`` and their forward-difference Jacobian, in one batch."""
     steps = [np.where(np.arange(len(x)) == i, JACOBIAN_STEP, 0.0) for i in range(len(x))]
     # step inwards at the upper bound so every point stays in [0, 1]
     points = [x + s if x[i] + JACOBIAN_STEP <= 1.0 else x - s for i, s in enumerate(steps)]
-    rows = list(map_fn(obj.residuals, points))
+    r0, *rows = list(map_fn(obj.residuals, [x, *points]))
     cols = [(r - r0) / (p[i] - x[i]) for i, (r, p) in enumerate(zip(rows, points, strict=True))]
-    return np.column_stack(cols)
+    return r0, np.column_stack(cols)
+
+
+@dataclass(frozen=True)
+class _FinalRun:
+    """The best fit's run and its simulated figures, where ``map_fn`` runs it (a top-level
+    object: a pool or Dask pickles it). With ``keep``, the run comes back without its series
+    and with what ``keep`` made of it there."""
+
+    objective: Objective
+    threshold_rad_s: float
+    keep: Keep | None = None
+
+    def __call__(self, _: object) -> tuple[SimulationResult, dict[str, float | None], object]:
+        best = self.objective.run(np.zeros(0))
+        sim = measured_from_result(best).window(self.objective.warmup_s, None)
+        figures = figures_dict(sim, self.threshold_rad_s)
+        if self.keep is None:
+            return best, figures, None
+        return replace(best, series=None), figures, self.keep(best)
 
 
 def calibrate(
@@ -199,6 +232,7 @@ def calibrate(
     options: CalibrationOptions | None = None,
     map_fn: MapFn = map,
     progress: Progress | None = None,
+    keep_best: Keep | None = None,
 ) -> Calibration:
     """Fit the parameters ``fit`` of ``template`` to the window ``measured``.
 
@@ -207,9 +241,12 @@ def calibrate(
         measured: the window to fit (cut it with :meth:`MeasuredSeries.window`).
         fit: names of :data:`simcore.studies.calibrate_params.FITTABLE`.
         bounds: search range per fitted name (default: a factor 2 around the template's).
-        map_fn: how a batch of simulations runs (``map``, a pool's or Dask's map).
+        map_fn: how a batch of simulations runs (``map``, a pool's or Dask's map); every
+            simulation of the calibration goes through it.
         progress: ``progress(fraction)`` after each generation and local step; it may raise
             to stop the calibration (a cancelled job).
+        keep_best: called on the best fit's run where ``map_fn`` runs it; its return is
+            ``Calibration.kept`` and ``Calibration.best`` comes back without its series.
 
     Returns:
         A :class:`Calibration`.
@@ -240,8 +277,7 @@ def calibrate(
                 "s",
             )
         x, loss, evaluations = _search(obj, opts, map_fn, progress)
-        r0 = obj.residuals(x)
-        jac = _jacobian(obj, x, r0, map_fn)
+        r0, jac = _jacobian(obj, x, map_fn)
         evaluations += 1 + len(x)
         std = _search_std(jac, r0, np.array([hi - lo for lo, hi in obj.bounds]))
         search = {n: (v, float(s)) for (n, v), s in zip(obj.values_of(x).items(), std, strict=True)}
@@ -253,13 +289,9 @@ def calibrate(
         for n in names
     )
     final = replace(obj, template=case, names=(), bounds=())
-    best = final.run(np.zeros(0))
+    best, simulated, kept = _one(map_fn, _FinalRun(final, threshold, keep_best), None)
     evaluations += 1
-    sim = measured_from_result(best).window(opts.warmup_s, None)
-    comparison = {
-        "measured": figures_dict(measured, threshold),
-        "simulated": figures_dict(sim, threshold),
-    }
+    comparison = {"measured": figures_dict(measured, threshold), "simulated": simulated}
     window = (float(measured.t_s[0]), float(measured.t_s[-1]))
     spread_ = None
     if opts.bootstrap_windows:
@@ -272,7 +304,9 @@ def calibrate(
         fitted = tuple(replace(f, window_std=spread_.std[f.name]) for f in fitted)
     if progress is not None:
         progress(1.0)
-    return Calibration(case, fitted, comparison, loss, evaluations, lin, window, best, spread_)
+    return Calibration(
+        case, fitted, comparison, loss, evaluations, lin, window, best, spread_, kept
+    )
 
 
 @dataclass(frozen=True)
@@ -331,17 +365,17 @@ def _search(
         def fun(x: np.ndarray) -> np.ndarray:
             counter["n"] += 1
             step()
-            return obj.residuals(x)
+            return np.asarray(_one(map_fn, obj.residuals, x))
 
         def jac(x: np.ndarray) -> np.ndarray:
             counter["n"] += p
-            return _jacobian(obj, x, obj.residuals(x), map_fn)
+            return _jacobian(obj, x, map_fn)[1]
 
         ls = least_squares(
             fun, x0, jac=jac, bounds=(0.0, 1.0), max_nfev=opts.local_nfev, x_scale=0.1
         )
         evaluations += counter["n"] + ls.njev  # each Jacobian also re-ran its centre point
-        if 2.0 * float(ls.cost) <= obj.loss(x0):
+        if 2.0 * float(ls.cost) <= _one(map_fn, obj.loss, x0):
             x0 = ls.x
         evaluations += 1
-    return x0, obj.loss(x0), evaluations
+    return x0, float(_one(map_fn, obj.loss, x0)), evaluations
