@@ -1,30 +1,44 @@
-"""The calibration task (runs in a worker): read the measurement, calibrate, archive the fit.
+"""The calibration job: read the measurement, calibrate, archive the best fit.
 
-The measurement travels in the job's spec (base64) so that any worker, local or Dask, can
-run it; it is read from a temporary copy. Progress is the calibration's own (generations
-and local steps); a cancel is noticed at the next of them. The best fit's run (warm-up and
-the compared window, at the measurement's rate) is the job's run 0 with its archive; the
-result holds the fitted model, uncertainties and the comparison.
+The measurement travels in the job's spec (base64) so that any process can run it; it is
+read from a temporary copy. Progress is the calibration's own (generations and local
+steps). The best fit's run (warm-up and the compared window, at the measurement's rate) is
+the job's run 0 with its archive; the result holds the fitted model, uncertainties and the
+comparison.
+
+A calibration is fanned out (:func:`run_fanned_calibration`, the coordinator of
+:mod:`service.jobs.fanout`): simcore's ``calibrate`` runs in the API process with a
+``map_fn`` that spreads every batch of simulations over the workers (a generation, a
+Jacobian, a local step, the bootstrap windows, the best fit's run), so that process only
+reads the measurement, fits the linear stage and keeps the search's books; the best fit's
+archive is encoded where that run ran (:class:`ArchiveBest`). :func:`run_calibration` is
+the same job as one task on one worker, its simulations in turn.
 """
 
 from __future__ import annotations
 
 import tempfile
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import replace
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, cast
 
+from simcore.results.result import SimulationResult
 from simcore.spec.model_plain import case_from_model, model_to_dict
-from simcore.studies.calibrate import CalibrationOptions, calibrate
+from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
 from simcore.units import rpm_to_rad_s
 
 from ..cli.measure_cmd import parse_window
 from ..measured import default_map, parse_map, read_measured
 from ..schemas.calibrations import CalibrationRequest
-from .model import JobCancelled, JobSpec, TaskOutcome
+from .chunks import chunk_should_stop, keep_run
+from .model import JobCancelled, JobSpec, RunOutcome, TaskOutcome
+from .outcomes import outcome_of_run
 from .phases import ARCHIVED, SIMULATED, Phase, share
 from .rows import clean
+
+if TYPE_CHECKING:
+    from .fanout import ChunkMap
 
 
 def read_window(req: CalibrationRequest) -> Any:
@@ -38,12 +52,25 @@ def read_window(req: CalibrationRequest) -> Any:
     return series.window(*parse_window(req.window))
 
 
-def run_calibration(job: JobSpec, channel: Any) -> TaskOutcome:
-    from .outcomes import outcome_of_run, raise_if_cancelled
+@dataclass(frozen=True)
+class ArchiveBest:
+    """The best fit's run as the job's run 0 with its archive, made where the run ran (a
+    top-level object: it travels to the worker with the run's task)."""
 
-    req = CalibrationRequest.model_validate(job.spec)
+    job: JobSpec
+
+    def __call__(self, best: SimulationResult) -> RunOutcome:
+        run = outcome_of_run(best, job=self.job, cell_index=0,
+                             sample_hz=best.output_options.sample_hz,
+                             should_stop=chunk_should_stop())  # fmt: skip
+        return keep_run(run)
+
+
+def _calibrate(
+    job: JobSpec, progress: Callable[[float], None], map_fn: Any = map
+) -> tuple[CalibrationRequest, Any, Calibration]:
+    req = CalibrationRequest.of_stored(job.spec)
     series = read_window(req)
-    template = case_from_model(req.model, 1.0)
     options = CalibrationOptions(
         popsize=req.popsize,
         maxiter=req.maxiter,
@@ -53,36 +80,54 @@ def run_calibration(job: JobSpec, channel: Any) -> TaskOutcome:
         stick_threshold_rad_s=rpm_to_rad_s(req.stick_threshold_rpm),
         bootstrap_windows=req.bootstrap_windows,
     )
+    # the archive needs the job's id and epoch, not its spec (the measurement's bytes)
+    keep = ArchiveBest(replace(job, spec={}))
+    cal = calibrate(case_from_model(req.model, 1.0), series, fit=req.fit, bounds=req.bounds,
+                    options=options, map_fn=map_fn, progress=progress, keep_best=keep)  # fmt: skip
+    return req, series, cal
+
+
+def _outcome(
+    job: JobSpec, req: CalibrationRequest, series: Any, cal: Calibration, runs: list[RunOutcome],
+    **extra: object,
+) -> TaskOutcome:  # fmt: skip
+    body = clean(cal.to_dict())
+    named = replace(cal.case, formation=replace(cal.case.formation, name=req.name))
+    body["model"] = model_to_dict(named)
+    body["name"] = req.name
+    body["run_id"] = runs[0].run_id
+    body["source"] = series.source
+    body.update(extra)
+    return TaskOutcome(job.job_id, ok=True, result=body, runs=runs)
+
+
+def run_fanned_calibration(job: JobSpec, cells: ChunkMap) -> TaskOutcome:
+    """The coordinator's calibration: every simulation on the workers."""
+
+    def progress(fraction: float) -> None:
+        # each simulation runs on a worker, the best fit's archive is encoded there and
+        # written as its chunk comes back: all of it is one phase up to ARCHIVED
+        cells.control.progress = share(fraction, 0.0, ARCHIVED)
+
+    req, series, cal = _calibrate(job, progress, cells.map)
+    return _outcome(job, req, series, cal, cells.runs, execution=cells.control.execution())
+
+
+def run_calibration(job: JobSpec, channel: Any) -> TaskOutcome:
+    """The calibration as one task (its simulations in turn, in this process)."""
+    from .outcomes import raise_if_cancelled
 
     def progress(fraction: float) -> None:
         raise_if_cancelled(channel)
         if channel is not None:
             channel.report(share(fraction, 0.0, SIMULATED))  # fitting: simulations
 
-    kwargs: dict[str, Any] = {"fit": req.fit, "bounds": req.bounds, "options": options,
-                              "progress": progress}  # fmt: skip
-    if req.workers > 1:
-        with ProcessPoolExecutor(req.workers) as pool:
-            cal = calibrate(template, series, map_fn=pool.map, **kwargs)
-    else:
-        cal = calibrate(template, series, **kwargs)
+    req, series, cal = _calibrate(job, progress)
     raise_if_cancelled(channel)
-    best = cal.best
-
-    def archived(fraction: float) -> None:
-        if channel is not None:
-            channel.report(share(fraction, SIMULATED, ARCHIVED), Phase.archiving)
-
-    archived(0.0)
-    run = outcome_of_run(best, job=job, cell_index=0, sample_hz=best.output_options.sample_hz,
-                         progress=archived)  # fmt: skip
-    body = clean(cal.to_dict())
-    named = replace(cal.case, formation=replace(cal.case.formation, name=req.name))
-    body["model"] = model_to_dict(named)
-    body["name"] = req.name
-    body["run_id"] = run.run_id
-    body["source"] = series.source
-    return TaskOutcome(job.job_id, ok=True, result=body, runs=[run])
+    if channel is not None:
+        channel.report(ARCHIVED, Phase.archiving)  # the archive was encoded with its run
+    # ArchiveBest's run, made outside a chunk: with its archive's bytes
+    return _outcome(job, req, series, cal, [cast(RunOutcome, cal.kept)])
 
 
-__all__ = ["JobCancelled", "run_calibration"]
+__all__ = ["ArchiveBest", "JobCancelled", "run_calibration", "run_fanned_calibration"]

@@ -319,6 +319,30 @@ class DaskChannel:
 
         return Event(f"stickslip-cancel-{self.job_id}").is_set()
 
+    def attempt(self, chunk: str) -> int:
+        """Which attempt at the job's ``chunk`` this is (1: the first). The scheduler runs
+        a lost worker's chunks again by itself: the coordinator learns of it only here. A
+        count that cannot be kept (the scheduler busy) says 1: only the count is lost."""
+        from distributed import Variable
+
+        counter = Variable(f"stickslip-chunk-{self.job_id}-{chunk}")
+        try:
+            try:
+                before = int(counter.get(timeout=0))
+            except TimeoutError:  # not set: no attempt before this one
+                before = 0
+            counter.set(before + 1)
+        except Exception:
+            return 1
+        return before + 1
+
+    def finished(self, chunk: str) -> None:
+        """The chunk ran to its end: its attempt count is not needed any more."""
+        from distributed import Variable
+
+        with contextlib.suppress(Exception):
+            Variable(f"stickslip-chunk-{self.job_id}-{chunk}").delete()
+
 
 class DaskExecutor:
     """``distributed.Client.submit`` of the same task on a cluster at ``dask://HOST:PORT``."""

@@ -3,21 +3,28 @@
 An optimisation is a few phases of many independent runs (the grid, the robustness
 restarts of its smooth cells, the bisection rounds of its WOB rows). simcore runs the
 phases (``simcore.run_request(..., map_cells=)``); :class:`ChunkMap` is the ``map_cells``
-it is given: each phase's cases are cut into chunks (:mod:`service.jobs.chunks`), every
-chunk is a task of the base executor (a local pool process or a Dask worker), and the
-outcomes are gathered in order. The coordinator is a thread of the API process: it only
-waits and bookkeeps, the simulations run on the workers.
+it is given. A calibration is batches of simulations too (each generation of differential
+evolution, each Jacobian, each local step, the bootstrap windows, the best fit's run):
+simcore's ``calibrate(..., map_fn=)`` is given :meth:`ChunkMap.map`. Either way each
+batch is cut into chunks (:mod:`service.jobs.chunks`), every chunk is a task of the base
+executor (a local pool process or a Dask worker), and the outcomes are gathered in order by
+one loop (:meth:`ChunkMap._gather`). The coordinator is a thread of the API process: it
+only waits and bookkeeps (a calibration's also reads the measurement and fits its linear
+stage), the simulations run on the workers. ``result.execution`` says where the chunks ran
+and what the coordinator's thread spent (``coordinator_cpu_s``).
 
 * progress: cells finished over cells planned, summed over the chunks (simcore's phases);
+  a calibration's own (generations and local steps);
 * cancellation: the job's channel flag, which every chunk of the job reads between
-  cells; chunks not started yet are cancelled at the executor;
-* a lost worker costs only its chunks: Dask re-runs them on another worker by itself; a
-  broken local pool is replaced and the chunks it lost are submitted again, each at most
-  ``MAX_CHUNK_ATTEMPTS`` times;
+  items; chunks not started yet are cancelled at the executor;
+* a lost worker costs only its chunks: Dask re-runs them on another worker by itself (the
+  chunk counts its attempts, ``execution.retried``); a broken local pool is replaced and the
+  chunks it lost are submitted again, each at most ``MAX_CHUNK_ATTEMPTS`` times;
 * archives (``sample_hz > 0``) are built on the workers and written here chunk by chunk,
   as chunks finish (at most ``MAX_ARCHIVE_CHUNK_CELLS`` archives in memory per chunk);
   the task's outcome carries their rows, not their bytes. A job that fails or is cancelled
-  removes the archives it wrote;
+  removes the archive of every run it holds, those an earlier attempt wrote included (an
+  API stopping keeps them: the job resumes from them at the next start);
 * resume: every finished chunk is saved in the database (:mod:`service.jobs.ledger`) as it
   lands; a restarted API re-runs an interrupted job and takes the chunks the attempt that
   died had finished from there instead of running them again (their archives are kept by
@@ -29,16 +36,18 @@ waits and bookkeeps, the simulations run on the workers.
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import logging
+import pickle
 import queue
 import threading
 import time
 import traceback
 from collections import Counter
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -46,7 +55,8 @@ from simcore import OutputOptions, ParameterError, SimulationCase, SolverOptions
 from simcore.solvers.batch import CellOutcome
 
 from ..archive.writer import archive_filename, save_archive_bytes
-from .chunks import ChunkOutcome, ChunkSpec, chunk_bounds
+from .calibration_task import run_fanned_calibration
+from .chunks import CallsWork, CellsWork, ChunkOutcome, ChunkSpec, chunk_bounds
 from .executors import Executor
 from .ledger import ChunkLedger, chunk_key
 from .limits import DeadlineExceeded
@@ -68,20 +78,25 @@ class Control:
     """What the runner sees of a fanned-out job while its coordinator runs."""
 
     cancel: threading.Event = field(default_factory=threading.Event)
+    closing: bool = False  # the API is stopping: the job resumes at its next start
     progress: float = 0.0
     tasks: Counter[str] = field(default_factory=Counter)  # chunks finished, by worker
     retried: int = 0
     resumed: int = 0  # chunks an earlier attempt finished, taken from the ledger
     written: list[Path] = field(default_factory=list)
     began: float = field(default_factory=time.monotonic)
+    cpu0_s: float = 0.0  # the coordinator thread's CPU time when it began
 
     def execution(self) -> dict[str, object]:
+        """Asked by the coordinator's thread: its CPU time is this thread's so far."""
         return {"tasks": sum(self.tasks.values()), "retried": self.retried,
-                "resumed": self.resumed, "workers": dict(sorted(self.tasks.items()))}  # fmt: skip
+                "resumed": self.resumed, "workers": dict(sorted(self.tasks.items())),
+                "coordinator_cpu_s": round(time.thread_time() - self.cpu0_s, 3)}  # fmt: skip
 
 
 class ChunkMap:
-    """A ``simcore.solvers.batch.CellMap`` over an executor's workers, for one job."""
+    """A job's batches over an executor's workers: ``simcore.solvers.batch.CellMap`` for a
+    study's cells (call it), a ``map_fn`` for any picklable function (:meth:`map`)."""
 
     def __init__(
         self, base: Executor, job: JobSpec, control: Control, archive_dir: Path,
@@ -89,6 +104,9 @@ class ChunkMap:
     ) -> None:  # fmt: skip
         self.base = base
         self.job = job
+        # what a chunk carries of its job: the id and epoch, not the spec (a calibration's
+        # holds the measurement's bytes, which every chunk would ship)
+        self.chunk_job = replace(job, spec={})
         self.control = control
         self.archive_dir = archive_dir
         self.reset = reset
@@ -112,16 +130,39 @@ class ChunkMap:
         if keep:
             self.archived += len(cases)
         self.calls += 1
-        specs = [
-            ChunkSpec(self.job, lo, tuple(cases[lo:hi]), solver, output, method,
-                      first_index + lo if keep else None)
-            for lo, hi in chunk_bounds(len(cases), self.base.slots(), archive=keep)
-        ]  # fmt: skip
-        keys = {s.first: self._key(s) for s in specs}
+        chunks = []
+        for lo, hi in chunk_bounds(len(cases), self.base.slots(), archive=keep):
+            cells = CellsWork(tuple(cases[lo:hi]), solver, output, method,
+                              first_index + lo if keep else None)  # fmt: skip
+            chunks.append((self._key(lo, hi, _cells_content(cells)), lo, cells))
+        return self._gather(chunks, len(cases), progress)
+
+    def map(self, fn: Callable[[Any], Any], items: Iterable[Any]) -> list[Any]:
+        """``[fn(item) for item in items]``, the items in chunks over the workers: the
+        ``map_fn`` of a calibration (``fn`` and the items must pickle)."""
+        batch = list(items)
+        self.calls += 1
+        of_fn = _digest(fn)  # once per call: a calibration's objective holds its target
+        chunks = []
+        for lo, hi in chunk_bounds(len(batch), self.base.slots(), archive=False):
+            calls = CallsWork(fn, tuple(batch[lo:hi]))
+            chunks.append((self._key(lo, hi, (of_fn, _digest(calls.items))), lo, calls))
+        return self._gather(chunks, len(batch), None)
+
+    def _gather(
+        self, chunks: Sequence[tuple[str, int, CellsWork | CallsWork]], total: int,
+        progress: Callable[[int, int], None] | None,
+    ) -> list[Any]:  # fmt: skip
+        """Run one map call's chunks ``(ledger key, first item, work)`` on the workers and
+        return their outcomes in order: the chunks an earlier attempt finished taken from
+        the ledger, a lost chunk run again, every finished one saved to the ledger as it
+        lands."""
+        specs = [ChunkSpec(self.chunk_job, self.calls, lo, work) for _, lo, work in chunks]
+        keys = {lo: key for key, lo, _ in chunks}
         finished: queue.Queue[tuple[ChunkSpec, Any]] = queue.Queue()
         live: dict[int, Any] = {}
         attempts: Counter[int] = Counter()
-        got: dict[int, list[CellOutcome]] = {}
+        got: dict[int, list[Any]] = {}
         for spec in specs:  # what an earlier attempt of the job finished
             saved = self.done.get(keys[spec.first])
             if saved is not None:
@@ -129,7 +170,10 @@ class ChunkMap:
                 self.runs.extend(runs)
                 self.control.resumed += 1
         if got and progress:
-            progress(sum(len(v) for v in got.values()), len(cases))
+            progress(sum(len(v) for v in got.values()), total)
+        # asked before anything runs: a call taken whole from the ledger runs nothing, and a
+        # cancelled or overdue job must not go through every call of an earlier attempt
+        self._check_stop()
 
         def launch(spec: ChunkSpec) -> None:
             try:
@@ -156,16 +200,17 @@ class ChunkMap:
                     outcome: ChunkOutcome = future.result()
                 except Exception as exc:  # a lost worker, a broken pool, a cancelled future
                     attempts[spec.first] += 1
+                    kind = spec.work.kind
                     if attempts[spec.first] >= MAX_CHUNK_ATTEMPTS:
                         raise ChunkFailed(
-                            f"cells {spec.first}-{spec.first + len(spec.cases) - 1} of a phase"
+                            f"{kind} {spec.first}-{spec.first + len(spec.work) - 1} of a phase"
                             f" failed {MAX_CHUNK_ATTEMPTS} times; last: {type(exc).__name__}: {exc}"
                         ) from exc
                     if isinstance(exc, BrokenProcessPool):
                         self.reset()
                     self.control.retried += 1
-                    log.warning("job %s: chunk at cell %d lost (%s); running it again",
-                                self.job.job_id, spec.first, type(exc).__name__)  # fmt: skip
+                    log.warning("job %s: chunk at %s %d lost (%s); running it again",
+                                self.job.job_id, kind, spec.first, type(exc).__name__)  # fmt: skip
                     launch(spec)
                     continue
                 del live[spec.first]
@@ -178,8 +223,12 @@ class ChunkMap:
                     self.ledger.save(self.job.job_id, keys[spec.first], outcome.outcomes, stored)
                 got[spec.first] = outcome.outcomes
                 self.control.tasks[outcome.worker] += 1
+                if outcome.attempt > 1:  # the scheduler ran it again: a worker was lost
+                    self.control.retried += outcome.attempt - 1
+                    log.warning("job %s: chunk at %s %d lost; the scheduler ran it again",
+                                self.job.job_id, spec.work.kind, spec.first)  # fmt: skip
                 if progress:
-                    progress(sum(len(v) for v in got.values()), len(cases))
+                    progress(sum(len(v) for v in got.values()), total)
         except BaseException:
             # the chunks still running are not needed any more: raise their flag (the
             # runner does it too on a cancel) and drop the ones not started
@@ -199,9 +248,8 @@ class ChunkMap:
         if deadline is not None and time.monotonic() - self.control.began > deadline:
             raise DeadlineExceeded(deadline)
 
-    def _key(self, spec: ChunkSpec) -> str:
-        content = (spec.cases, spec.solver, spec.output, spec.method, spec.archive_first)
-        return chunk_key(self.calls, spec.first, spec.first + len(spec.cases), content)
+    def _key(self, lo: int, hi: int, content: Sequence[Any]) -> str:
+        return chunk_key(self.calls, lo, hi, content)
 
     def _store(self, runs: list[RunOutcome]) -> list[RunOutcome]:
         """Write a chunk's archives now; keep their rows for the job's commit."""
@@ -217,6 +265,26 @@ class ChunkMap:
             stored.append(RunOutcome(run.run_id, run.cell_index, row, None))
         self.runs.extend(stored)
         return stored
+
+    def archives(self) -> set[Path]:
+        """The archive of every run this job holds: written by this attempt, or by an
+        earlier one and taken from the ledger."""
+        held = {
+            self.archive_dir / archive_filename(r.run_id) for r in self.runs
+            if r.row.get("archive_path")
+        }  # fmt: skip
+        return held | set(self.control.written)
+
+
+def _cells_content(work: CellsWork) -> tuple[Any, ...]:
+    # repr of simcore's frozen dataclasses: the key the ledger has always used for cells
+    return (work.cases, work.solver, work.output, work.method, work.archive_first)
+
+
+def _digest(obj: object) -> str:
+    """What a call runs, for its ledger key: its pickle (a repr of numpy arrays rounds them,
+    and a calibration's points differ in their last digits)."""
+    return hashlib.sha256(pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)).hexdigest()[:24]
 
 
 class _NotAFuture:
@@ -262,6 +330,7 @@ def run_fanned_optimisation(job: JobSpec, cells: ChunkMap) -> TaskOutcome:
 # what each fanned-out job kind runs in its coordinator
 FANNED: dict[str, Callable[[JobSpec, ChunkMap], TaskOutcome]] = {
     JobKind.optimisation.value: run_fanned_optimisation,
+    JobKind.calibration.value: run_fanned_calibration,
 }
 
 
@@ -295,6 +364,7 @@ class FanOut:
     def _coordinate(
         self, run: Callable[[JobSpec, ChunkMap], TaskOutcome], job: JobSpec, control: Control
     ) -> TaskOutcome:
+        control.cpu0_s = time.thread_time()
         cells = ChunkMap(self.base, job, control, self.archive_dir, self.reset, self.ledger)
         try:
             return run(job, cells)
@@ -309,9 +379,10 @@ class FanOut:
         except Exception as exc:  # recorded, as a task records it
             tb = "".join(traceback.format_exception_only(type(exc), exc)).strip()
             outcome = TaskOutcome(job.job_id, ok=False, error=tb)
-        for path in control.written:  # no row will point to them
-            with contextlib.suppress(FileNotFoundError):
-                path.unlink()
+        if not control.closing:  # else the job resumes from its ledger, these files with it
+            for path in cells.archives():  # no row will point to them, whichever attempt wrote them
+                with contextlib.suppress(FileNotFoundError):
+                    path.unlink()
         return outcome
 
     def progress(self, job_id: str) -> float | None:
@@ -356,6 +427,7 @@ class FanOut:
 
     def close(self) -> None:
         for control in list(self._jobs.values()):
+            control.closing = True
             control.cancel.set()
         self._threads.shutdown(wait=False, cancel_futures=True)
         if self.owns_base:

@@ -13,7 +13,10 @@ from .common import CustomFormation, FieldError, Name, Strict
 from .measurements import Format
 
 MAX_MEASUREMENT_BYTES = 32 * 1024 * 1024
-MAX_WORKERS = 16
+REMOVED_WORKERS = (
+    "not a field any more: a calibration job spreads its simulations over every worker of "
+    "the service (STICKSLIP_WORKERS processes, or the Dask cluster's workers); remove it"
+)
 
 
 class MeasurementIn(Strict):
@@ -60,7 +63,6 @@ class CalibrationRequest(Strict):
     seed: int = Field(0, ge=0, le=2**31)
     warmup_s: float = Field(6.0, ge=0, le=600)
     stick_threshold_rpm: float = Field(1.0, ge=0, le=1000)
-    workers: int = Field(1, ge=1, le=MAX_WORKERS, description="processes inside the job")
     bootstrap_windows: int = Field(
         0,
         ge=0,
@@ -68,6 +70,19 @@ class CalibrationRequest(Strict):
         description="also repeat the fit on this many contiguous windows of the record, for "
         "each value's `window_std` (batch means; 0: the curvature's std only; else >= 2)",
     )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _no_workers(cls, data: Any) -> Any:
+        if isinstance(data, dict) and "workers" in data:
+            raise FieldError("workers", REMOVED_WORKERS)
+        return data
+
+    @classmethod
+    def of_stored(cls, spec: dict[str, Any]) -> CalibrationRequest:
+        """The request of a stored job; a job accepted while requests had ``workers``
+        (always stored, with its default) runs as any other."""
+        return cls.model_validate({k: v for k, v in spec.items() if k != "workers"})
 
     @model_validator(mode="after")
     def _windows(self) -> CalibrationRequest:

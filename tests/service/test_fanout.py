@@ -10,17 +10,15 @@ from __future__ import annotations
 
 import os
 import signal
-import subprocess
-import sys
 import time
 from collections.abc import Iterator
-from pathlib import Path
 
 import pytest
 
 from service.jobs.chunks import chunk_bounds
 from service.jobs.executors import LocalExecutor
 from service.jobs.model import run_id_for
+from tests.service import cluster
 
 # 8 x 4 = 32 cells kept in full (archives built on the workers), plus their robustness
 # restarts and the bisection of 4 rows: a few seconds on two workers
@@ -100,44 +98,16 @@ def test_local_pool_fans_out_and_a_killed_process_costs_only_its_chunks(
     stored_once(svc, jid)
 
 
-def _spawn(*args: str) -> subprocess.Popen:
-    dask = Path(sys.executable).with_name("dask")
-    return subprocess.Popen(
-        [str(dask), *args], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-        start_new_session=True,
-    )  # fmt: skip
-
-
 @pytest.fixture
 def real_cluster() -> Iterator[str]:
     """``dask scheduler`` and two ``dask worker`` processes on loopback, as compose runs them."""
-    distributed = pytest.importorskip("distributed")
-    address = f"tcp://127.0.0.1:{SCHEDULER_PORT}"
-    procs = [_spawn("scheduler", "--host", "127.0.0.1", "--port", str(SCHEDULER_PORT),
-                    "--no-dashboard")]  # fmt: skip
-    try:
-        for name in ("w1", "w2"):
-            procs.append(_spawn("worker", address, "--nworkers", "1", "--nthreads", "1",
-                                "--name", name, "--no-dashboard"))  # fmt: skip
-        with distributed.Client(address, timeout="30s") as client:
-            client.wait_for_workers(2, timeout=40)
-        yield "dask://" + address.removeprefix("tcp://")
-    finally:
-        for proc in procs:
-            os.killpg(proc.pid, signal.SIGTERM)
-        for proc in procs:
-            try:
-                proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
+    pytest.importorskip("distributed")
+    with cluster.real_cluster(SCHEDULER_PORT) as address:
+        yield address
 
 
 def worker_pids(svc) -> dict[str, int]:
-    """Dask worker name -> pid of the worker process (the nanny's child)."""
-    client = svc.state.executor.base.client
-    pids = client.run(os.getpid)
-    names = {a: w["name"] for a, w in client.scheduler_info()["workers"].items()}
-    return {str(names[a]): pid for a, pid in pids.items()}
+    return cluster.worker_pids(svc.state.executor.base.client)
 
 
 @pytest.mark.dask
