@@ -21,7 +21,8 @@ from mcap.reader import make_reader
 from service.jobs.model import run_id_for
 
 TERMINAL = ("succeeded", "failed", "cancelled")
-MAX_ATTEMPTS = 3
+MAX_ATTEMPTS = 3  # runs a job may fail on its own (README, "Jobs")
+MAX_INTERRUPTIONS = 5  # re-runs because the service stopped under it, not charged
 
 
 @dataclass
@@ -57,7 +58,9 @@ def check_store(data_dir: Path, accepted: dict[str, set[str]]) -> StoreFindings:
     db = duckdb.connect(str(data_dir / "stickslip.duckdb"), read_only=True)
     try:
         jobs = _rows(
-            db, "SELECT id, kind, status, spec, idempotency_key, attempts, error FROM jobs"
+            db,
+            "SELECT id, kind, status, spec, idempotency_key, attempts, interruptions, error"
+            " FROM jobs",
         )
         runs = _rows(db, "SELECT id, job_id, cell_index, sample_hz, archive_path, archive_bytes"
                          " FROM runs")  # fmt: skip
@@ -86,8 +89,12 @@ def check_store(data_dir: Path, accepted: dict[str, set[str]]) -> StoreFindings:
         found.attempts[int(job["attempts"])] += 1
         if status not in TERMINAL:
             bad.append(f"job {jid} is still {status}")
-        if int(job["attempts"]) > MAX_ATTEMPTS:
-            bad.append(f"job {jid} ran {job['attempts']} times (limit {MAX_ATTEMPTS})")
+        own = int(job["attempts"]) - int(job["interruptions"])
+        if own > MAX_ATTEMPTS or int(job["interruptions"]) > MAX_INTERRUPTIONS:
+            bad.append(
+                f"job {jid} ran {job['attempts']} times, {job['interruptions']} of them"
+                f" cut short by a restart (limits {MAX_ATTEMPTS} and {MAX_INTERRUPTIONS})"
+            )
         mine = runs_of.get(jid, [])
         for r in mine:
             if r["id"] != run_id_for(jid, int(r["cell_index"])):

@@ -10,7 +10,7 @@ from .jobs.rows import SUMMARY_COLUMNS
 
 JOB_COLUMNS = (
     "id, kind, status, spec, spec_sha256, idempotency_key, epoch_ns, progress, error, result,"
-    " attempts, created_at, started_at, finished_at"
+    " attempts, interruptions, created_at, started_at, finished_at"
 )
 RUN_COLUMNS = (
     "id", "job_id", "cell_index", "status", "message", *SUMMARY_COLUMNS, "drive_kind", "torque_nm",
@@ -133,13 +133,48 @@ def claim(db: Database, job_id: str) -> bool:
     return True
 
 
-def requeue_interrupted(db: Database) -> int:
-    """After a crash or restart, jobs left running are queued again."""
+def requeue_interrupted(db: Database, max_interruptions: int) -> tuple[int, int]:
+    """After a crash or restart, jobs left running are queued again, their attempt not
+    charged (``interruptions`` counts it apart); a job interrupted ``max_interruptions``
+    times already fails instead. Returns (re-queued, failed)."""
     with db.transaction(changes="none") as conn:
-        row = conn.execute("SELECT count(*) FROM jobs WHERE status = 'running'").fetchone()
-        n = row[0] if row else 0
-        conn.execute("UPDATE jobs SET status = 'queued', progress = 0 WHERE status = 'running'")
-    return int(n)
+        left = conn.execute(
+            "SELECT count(*) FILTER (WHERE interruptions + 1 < ?),"
+            " count(*) FILTER (WHERE interruptions + 1 >= ?) FROM jobs WHERE status = 'running'",
+            [max_interruptions, max_interruptions],
+        ).fetchone()
+        conn.execute(  # their kept chunks are not wanted: the sweep after this removes files
+            "DELETE FROM job_chunks WHERE job_id IN (SELECT id FROM jobs"
+            " WHERE status = 'running' AND interruptions + 1 >= ?)",
+            [max_interruptions],
+        )
+        conn.execute(
+            "UPDATE jobs SET status = 'failed', progress = 1.0, finished_at = current_timestamp,"
+            " interruptions = interruptions + 1,"
+            " error = 'interrupted by ' || (interruptions + 1) || ' restarts of the service'"
+            " WHERE status = 'running' AND interruptions + 1 >= ?",
+            [max_interruptions],
+        )
+        conn.execute(
+            "UPDATE jobs SET status = 'queued', progress = 0, interruptions = interruptions + 1"
+            " WHERE status = 'running'"
+        )
+    return (int(left[0]), int(left[1])) if left else (0, 0)
+
+
+def chunk_run_ids(db: Database, job_id: str) -> set[str]:
+    """Run ids of the finished chunks kept for a job (service/jobs/ledger.py)."""
+    rows = db.rows("SELECT DISTINCT unnest(run_ids) AS id FROM job_chunks WHERE job_id = ?",
+                   [job_id])  # fmt: skip
+    return {r["id"] for r in rows}
+
+
+def unreferenced(db: Database, run_ids: set[str]) -> set[str]:
+    """Those of ``run_ids`` no stored run nor kept chunk points to (their archives can go)."""
+    if not run_ids:
+        return set()
+    _, referenced = archive_references(db)
+    return run_ids - referenced
 
 
 def set_progress(db: Database, job_id: str, progress: float) -> None:

@@ -46,10 +46,14 @@ class ChunkLedger:
     ) -> None:
         blob = pickle.dumps((outcomes, runs), protocol=pickle.HIGHEST_PROTOCOL)
         with self.db.transaction(changes="none") as conn:
+            # only for a job still running: a chunk landing after a cancel would otherwise
+            # be kept, and its archives with it, for a job that will never finish
             conn.execute(
                 "INSERT INTO job_chunks (job_id, chunk_key, outcome, run_ids)"
-                " VALUES (?, ?, ?, ?) ON CONFLICT DO NOTHING",
-                [job_id, key, blob, [r.run_id for r in runs]],
+                " SELECT ?, ?, ?, ? WHERE EXISTS"
+                " (SELECT 1 FROM jobs WHERE id = ? AND status = 'running')"
+                " ON CONFLICT DO NOTHING",
+                [job_id, key, blob, [r.run_id for r in runs], job_id],
             )
 
     def forget(self, job_id: str) -> None:

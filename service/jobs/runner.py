@@ -39,7 +39,10 @@ from .model import JobSpec, TaskOutcome
 from .phases import ARCHIVED, STORED, Phase, share
 
 log = logging.getLogger("stickslip.jobs")
-MAX_ATTEMPTS = 3
+MAX_ATTEMPTS = 3  # runs of a job that failed on their own (a restart under it is not one)
+# re-runs of a job because the service stopped under it: an API restart is not the job's
+# fault, but a job that takes the service down with it every time must end too
+MAX_INTERRUPTIONS = 5
 MAX_SUBMIT_BACKOFF_S = 30.0
 # what the archive folder holds: run-<id>.mcap and temporary files named ".*.tmp" (those of
 # save_archive_bytes are ".run-<id>.mcap.<random>.tmp"); the sweep touches nothing else
@@ -114,9 +117,11 @@ class JobRunner:
         """At start-up, before :meth:`start`: re-queue the jobs a previous process left
         running and sweep the archive folder (:meth:`sweep_archives`). Returns how many
         jobs were re-queued."""
-        n = store.requeue_interrupted(self.db)
+        n, failed = store.requeue_interrupted(self.db, MAX_INTERRUPTIONS)
         if n:
             log.warning("re-queued %d job(s) interrupted by a restart", n)
+        if failed:
+            log.error("failed %d job(s) interrupted by %d restarts", failed, MAX_INTERRUPTIONS)
         self.sweep_archives()
         return n
 
@@ -229,10 +234,13 @@ class JobRunner:
 
     def cancel(self, job_id: str) -> tuple[str, str] | None:
         with self._lock:
+            kept = store.chunk_run_ids(self.db, job_id)  # gone with the cancel: their files too
             changed = store.cancel(self.db, job_id)
             flight = self._inflight.get(job_id)
             if changed and changed[1] == "cancelled" and flight is not None:
                 self.executor.cancel(job_id, flight.future)
+            if changed and changed[1] == "cancelled":
+                self._remove_runs(kept)
             return changed
 
     # -- internals ------------------------------------------------------------------------
@@ -440,7 +448,7 @@ class JobRunner:
         job = store.get_job(self.db, job_id)
         if job is None or job["status"] != "running":
             return
-        if job["attempts"] < MAX_ATTEMPTS:
+        if job["attempts"] - job["interruptions"] < MAX_ATTEMPTS:
             store.requeue(self.db, job_id, reason)
         else:
             store.finish(
@@ -450,13 +458,18 @@ class JobRunner:
     def _store(self, job_id: str, outcome: TaskOutcome) -> None:
         if outcome.cancelled or not outcome.ok:
             status = "cancelled" if outcome.cancelled else "failed"
+            kept = store.chunk_run_ids(self.db, job_id)  # the finish forgets them
             store.finish(
                 self.db, job_id, status=status, result=None, error=outcome.error, runs=[], cells=[]
             )
+            self._remove_runs(kept | _run_ids(outcome))
             return
         job = store.get_job(self.db, job_id)
         if job is None or job["status"] != "running":
-            return  # cancelled while it ran: discard the result
+            # cancelled while it ran: discard the result, and the archives a coordinator
+            # wrote for it as its chunks came back (no row will point to them)
+            self._remove_runs(_run_ids(outcome))
+            return
         written: list[Path] = []
         try:
             self._store_runs(job_id, outcome, written)
@@ -508,6 +521,7 @@ class JobRunner:
         )
         if not recorded:  # cancelled between the check and the commit: drop its files
             _unlink(written)
+            self._remove_runs(_run_ids(outcome))
             return
         t1 = time.perf_counter()
         if rows or outcome.cells:
@@ -517,12 +531,23 @@ class JobRunner:
                  sum(r.get("archive_bytes") or 0 for r in rows) / 1e6, len(outcome.cells),
                  t1 - t0, time.perf_counter() - t1)  # fmt: skip
 
+    def _remove_runs(self, run_ids: set[str]) -> None:
+        """Remove the archives of runs no row nor kept chunk points to (a job that ended
+        without storing them); the ones a row points to stay whatever asked."""
+        for run_id in store.unreferenced(self.db, run_ids):
+            with contextlib.suppress(FileNotFoundError):
+                (self.archive_dir / archive_filename(run_id)).unlink()
+
     def _notify(self) -> None:
         for listener in self.listeners:
             try:
                 listener()
             except Exception:
                 log.exception("a listener of stored results failed")
+
+
+def _run_ids(outcome: TaskOutcome) -> set[str]:
+    return {run.run_id for run in outcome.runs}
 
 
 def _unlink(paths: list[Path]) -> None:

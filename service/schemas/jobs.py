@@ -38,6 +38,11 @@ class JobOut(BaseModel):
     )
     run_ids: list[str] = Field(description="runs this job produced, in cell order")
     attempts: int = Field(description="times a worker started it (re-runs after a restart count)")
+    interruptions: int = Field(
+        0,
+        description="of those, re-runs because the service stopped under it (not charged: only"
+        " attempts - interruptions count against the limit of 3)",
+    )
     created_at: datetime
     started_at: datetime | None = None
     finished_at: datetime | None = None

@@ -7,6 +7,7 @@ import json
 import threading
 import time
 from pathlib import Path
+from typing import Any
 
 from mcap.reader import make_reader
 
@@ -223,6 +224,7 @@ def test_restart_re_runs_interrupted_jobs_without_loss_or_duplicates(
     for i in [*ids, opt]:
         j = job(second, i)
         assert j["status"] == "succeeded" and j["attempts"] == 2, j["error"]
+        assert j["interruptions"] == 1  # the restart's re-run, not charged
     rows = second.state.db.rows("SELECT id, job_id, count(*) OVER (PARTITION BY id) AS n FROM runs")
     assert len(rows) == 3 + 4 and all(r["n"] == 1 for r in rows)
     assert orphan.read_bytes().startswith(b"\x89MCAP")
@@ -230,6 +232,53 @@ def test_restart_re_runs_interrupted_jobs_without_loss_or_duplicates(
     assert files == sorted(f"run-{r['id']}.mcap" for r in rows)
     n_cells = second.state.db.row("SELECT count(*) AS n FROM optimisation_cells")["n"]
     assert n_cells == 4
+
+
+def _left_running(svc: Any, job_id: str, *, attempts: int, interruptions: int) -> None:
+    """What a process that died under the job leaves: the row running, its counts so far."""
+    with svc.state.db.transaction() as conn:
+        conn.execute(
+            "UPDATE jobs SET status = 'running', attempts = ?, interruptions = ? WHERE id = ?",
+            [attempts, interruptions, job_id],
+        )
+
+
+def test_a_restart_is_not_charged_as_an_attempt(make_service, tmp_path: Path) -> None:
+    data = tmp_path / "charged"
+    first = make_service(data_dir=data)
+    jid = submit(first, "/v1/simulations", {**BASE, "sample_hz": 0})
+    # run 1 lost its worker (charged), then the service stopped under run 2
+    _left_running(first, jid, attempts=2, interruptions=0)
+    first.close()
+    second = make_service(data_dir=data)
+    j = job(second, jid)
+    assert j["status"] == "queued" and j["interruptions"] == 1, j
+    runner = second.state.runner
+    runner.step()  # run 3 claimed
+    assert job(second, jid)["attempts"] == 3
+    # its worker is lost too: the job's second own failure of three allowed, so it is retried
+    runner._inflight.pop(jid).future.cancel()
+    runner._retry_or_fail(jid, "a worker process died")
+    assert job(second, jid)["status"] == "queued"
+    second.drain()
+    j = job(second, jid)
+    assert j["status"] == "succeeded" and j["attempts"] == 4 and j["interruptions"] == 1, j
+
+
+def test_a_job_interrupted_by_five_restarts_fails_saying_so(make_service, tmp_path: Path) -> None:
+    from service.jobs.runner import MAX_INTERRUPTIONS
+
+    data = tmp_path / "looping"
+    first = make_service(data_dir=data)
+    jid = submit(first, "/v1/simulations", {**BASE, "sample_hz": 0})
+    _left_running(first, jid, attempts=MAX_INTERRUPTIONS, interruptions=MAX_INTERRUPTIONS - 1)
+    first.close()
+    second = make_service(data_dir=data)
+    second.drain()
+    j = job(second, jid)
+    assert j["status"] == "failed" and j["progress"] == 1.0, j
+    assert j["error"] == f"interrupted by {MAX_INTERRUPTIONS} restarts of the service"
+    assert j["interruptions"] == MAX_INTERRUPTIONS
 
 
 def test_a_failing_task_records_its_error(service) -> None:

@@ -167,3 +167,35 @@ def test_a_restarted_api_resumes_the_job_from_its_finished_chunks(data: Path) ->
     assert left == []  # the ledger of a finished job is gone
     files = {p.name for p in (data / "archive").iterdir()}
     assert files == {f"run-{i}.mcap" for i in every_run}  # none missing, no orphan left
+
+
+def test_a_resumed_job_cancelled_leaves_no_archive_behind(data: Path) -> None:
+    """The archives of the chunks a killed attempt finished are kept for the re-run; if the
+    job is then cancelled, they go with it (the soak found such files left over)."""
+    api = Api(data)
+    try:
+        jid = api.client.post("/v1/optimisations", json=OPT).json()["id"]
+        api.wait(jid, lambda j: j["progress"] >= 0.3, timeout_s=300)
+    finally:
+        api.kill()
+    archives = data / "archive"
+    assert any(archives.glob("run-*.mcap"))  # the finished chunks' archives, kept
+    api = Api(data)
+    try:
+        assert api.client.delete(f"/v1/jobs/{jid}").status_code == 200
+        j = api.wait(jid, lambda j: j["status"] in ("succeeded", "failed", "cancelled"))
+        assert j["status"] == "cancelled", j
+        # the coordinator of the re-run may still be winding down: give it a moment
+        deadline = time.monotonic() + 30
+        while any(archives.glob("run-*.mcap")) and time.monotonic() < deadline:
+            time.sleep(0.2)
+        left = sorted(p.name for p in archives.iterdir())
+        assert left == [], left
+    finally:
+        api.stop()
+    db = Database(data / "stickslip.duckdb")
+    try:
+        assert db.rows("SELECT * FROM job_chunks") == []
+        assert db.rows("SELECT id FROM runs") == []
+    finally:
+        db.close()

@@ -51,6 +51,7 @@ def job_view(state: AppState, job_id: str) -> JobOut:
         result=job["result"],
         run_ids=store.run_ids_of(state.db, job_id),
         attempts=job["attempts"],
+        interruptions=job["interruptions"],
         created_at=job["created_at"],
         started_at=job["started_at"],
         finished_at=job["finished_at"],
