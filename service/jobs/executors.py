@@ -119,6 +119,8 @@ def die_with_parent(parent_pid: int, poll_s: float = 0.5) -> None:
 class LocalExecutor:
     """A ``ProcessPoolExecutor`` of ``workers`` spawned processes (no fork of the API's threads)."""
 
+    shares_files = True  # its workers write archives into the API's folder themselves
+
     def __init__(self, workers: int, memory_mb: int = 0) -> None:
         self.workers = workers
         self.memory_mb = memory_mb
@@ -322,6 +324,8 @@ class DaskChannel:
 
 class DaskExecutor:
     """``distributed.Client.submit`` of the same task on a cluster at ``dask://HOST:PORT``."""
+
+    shares_files = False  # workers may be other machines: archives come back as bytes
 
     def __init__(self, address: str) -> None:
         from distributed import Client

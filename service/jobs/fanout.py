@@ -38,20 +38,20 @@ from collections import Counter
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 from simcore import OutputOptions, ParameterError, SimulationCase, SolverOptions, run_request
 from simcore.solvers.batch import CellOutcome
 
-from ..archive.writer import archive_filename, save_archive_bytes
 from .chunks import ChunkOutcome, ChunkSpec, chunk_bounds
 from .executors import Executor
 from .ledger import ChunkLedger, chunk_key
 from .limits import DeadlineExceeded
 from .model import JobCancelled, JobKind, JobSpec, RunOutcome, TaskOutcome, run_id_for
 from .phases import ARCHIVED, Phase, share
+from .placing import placed_row
 from .rows import clean
 
 log = logging.getLogger("stickslip.jobs")
@@ -112,8 +112,12 @@ class ChunkMap:
         if keep:
             self.archived += len(cases)
         self.calls += 1
+        # chunks hand their archives back as bytes (at most MAX_ARCHIVE_CHUNK_CELLS each),
+        # written here as they land: a chunk cancelled or lost mid-way must not leave files
+        # this coordinator does not know of
+        job = replace(self.job, archive_dir=None)
         specs = [
-            ChunkSpec(self.job, lo, tuple(cases[lo:hi]), solver, output, method,
+            ChunkSpec(job, lo, tuple(cases[lo:hi]), solver, output, method,
                       first_index + lo if keep else None)
             for lo, hi in chunk_bounds(len(cases), self.base.slots(), archive=keep)
         ]  # fmt: skip
@@ -207,13 +211,7 @@ class ChunkMap:
         """Write a chunk's archives now; keep their rows for the job's commit."""
         stored = []
         for run in runs:
-            row = dict(run.row)
-            if run.archive is not None:
-                self.archive_dir.mkdir(parents=True, exist_ok=True)
-                path = save_archive_bytes(run.archive, self.archive_dir, run_id=run.run_id)
-                self.control.written.append(path)
-                row["archive_path"] = f"archive/{archive_filename(run.run_id)}"
-                row["archive_bytes"] = len(run.archive)
+            row = placed_row(run, self.archive_dir, self.control.written)
             stored.append(RunOutcome(run.run_id, run.cell_index, row, None))
         self.runs.extend(stored)
         return stored

@@ -51,16 +51,25 @@ class JobSpec:
     spec: dict[str, Any]
     epoch_ns: int
     deadline_s: float | None = None  # wall-clock seconds the task may run; None: unbounded
+    # the archive folder, when the worker shares the API's filesystem (a local pool): the
+    # task writes its archives there itself, so their bytes never pass through the API
+    # process; None (a Dask worker, maybe on another machine): they travel back as bytes
+    archive_dir: str | None = None
 
 
 @dataclass
 class RunOutcome:
-    """One run a task produced: its database row and, when sampled, its archive bytes."""
+    """One run a task produced: its database row and, when sampled, its archive: as bytes,
+    or already written by the worker in ``JobSpec.archive_dir`` (``written``, its size in
+    ``written_bytes``). A written archive has no row until the job's commit: the start-up
+    sweep removes it if the commit never comes."""
 
     run_id: str
     cell_index: int
     row: dict[str, Any]
     archive: bytes | None = None
+    written: str | None = None
+    written_bytes: int = 0
 
 
 @dataclass

@@ -82,4 +82,13 @@ def outcome_of_run(
         if sample_hz > 0
         else None
     )
+    if data is not None and job.archive_dir is not None:
+        from ..archive.writer import save_archive_bytes
+
+        try:
+            path = save_archive_bytes(data, job.archive_dir, run_id=run_id)
+        except OSError:  # a full disk, a read-only folder: the API stores it, or holds it
+            pass  # until the storage recovers, and reports the cause (service/storage.py)
+        else:
+            return RunOutcome(run_id, cell_index, row, written=str(path), written_bytes=len(data))
     return RunOutcome(run_id=run_id, cell_index=cell_index, row=row, archive=data)

@@ -31,12 +31,13 @@ from pathlib import Path
 from typing import Any
 
 from .. import store
-from ..archive.writer import archive_filename, save_archive_bytes
+from ..archive.writer import archive_filename
 from ..db import Database
 from ..storage import StorageHealth, storage_cause
 from .executors import Executor
 from .model import JobSpec, TaskOutcome
 from .phases import ARCHIVED, STORED, Phase, share
+from .placing import placed_row
 
 log = logging.getLogger("stickslip.jobs")
 MAX_ATTEMPTS = 3  # runs of a job that failed on their own (a restart under it is not one)
@@ -250,6 +251,10 @@ class JobRunner:
         coordinates = getattr(self.executor, "coordinates", None)
         return bool(coordinates is not None and coordinates(kind))
 
+    def _shares_files(self) -> bool:
+        """Whether the executor's workers see this process's files (they write archives)."""
+        return bool(getattr(self.executor, "shares_files", False))
+
     def _claim(self) -> None:
         # A job run on a worker takes one of in_flight_limit slots. A coordinated one takes
         # none: it only queues chunks on the same workers, so several can feed them at once
@@ -277,6 +282,7 @@ class JobRunner:
                 spec=job["spec"],
                 epoch_ns=int(job["epoch_ns"]),
                 deadline_s=self.deadline_s,
+                archive_dir=str(self.archive_dir) if self._shares_files() else None,
             )
             try:
                 future = self.executor.submit(spec)
@@ -487,16 +493,7 @@ class JobRunner:
         rows = []
         try:
             for i, run in enumerate(outcome.runs):
-                row = dict(run.row)
-                if run.archive is not None:
-                    name = archive_filename(run.run_id)
-                    self.archive_dir.mkdir(parents=True, exist_ok=True)
-                    written.append(
-                        save_archive_bytes(run.archive, self.archive_dir, run_id=run.run_id)
-                    )
-                    row["archive_path"] = f"archive/{name}"
-                    row["archive_bytes"] = len(run.archive)
-                rows.append(row)
+                rows.append(placed_row(run, self.archive_dir, written))
                 # the commit is one transaction: the files are most of what can be shown
                 self._stored(job_id, 0.9 * (i + 1) / len(outcome.runs))
         except (OSError, ValueError) as exc:

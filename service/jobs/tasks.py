@@ -1,8 +1,10 @@
 """The worker side: top-level functions of plain inputs that return plain outputs.
 
 :func:`run_job` is what every executor runs (a local process or a Dask worker). It never
-raises: an exception becomes ``TaskOutcome.error``. It opens no database and writes no
-file; the API process stores what it returns (summary rows and archive bytes).
+raises: an exception becomes ``TaskOutcome.error``. It opens no database. Its archives are
+written by the task itself when the job names an archive folder the worker shares with
+the API (``JobSpec.archive_dir``, a local pool), else returned as bytes; the API process
+stores the rest of what it returns (summary rows) and points them to the archives.
 """
 
 from __future__ import annotations

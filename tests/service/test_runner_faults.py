@@ -48,12 +48,17 @@ def test_an_outcome_the_database_refuses_is_retried_and_leaves_no_file(make_serv
     svc.state.runner.executor = Corrupting(svc.state.executor, 1)
     jid = submit(svc, "/v1/simulations", {**BASE, "sample_hz": 10})
     archive = svc.settings.archive_dir / f"run-{run_id_for(jid, 0)}.mcap"
-    svc.state.runner.step()
+    runner = svc.state.runner
+    runner.step()
+    # no second run until the first one's refusal is looked at: its worker would write the
+    # same file again (a pool worker writes its archive itself)
+    limit, runner.in_flight_limit = runner.in_flight_limit, 0
     while not job(svc, jid)["error"]:  # until the first outcome was refused
-        svc.state.runner.step()
+        runner.step()
     first = job(svc, jid)
-    assert first["status"] in ("queued", "running") and "could not store" in first["error"], first
+    assert first["status"] == "queued" and "could not store" in first["error"], first
     assert not archive.exists()  # the refused attempt's archive was removed
+    runner.in_flight_limit = limit
     svc.drain()
     j = job(svc, jid)
     assert j["status"] == "succeeded" and j["attempts"] == 2, j
