@@ -23,7 +23,7 @@ import logging
 import re
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from datetime import UTC, datetime, timedelta
@@ -35,7 +35,7 @@ from ..archive.writer import archive_filename
 from ..db import Database
 from ..storage import StorageHealth, storage_cause
 from .executors import Executor
-from .model import JobSpec, TaskOutcome
+from .model import JobSpec, TaskOutcome, run_id_for
 from .phases import ARCHIVED, STORED, Phase, share
 from .placing import placed_row
 
@@ -413,8 +413,7 @@ class JobRunner:
                 continue
             log.error("job %s: %s", job_id, cause)
             if cause.startswith("killed:"):
-                store.finish(self.db, job_id, status="failed", result=None, error=cause,
-                             runs=[], cells=[])  # fmt: skip
+                self._end(job_id, "failed", cause)
             else:
                 self._retry_or_fail(job_id, cause)
 
@@ -457,18 +456,20 @@ class JobRunner:
         if job["attempts"] - job["interruptions"] < MAX_ATTEMPTS:
             store.requeue(self.db, job_id, reason)
         else:
-            store.finish(
-                self.db, job_id, status="failed", result=None, error=reason, runs=[], cells=[]
-            )
+            self._end(job_id, "failed", reason)
+
+    def _end(self, job_id: str, status: str, error: str | None, runs: Collection[str] = ()) -> None:
+        """Finish a job that stores nothing, and remove the archives it leaves without a row:
+        ``runs``, the chunks kept for it, and its first run's (a pool worker writes that
+        itself, and may have died or been killed after writing it)."""
+        kept = store.chunk_run_ids(self.db, job_id)  # the finish forgets them
+        store.finish(self.db, job_id, status=status, result=None, error=error, runs=[], cells=[])
+        self._remove_runs(kept | set(runs) | {run_id_for(job_id, 0)})
 
     def _store(self, job_id: str, outcome: TaskOutcome) -> None:
         if outcome.cancelled or not outcome.ok:
             status = "cancelled" if outcome.cancelled else "failed"
-            kept = store.chunk_run_ids(self.db, job_id)  # the finish forgets them
-            store.finish(
-                self.db, job_id, status=status, result=None, error=outcome.error, runs=[], cells=[]
-            )
-            self._remove_runs(kept | _run_ids(outcome))
+            self._end(job_id, status, outcome.error, _run_ids(outcome))
             return
         job = store.get_job(self.db, job_id)
         if job is None or job["status"] != "running":
@@ -503,8 +504,7 @@ class JobRunner:
                 raise  # held and stored again once the storage recovers
             # the reason without the server's paths (the job's error is public)
             reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
-            store.finish(self.db, job_id, status="failed", result=None,
-                         error=f"archive failed: {reason}", runs=[], cells=[])  # fmt: skip
+            self._end(job_id, "failed", f"archive failed: {reason}", _run_ids(outcome))
             return
         result = dict(outcome.result or {})
         recorded = store.finish(
@@ -532,8 +532,13 @@ class JobRunner:
         """Remove the archives of runs no row nor kept chunk points to (a job that ended
         without storing them); the ones a row points to stay whatever asked."""
         for run_id in store.unreferenced(self.db, run_ids):
-            with contextlib.suppress(FileNotFoundError):
-                (self.archive_dir / archive_filename(run_id)).unlink()
+            path = self.archive_dir / archive_filename(run_id)
+            try:
+                path.unlink()
+            except FileNotFoundError:
+                continue
+            except OSError as exc:  # left for the start-up sweep
+                log.warning("could not remove the archive %s of an ended job: %s", path.name, exc)
 
     def _notify(self) -> None:
         for listener in self.listeners:
