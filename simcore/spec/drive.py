@@ -103,8 +103,26 @@ def _numbers(*values: float) -> np.ndarray:
     return out
 
 
+class _Controlled:
+    """What every drive law derives from its ``control_field``: the value a grid varies,
+    and the checks of its own fields and of its set-point schedule against their bounds."""
+
+    control_field: ClassVar[str]
+
+    @property
+    def control_value(self) -> float:
+        return float(getattr(self, self.control_field))
+
+    def _check(self, *fields: str) -> None:
+        """Each of ``fields`` against the bounds table (errors name ``drive.<field>``),
+        then the schedule against the control's bound."""
+        for name in fields:
+            check(f"drive.{name}", getattr(self, name))
+        _set_schedule(self)  # type: ignore[arg-type]
+
+
 @dataclass(frozen=True)
-class ConstantTorqueDrive:
+class ConstantTorqueDrive(_Controlled):
     """A constant motor torque ``T_m`` [N m] on the drive element (``schedule``: its steps
     and ramps in time)."""
 
@@ -119,13 +137,8 @@ class ConstantTorqueDrive:
     control_max: ClassVar[float] = MAX_DRIVE_TORQUE_NM
     locked_linear: ClassVar[bool] = True
 
-    @property
-    def control_value(self) -> float:
-        return self.torque_nm
-
     def __post_init__(self) -> None:
-        check("drive.torque_nm", self.torque_nm)
-        _set_schedule(self)
+        self._check("torque_nm")
 
     def encode(self) -> tuple[int, np.ndarray]:
         return self.code, _numbers(self.torque_nm)
@@ -152,7 +165,7 @@ class ConstantTorqueDrive:
 
 
 @dataclass(frozen=True)
-class SpeedControlledDrive:
+class SpeedControlledDrive(_Controlled):
     """A PI speed loop on the drive element with two-sided torque limits.
 
     ``T_cmd = k_p (w_set - w_0) + z``, ``T_m = clip(T_cmd, T_min, T_max)`` and
@@ -178,16 +191,10 @@ class SpeedControlledDrive:
     control_max: ClassVar[float] = MAX_DRIVE_SPEED_RAD_S
     locked_linear: ClassVar[bool] = False
 
-    @property
-    def control_value(self) -> float:
-        return self.speed_rad_s
-
     def __post_init__(self) -> None:
-        check("drive.speed_rad_s", self.speed_rad_s)
-        check("drive.kp_nms_per_rad", self.kp_nms_per_rad)
-        check("drive.ki_nm_per_rad", self.ki_nm_per_rad)
-        check("drive.torque_limit_nm", self.torque_limit_nm)
-        lo = check("drive.torque_lower_limit_nm", self.torque_lower_limit_nm)
+        self._check("speed_rad_s", "kp_nms_per_rad", "ki_nm_per_rad", "torque_limit_nm",
+                    "torque_lower_limit_nm")  # fmt: skip
+        lo = self.torque_lower_limit_nm
         if lo >= self.torque_limit_nm:
             raise ParameterError(
                 "drive.torque_lower_limit_nm",
@@ -195,7 +202,6 @@ class SpeedControlledDrive:
                 f"< drive.torque_limit_nm = {self.torque_limit_nm:g}",
                 "N m",
             )
-        _set_schedule(self)
 
     @classmethod
     def from_rpm(cls, speed_rpm: float, **gains: Any) -> SpeedControlledDrive:
@@ -252,7 +258,7 @@ class SpeedControlledDrive:
 
 
 @dataclass(frozen=True)
-class ImposedSpeedDrive:
+class ImposedSpeedDrive(_Controlled):
     """A kinematic drive: the drive element's speed is prescribed, ``w_0(t) = w_set(t)``.
 
     The motor supplies whatever torque that takes; it is reported as the drive torque,
@@ -276,13 +282,8 @@ class ImposedSpeedDrive:
     control_max: ClassVar[float] = MAX_DRIVE_SPEED_RAD_S
     locked_linear: ClassVar[bool] = False
 
-    @property
-    def control_value(self) -> float:
-        return self.speed_rad_s
-
     def __post_init__(self) -> None:
-        check("drive.speed_rad_s", self.speed_rad_s)
-        _set_schedule(self)
+        self._check("speed_rad_s")
 
     @classmethod
     def from_rpm(cls, speed_rpm: float) -> ImposedSpeedDrive:
@@ -314,7 +315,7 @@ class ImposedSpeedDrive:
 
 
 @dataclass(frozen=True)
-class MotorLineDrive:
+class MotorLineDrive(_Controlled):
     """A motor's torque-speed line: ``T = T_stall (1 - w_0 / w_nl)``.
 
     A DC motor with constant field at a fixed armature voltage ``V`` has this straight
@@ -344,18 +345,12 @@ class MotorLineDrive:
     locked_linear: ClassVar[bool] = True
 
     @property
-    def control_value(self) -> float:
-        return self.no_load_speed_rad_s
-
-    @property
     def slope_nms_per_rad(self) -> float:
         """``T_stall / w_nl``: the torque lost per unit of speed."""
         return self.stall_torque_nm / self.no_load_speed_rad_s
 
     def __post_init__(self) -> None:
-        check("drive.stall_torque_nm", self.stall_torque_nm)
-        check("drive.no_load_speed_rad_s", self.no_load_speed_rad_s)
-        _set_schedule(self)
+        self._check("stall_torque_nm", "no_load_speed_rad_s")
 
     def encode(self) -> tuple[int, np.ndarray]:
         return self.code, _numbers(self.no_load_speed_rad_s, self.slope_nms_per_rad)
