@@ -37,14 +37,14 @@ from .selection import (
     median_step,
     select,
 )
-from .sweep import Control, SweepCell, SweepResult, sweep
+from .sweep import OnGrid, SweepCell, SweepResult, sweep
 
 Progress = Callable[[int, int], None]
 BISECTION_STEPS = 5  # default tolerance: the median grid step / 2**5
 
 
 @dataclass(frozen=True)
-class OptimisationRequest:
+class OptimisationRequest(OnGrid):
     """What to optimise (a template case on a grid) and by which rule.
 
     Attributes:
@@ -102,18 +102,6 @@ class OptimisationRequest:
         if not isinstance(self.robust_only, bool):
             raise ParameterError("robust_only", self.robust_only, "a boolean")
         check_range("kick_factor", self.kick_factor, 1.0, 100.0, lo_open=True)
-
-    @property
-    def control(self) -> Control:
-        return "torque" if self.template.drive.control == "torque" else "speed"
-
-    @property
-    def values(self) -> tuple[float, ...]:
-        return self.grid.values
-
-    @property
-    def wobs_n(self) -> tuple[float, ...]:
-        return self.grid.wobs_n
 
     @property
     def grid_step(self) -> float:

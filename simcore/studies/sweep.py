@@ -32,6 +32,34 @@ from ..spec.grid import Grid
 from ..spec.options import OutputOptions, SolverOptions
 
 Control = Literal["torque", "speed"]
+
+
+def control_of(drive: Drive) -> Control:
+    """What a grid of ``drive`` varies, as the studies name it: the motor's torque, or a
+    speed (a set speed, or a motor line's no-load speed)."""
+    return "torque" if drive.control == "torque" else "speed"
+
+
+class OnGrid:
+    """What a study over a grid of a template's drive exposes of both (a sweep's result, an
+    optimisation's request)."""
+
+    template: SimulationCase
+    grid: Grid
+
+    @property
+    def control(self) -> Control:
+        return control_of(self.template.drive)
+
+    @property
+    def values(self) -> tuple[float, ...]:
+        return self.grid.values
+
+    @property
+    def wobs_n(self) -> tuple[float, ...]:
+        return self.grid.wobs_n
+
+
 Progress = Callable[[int, int], None]
 
 DEFAULT_DURATION_S = 300.0  # the paper reports 105-125 s of transient before a cell settles
@@ -96,9 +124,8 @@ class SweepCell:
     @classmethod
     def of(cls, outcome: CellOutcome) -> SweepCell:
         case, s = outcome.case, outcome.summary
-        control: Control = "torque" if case.drive.control == "torque" else "speed"
         return cls(
-            control=control,
+            control=control_of(case.drive),
             value=case.drive.control_value,
             wob_n=case.wob_n,
             regime=s.regime,
@@ -137,7 +164,7 @@ class SweepCell:
 
 
 @dataclass(frozen=True)
-class SweepResult:
+class SweepResult(OnGrid):
     """An immutable grid: ``cells`` in row-major order (one row per WOB, as given).
 
     ``results`` holds each cell's full :class:`SimulationResult` (same order) when the sweep
@@ -150,18 +177,6 @@ class SweepResult:
     solver: SolverOptions
     output: OutputOptions
     results: tuple[SimulationResult, ...] = ()
-
-    @property
-    def control(self) -> Control:
-        return "torque" if self.template.drive.control == "torque" else "speed"
-
-    @property
-    def values(self) -> tuple[float, ...]:
-        return self.grid.values
-
-    @property
-    def wobs_n(self) -> tuple[float, ...]:
-        return self.grid.wobs_n
 
     @property
     def string(self) -> DrillString:
