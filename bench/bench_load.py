@@ -32,14 +32,11 @@ every read.
 
 from __future__ import annotations
 
+import argparse
 import asyncio
 import itertools
 import math
 import os
-import signal
-import socket
-import subprocess
-import sys
 import tempfile
 import threading
 import time
@@ -52,7 +49,7 @@ import httpx
 
 from .loadgen import Report, run_load
 from .request_cost import PER_ROUND, ROUNDS, cpu_ms_per_request, read_paths
-from .service_process import cpu_ticks
+from .service_process import ServiceProcess, cpu_ticks, free_port
 from .store_while_reading import BIG, GRID, POLL_S, store_large_job
 
 RATE = 200.0
@@ -67,46 +64,6 @@ BIG_CELLS = GRID * GRID
 SOFT = {"formation": "soft", "duration_s": 300, "sample_hz": 10}
 
 
-def _port() -> int:
-    """A free port the system picks (several engineers bench on one machine)."""
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
-def _serve(data_dir: Path, **env_extra: str) -> tuple[subprocess.Popen[bytes], str, int]:
-    exe = str(Path(sys.executable).parent / "stickslip")
-    env = {**os.environ, "STICKSLIP_WORKERS": "1", **env_extra}
-    subprocess.run(
-        [exe, "migrate", "--data-dir", str(data_dir)], check=True, env=env, capture_output=True
-    )
-    port = _port()
-    proc = subprocess.Popen(
-        [exe, "serve", "--host", "127.0.0.1", "--port", str(port), "--data-dir", str(data_dir),
-         "--log-level", "warning"],
-        env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True,
-    )  # fmt: skip
-    url = f"http://127.0.0.1:{port}"
-    deadline = time.monotonic() + 180.0  # the start warms its pool worker up
-    while time.monotonic() < deadline:
-        try:
-            if httpx.get(f"{url}/readyz", timeout=1.0).status_code == 200:
-                return proc, url, port
-        except httpx.HTTPError:
-            time.sleep(0.1)
-    os.killpg(proc.pid, signal.SIGKILL)
-    raise TimeoutError("the server did not become ready")
-
-
-def _stop(proc: subprocess.Popen[bytes]) -> None:
-    os.killpg(proc.pid, signal.SIGTERM)
-    try:
-        proc.wait(timeout=30)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
-
-
 def _wait(client: httpx.Client, job_ids: list[str], timeout_s: float = 300) -> None:
     deadline = time.monotonic() + timeout_s
     for jid in job_ids:
@@ -116,16 +73,18 @@ def _wait(client: httpx.Client, job_ids: list[str], timeout_s: float = 300) -> N
             time.sleep(0.2)
 
 
-def seed(data_dir: Path) -> int:
+def seed(data_dir: Path, port: int) -> int:
     """Real jobs through the service, then their rows copied under new ids. Returns runs."""
-    proc, url, _ = _serve(data_dir)
+    server = ServiceProcess(data_dir, port)
+    server.migrate()
+    server.start()
     try:
-        with httpx.Client(base_url=url, timeout=30) as client:
+        with httpx.Client(base_url=server.url, timeout=30) as client:
             ids = [client.post("/v1/simulations", json={"sample_hz": 10}).json()["id"],
                    client.post("/v1/optimisations", json=SOFT).json()["id"]]  # fmt: skip
             _wait(client, ids)
     finally:
-        _stop(proc)
+        server.stop()
     db = duckdb.connect(str(data_dir / "stickslip.duckdb"))
     try:
         have = db.execute("SELECT count(*) FROM runs").fetchone()[0]  # type: ignore[index]
@@ -219,14 +178,24 @@ def _cpu_ms_per_request(pid: int, phase: Callable[[], Report]) -> tuple[Report, 
     return report, 1e3 * used_s / max(1, len(report.samples))
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(prog="python -m bench load")
+    ap.add_argument("--port", type=int, default=None, help="the server's (default: a free one)")
+    ap.add_argument("--server-log", type=Path, default=None,
+                    help="keep the server's output (at level info) in this file")  # fmt: skip
+    args = ap.parse_args(argv or [])
+    port = args.port or free_port()
     with tempfile.TemporaryDirectory(prefix="stickslip-load-") as tmp:
         data = Path(tmp) / "data"
         t0 = time.monotonic()
-        n_runs = seed(data)
+        n_runs = seed(data, port)
         print(f"seeded {n_runs} runs in {time.monotonic() - t0:.1f} s; load average"
               f" {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")  # fmt: skip
-        proc, url, port = _serve(data, STICKSLIP_MAX_QUEUED_JOBS="4")
+        server = ServiceProcess(data, port, log=args.server_log,
+                                log_level="info" if args.server_log else "warning",
+                                STICKSLIP_MAX_QUEUED_JOBS="4")  # fmt: skip
+        server.start()
+        url = server.url
         try:
             with httpx.Client(base_url=url, timeout=30) as client:
                 run_ids = [r["id"] for r in client.get("/v1/runs?limit=200").json()["runs"]]
@@ -243,22 +212,22 @@ def main() -> None:
             # not measured: a started server's first seconds (connections opened, threads
             # started, each answer computed once), as a server in service is past them
             load(mix, RATE, WARM_UP_S)()
-            costs = cpu_ms_per_request(proc.pid, url, read_paths(run_ids, job_ids))
+            costs = cpu_ms_per_request(server.pid, url, read_paths(run_ids, job_ids))
             print(f"server CPU per request, one at a time (median of {ROUNDS} rounds of"
                   f" {PER_ROUND}): " + ", ".join(f"{k} {v:.2f} ms" for k, v in costs.items()))  # fmt: skip
             base_report, base_cpu = _cpu_ms_per_request(
-                proc.pid, load(lambda i: ("healthz", "/healthz"), RATE, DURATION_S / 2)
+                server.pid, load(lambda i: ("healthz", "/healthz"), RATE, DURATION_S / 2)
             )
             base = base_report.summary("healthz")
             _print("baseline: GET /healthz, no jobs", base_report, ["healthz"], base)
             print(f"server CPU {base_cpu:.2f} ms per request")
-            quiet, quiet_cpu = _cpu_ms_per_request(proc.pid, load(mix, RATE, DURATION_S / 2))
+            quiet, quiet_cpu = _cpu_ms_per_request(server.pid, load(mix, RATE, DURATION_S / 2))
             _print(f"reads at {RATE:.0f}/s, {n_runs} runs, no jobs", quiet, names, base)
             print(f"server CPU {quiet_cpu:.2f} ms per request")
             writer = Writer(url)
             writer.start()
             time.sleep(2.0)  # the first optimisation is running
-            mixed, mixed_cpu = _cpu_ms_per_request(proc.pid, load(mix, RATE, DURATION_S))
+            mixed, mixed_cpu = _cpu_ms_per_request(server.pid, load(mix, RATE, DURATION_S))
             passed = _print(f"mixed reads at {RATE:.0f}/s, {n_runs} runs, jobs running", mixed,
                             names, base)  # fmt: skip
             print(f"server CPU {mixed_cpu:.2f} ms per request (with the runner's storing);"
@@ -287,12 +256,12 @@ def main() -> None:
                 for a in answers:
                     if a.status_code == 202:
                         client.delete(f"/v1/jobs/{a.json()['id']}")
-            big_passed = _large_job(proc.pid, url, port, mix, names, base)
+            big_passed = _large_job(server.pid, url, port, mix, names, base)
             print(f"target 200/s with p99 < {TARGET_P99_MS:.0f} ms on every read:"
                   f" {'met' if passed else 'NOT met'}; p99 < {TARGET_STORE_P99_MS:.0f} ms"
                   f" while a 400-cell job is stored: {'met' if big_passed else 'NOT met'}")  # fmt: skip
         finally:
-            _stop(proc)
+            server.stop()
 
 
 def _large_job(

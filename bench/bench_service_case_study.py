@@ -17,78 +17,24 @@ it answers (``service/jobs/warm.py``), which ``start_s`` reports.
 from __future__ import annotations
 
 import os
-import signal
-import socket
 import statistics
-import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import httpx
 
+from .service_process import ServiceProcess, free_port, tree_cpu_s
+
 REPEATS = 3
 TARGET_S = {None: 5.0, 50.0: 10.0}  # by cell rate (None: the service's default, 10 Hz)
 FORMATIONS = ("soft", "medium_hard", "hard")
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
-def _tree_cpu_s(pid: int) -> float:
-    """User + system CPU seconds of ``pid`` and its live descendants (from /proc)."""
-    parents: dict[int, int] = {}
-    times: dict[int, float] = {}
-    tick = os.sysconf("SC_CLK_TCK")
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit():
-            continue
-        try:
-            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        parents[int(entry.name)] = int(fields[1])
-        times[int(entry.name)] = (int(fields[11]) + int(fields[12])) / tick
-    tree, todo = set(), [pid]
-    while todo:
-        p = todo.pop()
-        tree.add(p)
-        todo += [c for c, parent in parents.items() if parent == p and c not in tree]
-    return sum(times.get(p, 0.0) for p in tree)
-
-
-def _serve(data_dir: Path) -> tuple[subprocess.Popen[bytes], str]:
-    exe = str(Path(sys.executable).parent / "stickslip")
-    env = {**os.environ, "STICKSLIP_WORKERS": str(os.cpu_count() or 2)}
-    subprocess.run(
-        [exe, "migrate", "--data-dir", str(data_dir)], check=True, env=env, capture_output=True
-    )
-    port = _free_port()
-    proc = subprocess.Popen(
-        [exe, "serve", "--host", "127.0.0.1", "--port", str(port), "--data-dir", str(data_dir),
-         "--log-level", "warning"],
-        env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True,
-    )  # fmt: skip
-    url = f"http://127.0.0.1:{port}"
-    deadline = time.monotonic() + 180.0  # the workers warm up before it serves
-    while time.monotonic() < deadline:
-        try:
-            if httpx.get(f"{url}/readyz", timeout=1.0).status_code == 200:
-                return proc, url
-        except httpx.HTTPError:
-            time.sleep(0.1)
-    os.killpg(proc.pid, signal.SIGKILL)
-    raise TimeoutError("the server did not become ready")
-
-
 def _through_service(url: str, sample_hz: float | None, pid: int) -> tuple[float, float, int, int]:
     """Seconds from the first POST to the last job's success, CPU seconds of the server's
     processes in that time; runs and archive bytes."""
-    cpu0 = _tree_cpu_s(pid)
+    cpu0 = tree_cpu_s(pid)
     t0 = time.perf_counter()
     with httpx.Client(base_url=url, timeout=30.0) as client:
         ids = []
@@ -111,7 +57,7 @@ def _through_service(url: str, sample_hz: float | None, pid: int) -> tuple[float
                     run_ids += job["run_ids"]
             time.sleep(0.05)
         elapsed = time.perf_counter() - t0
-        cpu = _tree_cpu_s(pid) - cpu0
+        cpu = tree_cpu_s(pid) - cpu0
         size = 0
         for rid in run_ids:
             size += int(client.get(f"/v1/runs/{rid}").json()["archive_bytes"])
@@ -132,16 +78,18 @@ def _measure(sample_hz: float | None, label: str) -> None:
     for _ in range(REPEATS):
         baseline_s.append(_in_process())
         with tempfile.TemporaryDirectory(prefix="stickslip-bench-") as tmp:
-            t0 = time.perf_counter()
-            proc, url = _serve(Path(tmp))
-            start_s.append(time.perf_counter() - t0)
+            # the workers warm up before it serves
+            server = ServiceProcess(
+                Path(tmp), free_port(), STICKSLIP_WORKERS=str(os.cpu_count() or 2)
+            )
+            server.migrate()
+            start_s.append(server.start())
             try:
-                elapsed, cpu, runs, size = _through_service(url, sample_hz, proc.pid)
+                elapsed, cpu, runs, size = _through_service(server.url, sample_hz, server.pid)
                 service_s.append(elapsed)
                 cpu_s.append(cpu)
             finally:
-                os.killpg(proc.pid, signal.SIGTERM)
-                proc.wait(timeout=30)
+                server.stop()
     s, b = statistics.median(service_s), statistics.median(baseline_s)
     cpu, start = statistics.median(cpu_s), statistics.median(start_s)
     target = TARGET_S[sample_hz]

@@ -1,10 +1,12 @@
 """A real ``stickslip serve`` (uvicorn) subprocess for the benchmarks: start it on a data
-folder and a port, find its pool workers, kill it hard, start it again on the same folder."""
+folder and a port, find its pool workers, kill it hard, start it again on the same folder.
+The one copy of the server start every benchmark uses (load, soak, case study)."""
 
 from __future__ import annotations
 
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -19,10 +21,19 @@ class ServiceProcess:
     """One server at a time on ``data_dir`` and ``port``; ``log`` collects its output
     across restarts (``None``: discarded)."""
 
-    def __init__(self, data_dir: Path, port: int, *, log: Path | None = None, **env: str) -> None:
+    def __init__(
+        self,
+        data_dir: Path,
+        port: int,
+        *,
+        log: Path | None = None,
+        log_level: str = "warning",
+        **env: str,
+    ) -> None:
         self.data_dir = data_dir
         self.port = port
         self.log = log
+        self.log_level = log_level
         self.env = {**os.environ, "STICKSLIP_WORKERS": "1", **env}
         self.proc: subprocess.Popen[bytes] | None = None
 
@@ -48,7 +59,7 @@ class ServiceProcess:
         # its own session: a stop takes the whole group; kill_hard takes the API alone
         self.proc = subprocess.Popen(
             [STICKSLIP, "serve", "--host", "127.0.0.1", "--port", str(self.port),
-             "--data-dir", str(self.data_dir), "--log-level", "warning"],
+             "--data-dir", str(self.data_dir), "--log-level", self.log_level],
             env=self.env, stdout=out, stderr=subprocess.STDOUT, start_new_session=True,
         )  # fmt: skip
         if self.log:
@@ -101,6 +112,13 @@ class ServiceProcess:
         self.proc = None
 
 
+def free_port() -> int:
+    """A free port the system picks (several engineers bench on one machine)."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
 def _children(pid: int) -> list[int]:
     """Live (not zombie) processes whose parent is ``pid`` (Linux ``/proc``)."""
     found = []
@@ -128,3 +146,13 @@ def cpu_ticks(pid: int) -> int:
     """User + system clock ticks ``pid`` has used (0 once it is gone)."""
     fields = _stat(pid)
     return int(fields[11]) + int(fields[12]) if len(fields) > 12 else 0
+
+
+def tree_cpu_s(pid: int) -> float:
+    """User + system CPU seconds of ``pid`` and its live descendants (the pool's workers)."""
+    todo, ticks = [pid], 0
+    while todo:
+        p = todo.pop()
+        ticks += cpu_ticks(p)
+        todo += _children(p)
+    return ticks / os.sysconf("SC_CLK_TCK")
