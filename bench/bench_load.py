@@ -182,7 +182,7 @@ def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(prog="python -m bench load")
     ap.add_argument("--port", type=int, default=None, help="the server's (default: a free one)")
     ap.add_argument("--server-log", type=Path, default=None,
-                    help="keep the server's output (at level info) in this file")  # fmt: skip
+                    help="keep the server's output (warnings and errors) in this file")  # fmt: skip
     args = ap.parse_args(argv or [])
     port = args.port or free_port()
     with tempfile.TemporaryDirectory(prefix="stickslip-load-") as tmp:
@@ -191,9 +191,7 @@ def main(argv: list[str] | None = None) -> None:
         n_runs = seed(data, port)
         print(f"seeded {n_runs} runs in {time.monotonic() - t0:.1f} s; load average"
               f" {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")  # fmt: skip
-        server = ServiceProcess(data, port, log=args.server_log,
-                                log_level="info" if args.server_log else "warning",
-                                STICKSLIP_MAX_QUEUED_JOBS="4")  # fmt: skip
+        server = ServiceProcess(data, port, log=args.server_log, STICKSLIP_MAX_QUEUED_JOBS="4")
         server.start()
         url = server.url
         try:

@@ -27,13 +27,11 @@ class ServiceProcess:
         port: int,
         *,
         log: Path | None = None,
-        log_level: str = "warning",
         **env: str,
     ) -> None:
         self.data_dir = data_dir
         self.port = port
         self.log = log
-        self.log_level = log_level
         self.env = {**os.environ, "STICKSLIP_WORKERS": "1", **env}
         self.proc: subprocess.Popen[bytes] | None = None
 
@@ -59,7 +57,7 @@ class ServiceProcess:
         # its own session: a stop takes the whole group; kill_hard takes the API alone
         self.proc = subprocess.Popen(
             [STICKSLIP, "serve", "--host", "127.0.0.1", "--port", str(self.port),
-             "--data-dir", str(self.data_dir), "--log-level", self.log_level],
+             "--data-dir", str(self.data_dir), "--log-level", "warning"],
             env=self.env, stdout=out, stderr=subprocess.STDOUT, start_new_session=True,
         )  # fmt: skip
         if self.log:
