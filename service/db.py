@@ -8,7 +8,11 @@ cursor (a DuckDB connection to the same database), so reads run side by side, an
 a write, each seeing the last committed state.
 
 ``generation`` counts the commits that changed runs or cells (:meth:`changed`): caches of
-what is derived from them (:mod:`service.api.cache`) are valid for one generation.
+what is derived from them (:mod:`service.api.cache`) are valid for one generation. A change
+is counted only once its ``preparers`` have computed their answers for the new generation
+from the committed data (under the write lock: no other commit comes between): readers are
+served the previous generation's answers until then and the new ones from then on, so none
+waits for an answer to be recomputed after results land.
 
 A fatal DuckDB error (a checkpoint that met a full disk) invalidates the database: DuckDB
 refuses every statement after it until the database is opened again. The next access
@@ -25,7 +29,7 @@ import json
 import logging
 import threading
 import time
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -53,6 +57,8 @@ class Database:
         self._epoch = 0  # opens of the database: a thread's cursor of an older one is dropped
         self._broken: duckdb.Error | None = None  # the fatal error that invalidated it
         self._reopen_at = 0.0
+        # each is given the next generation and returns what installs its answers for it
+        self.preparers: list[Callable[[int], Callable[[], None]]] = []
 
     def close(self) -> None:
         with self._lock, self._cursors_lock:
@@ -63,13 +69,29 @@ class Database:
 
     def changed(self) -> None:
         """Runs or cells changed (after the commit): derived caches are stale."""
-        self.generation += 1
+        self._count(removal=False)
 
     def removed(self) -> None:
         """Stored runs were deleted or changed (after the commit): cached single runs and
         jobs are stale too."""
-        self.removals += 1
-        self.generation += 1
+        self._count(removal=True)
+
+    def _count(self, *, removal: bool) -> None:
+        """The preparers' answers for the next generation, installed, then the change
+        counted; under the write lock, so the answers are those of this commit's data."""
+        with self._lock:
+            following = self.generation + 1
+            installs = []
+            for prepare in self.preparers:
+                try:
+                    installs.append(prepare(following))
+                except Exception:  # readers compute what was not prepared
+                    log.warning("could not prepare answers for readers", exc_info=True)
+            for install in installs:
+                install()
+            if removal:
+                self.removals += 1
+            self.generation = following
 
     def _cursor(self) -> duckdb.DuckDBPyConnection:
         self._check_open()

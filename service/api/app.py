@@ -80,7 +80,7 @@ def build_state(settings: Settings, executor: Executor | None = None) -> AppStat
     )
     runner.recover()
     cache = ReadCache(db)
-    runner.listeners.append(cache.refresh)  # answers recomputed when results land
+    db.preparers.append(cache.prepare)  # answers recomputed before a change is counted
     # the fan-out closes base only if it made it (owns_base)
     return AppState(settings=settings, db=db, executor=fanned, runner=runner, cache=cache,
                     health=health)  # fmt: skip

@@ -23,7 +23,6 @@ import logging
 import re
 import threading
 import time
-from collections.abc import Callable
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from datetime import UTC, datetime, timedelta
@@ -106,8 +105,6 @@ class JobRunner:
         self._wake = threading.Event()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
-        # called (in the runner's thread) after a job's runs and cells were committed
-        self.listeners: list[Callable[[], None]] = []
 
     # -- lifecycle ------------------------------------------------------------------------
     def recover(self) -> int:
@@ -421,8 +418,12 @@ class JobRunner:
 
     def _store_held(self) -> None:
         for job_id, outcome in list(self._held.items()):
+            self._storing.add(job_id)  # before it leaves _held: phase() says storing throughout
             del self._held[job_id]
-            self._store_or_hold(job_id, outcome)
+            try:
+                self._store_or_hold(job_id, outcome)
+            finally:
+                self._storing.discard(job_id)
             if job_id in self._held:
                 return  # still failing: the rest wait too
 
@@ -509,20 +510,11 @@ class JobRunner:
         if not recorded:  # cancelled between the check and the commit: drop its files
             _unlink(written)
             return
-        t1 = time.perf_counter()
-        if rows or outcome.cells:
-            self._notify()
-        log.info("stored job %s: %d runs (%d archives, %.1f MB), %d cells in %.2f s;"
-                 " cached answers refreshed in %.2f s", job_id, len(rows), len(written),
+        # the cached answers were prepared before the commit was counted (service/db.py)
+        log.info("stored job %s: %d runs (%d archives, %.1f MB), %d cells in %.2f s",
+                 job_id, len(rows), len(written),
                  sum(r.get("archive_bytes") or 0 for r in rows) / 1e6, len(outcome.cells),
-                 t1 - t0, time.perf_counter() - t1)  # fmt: skip
-
-    def _notify(self) -> None:
-        for listener in self.listeners:
-            try:
-                listener()
-            except Exception:
-                log.exception("a listener of stored results failed")
+                 time.perf_counter() - t0)  # fmt: skip
 
 
 def _unlink(paths: list[Path]) -> None:

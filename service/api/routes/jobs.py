@@ -12,6 +12,7 @@ from fastapi import APIRouter, HTTPException, Request, status
 from fastapi.responses import Response, StreamingResponse
 
 from ... import store
+from ...jobs.phases import Phase
 from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
 from ...schemas.jobs import JobOut
 from ..cache import MISSING
@@ -35,6 +36,11 @@ def job_view(state: AppState, job_id: str) -> JobOut:
     if job is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no job {job_id!r}")
     progress, status_ = job["progress"], job["status"]
+    if status_ == "succeeded" and live_phase is Phase.storing:
+        # committed, but the readers' answers over its results are still being prepared
+        # (service/db.py): it is reported succeeded once they are the ones served, so a
+        # client that reads succeeded finds its runs in the list and the recommendation
+        status_ = "running"
     phase = "finished" if status_ in FINISHED else "queued"
     if status_ == "running":
         progress = live_progress or progress
