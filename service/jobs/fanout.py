@@ -39,12 +39,14 @@ from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field, replace
+from functools import partial
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from simcore import OutputOptions, ParameterError, SimulationCase, SolverOptions, run_request
 from simcore.solvers.batch import CellOutcome
 
+from ..storage import storage_cause
 from .chunks import ChunkOutcome, ChunkSpec, chunk_bounds
 from .executors import Executor
 from .ledger import ChunkLedger, chunk_key
@@ -57,6 +59,8 @@ from .rows import clean
 log = logging.getLogger("stickslip.jobs")
 MAX_CHUNK_ATTEMPTS = 3
 WAIT_S = 0.1  # how often a waiting coordinator looks at its cancel flag
+STORAGE_RETRY_S = 0.5  # how often a chunk's write is tried again while the storage refuses it
+T = TypeVar("T")
 
 
 class ChunkFailed(Exception):
@@ -177,9 +181,10 @@ class ChunkMap:
                     raise JobCancelled()
                 if outcome.error is not None:
                     raise ChunkFailed(outcome.error)
-                stored = self._store(outcome.runs)
+                stored = self._durably(partial(self._store, outcome.runs))
                 if self.ledger is not None:
-                    self.ledger.save(self.job.job_id, keys[spec.first], outcome.outcomes, stored)
+                    self._durably(partial(self.ledger.save, self.job.job_id, keys[spec.first],
+                                          outcome.outcomes, stored))  # fmt: skip
                 got[spec.first] = outcome.outcomes
                 self.control.tasks[outcome.worker] += 1
                 if progress:
@@ -215,6 +220,26 @@ class ChunkMap:
             stored.append(RunOutcome(run.run_id, run.cell_index, row, None))
         self.runs.extend(stored)
         return stored
+
+    def _durably(self, write: Callable[[], T]) -> T:
+        """``write()``, again every STORAGE_RETRY_S while the storage refuses it (a full
+        disk, a read-only folder: the runner's health check reports the cause and the job
+        waits for it to recover, as a simulation's outcome is held; it does not fail).
+        A cancel or the deadline still stops the job meanwhile."""
+        said = False
+        while True:
+            try:
+                return write()
+            except Exception as exc:
+                cause = storage_cause(exc)
+                if cause is None:
+                    raise
+                if not said:
+                    log.warning("job %s: %s; its chunks wait until it can be written",
+                                self.job.job_id, cause)  # fmt: skip
+                    said = True
+            self._check_stop()
+            time.sleep(STORAGE_RETRY_S)
 
 
 class _NotAFuture:
@@ -302,8 +327,11 @@ class FanOut:
             outcome = TaskOutcome(job.job_id, ok=False, error=str(exc))
         except ParameterError as exc:
             outcome = TaskOutcome(job.job_id, ok=False, error=f"bad parameter: {exc}")
-        except (ChunkFailed, OSError) as exc:
+        except ChunkFailed as exc:
             outcome = TaskOutcome(job.job_id, ok=False, error=str(exc))
+        except OSError as exc:  # the reason without the server's paths (the error is public)
+            reason = exc.strerror or type(exc).__name__
+            outcome = TaskOutcome(job.job_id, ok=False, error=f"archive failed: {reason}")
         except Exception as exc:  # recorded, as a task records it
             tb = "".join(traceback.format_exception_only(type(exc), exc)).strip()
             outcome = TaskOutcome(job.job_id, ok=False, error=tb)

@@ -88,6 +88,40 @@ def test_a_full_disk_is_a_503_naming_it_and_everything_recovers(
         srv.stop()
 
 
+def test_an_optimisation_waits_out_a_full_disk_and_succeeds(
+    small_disk: Path, tmp_path: Path
+) -> None:
+    """A fanned-out job's chunks come back while the disk is full: their archives wait in
+    the coordinator (not a failed job, not a lost cell) and are written once space returns."""
+    srv = Server(small_disk / "data", tmp_path / "server.log", STICKSLIP_MIN_FREE_BYTES="0")
+    srv.migrate()
+    srv.start()
+    # four cells of one chunk each, every one a few seconds of simulating and archiving
+    opt = {"formation": "soft", "torque_nm": [3000, 4500], "wob_n": [93000, 58000],
+           "duration_s": 3600, "sample_hz": 20}  # fmt: skip
+    try:
+        with httpx.Client(base_url=srv.url, timeout=30) as c:
+            jid = c.post("/v1/optimisations", json=opt).json()["id"]
+            until(lambda: c.get(f"/v1/jobs/{jid}").json()["status"] == "running")
+            filler = fill(small_disk / "filler")
+            until(lambda: "its chunks wait until it can be written" in srv.log.read_text(), 60)
+            held = c.get(f"/v1/jobs/{jid}").json()
+            assert held["status"] == "running" and held["error"] is None, held
+            filler.unlink()
+            job = wait_for(c, [jid])[jid]
+            assert job["status"] == "succeeded" and job["attempts"] == 1, job
+            assert len(job["run_ids"]) == 4
+            for rid in job["run_ids"]:
+                run = c.get(f"/v1/runs/{rid}").json()
+                got = c.get(f"/v1/runs/{rid}/mcap")
+                assert got.status_code == 200 and len(got.content) == run["archive_bytes"] > 0
+        files = sorted(p.name for p in (small_disk / "data" / "archive").iterdir())
+        assert files == sorted(f"run-{rid}.mcap" for rid in job["run_ids"])  # no orphan, no .tmp
+        assert "Traceback" not in srv.log.read_text()
+    finally:
+        srv.stop()
+
+
 def test_a_read_only_archive_folder_is_a_503_and_recovers(small_disk: Path, tmp_path: Path) -> None:
     """The archive folder on its own file system, remounted read-only while the server runs
     (the database's cannot be: its file is open for writing)."""
