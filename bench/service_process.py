@@ -1,10 +1,12 @@
 """A real ``stickslip serve`` (uvicorn) subprocess for the benchmarks: start it on a data
-folder and a port, find its pool workers, kill it hard, start it again on the same folder."""
+folder and a port, find its pool workers, kill it hard, start it again on the same folder.
+The one copy of the server start every benchmark uses (load, soak, case study)."""
 
 from __future__ import annotations
 
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -19,7 +21,14 @@ class ServiceProcess:
     """One server at a time on ``data_dir`` and ``port``; ``log`` collects its output
     across restarts (``None``: discarded)."""
 
-    def __init__(self, data_dir: Path, port: int, *, log: Path | None = None, **env: str) -> None:
+    def __init__(
+        self,
+        data_dir: Path,
+        port: int,
+        *,
+        log: Path | None = None,
+        **env: str,
+    ) -> None:
         self.data_dir = data_dir
         self.port = port
         self.log = log
@@ -101,6 +110,13 @@ class ServiceProcess:
         self.proc = None
 
 
+def free_port() -> int:
+    """A free port the system picks (several engineers bench on one machine)."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
 def _children(pid: int) -> list[int]:
     """Live (not zombie) processes whose parent is ``pid`` (Linux ``/proc``)."""
     found = []
@@ -128,3 +144,13 @@ def cpu_ticks(pid: int) -> int:
     """User + system clock ticks ``pid`` has used (0 once it is gone)."""
     fields = _stat(pid)
     return int(fields[11]) + int(fields[12]) if len(fields) > 12 else 0
+
+
+def tree_cpu_s(pid: int) -> float:
+    """User + system CPU seconds of ``pid`` and its live descendants (the pool's workers)."""
+    todo, ticks = [pid], 0
+    while todo:
+        p = todo.pop()
+        ticks += cpu_ticks(p)
+        todo += _children(p)
+    return ticks / os.sysconf("SC_CLK_TCK")

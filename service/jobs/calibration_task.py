@@ -67,8 +67,10 @@ class ArchiveBest:
 
 
 def _calibrate(
-    job: JobSpec, progress: Callable[[float], None], map_fn: Any = map
+    job: JobSpec, progress: Callable[[float], None], map_fn: Any, archived: JobSpec
 ) -> tuple[CalibrationRequest, Any, Calibration]:
+    """The calibration of ``job``; its best fit archived as a run of ``archived`` (the job
+    without its spec: the measurement's bytes need not travel with that run)."""
     req = CalibrationRequest.of_stored(job.spec)
     series = read_window(req)
     options = CalibrationOptions(
@@ -80,10 +82,9 @@ def _calibrate(
         stick_threshold_rad_s=rpm_to_rad_s(req.stick_threshold_rpm),
         bootstrap_windows=req.bootstrap_windows,
     )
-    # the archive needs the job's id and epoch, not its spec (the measurement's bytes)
-    keep = ArchiveBest(replace(job, spec={}))
     cal = calibrate(case_from_model(req.model, 1.0), series, fit=req.fit, bounds=req.bounds,
-                    options=options, map_fn=map_fn, progress=progress, keep_best=keep)  # fmt: skip
+                    options=options, map_fn=map_fn, progress=progress,
+                    keep_best=ArchiveBest(archived))  # fmt: skip
     return req, series, cal
 
 
@@ -109,7 +110,8 @@ def run_fanned_calibration(job: JobSpec, cells: ChunkMap) -> TaskOutcome:
         # written as its chunk comes back: all of it is one phase up to ARCHIVED
         cells.control.progress = share(fraction, 0.0, ARCHIVED)
 
-    req, series, cal = _calibrate(job, progress, cells.map)
+    # the best fit's archive comes back as bytes with its chunk, as cells' do
+    req, series, cal = _calibrate(job, progress, cells.map, cells.chunk_job)
     return _outcome(job, req, series, cal, cells.runs, execution=cells.control.execution())
 
 
@@ -122,7 +124,8 @@ def run_calibration(job: JobSpec, channel: Any) -> TaskOutcome:
         if channel is not None:
             channel.report(share(fraction, 0.0, SIMULATED))  # fitting: simulations
 
-    req, series, cal = _calibrate(job, progress)
+    # the archive is written where the job names a folder this worker shares (a local pool)
+    req, series, cal = _calibrate(job, progress, map, replace(job, spec={}))
     raise_if_cancelled(channel)
     if channel is not None:
         channel.report(ARCHIVED, Phase.archiving)  # the archive was encoded with its run

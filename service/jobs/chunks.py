@@ -30,7 +30,7 @@ import os
 import socket
 import traceback
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, ClassVar
 
 from simcore import OutputOptions, ParameterError, SimulationCase, SolverOptions, simulate
@@ -199,7 +199,7 @@ def keep_run(run: RunOutcome) -> RunOutcome:
     if kept is None:
         return run
     kept.runs.append(run)
-    return RunOutcome(run.run_id, run.cell_index, run.row, None)
+    return replace(run, archive=None)
 
 
 def chunk_should_stop() -> Callable[[], bool] | None:

@@ -23,8 +23,8 @@ and what the coordinator's thread spent (``coordinator_cpu_s``).
 * archives (``sample_hz > 0``) are built on the workers and written here chunk by chunk,
   as chunks finish (at most ``MAX_ARCHIVE_CHUNK_CELLS`` archives in memory per chunk);
   the task's outcome carries their rows, not their bytes. A job that fails or is cancelled
-  removes the archive of every run it holds, those an earlier attempt wrote included (an
-  API stopping keeps them: the job resumes from them at the next start);
+  removes the archives it wrote (the runner those an earlier attempt kept); an API that
+  stops keeps them: they are in the ledger, and the job resumes from it at the next start;
 * resume: every finished chunk is saved in the database (:mod:`service.jobs.ledger`) as it
   lands; a restarted API re-runs an interrupted job and takes the chunks the attempt that
   died had finished from there instead of running them again (their archives are kept by
@@ -48,13 +48,14 @@ from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field, replace
+from functools import partial
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from simcore import OutputOptions, ParameterError, SimulationCase, SolverOptions, run_request
 from simcore.solvers.batch import CellOutcome
 
-from ..archive.writer import archive_filename, save_archive_bytes
+from ..storage import storage_cause
 from .calibration_task import run_fanned_calibration
 from .chunks import CallsWork, CellsWork, ChunkOutcome, ChunkSpec, chunk_bounds
 from .executors import Executor
@@ -62,11 +63,14 @@ from .ledger import ChunkLedger, chunk_key
 from .limits import DeadlineExceeded
 from .model import JobCancelled, JobKind, JobSpec, RunOutcome, TaskOutcome, run_id_for
 from .phases import ARCHIVED, Phase, share
+from .placing import placed_row
 from .rows import clean
 
 log = logging.getLogger("stickslip.jobs")
 MAX_CHUNK_ATTEMPTS = 3
 WAIT_S = 0.1  # how often a waiting coordinator looks at its cancel flag
+STORAGE_RETRY_S = 0.5  # how often a chunk's write is tried again while the storage refuses it
+T = TypeVar("T")
 
 
 class ChunkFailed(Exception):
@@ -105,8 +109,11 @@ class ChunkMap:
         self.base = base
         self.job = job
         # what a chunk carries of its job: the id and epoch, not the spec (a calibration's
-        # holds the measurement's bytes, which every chunk would ship)
-        self.chunk_job = replace(job, spec={})
+        # holds the measurement's bytes, which every chunk would ship); and no archive folder:
+        # chunks hand their archives back as bytes (at most MAX_ARCHIVE_CHUNK_CELLS each),
+        # written here as they land, so a chunk cancelled or lost mid-way leaves no file
+        # this coordinator does not know of
+        self.chunk_job = replace(job, spec={}, archive_dir=None)
         self.control = control
         self.archive_dir = archive_dir
         self.reset = reset
@@ -218,9 +225,10 @@ class ChunkMap:
                     raise JobCancelled()
                 if outcome.error is not None:
                     raise ChunkFailed(outcome.error)
-                stored = self._store(outcome.runs)
+                stored = self._durably(partial(self._store, outcome.runs))
                 if self.ledger is not None:
-                    self.ledger.save(self.job.job_id, keys[spec.first], outcome.outcomes, stored)
+                    self._durably(partial(self.ledger.save, self.job.job_id, keys[spec.first],
+                                          outcome.outcomes, stored))  # fmt: skip
                 got[spec.first] = outcome.outcomes
                 self.control.tasks[outcome.worker] += 1
                 if outcome.attempt > 1:  # the scheduler ran it again: a worker was lost
@@ -255,25 +263,30 @@ class ChunkMap:
         """Write a chunk's archives now; keep their rows for the job's commit."""
         stored = []
         for run in runs:
-            row = dict(run.row)
-            if run.archive is not None:
-                self.archive_dir.mkdir(parents=True, exist_ok=True)
-                path = save_archive_bytes(run.archive, self.archive_dir, run_id=run.run_id)
-                self.control.written.append(path)
-                row["archive_path"] = f"archive/{archive_filename(run.run_id)}"
-                row["archive_bytes"] = len(run.archive)
+            row = placed_row(run, self.archive_dir, self.control.written)
             stored.append(RunOutcome(run.run_id, run.cell_index, row, None))
         self.runs.extend(stored)
         return stored
 
-    def archives(self) -> set[Path]:
-        """The archive of every run this job holds: written by this attempt, or by an
-        earlier one and taken from the ledger."""
-        held = {
-            self.archive_dir / archive_filename(r.run_id) for r in self.runs
-            if r.row.get("archive_path")
-        }  # fmt: skip
-        return held | set(self.control.written)
+    def _durably(self, write: Callable[[], T]) -> T:
+        """``write()``, again every STORAGE_RETRY_S while the storage refuses it (a full
+        disk, a read-only folder: the runner's health check reports the cause and the job
+        waits for it to recover, as a simulation's outcome is held; it does not fail).
+        A cancel or the deadline still stops the job meanwhile."""
+        said = False
+        while True:
+            try:
+                return write()
+            except Exception as exc:
+                cause = storage_cause(exc)
+                if cause is None:
+                    raise
+                if not said:
+                    log.warning("job %s: %s; its chunks wait until it can be written",
+                                self.job.job_id, cause)  # fmt: skip
+                    said = True
+            self._check_stop()
+            time.sleep(STORAGE_RETRY_S)
 
 
 def _cells_content(work: CellsWork) -> tuple[Any, ...]:
@@ -374,13 +387,18 @@ class FanOut:
             outcome = TaskOutcome(job.job_id, ok=False, error=str(exc))
         except ParameterError as exc:
             outcome = TaskOutcome(job.job_id, ok=False, error=f"bad parameter: {exc}")
-        except (ChunkFailed, OSError) as exc:
+        except ChunkFailed as exc:
             outcome = TaskOutcome(job.job_id, ok=False, error=str(exc))
+        except OSError as exc:  # the reason without the server's paths (the error is public)
+            reason = exc.strerror or type(exc).__name__
+            outcome = TaskOutcome(job.job_id, ok=False, error=f"archive failed: {reason}")
         except Exception as exc:  # recorded, as a task records it
             tb = "".join(traceback.format_exception_only(type(exc), exc)).strip()
             outcome = TaskOutcome(job.job_id, ok=False, error=tb)
-        if not control.closing:  # else the job resumes from its ledger, these files with it
-            for path in cells.archives():  # no row will point to them, whichever attempt wrote them
+        # no row will point to them (the runner removes the ones an earlier attempt kept);
+        # unless the API is stopping: they are in the ledger, and the job resumes from it
+        if not control.closing:
+            for path in control.written:
                 with contextlib.suppress(FileNotFoundError):
                     path.unlink()
         return outcome

@@ -23,7 +23,7 @@ import logging
 import re
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Collection
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from datetime import UTC, datetime, timedelta
@@ -31,15 +31,19 @@ from pathlib import Path
 from typing import Any
 
 from .. import store
-from ..archive.writer import archive_filename, save_archive_bytes
+from ..archive.writer import archive_filename
 from ..db import Database
 from ..storage import StorageHealth, storage_cause
 from .executors import Executor
-from .model import JobSpec, TaskOutcome
+from .model import JobSpec, TaskOutcome, run_id_for
 from .phases import ARCHIVED, STORED, Phase, share
+from .placing import placed_row
 
 log = logging.getLogger("stickslip.jobs")
-MAX_ATTEMPTS = 3
+MAX_ATTEMPTS = 3  # runs of a job that failed on their own (a restart under it is not one)
+# re-runs of a job because the service stopped under it: an API restart is not the job's
+# fault, but a job that takes the service down with it every time must end too
+MAX_INTERRUPTIONS = 5
 MAX_SUBMIT_BACKOFF_S = 30.0
 # what the archive folder holds: run-<id>.mcap and temporary files named ".*.tmp" (those of
 # save_archive_bytes are ".run-<id>.mcap.<random>.tmp"); the sweep touches nothing else
@@ -106,17 +110,17 @@ class JobRunner:
         self._wake = threading.Event()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
-        # called (in the runner's thread) after a job's runs and cells were committed
-        self.listeners: list[Callable[[], None]] = []
 
     # -- lifecycle ------------------------------------------------------------------------
     def recover(self) -> int:
         """At start-up, before :meth:`start`: re-queue the jobs a previous process left
         running and sweep the archive folder (:meth:`sweep_archives`). Returns how many
         jobs were re-queued."""
-        n = store.requeue_interrupted(self.db)
+        n, failed = store.requeue_interrupted(self.db, MAX_INTERRUPTIONS)
         if n:
             log.warning("re-queued %d job(s) interrupted by a restart", n)
+        if failed:
+            log.error("failed %d job(s) interrupted by %d restarts", failed, MAX_INTERRUPTIONS)
         self.sweep_archives()
         return n
 
@@ -229,10 +233,13 @@ class JobRunner:
 
     def cancel(self, job_id: str) -> tuple[str, str] | None:
         with self._lock:
+            kept = store.chunk_run_ids(self.db, job_id)  # gone with the cancel: their files too
             changed = store.cancel(self.db, job_id)
             flight = self._inflight.get(job_id)
             if changed and changed[1] == "cancelled" and flight is not None:
                 self.executor.cancel(job_id, flight.future)
+            if changed and changed[1] == "cancelled":
+                self._remove_runs(kept)
             return changed
 
     # -- internals ------------------------------------------------------------------------
@@ -241,6 +248,10 @@ class JobRunner:
         (an optimisation under :class:`~service.jobs.fanout.FanOut`) rather than on one."""
         coordinates = getattr(self.executor, "coordinates", None)
         return bool(coordinates is not None and coordinates(kind))
+
+    def _shares_files(self) -> bool:
+        """Whether the executor's workers see this process's files (they write archives)."""
+        return bool(getattr(self.executor, "shares_files", False))
 
     def _claim(self) -> None:
         # A job run on a worker takes one of in_flight_limit slots. A coordinated one takes
@@ -269,6 +280,7 @@ class JobRunner:
                 spec=job["spec"],
                 epoch_ns=int(job["epoch_ns"]),
                 deadline_s=self.deadline_s,
+                archive_dir=str(self.archive_dir) if self._shares_files() else None,
             )
             try:
                 future = self.executor.submit(spec)
@@ -399,8 +411,7 @@ class JobRunner:
                 continue
             log.error("job %s: %s", job_id, cause)
             if cause.startswith("killed:"):
-                store.finish(self.db, job_id, status="failed", result=None, error=cause,
-                             runs=[], cells=[])  # fmt: skip
+                self._end(job_id, "failed", cause)
             else:
                 self._retry_or_fail(job_id, cause)
 
@@ -421,8 +432,12 @@ class JobRunner:
 
     def _store_held(self) -> None:
         for job_id, outcome in list(self._held.items()):
+            self._storing.add(job_id)  # before it leaves _held: phase() says storing throughout
             del self._held[job_id]
-            self._store_or_hold(job_id, outcome)
+            try:
+                self._store_or_hold(job_id, outcome)
+            finally:
+                self._storing.discard(job_id)
             if job_id in self._held:
                 return  # still failing: the rest wait too
 
@@ -440,23 +455,30 @@ class JobRunner:
         job = store.get_job(self.db, job_id)
         if job is None or job["status"] != "running":
             return
-        if job["attempts"] < MAX_ATTEMPTS:
+        if job["attempts"] - job["interruptions"] < MAX_ATTEMPTS:
             store.requeue(self.db, job_id, reason)
         else:
-            store.finish(
-                self.db, job_id, status="failed", result=None, error=reason, runs=[], cells=[]
-            )
+            self._end(job_id, "failed", reason)
+
+    def _end(self, job_id: str, status: str, error: str | None, runs: Collection[str] = ()) -> None:
+        """Finish a job that stores nothing, and remove the archives it leaves without a row:
+        ``runs``, the chunks kept for it, and its first run's (a pool worker writes that
+        itself, and may have died or been killed after writing it)."""
+        kept = store.chunk_run_ids(self.db, job_id)  # the finish forgets them
+        store.finish(self.db, job_id, status=status, result=None, error=error, runs=[], cells=[])
+        self._remove_runs(kept | set(runs) | {run_id_for(job_id, 0)})
 
     def _store(self, job_id: str, outcome: TaskOutcome) -> None:
         if outcome.cancelled or not outcome.ok:
             status = "cancelled" if outcome.cancelled else "failed"
-            store.finish(
-                self.db, job_id, status=status, result=None, error=outcome.error, runs=[], cells=[]
-            )
+            self._end(job_id, status, outcome.error, _run_ids(outcome))
             return
         job = store.get_job(self.db, job_id)
         if job is None or job["status"] != "running":
-            return  # cancelled while it ran: discard the result
+            # cancelled while it ran: discard the result, and the archives a coordinator
+            # wrote for it as its chunks came back (no row will point to them)
+            self._remove_runs(_run_ids(outcome))
+            return
         written: list[Path] = []
         try:
             self._store_runs(job_id, outcome, written)
@@ -474,16 +496,7 @@ class JobRunner:
         rows = []
         try:
             for i, run in enumerate(outcome.runs):
-                row = dict(run.row)
-                if run.archive is not None:
-                    name = archive_filename(run.run_id)
-                    self.archive_dir.mkdir(parents=True, exist_ok=True)
-                    written.append(
-                        save_archive_bytes(run.archive, self.archive_dir, run_id=run.run_id)
-                    )
-                    row["archive_path"] = f"archive/{name}"
-                    row["archive_bytes"] = len(run.archive)
-                rows.append(row)
+                rows.append(placed_row(run, self.archive_dir, written))
                 # the commit is one transaction: the files are most of what can be shown
                 self._stored(job_id, 0.9 * (i + 1) / len(outcome.runs))
         except (OSError, ValueError) as exc:
@@ -493,8 +506,7 @@ class JobRunner:
                 raise  # held and stored again once the storage recovers
             # the reason without the server's paths (the job's error is public)
             reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
-            store.finish(self.db, job_id, status="failed", result=None,
-                         error=f"archive failed: {reason}", runs=[], cells=[])  # fmt: skip
+            self._end(job_id, "failed", f"archive failed: {reason}", _run_ids(outcome))
             return
         result = dict(outcome.result or {})
         recorded = store.finish(
@@ -508,21 +520,29 @@ class JobRunner:
         )
         if not recorded:  # cancelled between the check and the commit: drop its files
             _unlink(written)
+            self._remove_runs(_run_ids(outcome))
             return
-        t1 = time.perf_counter()
-        if rows or outcome.cells:
-            self._notify()
-        log.info("stored job %s: %d runs (%d archives, %.1f MB), %d cells in %.2f s;"
-                 " cached answers refreshed in %.2f s", job_id, len(rows), len(written),
+        # the cached answers were prepared before the commit was counted (service/db.py)
+        log.info("stored job %s: %d runs (%d archives, %.1f MB), %d cells in %.2f s",
+                 job_id, len(rows), len(written),
                  sum(r.get("archive_bytes") or 0 for r in rows) / 1e6, len(outcome.cells),
-                 t1 - t0, time.perf_counter() - t1)  # fmt: skip
+                 time.perf_counter() - t0)  # fmt: skip
 
-    def _notify(self) -> None:
-        for listener in self.listeners:
+    def _remove_runs(self, run_ids: set[str]) -> None:
+        """Remove the archives of runs no row nor kept chunk points to (a job that ended
+        without storing them); the ones a row points to stay whatever asked."""
+        for run_id in store.unreferenced(self.db, run_ids):
+            path = self.archive_dir / archive_filename(run_id)
             try:
-                listener()
-            except Exception:
-                log.exception("a listener of stored results failed")
+                path.unlink()
+            except FileNotFoundError:
+                continue
+            except OSError as exc:  # left for the start-up sweep
+                log.warning("could not remove the archive %s of an ended job: %s", path.name, exc)
+
+
+def _run_ids(outcome: TaskOutcome) -> set[str]:
+    return {run.run_id for run in outcome.runs}
 
 
 def _unlink(paths: list[Path]) -> None:

@@ -18,6 +18,7 @@ from collections.abc import Iterator
 import pytest
 from mcap.reader import make_reader
 
+from service import store
 from service.jobs.calibration_task import read_window
 from service.jobs.fanout import FanOut
 from service.jobs.model import JobSpec, run_id_for
@@ -27,7 +28,7 @@ from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
 from simcore.units import rpm_to_rad_s
 from tests.service import cluster
 from tests.service.test_calibrations import MAP, TEMPLATE, request
-from tests.service.test_fanout import FANNED_OPT, control_of, run_until
+from tests.service.test_fanout import FANNED_OPT, control_of, run_until, stored_once
 from tests.service.test_jobs import job, submit
 
 PORTS = iter(range(8901, 8949))  # this suite's schedulers: one port each, none reused
@@ -164,44 +165,44 @@ def test_a_cancel_reaches_every_chunk_of_a_calibration(service) -> None:
     assert job(service, quick)["status"] == "succeeded" and time.monotonic() - started < 2
 
 
-def attempt(fanned: FanOut, spec: JobSpec):
-    return fanned.submit(spec).result(timeout=120)
-
-
 def test_a_second_attempt_resumes_a_calibration_from_the_ledger(service) -> None:
-    """What a restarted API does with an interrupted calibration (the job's rows are not
-    committed between the two attempts, so the ledger keeps every chunk of the first)."""
+    """What a restarted API does with an interrupted calibration: the job stays running
+    between the two attempts (nothing is committed), so the ledger keeps every chunk of the
+    first, and the second runs none of them again."""
     fanned: FanOut = service.state.executor
-    body = CalibrationRequest.model_validate(surface_only()).model_dump(mode="json",
-                                                                        exclude_none=True)  # fmt: skip
-    spec = JobSpec(job_id="d" * 32, kind="calibration", spec=body, epoch_ns=0)
-    first = attempt(fanned, spec)
+    jid = submit(service, "/v1/calibrations", surface_only())
+    assert store.claim(service.state.db, jid)  # running, as the runner would leave it
+    row = store.get_job(service.state.db, jid)
+    spec = JobSpec(job_id=jid, kind="calibration", spec=row["spec"], epoch_ns=row["epoch_ns"])
+    first = fanned.submit(spec).result(timeout=120)
     assert first.ok, first.error
-    fanned.forget(spec.job_id)
-    again = attempt(fanned, spec)
+    fanned.forget(jid)
+    again = fanned.submit(spec).result(timeout=120)
     assert again.ok, again.error
-    run_first, run_again = first.result.pop("execution"), again.result.pop("execution")
-    assert run_again["tasks"] == 0 and run_again["resumed"] == run_first["tasks"] > 0
+    ran, resumed = first.result.pop("execution"), again.result.pop("execution")
+    assert resumed["tasks"] == 0 and resumed["resumed"] == ran["tasks"] > 0
     assert again.result == first.result  # every value, the comparison, the run id
     assert [r.row for r in again.runs] == [r.row for r in first.runs]
-    same_fit(again.result, serial(body))
+    same_fit(again.result, serial(surface_only()))
 
 
-def test_a_failed_attempt_removes_the_archives_an_earlier_attempt_wrote(service) -> None:
-    """The soak's orphans: an attempt that resumes archived cells from the ledger and then
-    fails must remove their archives too, not only the ones it wrote itself."""
-    fanned: FanOut = service.state.executor
-    spec = JobSpec(job_id="e" * 32, kind="optimisation", spec=FANNED_OPT, epoch_ns=0)
-    first = attempt(fanned, spec)
-    assert first.ok, first.error
-    archive = service.settings.archive_dir
-    assert len(list(archive.iterdir())) == len(first.runs) > 0  # written by the first attempt
-    fanned.forget(spec.job_id)
-    overdue = JobSpec(job_id=spec.job_id, kind=spec.kind, spec=spec.spec, epoch_ns=0,
-                      deadline_s=1e-9)  # fmt: skip
-    failed = attempt(fanned, overdue)
-    assert not failed.ok and "deadline" in (failed.error or "")
-    assert list(archive.iterdir()) == []
+def test_an_api_stopping_mid_job_keeps_the_archives_it_resumes_from(make_service) -> None:
+    """A stop (not a cancel) leaves the job running: the chunks it finished are in the
+    ledger, and so must their archives stay for the next start to resume from."""
+    svc = make_service(own_pool=True)
+    jid = submit(svc, "/v1/optimisations", FANNED_OPT)
+    run_until(svc, jid, lambda: (c := control_of(svc, jid)) is not None and c.tasks)
+    coordinator = svc.state.runner._inflight[jid].future
+    svc.close()
+    assert coordinator.result(timeout=60).cancelled  # it stopped with the API
+    kept = {p.name for p in svc.settings.archive_dir.iterdir()}
+    assert kept  # the finished chunks' archives, for the next start
+    again = make_service(own_pool=True)  # the same data folder
+    again.drain(timeout_s=120)
+    j = job(again, jid)
+    assert j["status"] == "succeeded", j["error"]
+    assert j["result"]["execution"]["resumed"] >= 1
+    stored_once(again, jid)  # every archive there, none left over
 
 
 def test_the_workers_field_is_refused_naming_it_and_stored_jobs_with_it_still_run(
