@@ -206,6 +206,7 @@ class ChunkMap:
                 try:
                     outcome: ChunkOutcome = future.result()
                 except Exception as exc:  # a lost worker, a broken pool, a cancelled future
+                    self._check_stop()  # a job cancelled or stopping runs nothing again
                     attempts[spec.first] += 1
                     kind = spec.work.kind
                     if attempts[spec.first] >= MAX_CHUNK_ATTEMPTS:

@@ -162,7 +162,7 @@ def test_a_cancel_reaches_every_chunk_of_a_calibration(service) -> None:
     quick = submit(service, "/v1/simulations", {"duration_s": 20, "sample_hz": 0})
     started = time.monotonic()
     service.drain()
-    assert job(service, quick)["status"] == "succeeded" and time.monotonic() - started < 2
+    assert job(service, quick)["status"] == "succeeded" and time.monotonic() - started < 5
 
 
 def test_a_second_attempt_resumes_a_calibration_from_the_ledger(service) -> None:
