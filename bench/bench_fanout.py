@@ -104,12 +104,12 @@ def _spawn(*args: str) -> subprocess.Popen[bytes]:
 
 
 @contextmanager
-def cluster(n_workers: int) -> Iterator[str]:
+def cluster(n_workers: int, port: int = PORT) -> Iterator[str]:
     """A real scheduler and ``n_workers`` single-thread worker processes on loopback."""
     from distributed import Client
 
-    address = f"tcp://127.0.0.1:{PORT}"
-    procs = [_spawn("scheduler", "--host", "127.0.0.1", "--port", str(PORT), "--no-dashboard")]
+    address = f"tcp://127.0.0.1:{port}"
+    procs = [_spawn("scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard")]
     try:
         for i in range(n_workers):
             procs.append(_spawn("worker", address, "--nworkers", "1", "--nthreads", "1",

@@ -40,6 +40,12 @@ from .model import JobCancelled, JobSpec, RunOutcome
 
 # enough chunks per slot that the slowest chunk does not leave the others idle for long
 CHUNKS_PER_SLOT = 4
+# a batch of calls (a calibration's generation, a Jacobian) is waited for whole, and its
+# items cost about the same (runs of one window, ~10 ms on a lab rig): one chunk per slot,
+# the fewest round trips. Measured (bench_calibrate_fanout, lab rig, 200 runs, load ~4 on 2
+# cores) with 4, 2 and 1 chunks per slot: 113, 69, 43 tasks; 2 pool processes 5.0, 3.0,
+# 2.7 s; 2 Dask workers 5.4, 4.1, 3.1 s (serial beside them 1.7-2.5 s)
+CALL_CHUNKS_PER_SLOT = 1
 # a kernel chunk of 256 cells of the paper's 300 s case runs ~3 s on one core: a worker lost
 # mid-chunk costs at most that, and the per-task cost of Dask (~ms) is far below it
 MAX_CHUNK_CELLS = 256
@@ -106,10 +112,13 @@ class ChunkOutcome:
     cancelled: bool = False
 
 
-def chunk_bounds(n: int, slots: int, *, archive: bool) -> list[tuple[int, int]]:
-    """``[(lo, hi), ...]`` covering ``range(n)`` in chunks sized for ``slots`` workers."""
+def chunk_bounds(
+    n: int, slots: int, *, archive: bool, per_slot: int = CHUNKS_PER_SLOT
+) -> list[tuple[int, int]]:
+    """``[(lo, hi), ...]`` covering ``range(n)`` in chunks sized for ``slots`` workers,
+    ``per_slot`` chunks each."""
     cap = MAX_ARCHIVE_CHUNK_CELLS if archive else MAX_CHUNK_CELLS
-    size = max(1, min(cap, math.ceil(n / (CHUNKS_PER_SLOT * max(1, slots)))))
+    size = max(1, min(cap, math.ceil(n / (per_slot * max(1, slots)))))
     return [(lo, min(lo + size, n)) for lo in range(0, n, size)]
 
 

@@ -324,7 +324,9 @@ class DaskChannel:
     def attempt(self, chunk: str) -> int:
         """Which attempt at the job's ``chunk`` this is (1: the first). The scheduler runs
         a lost worker's chunks again by itself: the coordinator learns of it only here. A
-        count that cannot be kept (the scheduler busy) says 1: only the count is lost."""
+        count that cannot be kept (the scheduler busy) says 1, and so does the next attempt
+        at a chunk whose worker was lost in its first moments, before it counted: only the
+        count is lost."""
         from distributed import Variable
 
         counter = Variable(f"stickslip-chunk-{self.job_id}-{chunk}")

@@ -57,7 +57,14 @@ from simcore.solvers.batch import CellOutcome
 
 from ..storage import storage_cause
 from .calibration_task import run_fanned_calibration
-from .chunks import CallsWork, CellsWork, ChunkOutcome, ChunkSpec, chunk_bounds
+from .chunks import (
+    CALL_CHUNKS_PER_SLOT,
+    CallsWork,
+    CellsWork,
+    ChunkOutcome,
+    ChunkSpec,
+    chunk_bounds,
+)
 from .executors import Executor
 from .ledger import ChunkLedger, chunk_key
 from .limits import DeadlineExceeded
@@ -151,7 +158,8 @@ class ChunkMap:
         self.calls += 1
         of_fn = _digest(fn)  # once per call: a calibration's objective holds its target
         chunks = []
-        for lo, hi in chunk_bounds(len(batch), self.base.slots(), archive=False):
+        slots = self.base.slots()
+        for lo, hi in chunk_bounds(len(batch), slots, archive=False, per_slot=CALL_CHUNKS_PER_SLOT):
             calls = CallsWork(fn, tuple(batch[lo:hi]))
             chunks.append((self._key(lo, hi, (of_fn, _digest(calls.items))), lo, calls))
         return self._gather(chunks, len(batch), None)

@@ -101,20 +101,25 @@ def test_two_dask_workers_give_the_serial_fit_and_both_run_chunks(dask_service) 
 
 @pytest.mark.dask
 def test_a_dask_worker_killed_mid_calibration_costs_only_its_chunks(dask_service) -> None:
-    # 8 chunks of 4 simulations a generation, each ~0.1 s (20 s of warm-up): a worker killed
-    # while it runs one is all but sure to lose it (a chunk not begun is no retry)
+    # a generation is a chunk of 16 simulations per worker, ~0.5 s each (20 s of warm-up): a
+    # worker killed while it runs one is all but sure to lose it (a chunk not begun is no retry)
     body = surface_only(popsize=16, maxiter=3, warmup_s=20.0)
     client = dask_service.state.executor.base.client
     pids = cluster.worker_pids(client)
     w1 = workers_of(dask_service)["w1"]
     jid = submit(dask_service, "/v1/calibrations", body)
 
-    def w1_busy() -> bool:  # it delivered a chunk, and runs another now
+    def executing() -> set[str]:
+        keys = client.run(lambda dask_worker: {str(t.key) for t in dask_worker.state.executing},
+                          workers=[w1])  # fmt: skip
+        return keys[w1]
+
+    def w1_busy() -> bool:  # it delivered a chunk, and has been running another a while
         c = control_of(dask_service, jid)
-        if c is None or c.tasks["w1"] < 1:
+        if c is None or c.tasks["w1"] < 1 or not (now := executing()):
             return False
-        running = client.run(lambda dask_worker: len(dask_worker.state.executing), workers=[w1])
-        return running[w1] > 0
+        time.sleep(0.1)  # past the chunk's first moments (it counts its attempt there)
+        return bool(now & executing())
 
     run_until(dask_service, jid, w1_busy)
     os.kill(pids["w1"], signal.SIGKILL)
@@ -133,8 +138,14 @@ def test_a_pool_process_killed_mid_calibration_costs_only_its_chunks(make_servic
     svc = make_service(own_pool=True)
     body = surface_only(popsize=16)
     jid = submit(svc, "/v1/calibrations", body)
-    run_until(svc, jid, lambda: (c := control_of(svc, jid)) is not None and c.tasks)
-    victim = next(iter(svc.state.executor.base._pool._processes.values()))
+    pool = svc.state.executor.base._pool  # no public way to see its work in flight
+
+    def busy() -> bool:  # a chunk delivered, and another in flight: the kill loses it
+        c = control_of(svc, jid)
+        return c is not None and bool(c.tasks) and bool(pool._pending_work_items)
+
+    run_until(svc, jid, busy)
+    victim = next(iter(pool._processes.values()))
     os.kill(victim.pid, signal.SIGKILL)
     svc.drain(timeout_s=120)
     j = job(svc, jid)
