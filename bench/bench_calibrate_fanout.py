@@ -45,7 +45,7 @@ PORT = 8920
 MAP = ["time=t:s", "top_speed=top:rad/s", "surface_torque=tq:N.m"]
 
 
-def job_spec() -> dict[str, Any]:
+def job_spec(warmup_s: float = OPTIONS.warmup_s) -> dict[str, Any]:
     """The request of bench_calibrate's fit, as the service stores it."""
     from dataclasses import replace
 
@@ -65,7 +65,7 @@ def job_spec() -> dict[str, Any]:
         "window": f"{WINDOW[0]:g}:{WINDOW[1]:g}",
         "model": {k: model[k] for k in ("string", "formation", "drive", "wob_n")},
         "fit": FIT, "popsize": OPTIONS.popsize, "maxiter": OPTIONS.maxiter,
-        "local_nfev": OPTIONS.local_nfev, "seed": OPTIONS.seed, "warmup_s": OPTIONS.warmup_s,
+        "local_nfev": OPTIONS.local_nfev, "seed": OPTIONS.seed, "warmup_s": warmup_s,
     }  # fmt: skip
     return CalibrationRequest.model_validate(body).model_dump(mode="json", exclude_none=True)
 
@@ -117,15 +117,22 @@ def same(outcome: Any, cal: Any) -> bool:
     )
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
+    """``--warmup-s S``: simulated time before the window in every run (default 6 s, as
+    bench_calibrate): longer runs, the same number of them."""
+    import argparse
+
     from service.jobs.executors import DaskExecutor, LocalExecutor
 
-    spec = job_spec()
+    parser = argparse.ArgumentParser(prog="python -m bench calibrate_fanout")
+    parser.add_argument("--warmup-s", type=float, default=OPTIONS.warmup_s)
+    args = parser.parse_args(argv or [])
+    spec = job_spec(args.warmup_s)
     baseline = serial(spec)
     cal = baseline()  # compile/load the kernel here first
     print(f"# calibration: fit {FIT}, popsize {OPTIONS.popsize}, maxiter {OPTIONS.maxiter},"
-          f" local_nfev {OPTIONS.local_nfev}: {cal.evaluations} simulations; median of"
-          f" {REPEATS}; {os.cpu_count()} CPUs")  # fmt: skip
+          f" local_nfev {OPTIONS.local_nfev}, warm-up {args.warmup_s:g} s:"
+          f" {cal.evaluations} simulations; median of {REPEATS}; {os.cpu_count()} CPUs")  # fmt: skip
     print(f"# load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores", flush=True)
     walls: dict[str, float] = {}
 
@@ -169,4 +176,6 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    import sys
+
+    main(sys.argv[1:])
