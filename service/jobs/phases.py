@@ -31,6 +31,8 @@ PHASES: dict[int, Phase] = {i: p for p, i in CODES.items()}
 SIMULATED = 0.5
 ARCHIVED = 0.9
 STORED = 1.0
+# the most a job still being stored shows: 1 only once it has finished
+STORING_MAX = STORED - 1e-3
 
 
 def share(fraction: float, start: float, end: float) -> float:

@@ -35,7 +35,7 @@ from ..db import Database
 from ..storage import StorageHealth, storage_cause
 from .executors import Executor
 from .model import JobSpec, TaskOutcome
-from .phases import ARCHIVED, STORED, Phase, share
+from .phases import ARCHIVED, STORING_MAX, Phase, share
 
 log = logging.getLogger("stickslip.jobs")
 MAX_ATTEMPTS = 3
@@ -468,7 +468,7 @@ class JobRunner:
     def _stored(self, job_id: str, fraction: float) -> None:
         """Progress through the storing phase (files, then the commit)."""
         # STORED itself once the commit is done (the job's row says 1.0 then)
-        self._progress[job_id] = share(fraction, ARCHIVED, STORED - 1e-3)
+        self._progress[job_id] = share(fraction, ARCHIVED, STORING_MAX)
 
     def _store_runs(self, job_id: str, outcome: TaskOutcome, written: list[Path]) -> None:
         t0 = time.perf_counter()

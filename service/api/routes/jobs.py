@@ -12,7 +12,7 @@ from fastapi import APIRouter, HTTPException, Request, status
 from fastapi.responses import Response, StreamingResponse
 
 from ... import store
-from ...jobs.phases import Phase
+from ...jobs.phases import STORING_MAX, Phase
 from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
 from ...schemas.jobs import JobOut
 from ..cache import MISSING
@@ -41,6 +41,7 @@ def job_view(state: AppState, job_id: str) -> JobOut:
         # (service/db.py): it is reported succeeded once they are the ones served, so a
         # client that reads succeeded finds its runs in the list and the recommendation
         status_ = "running"
+        progress = STORING_MAX if live_progress is None else live_progress  # let go meanwhile
     phase = "finished" if status_ in FINISHED else "queued"
     if status_ == "running":
         progress = live_progress or progress
