@@ -38,25 +38,29 @@ from collections import Counter
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from functools import partial
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from simcore import OutputOptions, ParameterError, SimulationCase, SolverOptions, run_request
 from simcore.solvers.batch import CellOutcome
 
-from ..archive.writer import archive_filename, save_archive_bytes
+from ..storage import storage_cause
 from .chunks import ChunkOutcome, ChunkSpec, chunk_bounds
 from .executors import Executor
 from .ledger import ChunkLedger, chunk_key
 from .limits import DeadlineExceeded
 from .model import JobCancelled, JobKind, JobSpec, RunOutcome, TaskOutcome, run_id_for
 from .phases import ARCHIVED, Phase, share
+from .placing import placed_row
 from .rows import clean
 
 log = logging.getLogger("stickslip.jobs")
 MAX_CHUNK_ATTEMPTS = 3
 WAIT_S = 0.1  # how often a waiting coordinator looks at its cancel flag
+STORAGE_RETRY_S = 0.5  # how often a chunk's write is tried again while the storage refuses it
+T = TypeVar("T")
 
 
 class ChunkFailed(Exception):
@@ -112,8 +116,12 @@ class ChunkMap:
         if keep:
             self.archived += len(cases)
         self.calls += 1
+        # chunks hand their archives back as bytes (at most MAX_ARCHIVE_CHUNK_CELLS each),
+        # written here as they land: a chunk cancelled or lost mid-way must not leave files
+        # this coordinator does not know of
+        job = replace(self.job, archive_dir=None)
         specs = [
-            ChunkSpec(self.job, lo, tuple(cases[lo:hi]), solver, output, method,
+            ChunkSpec(job, lo, tuple(cases[lo:hi]), solver, output, method,
                       first_index + lo if keep else None)
             for lo, hi in chunk_bounds(len(cases), self.base.slots(), archive=keep)
         ]  # fmt: skip
@@ -173,9 +181,10 @@ class ChunkMap:
                     raise JobCancelled()
                 if outcome.error is not None:
                     raise ChunkFailed(outcome.error)
-                stored = self._store(outcome.runs)
+                stored = self._durably(partial(self._store, outcome.runs))
                 if self.ledger is not None:
-                    self.ledger.save(self.job.job_id, keys[spec.first], outcome.outcomes, stored)
+                    self._durably(partial(self.ledger.save, self.job.job_id, keys[spec.first],
+                                          outcome.outcomes, stored))  # fmt: skip
                 got[spec.first] = outcome.outcomes
                 self.control.tasks[outcome.worker] += 1
                 if progress:
@@ -207,16 +216,30 @@ class ChunkMap:
         """Write a chunk's archives now; keep their rows for the job's commit."""
         stored = []
         for run in runs:
-            row = dict(run.row)
-            if run.archive is not None:
-                self.archive_dir.mkdir(parents=True, exist_ok=True)
-                path = save_archive_bytes(run.archive, self.archive_dir, run_id=run.run_id)
-                self.control.written.append(path)
-                row["archive_path"] = f"archive/{archive_filename(run.run_id)}"
-                row["archive_bytes"] = len(run.archive)
+            row = placed_row(run, self.archive_dir, self.control.written)
             stored.append(RunOutcome(run.run_id, run.cell_index, row, None))
         self.runs.extend(stored)
         return stored
+
+    def _durably(self, write: Callable[[], T]) -> T:
+        """``write()``, again every STORAGE_RETRY_S while the storage refuses it (a full
+        disk, a read-only folder: the runner's health check reports the cause and the job
+        waits for it to recover, as a simulation's outcome is held; it does not fail).
+        A cancel or the deadline still stops the job meanwhile."""
+        said = False
+        while True:
+            try:
+                return write()
+            except Exception as exc:
+                cause = storage_cause(exc)
+                if cause is None:
+                    raise
+                if not said:
+                    log.warning("job %s: %s; its chunks wait until it can be written",
+                                self.job.job_id, cause)  # fmt: skip
+                    said = True
+            self._check_stop()
+            time.sleep(STORAGE_RETRY_S)
 
 
 class _NotAFuture:
@@ -304,8 +327,11 @@ class FanOut:
             outcome = TaskOutcome(job.job_id, ok=False, error=str(exc))
         except ParameterError as exc:
             outcome = TaskOutcome(job.job_id, ok=False, error=f"bad parameter: {exc}")
-        except (ChunkFailed, OSError) as exc:
+        except ChunkFailed as exc:
             outcome = TaskOutcome(job.job_id, ok=False, error=str(exc))
+        except OSError as exc:  # the reason without the server's paths (the error is public)
+            reason = exc.strerror or type(exc).__name__
+            outcome = TaskOutcome(job.job_id, ok=False, error=f"archive failed: {reason}")
         except Exception as exc:  # recorded, as a task records it
             tb = "".join(traceback.format_exception_only(type(exc), exc)).strip()
             outcome = TaskOutcome(job.job_id, ok=False, error=tb)
