@@ -8,6 +8,7 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 
+from simcore.solvers.dispatch import default_method
 from simcore.solvers.kernel import refresh_cache
 
 from ..config import Settings
@@ -55,6 +56,9 @@ def build_state(settings: Settings, executor: Executor | None = None) -> AppStat
     jobs a previous process left running."""
     settings.data_dir.mkdir(parents=True, exist_ok=True)
     refresh_cache()  # before the executor's workers load compiled kernel code
+    # the compiled kernel (numba) loaded here, before the server serves: the first
+    # submission's cost estimate loaded it, 0.44 s holding the GIL while every read waited
+    default_method()
     db = Database(settings.db_path)
     have, head = current_version(db), head_version(settings.migrations_dir)
     if have != head:

@@ -6,6 +6,8 @@ the real app and pool."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
 import threading
 import time
 
@@ -14,6 +16,7 @@ from service.api.cache import ReadCache
 from service.db import Database
 from service.jobs.model import run_id_for
 
+from .conftest import migrated
 from .test_jobs import SMALL_OPT, submit
 
 
@@ -46,7 +49,6 @@ def test_readers_get_the_previous_answer_at_once_while_the_new_one_is_prepared(
             preparing.set()
             release.wait(10)
         return count()
-
 
     assert cache.get("n", held) == 0 and calls == ["MainThread"]
 
@@ -133,3 +135,20 @@ def test_a_deleted_run_is_gone_from_the_list_prepared_before_the_delete_answers(
     listed = {r["id"] for r in svc.client.get("/v1/runs").json()["runs"]}
     assert rid not in listed and len(listed) == 3
     assert svc.state.cache.prepared > prepared and svc.state.cache.misses == misses
+
+
+def test_the_compiled_kernel_is_loaded_before_the_server_serves(tmp_path) -> None:
+    """Not under the first submission (its cost estimate chooses an integrator): loading
+    numba holds the GIL for about half a second, every read waiting. A fresh process."""
+    data = migrated(tmp_path / "data")
+    code = (
+        "import sys\n"
+        "from service.api.app import build_state\n"
+        "from service.config import Settings\n"
+        f"state = build_state(Settings(data_dir={str(data)!r}, workers=1))\n"
+        "print('numba' in sys.modules)\n"
+        "state.close()\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["True"]
