@@ -14,15 +14,16 @@ on 127.0.0.1 with a fresh data folder:
 4. reads at 200 requests/s (``/v1/runs``, a run, a job, the soft recommendation, in equal
    parts) for 15 s with no job;
 5. the same for 30 s while a writer keeps the worker busy with optimisations whose 36
-   archived cells are stored during the phase (each store makes every cached answer
-   stale: the cache refreshes);
+   archived cells are stored during the phase (each store changes the answers: the
+   cache prepares the new ones before the change is counted);
 6. overload: 1,500 requests/s of the same mix for 4 s: the excess must be a 503 with
    ``Retry-After`` within milliseconds, not a queue;
 7. capacity: with ``STICKSLIP_MAX_QUEUED_JOBS`` reached, a submission is a 503 with
    ``Retry-After``;
 8. a 400-cell optimisation (``bench/store_while_reading.py``) runs and is stored while the
    reads go on: their p50/p99 over the whole job and in its store window (target: p99 <
-   100 ms).
+   100 ms), and whether the recommendation read right after the job reads succeeded is
+   the job's (read your writes).
 
 Printed: per endpoint achieved rate, p50 and p99 (ms, from the time each request was due)
 and their ratio to the baseline's, and the server process's CPU time per request (all its
@@ -270,7 +271,7 @@ def _large_job(
     cpu_s = (cpu_ticks(pid) - before) / os.sysconf("SC_CLK_TCK")
     print(f"## a {BIG_CELLS}-cell optimisation ({BIG['duration_s']:g} s at"
           f" {BIG['sample_hz']:g} Hz per cell) runs and is stored while reads run at {RATE:.0f}/s:"
-          f" {follow.status}")  # fmt: skip
+          f" {follow.status}; the recommendation read right after names it: {follow.recommended}")  # fmt: skip
     whole = Report(report.samples, report.wall_s)
     _print("reads while it runs and is stored", whole, names, base)
     if not window or follow.finished is None:

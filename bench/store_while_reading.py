@@ -47,6 +47,7 @@ class Follow(threading.Thread):
         self.finished: float | None = None
         self.last_unfinished = 0.0  # the last poll that saw it not finished
         self.status = "queued"
+        self.recommended: bool | None = None  # the recommendation read after it succeeded
 
     def run(self) -> None:
         deadline = time.perf_counter() + TIMEOUT_S
@@ -61,6 +62,9 @@ class Follow(threading.Thread):
                         self.storing = asked
                     if job["status"] in ("succeeded", "failed", "cancelled"):
                         self.finished = asked
+                        # read your writes: the recommendation served from then on is its
+                        rec = client.get("/v1/formations/soft/recommendation").json()
+                        self.recommended = self.job_id in rec.get("job_ids", [])
                         return
                     self.last_unfinished = asked
                 time.sleep(POLL_S)
