@@ -18,7 +18,6 @@ from pathlib import Path
 from types import ModuleType
 
 from simcore import (
-    ConstantTorqueDrive,
     DrillString,
     Formation,
     Grid,
@@ -27,7 +26,6 @@ from simcore import (
     OptimisationResult,
     ParameterError,
     SimulationCase,
-    SpeedControlledDrive,
     SweepCell,
     formation_preset,
     run_request,
@@ -35,7 +33,7 @@ from simcore import (
     string_preset,
 )
 from simcore.results.plain import json_safe
-from simcore.spec.drive import Drive, with_control
+from simcore.spec.drive import DRIVE_LAWS, grid_drive
 from simcore.spec.model_plain import case_from_model
 from simcore.spec.presets import case_study, case_study_of, default_string_for
 from simcore.studies.selection import STRATEGIES
@@ -80,6 +78,20 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     ctl.add_argument(
         "--speed-rpm", metavar="START:STOP:STEP", help="speed-controlled drive grid [r/min]"
+    )
+    p.add_argument(
+        "--drive",
+        dest="drive_kind",
+        choices=[d.kind for d in DRIVE_LAWS],
+        help="the drive of every cell, its control set by the grid (default: constant_torque"
+        " for --torque, speed_pi for --speed; imposed_speed and motor_line take --speed, which"
+        " is a motor line's no-load speed)",
+    )
+    p.add_argument(
+        "--stall-torque-knm",
+        type=float,
+        metavar="KN_M",
+        help="a motor_line drive's stall torque [kN m]",
     )
     wob = p.add_mutually_exclusive_group()
     wob.add_argument(
@@ -202,14 +214,9 @@ def _template(args: argparse.Namespace) -> tuple[SimulationCase | None, DrillStr
     return None, string_preset(args.preset or default_string_for(args.formation)), formation
 
 
-def _model_drive(model: SimulationCase, speeds: tuple[float, ...] | None, first: float) -> Drive:
-    if speeds is None:
-        return ConstantTorqueDrive(first)
-    if not isinstance(model.drive, SpeedControlledDrive):
-        raise ParameterError(
-            "--speed", first, f"a torque grid: the model's drive is {model.drive.kind}"
-        )
-    return with_control(model.drive, first)
+# the options behind the fields simcore.spec.drive.grid_drive names in its errors
+GRID_DRIVE_FLAGS = {"speed_rad_s": "--speed", "drive_kind": "--drive",
+                    "stall_torque_nm": "--stall-torque-knm"}  # fmt: skip
 
 
 def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
@@ -262,13 +269,21 @@ def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
         max_bit_speed_rad_s=args.max_bit_speed,
     )
     values = speeds if speeds is not None else torques or ()
-    drive: Drive
-    if model is not None:
-        drive = _model_drive(model, speeds, values[0])
-    elif speeds is not None:
-        drive = SpeedControlledDrive(speed_rad_s=values[0])
-    else:
-        drive = ConstantTorqueDrive(values[0])
+    if model is not None and (args.drive_kind or args.stall_torque_knm is not None):
+        raise CliError("--drive and --stall-torque-knm: the model's drive is moved to the grid")
+    stall = (
+        {}
+        if args.stall_torque_knm is None
+        else {"stall_torque_nm": knm_to_nm(args.stall_torque_knm)}
+    )
+    try:
+        drive = grid_drive("speed" if speeds is not None else "torque", values[0],
+                           kind=args.drive_kind, like=model.drive if model else None, **stall)  # fmt: skip
+    except ParameterError as exc:  # named by the option that sets it
+        flag = GRID_DRIVE_FLAGS.get(exc.field)
+        if flag is None:
+            raise
+        raise CliError(f"{flag} ({exc.field}): must be {exc.bound}") from None
     return OptimisationRequest(
         template=SimulationCase(string, formation, drive, wobs[0], args.duration),
         grid=Grid(values, wobs),

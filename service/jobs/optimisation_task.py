@@ -5,19 +5,17 @@ from __future__ import annotations
 from typing import Any
 
 from simcore import (
-    ConstantTorqueDrive,
     Grid,
     Limits,
     OutputOptions,
     ParameterError,
     SimulationCase,
-    SpeedControlledDrive,
     SweepCell,
     model_version,
     run_request,
 )
 from simcore import OptimisationRequest as CoreRequest
-from simcore.spec.drive import Drive, with_control
+from simcore.spec.drive import grid_drive
 from simcore.spec.model_plain import case_from_model
 from simcore.spec.presets import case_study_of
 
@@ -28,18 +26,6 @@ from .model import JobSpec, TaskOutcome, run_id_for
 from .outcomes import outcome_of_run
 from .phases import ARCHIVED, SIMULATED, Phase, share
 from .rows import clean
-
-
-def _model_drive(model_drive: Drive, speeds: list[float] | None, first: float) -> Drive:
-    """A calibrated model's drive on the grid: its own PI loop (fitted gains kept) moved to
-    each set speed, or a constant torque; a speed grid needs a model with a PI drive."""
-    if speeds is None:
-        return ConstantTorqueDrive(first)
-    if not isinstance(model_drive, SpeedControlledDrive):
-        raise ParameterError(
-            "speed_rad_s", speeds, f"a torque_nm grid: the model's drive is {model_drive.kind}"
-        )
-    return with_control(model_drive, first)
 
 
 def build_request(req: OptimisationRequest) -> CoreRequest:
@@ -64,16 +50,12 @@ def build_request(req: OptimisationRequest) -> CoreRequest:
     if cur_value is not None or req.current_wob_n is not None:
         current = (cur_value if cur_value is not None else min(values or (1.0,)),
                    req.current_wob_n if req.current_wob_n is not None else max(wobs or [1.0]))  # fmt: skip
-    drive: Drive
     model = None if req.model is None else case_from_model(req.model, req.duration_s)
-    if model is not None:
-        drive = _model_drive(model.drive, speeds, values[0])
-    elif speeds is not None:
-        gains: dict[str, Any] = {k: v for k, v in (("kp_nms_per_rad", req.kp_nms_per_rad), ("ki_nm_per_rad", req.ki_nm_per_rad),
-                                   ("torque_limit_nm", req.torque_limit_nm)) if v is not None}  # fmt: skip
-        drive = SpeedControlledDrive(speed_rad_s=values[0], **gains)
-    else:
-        drive = ConstantTorqueDrive(values[0])
+    # the schema let through only the parameters the drive of drive_kind takes
+    params: dict[str, Any] = {k: getattr(req, k) for k in ("kp_nms_per_rad", "ki_nm_per_rad",
+                              "torque_limit_nm", "stall_torque_nm") if getattr(req, k) is not None}  # fmt: skip
+    drive = grid_drive("speed" if speeds is not None else "torque", values[0],
+                       kind=req.drive_kind, like=model.drive if model else None, **params)  # fmt: skip
     string_default = req.string if req.string is not None else "wang2023_case_study"
     grid = Grid(values, tuple(wobs or ()))
     template = SimulationCase(

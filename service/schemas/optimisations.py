@@ -20,7 +20,8 @@ MAX_ARCHIVED_SAMPLES = 4_000_000  # cells x duration_s x sample_hz
 CASE_STUDY = tuple(study.name for study in case_study())  # the paper's grids, from simcore
 # what a model says, so not given with one (the gains: the model's drive carries them)
 MODEL_PARTS = frozenset({"formation", "string", "kp_nms_per_rad", "ki_nm_per_rad",
-                         "torque_limit_nm"})  # fmt: skip
+                         "torque_limit_nm", "drive_kind", "stall_torque_nm"})  # fmt: skip
+SPEED_DRIVES = ("speed_pi", "imposed_speed", "motor_line")  # what a speed grid may drive
 
 Torque = Annotated[float, Field(**core("drive.torque_nm"), description="drive torque [N m]")]
 Speed = Annotated[float, Field(**core("drive.speed_rad_s"), description="drive set speed [rad/s]")]
@@ -56,6 +57,18 @@ class OptimisationRequest(SpeedGains):
     string: StringIn | None = Field(None, description="string preset, lumped or geometry")
     torque_nm: list[Torque] | None = Field(
         None, min_length=1, max_length=100, description="torque grid [N m]"
+    )
+    drive_kind: Literal["constant_torque", "speed_pi", "imposed_speed", "motor_line"] | None = (
+        Field(
+            None,
+            description="the drive of every cell, its control set by the grid: constant_torque"
+            " (the torque_nm grid's default); speed_pi (the speed_rad_s grid's default, with"
+            " the gains below), imposed_speed, or motor_line (the grid is its no-load speed,"
+            " with stall_torque_nm)",
+        )
+    )
+    stall_torque_nm: float | None = Field(
+        None, **core("drive.stall_torque_nm"), description="a motor_line drive's stall torque [N m]"
     )
     speed_rad_s: list[Speed] | None = Field(
         None, min_length=1, max_length=100, description="set-speed grid [rad/s]"
@@ -115,8 +128,30 @@ class OptimisationRequest(SpeedGains):
             ):
                 if getattr(self, gain) is not None:
                     raise FieldError(gain, f"{gain} applies only to a speed grid (speed_rad_s)")
-        elif self.current_torque_nm is not None:
-            raise FieldError("current_torque_nm", "current_torque_nm applies only to a torque grid")
+            if self.drive_kind not in (None, "constant_torque"):
+                raise FieldError(
+                    "drive_kind", f"{self.drive_kind} needs a speed grid (speed_rad_s)"
+                )
+        else:
+            if self.current_torque_nm is not None:
+                raise FieldError(
+                    "current_torque_nm", "current_torque_nm applies only to a torque grid"
+                )
+            if self.drive_kind == "constant_torque":
+                raise FieldError(
+                    "drive_kind", f"a speed grid drives one of {', '.join(SPEED_DRIVES)}"
+                )
+            if self.drive_kind not in (None, "speed_pi"):
+                for gain in ("kp_nms_per_rad", "ki_nm_per_rad", "torque_limit_nm"):
+                    if getattr(self, gain) is not None:
+                        raise FieldError(gain, f"{gain} applies only to a speed_pi drive")
+        if (self.stall_torque_nm is None) == (self.drive_kind == "motor_line"):
+            raise FieldError(
+                "stall_torque_nm",
+                "stall_torque_nm is required by a motor_line drive"
+                if self.stall_torque_nm is None
+                else "stall_torque_nm applies only to a motor_line drive (drive_kind)",
+            )
         n_values = len(self.torque_nm or self.speed_rad_s or [0] * 6)
         n_wobs = len(self.wob_n or [0] * 6)
         grid = "speed_rad_s" if self.speed_rad_s is not None else "torque_nm"

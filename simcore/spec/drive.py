@@ -28,7 +28,7 @@ See docs/model.md section 3.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import MISSING, dataclass, fields, is_dataclass, replace
 from typing import Any, ClassVar, Protocol, TypeVar
 
 import numpy as np
@@ -408,6 +408,50 @@ CONTROL_KEYS: dict[str, str] = {c: d.control_field for c, d in CONTROLS.items()}
 CONTROL_UNITS: dict[str, str] = {c: d.control_unit for c, d in CONTROLS.items()}
 
 
+def grid_drive(
+    grid: str,
+    value: float,
+    *,
+    kind: str | None = None,
+    like: Drive | None = None,
+    **params: Any,
+) -> Drive:
+    """The drive of a grid cell whose control is ``value``: a ``grid`` of "torque" values
+    or of "speed" ones (a set speed, or a motor line's no-load speed).
+
+    ``like`` is a model's drive moved to the cell: under a torque grid a constant torque
+    takes its place (a speed loop has no torque set point); ``kind`` names a law of
+    :data:`DRIVE_LAWS`, built with its other parameters ``params`` (a motor line's stall
+    torque, a speed loop's gains); neither: the grid's default law (:data:`CONTROLS`).
+
+    Raises:
+        ParameterError: a law whose control is not the grid's (``drive_kind``, or
+            ``speed_rad_s`` for a torque-driven model), an unknown ``kind``, a bad value.
+    """
+    if like is not None:
+        if grid == "torque":
+            return ConstantTorqueDrive(value)
+        if like.control == "torque":
+            raise ParameterError(
+                "speed_rad_s", value, f"a torque grid: the model's drive is {like.kind}"
+            )
+        return with_control(like, value)
+    law: DriveClass = CONTROLS[grid] if kind is None else DRIVES.get(kind)  # type: ignore[assignment]
+    if law is None:
+        raise ParameterError("drive_kind", kind, f"one of {', '.join(DRIVES)}")
+    if (law.control == "torque") != (grid == "torque"):
+        fits = [d.kind for d in DRIVE_LAWS if (d.control == "torque") == (grid == "torque")]
+        raise ParameterError("drive_kind", kind, f"for a {grid} grid, one of {', '.join(fits)}")
+    own = {f.name: f for f in fields(law)} if is_dataclass(law) else {}
+    for name in params:
+        if name not in own or name in (law.control_field, "schedule"):
+            raise ParameterError(name, params[name], f"left out (a {law.kind} drive has none)")
+    for name, f in own.items():
+        if name != law.control_field and f.default is MISSING and name not in params:
+            raise ParameterError(name, None, f"given (a {law.kind} drive needs it)")
+    return law(**{law.control_field: value}, **params)  # type: ignore[arg-type]
+
+
 def drive_torque(
     code: int,
     p: np.ndarray,
@@ -422,6 +466,7 @@ def drive_torque(
 
 __all__ = [
     "CONSTANT_TORQUE", "CONTROLS", "CONTROL_KEYS", "CONTROL_UNITS", "DRIVES", "DRIVE_CODES",
+    "grid_drive",
     "DRIVE_LAWS", "IMPOSED_SPEED", "MAX_DRIVE_SPEED_RAD_S", "MAX_DRIVE_TORQUE_NM", "MOTOR_LINE",
     "N_DRIVE_NUMBERS", "SPEED_PI", "ConstantTorqueDrive", "Drive", "DriveLaw", "ImposedSpeedDrive",
     "MotorLineDrive", "SpeedControlledDrive", "drive_torque", "with_control",

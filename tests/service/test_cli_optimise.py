@@ -289,3 +289,29 @@ def test_submit_unit_options_agree_with_si_ones_exactly() -> None:
         "torque_nm": 4200.0,
         "wob_n": 93000.0,
     }
+
+
+def test_optimise_runs_the_cells_under_the_drive_asked_for(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    rc = main(["optimise", "--formation", "soft", "--drive", "motor_line", "--stall-torque-knm",
+               "30", "--speed", "10:14:4", "--wob", "93:79:14", "--duration", "150", "--json"])  # fmt: skip
+    out = json.loads(capsys.readouterr().out)
+    assert rc == 0 and out["control"] == "speed"
+    drive = out["provenance"]["drive"]
+    assert drive["kind"] == "motor_line" and drive["stall_torque_nm"] == 30000.0
+    # the grid is the line's no-load speed: a loaded bit turns below it (a PI loop or an
+    # imposed speed would hold it there on average)
+    assert all(c["bit_speed_mean_rad_s"] < 0.95 * c["speed_rad_s"] for c in out["cells"])
+
+
+@pytest.mark.parametrize(
+    ("args", "field"),
+    [(["--drive", "motor_line", "--speed", "8:10:2"], "stall_torque_nm"),
+     (["--drive", "imposed_speed", "--torque", "3:4:1"], "drive_kind")],
+)  # fmt: skip
+def test_optimise_a_drive_the_grid_cannot_set_exits_2_naming_it(
+    args: list[str], field: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    rc = main(["optimise", "--formation", "soft", *args, "--wob", "93:79:14"])
+    assert rc == 2 and field in capsys.readouterr().err
