@@ -178,10 +178,17 @@ def solve_reference(case: SimulationCase, solver: SolverOptions, output: OutputO
 
 def _enter_piece(m: ChainModel, t: float, y: np.ndarray) -> Piece | None:
     """The schedules' piece from ``t`` (None without schedules); a kinematic drive's element
-    takes the set speed (``y`` is changed in place), as the kernel's ``enter_piece``."""
+    takes the set speed (``y`` is changed in place), as the kernel's ``enter_piece``.
+
+    A step of that speed is work the drive does at once: with the energy audit (``y``
+    carries its three sums after the state) the element's kinetic energy change
+    J0 (w1^2 - w0^2) / 2 is added to the drive's work, which no integral sees."""
     piece = m.piece(t) if m.tracks else None
     if m.drive_code == IMPOSED_SPEED:
+        w0 = y[m.n]
         y[m.n] = m.set_point if piece is None else piece.value.set_point
+        if len(y) > m.n_states and t > 0.0:  # at t = 0 the start state is the reference
+            y[m.n_states] += 0.5 * m.inertia[0] * (y[m.n] ** 2 - w0**2)
     return piece
 
 

@@ -217,12 +217,13 @@ def test_bad_drive_settings_name_the_field() -> None:
 
 
 @pytest.mark.parametrize(
-    "make", [wob_step, lambda: pi_step_down(-3.0), motor, lambda: imposed(5.0)]
+    "make", [wob_step, lambda: pi_step_down(-3.0), motor, lambda: imposed(5.0), speed_ramp]
 )
 def test_the_energy_balance_closes_under_schedules_and_the_new_drives(make) -> None:
     """Drive work (the reaction's, for an imposed speed) = kinetic + elastic change +
     damper and friction losses, to solver tolerance: the schedules' time dependence and the
-    reaction torque enter the audit as they enter the motion."""
+    reaction torque enter the audit as they enter the motion, and a step of an imposed
+    speed is work done at once (J0 (w1^2 - w0^2) / 2)."""
     r = simulate(
         make(),
         solver=SolverOptions(rtol=1e-9, atol=1e-11, energy_audit=True),
