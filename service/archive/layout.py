@@ -142,7 +142,7 @@ def suggested_layout(string: StringGeometry, *, rop: bool = True) -> dict[str, A
         _path(f"{TOPIC_STRING}.contact.static_limit_nm", _PALETTE[4], "static limit [N m]"),
     ]  # fmt: skip
     return _assemble(
-        speed_paths,
+        ("Drive and bit speed", speed_paths),
         ("Bit torque against the static limit", torque_paths),
         depth_scale,
         rop=rop,
@@ -162,7 +162,10 @@ def measured_layout(
     if not speeds and not torques:
         raise ValueError("a measured layout needs a speed or a torque to plot")
     return _assemble(
-        [_path(v, _PALETTE[i], label) for i, (v, label) in enumerate(speeds)],
+        (
+            "Measured speeds",
+            [_path(v, _PALETTE[i], label) for i, (v, label) in enumerate(speeds)],
+        ),
         (
             "Measured torques",
             [_path(v, _PALETTE[i], label) for i, (v, label) in enumerate(torques)],
@@ -173,14 +176,14 @@ def measured_layout(
 
 
 def _assemble(
-    speed_paths: list[dict[str, Any]],
+    speed: tuple[str, list[dict[str, Any]]],
     torque: tuple[str, list[dict[str, Any]]],
     depth_scale: float,
     *,
     rop: bool,
 ) -> dict[str, Any]:
     config_by_id = {
-        "Plot!speed": _plot("Drive and bit speed", speed_paths, "rad/s"),
+        "Plot!speed": _plot(speed[0], speed[1], "rad/s"),
         "Plot!torque": _plot(torque[0], torque[1], "N m"),
         "3D!string": _three_d(depth_scale),
         "RosOut!events": _titled(

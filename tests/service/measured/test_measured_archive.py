@@ -166,6 +166,9 @@ def test_the_layout_plots_what_was_measured_at_paths_every_message_has(
     plotted = {pid: [p["value"] for p in c["paths"]] for pid, c in layout["configById"].items()
                if pid.startswith("Plot!")}  # fmt: skip
     assert plotted == {"Plot!speed": speeds, "Plot!torque": torques}
+    titles = {pid: layout["configById"][pid]["lichtblickPanelTitle"] for pid in plotted}
+    # what was measured, not a simulated run's "Drive and bit speed" over a drive alone
+    assert titles == {"Plot!speed": "Measured speeds", "Plot!torque": "Measured torques"}
     assert panel_topics(layout) <= topics(path)
     with path.open("rb") as f:
         rows = [json.loads(msg.data) for _, _, msg in make_reader(f).iter_messages(["/string"])]
