@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
@@ -103,6 +104,10 @@ def create_app(
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         if start_runner:
             state.runner.start()
+            # what the serving process holds by now (modules, numba, the app) is kept out of
+            # the collector's sight: a full collection scanned it all, 96-137 ms holding the
+            # GIL while every read waited (45 ms after, measured on the 400-cell store)
+            gc.freeze()
         try:
             yield
         finally:

@@ -1,18 +1,24 @@
 """Answers over new results are prepared before the change is counted (service/db.py,
 service/api/cache.py): while they are computed, readers are served the previous answers at
 once; from the count on, the new ones without computing; and a job is reported succeeded
-only once the runs list and the recommendation served include its results. Real DuckDB,
-the real app and pool."""
+only once the runs list and the recommendation served include its results. And what
+paused every read once the app served (loading numba, full collections over the start-up
+objects) is done or frozen before it serves. Real DuckDB, the real app and pool."""
 
 from __future__ import annotations
 
+import gc
 import subprocess
 import sys
 import threading
 import time
 
+import anyio
+
 from service import store
+from service.api.app import create_app
 from service.api.cache import ReadCache
+from service.config import Settings
 from service.db import Database
 from service.jobs.model import run_id_for
 
@@ -152,3 +158,22 @@ def test_the_compiled_kernel_is_loaded_before_the_server_serves(tmp_path) -> Non
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.split() == ["True"]
+
+
+def test_a_serving_process_keeps_its_start_up_objects_out_of_the_collector(
+    tmp_path, local_pool
+) -> None:
+    """A full collection pauses every thread; once the app serves, what it holds from its
+    start (modules, numba, the app) is frozen, so a collection scans only what came after."""
+    settings = Settings(data_dir=migrated(tmp_path / "data"), workers=2)
+    app = create_app(settings, executor=local_pool)
+
+    async def serve() -> tuple[int, int]:
+        async with app.router.lifespan_context(app):
+            return gc.get_freeze_count(), len(gc.get_objects(generation=2))
+
+    try:
+        frozen, scanned = anyio.run(serve)
+    finally:
+        gc.unfreeze()
+    assert frozen > 10 * max(scanned, 1), (frozen, scanned)
