@@ -160,13 +160,11 @@ def test_the_compiled_kernel_is_loaded_before_the_server_serves(tmp_path) -> Non
     assert out.stdout.split() == ["True"]
 
 
-def test_a_serving_process_keeps_its_start_up_objects_out_of_the_collector(
-    tmp_path, local_pool
-) -> None:
+def test_a_serving_process_keeps_its_start_up_objects_out_of_the_collector(tmp_path) -> None:
     """A full collection pauses every thread; once the app serves, what it holds from its
-    start (modules, numba, the app) is frozen, so a collection scans only what came after."""
-    settings = Settings(data_dir=migrated(tmp_path / "data"), workers=2)
-    app = create_app(settings, executor=local_pool)
+    start (modules, numba, the app) is frozen, so a collection scans only what came after.
+    Its own pool (warmed by the start, closed with the app), not the session's."""
+    app = create_app(Settings(data_dir=migrated(tmp_path / "data"), workers=1))
 
     async def serve() -> tuple[int, int]:
         async with app.router.lifespan_context(app):
