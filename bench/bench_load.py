@@ -245,8 +245,11 @@ def main(argv: list[str] | None = None) -> None:
             with httpx.Client(base_url=url, timeout=30) as client:
                 for jid in writer.submitted:
                     client.delete(f"/v1/jobs/{jid}")
-                answers = [client.post("/v1/simulations", json={"duration_s": 1000, "sample_hz": 0})
-                           for _ in range(6)]  # fmt: skip
+                # the runner claims up to its in-flight limit at once (2: one worker), the
+                # next 4 fill the queue, the rest are refused. Each runs long enough (an hour
+                # simulated) to be still there when the last is submitted.
+                answers = [client.post("/v1/simulations", json={"duration_s": 3600, "sample_hz": 0})
+                           for _ in range(10)]  # fmt: skip
                 codes = [a.status_code for a in answers]
                 full = next((a for a in answers if a.status_code == 503), None)
                 print(f"capacity (queue limit 4): submissions answered {codes};"
