@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import gc
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 
+from simcore.solvers.dispatch import default_method
 from simcore.solvers.kernel import refresh_cache
 
 from ..config import Settings
@@ -55,6 +57,9 @@ def build_state(settings: Settings, executor: Executor | None = None) -> AppStat
     jobs a previous process left running."""
     settings.data_dir.mkdir(parents=True, exist_ok=True)
     refresh_cache()  # before the executor's workers load compiled kernel code
+    # the compiled kernel (numba) loaded here, before the server serves: the first
+    # submission's cost estimate loaded it, 0.44 s holding the GIL while every read waited
+    default_method()
     db = Database(settings.db_path)
     have, head = current_version(db), head_version(settings.migrations_dir)
     if have != head:
@@ -99,6 +104,10 @@ def create_app(
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         if start_runner:
             state.runner.start()
+            # what the serving process holds by now (modules, numba, the app) is kept out of
+            # the collector's sight: a full collection scanned it all, 96-137 ms holding the
+            # GIL while every read waited (45 ms after, measured on the 400-cell store)
+            gc.freeze()
         try:
             yield
         finally:
