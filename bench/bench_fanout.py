@@ -73,11 +73,11 @@ def fanned(executor: object, template: object, grid: Grid) -> Callable[[], objec
 
 def overhead_ms(executor: object) -> tuple[float, float]:
     """(round trip, pipelined) milliseconds per empty chunk task."""
-    from service.jobs.chunks import ChunkSpec
+    from service.jobs.chunks import CellsWork, ChunkSpec
     from service.jobs.model import JobSpec
 
     job = JobSpec(job_id="bench-overhead", kind="map", spec={}, epoch_ns=0)
-    empty = ChunkSpec(job, 0, (), SolverOptions(), OutputOptions(sample_hz=0.0), None)
+    empty = ChunkSpec(job, 1, 0, CellsWork((), SolverOptions(), OutputOptions(sample_hz=0.0), None))
     submit = executor.submit_chunk  # type: ignore[attr-defined]
     submit(empty).result()  # warm
     t0 = time.perf_counter()
