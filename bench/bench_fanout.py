@@ -15,10 +15,7 @@ On this 2-core machine shared with other work, 2 workers can at best double 1 wo
 from __future__ import annotations
 
 import os
-import signal
 import statistics
-import subprocess
-import sys
 import tempfile
 import time
 from collections.abc import Callable, Iterator
@@ -93,38 +90,14 @@ def overhead_ms(executor: object) -> tuple[float, float]:
     return 1e3 * serial, 1e3 * piped
 
 
-def _spawn(*args: str) -> subprocess.Popen[bytes]:
-    dask = Path(sys.executable).with_name("dask")
-    return subprocess.Popen(
-        [str(dask), *args],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        start_new_session=True,
-    )
-
-
 @contextmanager
 def cluster(n_workers: int, port: int = PORT) -> Iterator[str]:
-    """A real scheduler and ``n_workers`` single-thread worker processes on loopback."""
-    from distributed import Client
+    """A real scheduler and ``n_workers`` single-thread worker processes on loopback, as the
+    tests start them (``tests/service/cluster.py``) and docker-compose.yml does."""
+    from tests.service.cluster import real_cluster
 
-    address = f"tcp://127.0.0.1:{port}"
-    procs = [_spawn("scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard")]
-    try:
-        for i in range(n_workers):
-            procs.append(_spawn("worker", address, "--nworkers", "1", "--nthreads", "1",
-                                "--name", f"w{i + 1}", "--no-dashboard"))  # fmt: skip
-        with Client(address, timeout="30s") as client:
-            client.wait_for_workers(n_workers, timeout=60)
-        yield "dask://" + address.removeprefix("tcp://")
-    finally:
-        for proc in procs:
-            os.killpg(proc.pid, signal.SIGTERM)
-        for proc in procs:
-            try:
-                proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
+    with real_cluster(port, tuple(f"w{i + 1}" for i in range(n_workers))) as address:
+        yield address
 
 
 def main() -> None:

@@ -4,6 +4,7 @@ with its nanny, which starts it again when it dies)."""
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -13,12 +14,22 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+# what docker-compose.yml gives its workers: glibc's malloc left to size its own trim and
+# mmap thresholds (the nanny's MALLOC_TRIM_THRESHOLD_=65536 alone fixes the mmap threshold
+# at its 128 kB start, and a long run's arrays are mapped and unmapped again and again:
+# 1.7x slower than a plain process, bench_calibrate_fanout with 304 s runs)
+WORKER_ENV = {
+    "DASK_DISTRIBUTED__NANNY__PRE_SPAWN_ENVIRON": json.dumps(
+        {"MALLOC_TRIM_THRESHOLD_": "134217728", "MALLOC_MMAP_THRESHOLD_": "33554432"}
+    )
+}
+
 
 def _spawn(*args: str) -> subprocess.Popen:
     dask = Path(sys.executable).with_name("dask")
     return subprocess.Popen(
         [str(dask), *args], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-        start_new_session=True,
+        start_new_session=True, env={**os.environ, **WORKER_ENV},
     )  # fmt: skip
 
 
