@@ -37,7 +37,7 @@ from typing import Any
 import numpy as np
 
 from bench.bench_calibrate import FIT, GUESS, OPTIONS, WINDOW
-from bench.bench_fanout import cluster
+from bench.bench_fanout import on_each_executor
 from tests.simcore.rig_data import measure, rig_case
 
 REPEATS = 3
@@ -122,8 +122,6 @@ def main(argv: list[str] | None = None) -> None:
     bench_calibrate): longer runs, the same number of them."""
     import argparse
 
-    from service.jobs.executors import DaskExecutor, LocalExecutor
-
     parser = argparse.ArgumentParser(prog="python -m bench calibrate_fanout")
     parser.add_argument("--warmup-s", type=float, default=OPTIONS.warmup_s)
     args = parser.parse_args(argv or [])
@@ -159,18 +157,7 @@ def main(argv: list[str] | None = None) -> None:
               f" thread_cpu_s {statistics.median(thread):.3f} same_values True",
               flush=True)  # fmt: skip
 
-    pool = LocalExecutor(2)
-    try:
-        measure_on("local_pool_2_processes", pool)
-    finally:
-        pool.close()
-    for workers in (1, 2):
-        with cluster(workers, PORT) as address:
-            dask = DaskExecutor(address)
-            try:
-                measure_on(f"dask_{workers}_worker", dask)
-            finally:
-                dask.close()
+    on_each_executor(measure_on, PORT)
     print(f"# load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print(f"ratio dask_2_worker_vs_1_worker {walls['dask_1_worker'] / walls['dask_2_worker']:.2f}")
 

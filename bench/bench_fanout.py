@@ -100,8 +100,26 @@ def cluster(n_workers: int, port: int = PORT) -> Iterator[str]:
         yield address
 
 
-def main() -> None:
+def on_each_executor(measure: Callable[[str, object], None], port: int = PORT) -> None:
+    """``measure(label, executor)`` on the local pool of 2 processes, then on a real
+    scheduler with 1, then 2, single-thread workers (each executor closed after)."""
     from service.jobs.executors import DaskExecutor, LocalExecutor
+
+    pool = LocalExecutor(2)
+    try:
+        measure("local_pool_2_processes", pool)
+    finally:
+        pool.close()
+    for workers in (1, 2):
+        with cluster(workers, port) as address:
+            dask = DaskExecutor(address)
+            try:
+                measure(f"dask_{workers}_worker", dask)
+            finally:
+                dask.close()
+
+
+def main() -> None:
 
     template, grid = the_map()
     n = grid.n_cells
@@ -143,18 +161,7 @@ def main() -> None:
             bare = 1e3 * (time.perf_counter() - t0) / OVERHEAD_TASKS
             print(f"task_overhead_ms {label} bare_dask_round_trip {bare:.2f}", flush=True)
 
-    pool = LocalExecutor(2)
-    try:
-        measure("local_pool_2_processes", pool)
-    finally:
-        pool.close()
-    for workers in (1, 2):
-        with cluster(workers) as address:
-            dask = DaskExecutor(address)
-            try:
-                measure(f"dask_{workers}_worker", dask)
-            finally:
-                dask.close()
+    on_each_executor(measure)
     print(f"# load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print(f"ratio dask_2_worker_vs_1_worker {rows['dask_1_worker'] / rows['dask_2_worker']:.2f}")
     print(f"ratio dask_2_worker_vs_local_pool_2 "
