@@ -170,11 +170,18 @@ def chunk_run_ids(db: Database, job_id: str) -> set[str]:
 
 
 def unreferenced(db: Database, run_ids: set[str]) -> set[str]:
-    """Those of ``run_ids`` no stored run nor kept chunk points to (their archives can go)."""
+    """Those of ``run_ids`` no stored run nor kept chunk points to (their archives can go).
+    Only these ids are looked up (a job's few), not every stored run."""
     if not run_ids:
         return set()
-    _, referenced = archive_references(db)
-    return run_ids - referenced
+    asked = sorted(run_ids)
+    rows = db.rows(
+        "SELECT id FROM runs WHERE id IN (SELECT unnest(?::VARCHAR[]))"
+        " UNION SELECT id FROM (SELECT unnest(run_ids) AS id FROM job_chunks)"
+        " WHERE id IN (SELECT unnest(?::VARCHAR[]))",
+        [asked, asked],
+    )
+    return run_ids - {r["id"] for r in rows}
 
 
 def set_progress(db: Database, job_id: str, progress: float) -> None:

@@ -70,7 +70,7 @@ from .ledger import ChunkLedger, chunk_key
 from .limits import DeadlineExceeded
 from .model import JobCancelled, JobKind, JobSpec, RunOutcome, TaskOutcome, run_id_for
 from .phases import ARCHIVED, Phase, share
-from .placing import placed_row
+from .placing import archive_error, placed_row
 from .rows import clean
 
 log = logging.getLogger("stickslip.jobs")
@@ -398,9 +398,8 @@ class FanOut:
             outcome = TaskOutcome(job.job_id, ok=False, error=f"bad parameter: {exc}")
         except ChunkFailed as exc:
             outcome = TaskOutcome(job.job_id, ok=False, error=str(exc))
-        except OSError as exc:  # the reason without the server's paths (the error is public)
-            reason = exc.strerror or type(exc).__name__
-            outcome = TaskOutcome(job.job_id, ok=False, error=f"archive failed: {reason}")
+        except OSError as exc:
+            outcome = TaskOutcome(job.job_id, ok=False, error=archive_error(exc))
         except Exception as exc:  # recorded, as a task records it
             tb = "".join(traceback.format_exception_only(type(exc), exc)).strip()
             outcome = TaskOutcome(job.job_id, ok=False, error=tb)

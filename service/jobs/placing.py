@@ -16,6 +16,13 @@ from ..archive.writer import archive_filename, save_archive_bytes
 from .model import RunOutcome
 
 
+def archive_error(exc: OSError | ValueError) -> str:
+    """A job's error for an archive that could not be written: the reason without the
+    server's paths (the job's error is public; an OSError's text names the file)."""
+    reason = (exc.strerror or type(exc).__name__) if isinstance(exc, OSError) else str(exc)
+    return f"archive failed: {reason}"
+
+
 def placed_row(run: RunOutcome, archive_dir: Path, written: list[Path]) -> dict[str, Any]:
     """``run``'s row, pointing to its archive once that is in ``archive_dir`` (appended to
     ``written``, so that a caller that fails later removes it)."""

@@ -37,7 +37,7 @@ from ..storage import StorageHealth, storage_cause
 from .executors import Executor
 from .model import JobSpec, TaskOutcome, run_id_for
 from .phases import ARCHIVED, STORING_MAX, Phase, share
-from .placing import placed_row
+from .placing import archive_error, placed_row
 
 log = logging.getLogger("stickslip.jobs")
 MAX_ATTEMPTS = 3  # runs of a job that failed on their own (a restart under it is not one)
@@ -504,9 +504,7 @@ class JobRunner:
             written.clear()
             if storage_cause(exc) is not None:
                 raise  # held and stored again once the storage recovers
-            # the reason without the server's paths (the job's error is public)
-            reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
-            self._end(job_id, "failed", f"archive failed: {reason}", _run_ids(outcome))
+            self._end(job_id, "failed", archive_error(exc), _run_ids(outcome))
             return
         result = dict(outcome.result or {})
         recorded = store.finish(
@@ -531,14 +529,9 @@ class JobRunner:
     def _remove_runs(self, run_ids: set[str]) -> None:
         """Remove the archives of runs no row nor kept chunk points to (a job that ended
         without storing them); the ones a row points to stay whatever asked."""
-        for run_id in store.unreferenced(self.db, run_ids):
-            path = self.archive_dir / archive_filename(run_id)
-            try:
-                path.unlink()
-            except FileNotFoundError:
-                continue
-            except OSError as exc:  # left for the start-up sweep
-                log.warning("could not remove the archive %s of an ended job: %s", path.name, exc)
+        gone = store.unreferenced(self.db, run_ids)
+        remove_archives(self.archive_dir.parent,
+                        [f"{self.archive_dir.name}/{archive_filename(r)}" for r in gone])  # fmt: skip
 
 
 def _run_ids(outcome: TaskOutcome) -> set[str]:
@@ -552,7 +545,8 @@ def _unlink(paths: list[Path]) -> None:
 
 
 def remove_archives(data_dir: Path, paths: list[str]) -> int:
-    """Remove the archive files of deleted runs (paths relative to ``data_dir``)."""
+    """Remove the archive files of deleted runs, or of runs a job ended without storing
+    (paths relative to ``data_dir``). Returns how many were removed."""
     removed = 0
     for rel in paths:
         path = data_dir / rel
@@ -562,5 +556,6 @@ def remove_archives(data_dir: Path, paths: list[str]) -> int:
         except FileNotFoundError:
             continue
         except OSError as exc:  # left for the start-up sweep: no row points to it now
-            log.warning("could not remove the archive of a deleted run %s: %s", path.name, exc)
+            log.warning("could not remove the archive %s of a run no row points to: %s",
+                        path.name, exc)  # fmt: skip
     return removed
