@@ -137,17 +137,23 @@ def test_cancel_reaches_every_chunk_and_leaves_no_archive(service) -> None:
         service, jid, lambda: seen.append(service.state.runner.progress(jid)) or len(seen) > 3
     )
     assert 0 < seen[-1] < 1 and seen == sorted(seen)  # cells done over cells planned
+    cancelled_cleanly(service, jid, within_s=5.0, quick_s=5.0)
+
+
+def cancelled_cleanly(service, jid: str, *, within_s: float, quick_s: float) -> None:  # type: ignore[no-untyped-def]
+    """Cancel a running fanned-out job: it ends within ``within_s`` cancelled, with no run
+    and no archive (written chunks removed), and the pool's processes are free again at
+    once (a quick job after it runs within ``quick_s``, not stuck behind chunks)."""
     cancelled_at = time.monotonic()
     assert service.client.delete(f"/v1/jobs/{jid}").json()["status"] == "cancelled"
     service.drain()  # the coordinator returned: no chunk of the job is left to wait for
-    assert time.monotonic() - cancelled_at < 5
+    assert time.monotonic() - cancelled_at < within_s
     j = job(service, jid)
     assert j["status"] == "cancelled" and j["run_ids"] == []
     assert service.state.db.rows("SELECT id FROM runs WHERE job_id = ?", [jid]) == []
     archive = service.settings.archive_dir
-    assert not archive.exists() or list(archive.iterdir()) == []  # written chunks removed
-    # the pool's processes are free again at once: a quick job is not stuck behind chunks
+    assert not archive.exists() or list(archive.iterdir()) == []
     quick = submit(service, "/v1/simulations", {"duration_s": 20, "sample_hz": 0})
     started = time.monotonic()
     service.drain()
-    assert job(service, quick)["status"] == "succeeded" and time.monotonic() - started < 5
+    assert job(service, quick)["status"] == "succeeded" and time.monotonic() - started < quick_s

@@ -28,7 +28,13 @@ from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
 from simcore.units import rpm_to_rad_s
 from tests.service import cluster
 from tests.service.test_calibrations import MAP, TEMPLATE, request
-from tests.service.test_fanout import FANNED_OPT, control_of, run_until, stored_once
+from tests.service.test_fanout import (
+    FANNED_OPT,
+    cancelled_cleanly,
+    control_of,
+    run_until,
+    stored_once,
+)
 from tests.service.test_jobs import job, submit
 
 PORTS = iter(range(8901, 8949))  # this suite's schedulers: one port each, none reused
@@ -160,20 +166,7 @@ def test_a_pool_process_killed_mid_calibration_costs_only_its_chunks(make_servic
 def test_a_cancel_reaches_every_chunk_of_a_calibration(service) -> None:
     jid = submit(service, "/v1/calibrations", surface_only(popsize=16, maxiter=200))
     run_until(service, jid, lambda: (c := control_of(service, jid)) is not None and c.tasks)
-    cancelled_at = time.monotonic()
-    assert service.client.delete(f"/v1/jobs/{jid}").json()["status"] == "cancelled"
-    service.drain()  # the coordinator returned: no chunk of the job is left to wait for
-    assert time.monotonic() - cancelled_at < 2
-    j = job(service, jid)
-    assert j["status"] == "cancelled" and j["run_ids"] == []
-    assert service.state.db.rows("SELECT id FROM runs WHERE job_id = ?", [jid]) == []
-    archive = service.settings.archive_dir
-    assert not archive.exists() or list(archive.iterdir()) == []
-    # the chunks saw the flag: the pool's processes are free at once for the next job
-    quick = submit(service, "/v1/simulations", {"duration_s": 20, "sample_hz": 0})
-    started = time.monotonic()
-    service.drain()
-    assert job(service, quick)["status"] == "succeeded" and time.monotonic() - started < 5
+    cancelled_cleanly(service, jid, within_s=2.0, quick_s=5.0)
 
 
 def test_a_second_attempt_resumes_a_calibration_from_the_ledger(service) -> None:

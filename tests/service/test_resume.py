@@ -115,13 +115,20 @@ def data(tmp_path: Path) -> Iterator[Path]:
     yield folder
 
 
-def test_a_restarted_api_resumes_the_job_from_its_finished_chunks(data: Path) -> None:
+def killed_mid_job(data: Path) -> str:
+    """Submit OPT, and once a third of it is done, kill the API (SIGKILL, its pool's workers
+    with it); returns the job's id."""
     api = Api(data)
     try:
         jid = api.client.post("/v1/optimisations", json=OPT).json()["id"]
         api.wait(jid, lambda j: j["progress"] >= 0.3, timeout_s=300)
     finally:
         api.kill()
+    return jid
+
+
+def test_a_restarted_api_resumes_the_job_from_its_finished_chunks(data: Path) -> None:
+    jid = killed_mid_job(data)
     db = Database(data / "stickslip.duckdb")
     try:
         saved = db.rows("SELECT chunk_key, run_ids FROM job_chunks WHERE job_id = ?", [jid])
@@ -172,12 +179,7 @@ def test_a_restarted_api_resumes_the_job_from_its_finished_chunks(data: Path) ->
 def test_a_resumed_job_cancelled_leaves_no_archive_behind(data: Path) -> None:
     """The archives of the chunks a killed attempt finished are kept for the re-run; if the
     job is then cancelled, they go with it (the soak found such files left over)."""
-    api = Api(data)
-    try:
-        jid = api.client.post("/v1/optimisations", json=OPT).json()["id"]
-        api.wait(jid, lambda j: j["progress"] >= 0.3, timeout_s=300)
-    finally:
-        api.kill()
+    jid = killed_mid_job(data)
     archives = data / "archive"
     assert any(archives.glob("run-*.mcap"))  # the finished chunks' archives, kept
     api = Api(data)
