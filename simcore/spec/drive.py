@@ -28,7 +28,7 @@ See docs/model.md section 3.
 from __future__ import annotations
 
 import math
-from dataclasses import MISSING, dataclass, fields, is_dataclass, replace
+from dataclasses import MISSING, dataclass, fields, replace
 from typing import Any, ClassVar, Protocol, TypeVar
 
 import numpy as np
@@ -442,7 +442,7 @@ def grid_drive(
     if (law.control == "torque") != (grid == "torque"):
         fits = [d.kind for d in DRIVE_LAWS if (d.control == "torque") == (grid == "torque")]
         raise ParameterError("drive_kind", kind, f"for a {grid} grid, one of {', '.join(fits)}")
-    own = {f.name: f for f in fields(law)} if is_dataclass(law) else {}
+    own = {f.name: f for f in fields(law)}  # every drive law is a frozen dataclass
     for name in params:
         if name not in own or name in (law.control_field, "schedule"):
             raise ParameterError(name, params[name], f"left out (a {law.kind} drive has none)")
