@@ -35,6 +35,7 @@ SETTLED_TORQUE = 1e-9  # ...and the torque at the bit moved less than this fract
 
 
 STIFF_RATE_PER_S = 100.0  # scipy's explicit RK45 would need thousands of steps a second
+DENSE_EIGS_MAX = 64  # locked matrices this small: every eigenvalue, dense (and exact)
 
 
 def fast_lookahead(y: np.ndarray, m: ChainModel) -> bool | None:
@@ -100,10 +101,14 @@ def locked_matrix(m: ChainModel) -> sp.csc_matrix:
 def horizon_s(m: ChainModel) -> float:
     """``DECAY_TIMES`` slowest decay times of the locked chain, at most ``MAX_HORIZON_S``."""
     a = locked_matrix(m)
-    try:
-        lam = eigs(a, k=min(12, a.shape[0] - 2), sigma=0.0, which="LM", return_eigenvectors=False)
-    except (ArpackNoConvergence, RuntimeError):
-        return MAX_HORIZON_S
+    if a.shape[0] <= DENSE_EIGS_MAX:
+        # ARPACK needs k < size - 1: a two-inertia chain's locked matrix is 2 x 2 (k = 0)
+        lam = np.linalg.eigvals(a.toarray())
+    else:
+        try:
+            lam = eigs(a, k=12, sigma=0.0, which="LM", return_eigenvectors=False)
+        except (ArpackNoConvergence, RuntimeError):
+            return MAX_HORIZON_S
     rate = float(np.min(np.abs(lam.real)))
     return MAX_HORIZON_S if rate * MAX_HORIZON_S <= DECAY_TIMES else DECAY_TIMES / rate
 
