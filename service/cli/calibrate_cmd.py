@@ -45,8 +45,9 @@ def register(sub: argparse._SubParsersAction) -> None:
         help=f"comma-separated parameters to fit, of: {', '.join(FITTABLE)}",
     )
     p.add_argument("--bounds", action="append", default=[], metavar="NAME=LO:HI",
-                   help="search range of a fitted parameter (SI; default: x0.5 .. x2 the "
-                   "template's value); repeatable")  # fmt: skip
+                   help="search range of a fitted parameter (SI; default: a factor 3 or 10 "
+                   "either side of the template's value by parameter, inside its physical "
+                   "limits); repeatable")  # fmt: skip
     add_case_arguments(p)
     p.add_argument("--popsize", type=int, default=10, help="differential evolution: population "
                    "per fitted parameter")  # fmt: skip
@@ -146,16 +147,26 @@ def _fmt(v: float | None) -> str:
 
 
 def format_calibration(cal: Calibration) -> str:
-    lines = [f"calibrated on {cal.window_s[0]:g} .. {cal.window_s[1]:g} s, "
+    """The verdict on the first line, then the fitted values, what the stages said, each
+    figure against the data's spread, and the parameters the data cannot tell apart."""
+    lines = [cal.verdict,
+             f"calibrated on {cal.window_s[0]:g} .. {cal.window_s[1]:g} s, "
              f"{cal.evaluations} simulations, loss {_fmt(cal.loss)}"]  # fmt: skip
     for f in cal.fitted:
         windows = "" if cal.windows is None else f", windows +- {_fmt(f.window_std)}"
         lines.append(f"{f.name:16s} {_fmt(f.value):>10s} +- {_fmt(f.std):<10s} {f.unit:10s} "
                      f"({f.stage}{windows})")  # fmt: skip
-    m, s = cal.comparison["measured"], cal.comparison["simulated"]
-    lines.append(f"{'':24s}{'measured':>12s}{'simulated':>12s}")
-    for key in ("period_s", "stick_fraction", "bit_speed_mean_rad_s", "bit_speed_max_rad_s"):
-        lines.append(f"{key:24s}{_fmt(m.get(key)):>12s}{_fmt(s.get(key)):>12s}")
+    lines += [f"note: {n}" for n in cal.notes]
+    if cal.quality is not None and cal.quality.figures:
+        lines.append(f"{'':24s}{'measured':>12s}{'spread':>12s}{'simulated':>12s}{'error/spread':>14s}"
+                     f"   ({cal.quality.cycles} cycles)")  # fmt: skip
+        for f in cal.quality.figures:
+            lines.append(f"{f.name:24s}{_fmt(f.measured):>12s}{_fmt(f.spread):>12s}"
+                         f"{_fmt(f.simulated):>12s}{_fmt(f.error_in_spread):>14s}")  # fmt: skip
+    pairs = sorted({(a, b, r) for a, row in cal.correlation.items() for b, r in row.items()
+                    if a < b and abs(r) >= 0.9}, key=lambda p: -abs(p[2]))  # fmt: skip
+    for a, b, r in pairs:
+        lines.append(f"correlated: {a} and {b} ({r:+.3f}): the data hardly tell them apart")
     return "\n".join(lines)
 
 

@@ -39,8 +39,11 @@ from ..spec.case import SimulationCase
 from ..spec.model_plain import model_to_dict
 from ..spec.options import SolverOptions
 from .calibrate_equations import LinearFit, linear_fit
-from .calibrate_loss import Objective, Target
+from .calibrate_hindcast import hindcast_case
+from .calibrate_linear import correlation_of
+from .calibrate_loss import FAILED, Objective, Target
 from .calibrate_params import FITTABLE, apply, check_fit, resolve_bounds
+from .calibrate_quality import FitQuality, assess
 from .calibrate_windows import WindowSpread, split_windows, spread
 
 MapFn = Callable[[Callable[[Any], Any], Iterable[Any]], Iterable[Any]]
@@ -63,6 +66,10 @@ class CalibrationOptions:
         solver: integration settings of every run.
         bootstrap_windows: repeat the calibration on this many contiguous windows of the
             record for a data-driven std (:mod:`simcore.studies.calibrate_windows`); 0: no.
+        replay_inputs: drive every run with the record's measured WOB and, with an
+            imposed-speed drive, its top speed (a hindcast,
+            :mod:`simcore.studies.calibrate_hindcast`): the drive leaves the fit, and the
+            bit speed's waveform correlation joins the fit's figures.
     """
 
     popsize: int = 10
@@ -73,6 +80,7 @@ class CalibrationOptions:
     stick_threshold_rad_s: float = STICK_THRESHOLD_RAD_S
     solver: SolverOptions = field(default_factory=SolverOptions)
     bootstrap_windows: int = 0
+    replay_inputs: bool = False
 
     def __post_init__(self) -> None:
         if self.bootstrap_windows != 0:
@@ -133,6 +141,14 @@ class Calibration:
     best: SimulationResult
     windows: WindowSpread | None = None
     kept: object = None
+    quality: FitQuality | None = None
+    correlation: dict[str, dict[str, float]] = field(default_factory=dict)
+    failed_candidates: int = 0
+    notes: tuple[str, ...] = ()
+
+    @property
+    def verdict(self) -> str:
+        return "not assessed" if self.quality is None else self.quality.verdict
 
     @property
     def values(self) -> dict[str, float]:
@@ -140,6 +156,11 @@ class Calibration:
 
     def to_dict(self) -> dict[str, object]:
         return {
+            "verdict": self.verdict,
+            "quality": None if self.quality is None else self.quality.to_dict(),
+            "correlation": self.correlation,
+            "failed_candidates": self.failed_candidates,
+            "notes": list(self.notes),
             "model": model_to_dict(self.case),
             "fitted": {f.name: f.to_dict() for f in self.fitted},
             "comparison": self.comparison,
@@ -149,6 +170,7 @@ class Calibration:
             "linear": {
                 "rms_residual_nm": self.linear.rms_residual_nm,
                 "samples": self.linear.samples,
+                "handed_over": self.linear.handed_over,
             },
             "windows": None if self.windows is None else self.windows.to_dict(),
         }
@@ -172,6 +194,17 @@ def figures_dict(series: MeasuredSeries, threshold: float) -> dict[str, float | 
     for name, lv in f.levels.items():
         out[f"{SIGNALS[name][0]}_mean"] = lv.mean
     return {k: (v if v is None or math.isfinite(v) else None) for k, v in out.items()}
+
+
+def _search_correlation(jac: np.ndarray, names: tuple[str, ...]) -> dict[str, dict[str, float]]:
+    """The searched parameters' correlations from the Gauss-Newton covariance ``(J^T J)^-1``
+    (the scale cancels): near +-1, the data cannot tell the two apart."""
+    seen = np.linalg.norm(jac, axis=0) > FLAT
+    idx = [i for i in range(jac.shape[1]) if seen[i]]
+    if len(idx) < 2:
+        return {}
+    j = jac[:, idx]
+    return correlation_of(np.linalg.pinv(j.T @ j), [names[i] for i in idx])
 
 
 def _search_std(jac: np.ndarray, r0: np.ndarray, widths: np.ndarray) -> np.ndarray:
@@ -214,13 +247,18 @@ class _FinalRun:
     threshold_rad_s: float
     keep: Keep | None = None
 
-    def __call__(self, _: object) -> tuple[SimulationResult, dict[str, float | None], object]:
+    def __call__(
+        self, _: object
+    ) -> tuple[SimulationResult, dict[str, float | None], object, MeasuredSeries | None]:
         best = self.objective.run(np.zeros(0))
-        sim = measured_from_result(best).window(self.objective.warmup_s, None)
-        figures = figures_dict(sim, self.threshold_rad_s)
+        sim: MeasuredSeries | None = None
+        figures: dict[str, float | None] = {}
+        if best.status.ok and best.series is not None:
+            sim = measured_from_result(best).window(self.objective.warmup_s, None)
+            figures = figures_dict(sim, self.threshold_rad_s)
         if self.keep is None:
-            return best, figures, None
-        return replace(best, series=None), figures, self.keep(best)
+            return best, figures, None, sim
+        return replace(best, series=None), figures, self.keep(best), sim
 
 
 def calibrate(
@@ -240,7 +278,9 @@ def calibrate(
         template: the model's structure and every value not fitted (and the first guess).
         measured: the window to fit (cut it with :meth:`MeasuredSeries.window`).
         fit: names of :data:`simcore.studies.calibrate_params.FITTABLE`.
-        bounds: search range per fitted name (default: a factor 2 around the template's).
+        bounds: search range per fitted name (default: the row's spread around the
+            template's value, :func:`~simcore.studies.calibrate_params.default_bounds`); any
+            range is cut to the parameter's physical limits.
         map_fn: how a batch of simulations runs (``map``, a pool's or Dask's map); every
             simulation of the calibration goes through it.
         progress: ``progress(fraction)`` after each generation and local step; it may raise
@@ -253,20 +293,32 @@ def calibrate(
 
     Raises:
         ParameterError: an unknown or unreadable parameter, bad bounds, a window shorter
-            than two oscillation periods when a search is needed.
+            than two oscillation periods when a search is needed, bounds in which no
+            candidate can be simulated. Nothing else: a stage that cannot use its answer
+            hands over to the search (:attr:`Calibration.notes`), a candidate that cannot
+            be simulated is a penalty.
     """
     opts = options or CalibrationOptions()
+    original = template
+    if opts.replay_inputs:
+        template = hindcast_case(template, measured, warmup_s=opts.warmup_s)
     names = check_fit(fit, template)
     ranges = dict(zip(names, resolve_bounds(names, template, bounds or {}), strict=True))
     threshold = opts.stick_threshold_rad_s
-    lin = linear_fit(template, measured, names, threshold)
+    lin = linear_fit(template, measured, names, threshold, ranges)
     case = apply(template, lin.values)
     rest = tuple(n for n in names if n not in lin.values)
+    reasons: dict[str, list[str]] = {}
+    for n, why in lin.handed_over.items():
+        reasons.setdefault(why, []).append(n)
+    notes = [f"{', '.join(ns)}: {why}; fitted by the search instead" for why, ns in reasons.items()]
     target = Target.of(measured, threshold)
     obj = Objective(case, rest, tuple(ranges[n] for n in rest), target, opts.warmup_s, opts.solver)
     evaluations = 0
     loss = None
     search: dict[str, tuple[float, float]] = {}
+    correlation = dict(lin.correlation)
+    books = _Books(map_fn, obj.failed_loss)
     if rest:
         if target.period_s is None:
             raise ParameterError(
@@ -276,10 +328,22 @@ def calibrate(
                 f"{target.period_signal or 'a speed or torque signal'} to search on",
                 "s",
             )
-        x, loss, evaluations = _search(obj, opts, map_fn, progress)
-        r0, jac = _jacobian(obj, x, map_fn)
+        x, loss, evaluations = _search(obj, opts, books, progress)
+        if loss >= obj.failed_loss:
+            raise ParameterError(
+                "bounds",
+                {n: list(ranges[n]) for n in rest},
+                "a range holding a model that can be simulated (no candidate could be)",
+            )
+        r0, jac = _jacobian(obj, x, books)
         evaluations += 1 + len(x)
         std = _search_std(jac, r0, np.array([hi - lo for lo, hi in obj.bounds]))
+        correlation.update(_search_correlation(jac, rest))
+        for n, xi in zip(rest, x, strict=True):
+            if xi <= 1e-3 or xi >= 1 - 1e-3:
+                lo, hi = ranges[n]
+                notes.append(f"{n}: on the {'lower' if xi <= 1e-3 else 'upper'} bound of its "
+                             f"range {lo:g}:{hi:g} {FITTABLE[n].unit}; widen it (--bounds)")  # fmt: skip
         search = {n: (v, float(s)) for (n, v), s in zip(obj.values_of(x).items(), std, strict=True)}
         case = apply(case, {n: v for n, (v, _) in search.items()})
     fitted = tuple(
@@ -289,15 +353,21 @@ def calibrate(
         for n in names
     )
     final = replace(obj, template=case, names=(), bounds=())
-    best, simulated, kept = _one(map_fn, _FinalRun(final, threshold, keep_best), None)
+    best, simulated, kept, sim_window = _one(map_fn, _FinalRun(final, threshold, keep_best), None)
     evaluations += 1
     comparison = {"measured": figures_dict(measured, threshold), "simulated": simulated}
+    if sim_window is not None:  # on the record's time base (simulated warmup_s is t0)
+        shift = float(measured.t_s[0]) - opts.warmup_s
+        sim_window = replace(sim_window, t_s=sim_window.t_s + shift)
+    quality = assess(measured, sim_window, threshold, waveform=opts.replay_inputs)
+    if books.failed:
+        notes.append(f"{books.failed} candidates could not be simulated (a penalty each)")
     window = (float(measured.t_s[0]), float(measured.t_s[-1]))
     spread_ = None
     if opts.bootstrap_windows:
         parts = split_windows(measured, opts.bootstrap_windows)
         one = replace(opts, bootstrap_windows=0)
-        tasks = [_Replicate(template, part, names, ranges, one) for part in parts]
+        tasks = [_Replicate(original, part, names, ranges, one) for part in parts]
         fits = list(map_fn(_run_replicate, tasks))  # the windows in parallel, each serial
         evaluations += sum(n for _, n in fits)
         spread_ = spread(names, parts, [v for v, _ in fits])
@@ -305,8 +375,32 @@ def calibrate(
     if progress is not None:
         progress(1.0)
     return Calibration(
-        case, fitted, comparison, loss, evaluations, lin, window, best, spread_, kept
-    )
+        case, fitted, comparison, loss, evaluations, lin, window, best, spread_, kept,
+        quality, correlation, books.failed, tuple(notes),
+    )  # fmt: skip
+
+
+class _Books:
+    """The caller's ``map_fn``, counting the candidates that came back as failed (every
+    residual the penalty, or the penalty's loss)."""
+
+    def __init__(self, map_fn: MapFn, failed_loss: float) -> None:
+        self.map_fn = map_fn
+        self.failed_loss = failed_loss
+        self.failed = 0
+
+    def __call__(self, fn: Callable[[Any], Any], items: Iterable[Any]) -> list[Any]:
+        out = list(self.map_fn(fn, items))
+        for r in out:
+            if (
+                isinstance(r, np.ndarray)
+                and r.size
+                and bool(np.all(r == FAILED))
+                or isinstance(r, float)
+                and r >= self.failed_loss
+            ):
+                self.failed += 1
+        return out
 
 
 @dataclass(frozen=True)

@@ -37,6 +37,8 @@ from .calibrate_linear import (
     CHUNK_S,
     MARGIN_S,
     MIN_RUN_S,
+    EquationFit,
+    Limits,
     run_integral,
     smooth,
     solve_linear,
@@ -59,9 +61,9 @@ def _chunks(runs: list[tuple[int, int]], step: int, min_len: int) -> list[tuple[
 
 
 def drive_equation(
-    case: SimulationCase, series: MeasuredSeries, fit: set[str], threshold: float
-) -> tuple[dict[str, float], dict[str, float], float, int] | None:
-    """``(values, std, rms residual, samples used)`` of the fitted PI terms, or None when
+    case: SimulationCase, series: MeasuredSeries, fit: set[str], threshold: float, limits: Limits
+) -> EquationFit | None:
+    """The fitted PI terms (:class:`~simcore.studies.calibrate_linear.EquationFit`), or None when
     the drive is not a PI loop, nothing of it is fitted, or the signals are missing."""
     drive = case.drive
     if (
@@ -93,8 +95,8 @@ def drive_equation(
     at = np.concatenate([np.full(b - a, i) for i, (a, b) in enumerate(chunks)])
     for i in range(len(chunks)):
         regress[f"_c{i}"] = (at == i).astype(np.float64)
-    values, std, rms = solve_linear(regress, lhs)
+    values, std, rms, notes, correlation = solve_linear(regress, lhs, None, limits)
     for i in range(len(chunks)):
         values.pop(f"_c{i}")
         std.pop(f"_c{i}")
-    return values, std, rms, sum(b - a for a, b in chunks)
+    return EquationFit(values, std, rms, sum(b - a for a, b in chunks), notes, correlation)

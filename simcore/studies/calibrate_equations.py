@@ -1,8 +1,9 @@
 """The linear stage of a calibration: every equation of motion the signals allow.
 
-Each equation (:data:`EQUATIONS`) takes the template, the measured window, the fitted names
-and the stick threshold, and returns the values and standard deviations of the fitted
-parameters it determines, or None when the signals do not carry it:
+Each equation (:data:`EQUATIONS`) takes the template, the measured window, the fitted names,
+the stick threshold and each name's limits, and returns the values and standard deviations
+of the fitted parameters it determines (a bounded least squares), or None when the signals
+do not carry it:
 
 * ``bit``: the torque balance at the bit (:func:`calibrate_linear.bit_equation`);
 * ``top``: the torque balance at the top of a two-inertia chain
@@ -10,53 +11,107 @@ parameters it determines, or None when the signals do not carry it:
 * ``drive``: the PI drive's law (:func:`calibrate_drive.drive_equation`), surface signals
   only.
 
-A parameter two equations could give is taken from the first in this order.
+A parameter two equations could give is taken from the first in this order. An answer is
+checked before it is used: on a bound, ill-conditioned or not a valid model (``mu_s < mu_c``),
+the equation's parameters go to the search instead, with the reason
+(:attr:`LinearFit.handed_over`).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
+import numpy as np
+
+from ..errors import ParameterError
 from ..results.measured import MeasuredSeries
 from ..spec.case import SimulationCase
-from .calibrate_drive import drive_equation
-from .calibrate_linear import bit_equation, top_equation
+from .calibrate_drive import DRIVE_TERMS, drive_equation
+from .calibrate_linear import (
+    BIT_TERMS,
+    CURVE_SHAPE,
+    TOP_TERMS,
+    EquationFit,
+    Limits,
+    bit_equation,
+    top_equation,
+)
+from .calibrate_params import FITTABLE, apply
 
-Equation = Callable[
-    [SimulationCase, MeasuredSeries, set[str], float],
-    tuple[dict[str, float], dict[str, float], float, int] | None,
-]
+# the parameters each equation can hold (a failed equation hands these to the search)
+EQUATION_TERMS: dict[str, tuple[str, ...]] = {
+    "bit": (*BIT_TERMS, *(n for names in CURVE_SHAPE.values() for n in names)),
+    "top": TOP_TERMS,
+    "drive": DRIVE_TERMS,
+}
+
+Equation = Callable[[SimulationCase, MeasuredSeries, set[str], float, Limits], EquationFit | None]
 EQUATIONS: dict[str, Equation] = {"bit": bit_equation, "top": top_equation, "drive": drive_equation}
+# what an equation may raise on a record it cannot use (a singular system, a value the
+# model refuses): the equation is skipped, with the reason, never the calibration
+EQUATION_ERRORS = (ParameterError, ArithmeticError, ValueError, np.linalg.LinAlgError)
 
 
 @dataclass(frozen=True)
 class LinearFit:
-    """Values and standard deviations of the parameters the equations determined."""
+    """Values and standard deviations of the parameters the equations determined.
+
+    ``handed_over``: per parameter an equation held but whose value is not used, why (on a
+    bound, ill-conditioned, an infeasible set such as ``mu_s < mu_c``, the equation
+    failed); the search fits those. ``correlation``: per equation's parameters, their
+    correlation coefficients from its covariance."""
 
     values: dict[str, float]
     std: dict[str, float]
     equation: dict[str, str]  # parameter -> "bit", "top" or "drive"
     rms_residual_nm: dict[str, float]  # equation -> rms residual of the integrated torque [N m s]
     samples: dict[str, int]
+    handed_over: dict[str, str] = field(default_factory=dict)
+    correlation: dict[str, dict[str, float]] = field(default_factory=dict)
 
 
 def linear_fit(
-    case: SimulationCase, series: MeasuredSeries, fit: tuple[str, ...], threshold: float
+    case: SimulationCase,
+    series: MeasuredSeries,
+    fit: tuple[str, ...],
+    threshold: float,
+    limits: Limits | None = None,
 ) -> LinearFit:
-    """The fitted parameters the signals' equations of motion determine (maybe none)."""
+    """The fitted parameters the signals' equations of motion determine (maybe none),
+    each inside ``limits`` (the user's range cut to the physical one). An equation whose
+    answer is on a bound, ill-conditioned or not a valid model hands all its parameters
+    to the search (:attr:`LinearFit.handed_over`); one that raises is skipped the same way."""
+    limits = dict(limits or {})
+    for n in fit:
+        limits.setdefault(n, FITTABLE[n].limits)
     values: dict[str, float] = {}
     std: dict[str, float] = {}
     equation: dict[str, str] = {}
     rms: dict[str, float] = {}
     samples: dict[str, int] = {}
+    handed: dict[str, str] = {}
+    corr: dict[str, dict[str, float]] = {}
     for name, solve in EQUATIONS.items():
-        out = solve(case, series, set(fit) - set(values), threshold)
+        todo = set(fit) - set(values) - set(handed)
+        try:
+            out = solve(case, series, todo, threshold, limits)
+            if out is not None and not out.notes:
+                apply(apply(case, values), out.values)  # a valid model, or ParameterError
+        except EQUATION_ERRORS as exc:
+            held = sorted(todo & set(EQUATION_TERMS[name]))
+            handed.update(dict.fromkeys(held, f"the {name} equation failed: {exc}"))
+            continue
         if out is None:
             continue
-        v, s, r, n = out
-        values.update(v)
-        std.update(s)
-        equation.update(dict.fromkeys(v, name))
-        rms[name], samples[name] = r, n
-    return LinearFit(values, std, equation, rms, samples)
+        if out.notes or not all(math.isfinite(v) for v in out.values.values()):
+            why = "; ".join(f"{k} {v}" for k, v in sorted(out.notes.items())) or "not finite"
+            handed.update(dict.fromkeys(out.values, f"the {name} equation: {why}"))
+            continue
+        values.update(out.values)
+        std.update(out.std)
+        equation.update(dict.fromkeys(out.values, name))
+        rms[name], samples[name] = out.rms, out.samples
+        corr.update(out.correlation)
+    return LinearFit(values, std, equation, rms, samples, handed, corr)

@@ -35,10 +35,12 @@ correlation length (smoothed residuals are not independent sample by sample).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
+from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import minimize, minimize_scalar
+from scipy.optimize import lsq_linear, minimize, minimize_scalar
 from scipy.signal import savgol_filter
 
 from ..results.measured import MeasuredSeries
@@ -54,6 +56,9 @@ SMOOTH_S = 0.021
 MARGIN_S = 0.03
 CHUNK_S = 0.5  # the top equation is integrated over chunks this long (see below)
 MIN_RUN_S = 0.05  # shorter slip intervals carry more edge than equation
+# above this condition number of the unit-scaled regressors two parameters trade against
+# each other within the data's noise: their values mean nothing alone
+MAX_CONDITION = 1e8
 BIT_TERMS = ("bit_inertia", "bit_damping", "mu_c", "mu_s", "viscous_friction")
 TOP_TERMS = ("drive_inertia", "drive_damping", "stiffness", "link_damping")
 # each friction curve's shape parameters (FITTABLE names), found by variable projection
@@ -114,16 +119,67 @@ def _correlation_length(r: np.ndarray) -> float:
     return tau
 
 
+@dataclass(frozen=True)
+class EquationFit:
+    """What one equation of motion gave: values and stds of the fitted parameters it holds,
+    the rms residual of its integrated torque [N m s], the samples it used, and ``notes``:
+    per parameter, why its value must not be used (it landed on a bound, the equation is
+    ill-conditioned); the calibration hands such an equation's parameters to the search."""
+
+    values: dict[str, float]
+    std: dict[str, float]
+    rms: float
+    samples: int
+    notes: dict[str, str] = field(default_factory=dict)
+    correlation: dict[str, dict[str, float]] = field(default_factory=dict)
+
+
+Limits = dict[str, tuple[float, float]]
+
+
 def solve_linear(
     columns: dict[str, np.ndarray],
     lhs: np.ndarray,
     extra_jac: dict[str, np.ndarray] | None = None,
-) -> tuple[dict[str, float], dict[str, float], float]:
-    """Least squares on ``columns``; ``extra_jac``: the model's derivative in each nonlinear
-    (curve-shape) parameter at the optimum, for their share of the covariance."""
+    limits: Limits | None = None,
+) -> tuple[dict[str, float], dict[str, float], float, dict[str, str], dict[str, dict[str, float]]]:
+    """Bounded least squares on ``columns`` (``scipy.optimize.lsq_linear``, BVLS, each
+    column scaled to unit norm): ``limits`` per column (a column without one, a nuisance
+    intercept, is free); ``extra_jac``: the model's derivative in each nonlinear
+    (curve-shape) parameter at the optimum, for their share of the covariance.
+
+    Returns ``(values, stds, rms residual, notes, correlation)``, ``notes`` naming each
+    parameter whose value is on a limit or that the columns cannot tell from another
+    (condition number of the scaled matrix above :data:`MAX_CONDITION`)."""
     names = list(columns)
+    limits = limits or {}
     a = np.column_stack([columns[n] for n in names])
-    coef, *_ = np.linalg.lstsq(a, lhs, rcond=None)
+    norm = np.linalg.norm(a, axis=0)
+    norm = np.where(norm > 0.0, norm, 1.0)
+    scaled = a / norm
+    lo = np.array([limits.get(n, (-np.inf, np.inf))[0] for n in names]) * norm
+    hi = np.array([limits.get(n, (-np.inf, np.inf))[1] for n in names]) * norm
+    notes: dict[str, str] = {}
+    if not (np.all(np.isfinite(scaled)) and np.all(np.isfinite(lhs))):
+        return (
+            {},
+            {},
+            math.inf,
+            dict.fromkeys(limits, "a signal the equation needs is not finite"),
+            {},
+        )
+    sv = np.linalg.svd(scaled, compute_uv=False)
+    condition = float(sv[0] / sv[-1]) if sv[-1] > 0 else math.inf
+    res = lsq_linear(scaled, lhs, bounds=(lo, hi), method="bvls")
+    coef = res.x / norm
+    for i, n in enumerate(names):
+        if n in limits and res.active_mask[i] != 0:
+            side = "lower" if res.active_mask[i] < 0 else "upper"
+            notes[n] = f"on its {side} bound {limits[n][0 if side == 'lower' else 1]:g}"
+    if condition > MAX_CONDITION:
+        for n in limits:
+            if n in columns:
+                notes.setdefault(n, f"ill-conditioned (condition number {condition:.2g})")
     r = lhs - a @ coef
     extra = extra_jac or {}
     jac = np.column_stack([a, *extra.values()])
@@ -132,8 +188,25 @@ def solve_linear(
     cov = s2 * np.linalg.pinv(jac.T @ jac)
     std = np.sqrt(np.abs(np.diag(cov)))
     values = {n: float(c) for n, c in zip(names, coef, strict=True)}
-    stds = {n: float(s) for n, s in zip([*names, *extra], std, strict=True)}
-    return values, stds, float(np.sqrt(np.mean(r * r)))
+    all_names = [*names, *extra]
+    stds = {n: float(s) for n, s in zip(all_names, std, strict=True)}
+    kept = [i for i, n in enumerate(all_names) if n in limits or n in extra]
+    correlation = correlation_of(cov[np.ix_(kept, kept)], [all_names[i] for i in kept])
+    return values, stds, float(np.sqrt(np.mean(r * r))), notes, correlation
+
+
+def correlation_of(cov: np.ndarray, names: list[str]) -> dict[str, dict[str, float]]:
+    """The correlation matrix of ``cov`` as ``{a: {b: rho}}`` (off-diagonal entries; a
+    parameter of zero variance correlates with nothing)."""
+    d = np.sqrt(np.abs(np.diag(cov)))
+    out: dict[str, dict[str, float]] = {}
+    for i, a in enumerate(names):
+        row = {}
+        for j, b in enumerate(names):
+            if i != j and d[i] > 0 and d[j] > 0 and math.isfinite(d[i] * d[j]):
+                row[b] = float(np.clip(cov[i, j] / (d[i] * d[j]), -1.0, 1.0))
+        out[a] = row
+    return out
 
 
 def _decay(case: SimulationCase, shape: dict[str, float], w: np.ndarray) -> np.ndarray:
@@ -148,8 +221,8 @@ def _decay(case: SimulationCase, shape: dict[str, float], w: np.ndarray) -> np.n
 
 
 def bit_equation(
-    case: SimulationCase, series: MeasuredSeries, fit: set[str], threshold: float
-) -> tuple[dict[str, float], dict[str, float], float, int] | None:
+    case: SimulationCase, series: MeasuredSeries, fit: set[str], threshold: float, limits: Limits
+) -> EquationFit | None:
     shape_names = CURVE_SHAPE[case.formation.curve.kind]
     want = fit & {*BIT_TERMS, *shape_names}
     if not want or series.bit_speed_rad_s is None or series.bit_torque_nm is None:
@@ -195,7 +268,7 @@ def bit_equation(
         r = lhs - a @ np.linalg.lstsq(a, lhs, rcond=None)[0]
         return float(r @ r)
 
-    shape = _project(case, shape_fit, rss)
+    shape, notes = _project(case, shape_fit, rss, limits)
     cols, lhs = columns(shape)
     extra = None
     if shape_fit:
@@ -205,10 +278,12 @@ def bit_equation(
             coef = dict(zip(cols, np.linalg.lstsq(a, lhs, rcond=None)[0], strict=True))
         mu_s, mu_c = (coef.get(n, known.get(n)) for n in ("mu_s", "mu_c"))
         assert mu_s is not None and mu_c is not None  # each either fitted or known
-        extra = {n: _shape_derivative(case, fixed_shape, shape, n, w, rw, mu_s - mu_c, runs, dt)
-                 for n in shape_fit}  # fmt: skip
+        extra = {n: _shape_derivative(case, fixed_shape, shape, n, w, rw, mu_s - mu_c, runs, dt,
+                                      limits.get(n)) for n in shape_fit}  # fmt: skip
+    correlation: dict[str, dict[str, float]] = {}
     if cols:
-        values, std, rms = solve_linear(cols, lhs, extra)
+        values, std, rms, more, correlation = solve_linear(cols, lhs, extra, limits)
+        notes.update(more)
     else:  # only the curve's shape fitted
         assert extra is not None
         e = _decay(case, {**fixed_shape, **shape}, w)
@@ -221,28 +296,47 @@ def bit_equation(
         std = {n: float(np.sqrt(abs(c))) for n, c in zip(extra, np.diag(cov), strict=True)}
         rms = float(np.sqrt(np.mean(r * r)))
     values.update(shape)
-    return values, std, rms, n_used
+    return EquationFit(values, std, rms, n_used, notes, correlation)
 
 
 def _project(
-    case: SimulationCase, names: list[str], rss: Callable[[np.ndarray], float]
-) -> dict[str, float]:
+    case: SimulationCase,
+    names: list[str],
+    rss: Callable[[np.ndarray], float],
+    limits: Limits,
+) -> tuple[dict[str, float], dict[str, str]]:
     """Variable projection: the curve-shape values that leave the least linear residual,
-    searched a factor 10 either side of the template's (within each row's floor and cap)."""
+    searched a factor 10 either side of the template's, inside each one's ``limits`` (the
+    user's range cut to the physical one). Returns the values and, for a value that ended
+    on the edge of that box, a note (the data want it further out: the search decides)."""
     if not names:
-        return {}
+        return {}, {}
     x0 = np.array([FITTABLE[n].get(case) for n in names])
-    box = [
-        (max(FITTABLE[n].lo_floor, 0.1 * v), min(FITTABLE[n].hi_cap, 10.0 * v))
-        for n, v in zip(names, x0, strict=True)
-    ]
+    box = []
+    for n, v in zip(names, x0, strict=True):
+        lo, hi = limits.get(n, FITTABLE[n].limits)
+        lo, hi = max(lo, 0.1 * v), min(hi, 10.0 * v)
+        if not lo < hi:  # the template's value far outside the given range
+            lo, hi = limits.get(n, FITTABLE[n].limits)
+        box.append((lo, hi))
     if len(names) == 1:  # a bounded line search is exact enough and cheap
         (lo, hi), = box  # fmt: skip
-        x = minimize_scalar(lambda g: rss(np.array([g])), bounds=(lo, hi), method="bounded").x
-        return {names[0]: float(x)}
-    res = minimize(rss, x0, method="Nelder-Mead", bounds=box,
-                   options={"xatol": 1e-8, "fatol": 1e-14, "maxiter": 2000})  # fmt: skip
-    return {n: float(v) for n, v in zip(names, res.x, strict=True)}
+        x = np.array([minimize_scalar(lambda g: rss(np.array([g])), bounds=(lo, hi),
+                                      method="bounded").x])  # fmt: skip
+    else:
+        start = np.clip(x0, [b[0] for b in box], [b[1] for b in box])
+        x = minimize(rss, start, method="Nelder-Mead", bounds=box,
+                     options={"xatol": 1e-8, "fatol": 1e-14, "maxiter": 2000}).x  # fmt: skip
+    notes: dict[str, str] = {}
+    values: dict[str, float] = {}
+    for n, v, (lo, hi) in zip(names, x, box, strict=True):
+        v = float(np.clip(v, lo, hi))
+        values[n] = v
+        edge = 1e-4 * (hi - lo)
+        if v <= lo + edge or v >= hi - edge:
+            side = "lower" if v <= lo + edge else "upper"
+            notes[n] = f"on the {side} edge {lo if side == 'lower' else hi:g} of its range"
+    return values, notes
 
 
 def _shape_derivative(
@@ -255,18 +349,22 @@ def _shape_derivative(
     drop: float,
     runs: list[tuple[int, int]],
     dt: float,
+    limits: tuple[float, float] | None,
 ) -> np.ndarray:
-    """``d(model)/d(name)`` of the integrated friction torque, by a central difference."""
+    """``d(model)/d(name)`` of the integrated friction torque: a central difference, one
+    sided inwards at a limit (a step past it would be a curve the model refuses)."""
     v = shape[name]
+    lo, hi = limits or FITTABLE[name].limits
     h = 1e-6 * max(abs(v), 1e-3)
-    up = _decay(case, {**fixed, **shape, name: v + h}, w)
-    down = _decay(case, {**fixed, **shape, name: v - h}, w)
-    return run_integral(rw * drop * (up - down) / (2.0 * h), runs, dt)
+    a, b = max(v - h, lo), min(v + h, hi)
+    up = _decay(case, {**fixed, **shape, name: b}, w)
+    down = _decay(case, {**fixed, **shape, name: a}, w)
+    return run_integral(rw * drop * (up - down) / (b - a), runs, dt)
 
 
 def top_equation(
-    case: SimulationCase, series: MeasuredSeries, fit: set[str], threshold: float
-) -> tuple[dict[str, float], dict[str, float], float, int] | None:
+    case: SimulationCase, series: MeasuredSeries, fit: set[str], threshold: float, limits: Limits
+) -> EquationFit | None:
     want = fit & set(TOP_TERMS)
     needed = ("top_speed", "bit_speed", "surface_torque")
     if not want or case.string.n_elements != 2 or any(n not in series.signals for n in needed):
@@ -289,7 +387,10 @@ def top_equation(
     lhs = lhs - sum(known[n] * regress[n] for n in known)
     cols = {n: regress[n] for n in TOP_TERMS if n in fit}
     cols["initial_twist_torque"] = run_change(t, chunks)  # k * twist_0, integrated
-    values, std, rms = solve_linear(cols, lhs)
+    values, std, rms, notes, correlation = solve_linear(cols, lhs, None, limits)
     values.pop("initial_twist_torque")
     std.pop("initial_twist_torque")
-    return values, std, rms, len(t)
+    correlation.pop("initial_twist_torque", None)
+    for row in correlation.values():
+        row.pop("initial_twist_torque", None)
+    return EquationFit(values, std, rms, len(t), notes, correlation)

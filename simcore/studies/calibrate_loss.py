@@ -19,6 +19,7 @@ object so that an injected map (processes, Dask) can evaluate it.
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -33,6 +34,7 @@ from ..spec.case import SimulationCase
 from ..spec.options import MAX_SAMPLE_HZ, OutputOptions, SolverOptions
 from .calibrate_params import apply
 
+LOG = logging.getLogger("simcore.calibrate")
 SPECTRUM_HZ_OF_PERIOD = 8.0
 SPECTRUM_WEIGHT = 1.0
 FAILED = 10.0  # every residual of a parameter set that cannot be simulated
@@ -148,8 +150,10 @@ class Objective:
         return len(self._measured)  # type: ignore[attr-defined]
 
     def values_of(self, x: np.ndarray) -> dict[str, float]:
+        """The parameters at ``x``, each inside its bounds (clipped after the mapping too:
+        ``lo + 1.0 * (hi - lo)`` can round past ``hi``, a value the model refuses)."""
         return {
-            n: lo + float(np.clip(xi, 0.0, 1.0)) * (hi - lo)
+            n: min(max(lo + float(np.clip(xi, 0.0, 1.0)) * (hi - lo), lo), hi)
             for n, xi, (lo, hi) in zip(self.names, x, self.bounds, strict=True)
         }
 
@@ -173,9 +177,17 @@ class Objective:
         return {s: np.interp(t, sim.t_s, np.asarray(sim.signal(s))) for s in self.target.signals}
 
     def residuals(self, x: np.ndarray) -> np.ndarray:
+        """The residual vector; every entry :data:`FAILED` for a candidate that cannot be
+        simulated (a set outside the model such as ``mu_s < mu_c``, a failed run, or any
+        error of the simulation: a penalty for that candidate, logged, never the end of the
+        calibration)."""
         try:
             signals = self.simulated_signals(self.run(np.asarray(x, dtype=np.float64)))
         except ParameterError:  # e.g. mu_s < mu_c: outside the model, not an error
+            signals = None
+        except Exception as exc:  # noqa: BLE001 - one candidate's failure, not the job's
+            LOG.warning("calibration candidate %s failed: %s: %s",
+                        self.values_of(np.asarray(x)), type(exc).__name__, exc)  # fmt: skip
             signals = None
         if signals is None:
             return np.full(self.n_residuals, FAILED)
@@ -185,3 +197,8 @@ class Objective:
     def loss(self, x: np.ndarray) -> float:
         r = self.residuals(x)
         return float(r @ r)
+
+    @property
+    def failed_loss(self) -> float:
+        """The loss of a candidate that could not be simulated."""
+        return self.n_residuals * FAILED**2

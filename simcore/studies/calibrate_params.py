@@ -2,8 +2,9 @@
 
 Each :class:`Fittable` names a number of a :class:`SimulationCase` (friction levels and the
 friction curve's parameters, :mod:`simcore.spec.friction_curve`, damping, stiffness,
-inertia, drive), its unit, its default search range around the template's value
-and whether it must stay positive. On a chain longer than two inertias, ``stiffness`` and
+inertia, drive: a PI loop's gains and limit, a motor line's stall torque and no-load
+speed), its unit, its physical limits (a row of :data:`simcore.spec.bounds.BOUNDS`) and its
+default search range around the template's value. On a chain longer than two inertias, ``stiffness`` and
 ``link_damping`` scale every link in proportion (the value is the top link's): a surface
 measurement sees the string as a whole, not link by link.
 """
@@ -17,19 +18,48 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError
+from ..spec.bounds import BOUNDS
 from ..spec.case import SimulationCase
-from ..spec.drive import ConstantTorqueDrive, SpeedControlledDrive
+from ..spec.drive import (
+    ConstantTorqueDrive,
+    ImposedSpeedDrive,
+    MotorLineDrive,
+    SpeedControlledDrive,
+)
 from ..spec.friction_curve import CURVES, GeneralisedStribeckCurve, StribeckCurve
 
 
 @dataclass(frozen=True)
 class Fittable:
+    """One fittable number of a case.
+
+    Attributes:
+        name, unit: as the CLI, the API and the result name it (SI unit).
+        get, set: read it from a case and set it on one.
+        field: its row in :data:`simcore.spec.bounds.BOUNDS`, the physical limits every stage
+            keeps to (a positive inertia, a shape exponent in [1, 10]).
+        spread: the default search range is ``value / spread .. value * spread`` inside
+            those limits: a friction level or a motor's rating is known to a factor of 2 or
+            3, an inertia, a stiffness, a gain or a curve's shape to a factor of 10.
+        zero_hi: where the template's value is 0 (no damping, no viscous term), the default
+            range is ``[0, zero_hi(template)]``; None: a 0 has no default range.
+    """
+
     name: str
     unit: str
     get: Callable[[SimulationCase], float]
     set: Callable[[SimulationCase, float], SimulationCase]
-    lo_floor: float = 0.0  # the default range never goes below this
-    hi_cap: float = float("inf")  # ... nor above this
+    field: str
+    spread: float = 3.0
+    zero_hi: Callable[[SimulationCase], float] | None = None
+
+    @property
+    def limits(self) -> tuple[float, float]:
+        """The physical limits ``[lo, hi]``; an open lower limit (an inertia > 0) is kept
+        a relative hair above it, so that a value on it is a valid case."""
+        b = BOUNDS[self.field]
+        lo = b.lo + (max(abs(b.lo), 1.0) * OPEN_MARGIN if b.lo_open else 0.0)
+        return lo, b.hi
 
 
 def _formation(field: str) -> tuple[Callable, Callable]:
@@ -98,6 +128,25 @@ def _element(index: int) -> tuple[Callable, Callable]:
     return (lambda c: float(c.string.inertia_kg_m2[index]), set_)
 
 
+def _interior() -> tuple[Callable, Callable]:
+    """The string's interior inertia (pipe and collars) as one number, their sum; setting
+    it scales every interior element in proportion. A rig of two inertias has none."""
+
+    def get(c: SimulationCase) -> float:
+        if c.string.n_elements < 3:
+            raise ParameterError(
+                "fit", "string_inertia", "a string with elements between drive and bit"
+            )
+        return float(sum(c.string.inertia_kg_m2[1:-1]))
+
+    def set_(c: SimulationCase, v: float) -> SimulationCase:
+        j = np.asarray(c.string.inertia_kg_m2, dtype=np.float64).copy()
+        j[1:-1] *= v / float(np.sum(j[1:-1]))
+        return replace(c, string=replace(c.string, inertia_kg_m2=tuple(float(x) for x in j)))
+
+    return get, set_
+
+
 def _drive(field: str, kinds: tuple[type, ...]) -> tuple[Callable, Callable]:
     def get(c: SimulationCase) -> float:
         if not isinstance(c.drive, kinds):
@@ -109,34 +158,118 @@ def _drive(field: str, kinds: tuple[type, ...]) -> tuple[Callable, Callable]:
     return get, lambda c, v: replace(c, drive=replace(c.drive, **{field: float(v)}))
 
 
-def _row(name: str, unit: str, pair: tuple[Callable, Callable], **kw: float) -> Fittable:
-    return Fittable(name, unit, pair[0], pair[1], **kw)
+def _row(name: str, unit: str, pair: tuple[Callable, Callable], field: str, **kw: Any) -> Fittable:
+    return Fittable(name, unit, pair[0], pair[1], field, **kw)
 
 
+def _critical(c: SimulationCase) -> float:
+    """Twice the critical damping of the top link on the lighter of its two inertias,
+    ``4 sqrt(k J)``: more damping than any string or rig shaft has."""
+    j = min(c.string.inertia_kg_m2[0], c.string.inertia_kg_m2[1])
+    return 4.0 * float(np.sqrt(c.string.stiffness_nm_per_rad[0] * j))
+
+
+def _viscous_hi(c: SimulationCase) -> float:
+    """A viscous friction term as large as the whole static level at 10 rad/s."""
+    return max(c.formation.mu_s, 1e-3) / 10.0
+
+
+OPEN_MARGIN = 1e-9
 SPEED = (SpeedControlledDrive,)
+SET_SPEED = (SpeedControlledDrive, ImposedSpeedDrive)
+MOTOR = (MotorLineDrive,)
 GENERALISED = (GeneralisedStribeckCurve,)
+# The one list of what a calibration can fit: the CLI's help, the API's checks and the docs
+# read it. To add one: a row here (reading and setting it on a case, its bounds field);
+# nothing else.
 FITTABLE: dict[str, Fittable] = {
     f.name: f
     for f in (
-        _row("mu_s", "", _formation("mu_s"), hi_cap=2.0),
-        _row("mu_c", "", _formation("mu_c"), hi_cap=2.0),
-        _row("stribeck_gamma", "s/rad", _curve("gamma_s_per_rad", (StribeckCurve,))),
-        _row("stribeck_speed", "rad/s", _curve("stribeck_speed_rad_s", GENERALISED)),
+        # a friction level is seldom known to better than a factor of 2 (the pair's order
+        # is the model's: a candidate with mu_s < mu_c is a penalty)
+        _row("mu_s", "", _formation("mu_s"), "formation.mu_s", spread=2.0),
+        _row("mu_c", "", _formation("mu_c"), "formation.mu_c", spread=2.0),
         _row(
-            "shape_exponent", "", _curve("shape_exponent", GENERALISED), lo_floor=1.0, hi_cap=10.0
-        ),
-        _row("viscous_friction", "s/rad", _curve("viscous_s_per_rad"), hi_cap=10.0),
-        _row("bit_damping", "N m s/rad", _bit_damping()),
-        _row("drive_damping", "N m s/rad", _string_field("drive_damping_nms_per_rad")),
-        _row("link_damping", "N m s/rad", _links("damping_nms_per_rad")),
-        _row("stiffness", "N m/rad", _links("stiffness_nm_per_rad")),
-        _row("drive_inertia", "kg m^2", _element(0)),
-        _row("bit_inertia", "kg m^2", _element(-1)),
-        _row("torque", "N m", _drive("torque_nm", (ConstantTorqueDrive,))),
-        _row("speed", "rad/s", _drive("speed_rad_s", SPEED)),
-        _row("kp", "N m s/rad", _drive("kp_nms_per_rad", SPEED)),
-        _row("ki", "N m/rad", _drive("ki_nm_per_rad", SPEED)),
-        _row("torque_limit", "N m", _drive("torque_limit_nm", SPEED)),
+            "stribeck_gamma",
+            "s/rad",
+            _curve("gamma_s_per_rad", (StribeckCurve,)),
+            "formation.curve.gamma_s_per_rad",
+            spread=10.0,
+        ),  # fmt: skip
+        _row(
+            "stribeck_speed",
+            "rad/s",
+            _curve("stribeck_speed_rad_s", GENERALISED),
+            "formation.curve.stribeck_speed_rad_s",
+            spread=10.0,
+        ),  # fmt: skip
+        _row(
+            "shape_exponent",
+            "",
+            _curve("shape_exponent", GENERALISED),
+            "formation.curve.shape_exponent",
+            spread=10.0,
+        ),  # fmt: skip
+        _row(
+            "viscous_friction",
+            "s/rad",
+            _curve("viscous_s_per_rad"),
+            "formation.curve.viscous_s_per_rad",
+            zero_hi=_viscous_hi,
+        ),  # fmt: skip
+        _row(
+            "bit_damping",
+            "N m s/rad",
+            _bit_damping(),
+            "bit.damping_nms_per_rad",
+            spread=10.0,
+            zero_hi=_critical,
+        ),  # fmt: skip
+        _row(
+            "drive_damping",
+            "N m s/rad",
+            _string_field("drive_damping_nms_per_rad"),
+            "string.drive_damping_nms_per_rad",
+            spread=10.0,
+            zero_hi=_critical,
+        ),  # fmt: skip
+        _row(
+            "link_damping",
+            "N m s/rad",
+            _links("damping_nms_per_rad"),
+            "string.damping_nms_per_rad",
+            spread=10.0,
+            zero_hi=_critical,
+        ),  # fmt: skip
+        _row(
+            "stiffness",
+            "N m/rad",
+            _links("stiffness_nm_per_rad"),
+            "string.stiffness_nm_per_rad",
+            spread=10.0,
+        ),  # fmt: skip
+        _row("drive_inertia", "kg m^2", _element(0), "string.inertia_kg_m2", spread=10.0),
+        _row("bit_inertia", "kg m^2", _element(-1), "string.inertia_kg_m2", spread=10.0),
+        _row("string_inertia", "kg m^2", _interior(), "string.inertia_kg_m2", spread=10.0),
+        _row("torque", "N m", _drive("torque_nm", (ConstantTorqueDrive,)), "drive.torque_nm"),
+        _row(
+            "speed", "rad/s", _drive("speed_rad_s", SET_SPEED), "drive.speed_rad_s", spread=2.0
+        ),  # fmt: skip
+        _row(
+            "kp", "N m s/rad", _drive("kp_nms_per_rad", SPEED), "drive.kp_nms_per_rad", spread=10.0
+        ),  # fmt: skip
+        _row(
+            "ki", "N m/rad", _drive("ki_nm_per_rad", SPEED), "drive.ki_nm_per_rad", spread=10.0
+        ),  # fmt: skip
+        _row("torque_limit", "N m", _drive("torque_limit_nm", SPEED), "drive.torque_limit_nm"),
+        _row("stall_torque", "N m", _drive("stall_torque_nm", MOTOR), "drive.stall_torque_nm"),
+        _row(
+            "no_load_speed",
+            "rad/s",
+            _drive("no_load_speed_rad_s", MOTOR),
+            "drive.no_load_speed_rad_s",
+            spread=2.0,
+        ),  # fmt: skip
     )
 }
 
@@ -148,37 +281,55 @@ def check_fit(names: Sequence[str], template: SimulationCase) -> tuple[str, ...]
     for name in names:
         if name not in FITTABLE:
             raise ParameterError("fit", name, f"one of {sorted(FITTABLE)}")
-        FITTABLE[name].get(template)
+        try:
+            FITTABLE[name].get(template)
+        except ParameterError as exc:  # named by the fitted name, not the field behind it
+            raise ParameterError("fit", name, exc.bound) from None
     if len(set(names)) != len(names):
         raise ParameterError("fit", ",".join(names), "each parameter once")
     return tuple(names)
 
 
 def default_bounds(name: str, template: SimulationCase) -> tuple[float, float]:
-    """A factor of 2 either side of the template's value (a first guess is rarely better)."""
+    """The row's spread either side of the template's value (``[0, zero_hi]`` for a 0),
+    inside its physical limits."""
     f = FITTABLE[name]
     v = f.get(template)
+    lo, hi = f.limits
     if v <= 0:
-        raise ParameterError(
-            f"bounds.{name}", v, "given: the template's value is 0, so no default range", f.unit
-        )
-    return max(f.lo_floor, 0.5 * v), min(f.hi_cap, 2.0 * v)
+        if f.zero_hi is None or lo > 0:
+            raise ParameterError(
+                f"bounds.{name}", v, "given: the template's value is 0, so no default range", f.unit
+            )
+        return 0.0, min(hi, f.zero_hi(template))
+    return max(lo, v / f.spread), min(hi, v * f.spread)
 
 
 def resolve_bounds(
     names: Sequence[str], template: SimulationCase, given: Mapping[str, tuple[float, float]]
 ) -> tuple[tuple[float, float], ...]:
+    """Each fitted name's range: the one given (else :func:`default_bounds`), intersected
+    with the physical limits (a range reaching past them is cut, not refused: it says "I
+    do not know", and the limits are what is known)."""
     for name in given:
         if name not in names:
             raise ParameterError(f"bounds.{name}", name, f"a fitted parameter ({', '.join(names)})")
     out = []
     for name in names:
+        f = FITTABLE[name]
         lo, hi = given.get(name) or default_bounds(name, template)
-        if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo < hi):
+        if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+            raise ParameterError(f"bounds.{name}", f"{lo:g}:{hi:g}", "finite, lo < hi", f.unit)
+        p_lo, p_hi = f.limits
+        lo, hi = max(float(lo), p_lo), min(float(hi), p_hi)
+        if not lo < hi:
             raise ParameterError(
-                f"bounds.{name}", f"{lo}:{hi}", "0 <= lo < hi", FITTABLE[name].unit
+                f"bounds.{name}",
+                f"{given[name][0]:g}:{given[name][1]:g}",
+                f"overlapping the physical range {BOUNDS[f.field].text()}",
+                f.unit,
             )
-        out.append((float(lo), float(hi)))
+        out.append((lo, hi))
     return tuple(out)
 
 

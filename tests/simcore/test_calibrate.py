@@ -10,13 +10,20 @@ from dataclasses import replace
 
 import pytest
 
-from simcore import ParameterError
+from simcore import Bit, DrillString, ParameterError
+from simcore.spec.drive import ConstantTorqueDrive, MotorLineDrive
 from simcore.spec.friction_curve import FRICTION_CURVES, GeneralisedStribeckCurve
 from simcore.spec.model_plain import case_from_model, model_from_dict, model_to_dict
 from simcore.studies.calibrate import CalibrationOptions, calibrate, figures_dict
 from simcore.studies.calibrate_equations import linear_fit
 from simcore.studies.calibrate_linear import CURVE_SHAPE
-from simcore.studies.calibrate_params import FITTABLE, apply, check_fit
+from simcore.studies.calibrate_params import (
+    FITTABLE,
+    apply,
+    check_fit,
+    default_bounds,
+    resolve_bounds,
+)
 from tests.simcore.rig_data import TRUE, measure, rig_case
 
 WINDOW = (6.0, 10.0)  # 4 s of the settled cycle (about 6.6 periods)
@@ -111,12 +118,34 @@ def test_every_fittable_parameter_reads_and_sets_its_value() -> None:
     stribeck = rig_case()
     flat = GeneralisedStribeckCurve(stribeck_speed_rad_s=2.0, shape_exponent=2.0)
     generalised = replace(stribeck, formation=replace(stribeck.formation, curve=flat))
+    motor = replace(stribeck, drive=MotorLineDrive(stall_torque_nm=12.0, no_load_speed_rad_s=3.0),
+                    initial=None)  # fmt: skip
+    four = replace(stribeck, string=DrillString.from_lumped(
+        drive_inertia_kg_m2=0.5, pipe_inertia_kg_m2=[0.2, 0.3], bit_inertia_kg_m2=0.1,
+        stiffness_nm_per_rad=[10.0, 10.0, 10.0], damping_nms_per_rad=[0.05] * 3,
+        drive_damping_nms_per_rad=0.1, bit=Bit(radius_m=0.02, damping_nms_per_rad=0.5)),
+        initial=None)  # fmt: skip
+    cases = {"stribeck_speed": generalised, "shape_exponent": generalised,
+             "stall_torque": motor, "no_load_speed": motor, "string_inertia": four,
+             "torque": replace(stribeck, drive=ConstantTorqueDrive(torque_nm=5.0), initial=None)}  # fmt: skip
     for name, f in FITTABLE.items():
-        if name == "torque":
-            continue
-        case = generalised if name in ("stribeck_speed", "shape_exponent") else stribeck
+        case = cases.get(name, stribeck)
         v = f.get(case) or 0.01  # the viscous term is 0 on the template
         assert f.get(f.set(case, 1.1 * v)) == pytest.approx(1.1 * v), name
+        lo, hi = default_bounds(name, case)
+        assert f.limits[0] <= lo < hi <= f.limits[1], name  # physical, whatever the spread
+
+
+def test_a_range_past_the_physical_limits_is_cut_to_them() -> None:
+    flat = GeneralisedStribeckCurve(stribeck_speed_rad_s=2.0, shape_exponent=2.0)
+    case = replace(rig_case(), formation=replace(rig_case().formation, curve=flat))
+    (shape,) = resolve_bounds(["shape_exponent"], case, {"shape_exponent": (0.5, 20.0)})
+    assert shape == (1.0, 10.0)  # the bounds table's [1, 10]
+    (inertia,) = resolve_bounds(["bit_inertia"], case, {"bit_inertia": (-1.0, 0.2)})
+    assert 0.0 < inertia[0] < 1e-8 and inertia[1] == 0.2
+    with pytest.raises(ParameterError, match="overlapping the physical range") as err:
+        resolve_bounds(["shape_exponent"], case, {"shape_exponent": (11.0, 20.0)})
+    assert err.value.field == "bounds.shape_exponent"
 
 
 def test_a_curve_parameter_of_another_curve_is_refused_naming_it() -> None:
