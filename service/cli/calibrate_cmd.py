@@ -59,6 +59,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    "from the data (batch means; 0: curvature only)")  # fmt: skip
     p.add_argument("--warmup", type=float, default=6.0, metavar="S",
                    help="simulated time before the compared window [s]")  # fmt: skip
+    p.add_argument("--replay-inputs", action="store_true",
+                   help="drive every run with the record's WOB and, with --drive-kind "
+                   "imposed_speed, its top speed (a hindcast: the drive leaves the fit)")  # fmt: skip
     p.add_argument("--workers", type=int, default=1, help="processes for the simulations")
     p.add_argument("--stick-threshold-rpm", type=float, default=STICK_THRESHOLD_RPM,
                    metavar="RPM")  # fmt: skip
@@ -103,6 +106,7 @@ def run(args: argparse.Namespace) -> int:
         warmup_s=args.warmup,
         stick_threshold_rad_s=rpm_to_rad_s(args.stick_threshold_rpm),
         bootstrap_windows=args.windows,
+        replay_inputs=args.replay_inputs,
     )
     fit = [n.strip() for n in args.fit.split(",") if n.strip()]
     kwargs: dict[str, Any] = {"fit": fit, "bounds": parse_bounds(args.bounds), "options": options}

@@ -20,7 +20,7 @@ from simcore import ConstantTorqueDrive, SpeedControlledDrive
 from simcore.errors import ParameterError
 from simcore.spec.drive import DRIVES, Drive, ImposedSpeedDrive, MotorLineDrive
 from simcore.spec.presets import BASE_TORQUE_NM
-from simcore.spec.schedule import Schedule
+from simcore.spec.schedule import DESCRIBED_POINTS, Schedule
 from simcore.units import knm_to_nm, nm_to_knm, rad_s_to_rpm, rpm_to_rad_s, unit_named
 
 PI_GAINS = ("kp_nms_per_rad", "ki_nm_per_rad", "torque_limit_nm", "torque_lower_limit_nm")
@@ -203,8 +203,14 @@ def drive_text(d: Drive) -> str:
     if d.schedule is not None:
         torque = d.control_unit == "N m"
         unit, to_unit = ("kN m", nm_to_knm) if torque else ("r/min", rad_s_to_rpm)
-        points = ", ".join(f"{to_unit(v):.4g} at {t:g} s"
-                           for t, v in zip(d.schedule.times_s, d.schedule.values, strict=True))  # fmt: skip
+        sch = d.schedule
+        if len(sch.times_s) > DESCRIBED_POINTS:  # a replayed measurement: its span
+            points = (f"{len(sch.times_s)} points, {to_unit(min(sch.values)):.4g} .. "
+                      f"{to_unit(max(sch.values)):.4g} from {sch.times_s[0]:g} to "
+                      f"{sch.times_s[-1]:g} s")  # fmt: skip
+        else:
+            points = ", ".join(f"{to_unit(v):.4g} at {t:g} s"
+                               for t, v in zip(sch.times_s, sch.values, strict=True))  # fmt: skip
         text += f", set point schedule [{unit}] {points}"
     return text
 

@@ -69,6 +69,15 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--atol", type=float, default=1e-9, help="absolute tolerance")
     p.add_argument("--method", choices=("kernel", "reference"), default=None, help="integrator")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    hind = p.add_argument_group("hindcast: replay a record's measured inputs")
+    hind.add_argument("--inputs", metavar="FILE", help="a measurement (.csv, .parquet, .mat, "
+                      ".mcap) whose WOB, and with --drive-kind imposed_speed its top speed, "
+                      "drive the run; its bit speed is compared with the run's")  # fmt: skip
+    hind.add_argument("--map", action="append", default=[], metavar="SIGNAL=COLUMN:UNIT",
+                      help="the inputs' column map, as for `stickslip measure`")  # fmt: skip
+    hind.add_argument("--window", metavar="A:B", help="replay A <= t <= B [s] of the record")
+    hind.add_argument("--warmup", type=float, default=3.0, metavar="S",
+                      help="simulated time before the replayed part, inputs held [s]")  # fmt: skip
     p.set_defaults(func=run)
 
 
@@ -166,6 +175,11 @@ def case_from_args(args: argparse.Namespace) -> SimulationCase:
 
 def run(args: argparse.Namespace) -> int:
     case = case_from_args(args)
+    if args.inputs:
+        return run_hindcast(args, case)
+    if args.map or args.window:
+        raise ParameterError("map" if args.map else "window", args.map or args.window,
+                             "given with --inputs FILE (a hindcast)")  # fmt: skip
     result = simulate(
         case,
         solver=SolverOptions(rtol=args.rtol, atol=args.atol),
@@ -183,6 +197,56 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(out, allow_nan=False, default=_finite))
     else:
         print(format_summary(result))
+    return 0 if result.status.ok else 1
+
+
+def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
+    """The model driven by the record's measured inputs; the verdict on the first line."""
+    from dataclasses import replace as _replace
+
+    from service.measured import default_map, parse_map, read_measured
+    from simcore.studies.calibrate_hindcast import hindcast_case, replayed
+    from simcore.studies.calibrate_quality import assess
+
+    from .measure_cmd import parse_window
+
+    entries = args.map or default_map(args.inputs)
+    if not entries:
+        raise ParameterError("map", "", "a column map for --inputs (--map signal=column:unit)")
+    read = read_measured(args.inputs, parse_map(entries), drop_empty=not args.map)
+    series = read.window(*parse_window(args.window))
+    case = hindcast_case(template, series, warmup_s=args.warmup)
+    threshold = rpm_to_rad_s(args.stick_threshold_rpm)
+    result = simulate(
+        case,
+        solver=SolverOptions(rtol=args.rtol, atol=args.atol),
+        output=OutputOptions(sample_hz=args.sample_hz, stick_threshold_rad_s=threshold,
+                             settled_fraction=series.duration_s / case.duration_s),
+        method=args.method,
+    )  # fmt: skip
+    sim = None
+    if result.status.ok and result.series is not None:
+        from simcore.results.figures import measured_from_result
+
+        window = measured_from_result(result).window(args.warmup, None)
+        sim = _replace(window, t_s=window.t_s - args.warmup + float(series.t_s[0]))
+    quality = assess(series, sim, threshold, waveform=True)
+    if args.json:
+        out = result.to_dict()
+        out["hindcast"] = {"replayed": list(replayed(series, template)),
+                           "window_s": [float(series.t_s[0]), float(series.t_s[-1])],
+                           **quality.to_dict()}  # fmt: skip
+        print(json.dumps(out, allow_nan=False, default=_finite))
+    else:
+        lines = [quality.verdict, f"replayed {', '.join(replayed(series, template))} of "
+                 f"{series.source or args.inputs} {series.t_s[0]:g} .. {series.t_s[-1]:g} s"]  # fmt: skip
+        lines.append(
+            f"{'':24s}{'measured':>12s}{'spread':>12s}{'simulated':>12s}{'error/spread':>14s}"
+        )
+        for f in quality.figures:
+            lines.append(f"{f.name:24s}{_fmt(f.measured, ''):>12s}{_fmt(f.spread, ''):>12s}"
+                         f"{_fmt(f.simulated, ''):>12s}{_fmt(f.error_in_spread, ''):>14s}")  # fmt: skip
+        print("\n".join([*lines, format_summary(result)]))
     return 0 if result.status.ok else 1
 
 

@@ -27,6 +27,8 @@ import numpy as np
 from ..errors import ParameterError, check_finite
 from .bounds import BOUNDS, MAX_DURATION_S
 
+DESCRIBED_POINTS = 12  # a longer schedule is described by its span, not point by point
+
 
 @dataclass(frozen=True)
 class Schedule:
@@ -101,6 +103,10 @@ class Schedule:
         return {"times_s": list(self.times_s), "values": list(self.values)}
 
     def describe(self, unit: str) -> str:
+        if len(self.times_s) > DESCRIBED_POINTS:  # a measured series replayed: its span
+            return (f"schedule ({len(self.times_s)} points, {min(self.values):g} .. "
+                    f"{max(self.values):g} {unit} from {self.times_s[0]:g} to "
+                    f"{self.times_s[-1]:g} s)")  # fmt: skip
         pts = ", ".join(
             f"{v:g} {unit} at {t:g} s" for t, v in zip(self.times_s, self.values, strict=True)
         )

@@ -12,8 +12,8 @@ figure that does not move (a bit that never sticks) is not held to zero.
 Figures (each where its signal was measured): the oscillation period (its spread from the
 spacing of the bit speed's peaks), the stick fraction, the bit speed's mean, max and min,
 each torque's and the top speed's mean, and the frequencies of the three highest peaks
-of the amplitude spectrum of the period signal, the highest first (spread: the spectrum's
-resolution ``1 / T``); for a hindcast
+of the amplitude spectrum of the period signal, the highest first and the others by
+frequency (spread: the spectrum's resolution ``1 / T``); for a hindcast
 (the measured inputs replayed), the waveform correlation of the bit speed.
 
 The verdict:
@@ -116,7 +116,7 @@ def _stick_fraction(t: np.ndarray, w: np.ndarray, threshold: float) -> float:
 
 def _spectrum_peaks(t: np.ndarray, x: np.ndarray) -> list[float]:
     """Frequencies of the :data:`N_PEAKS` highest peaks of the amplitude spectrum (Hann
-    window), the highest first (peak 1: the dominant frequency)."""
+    window): the highest first (peak 1: the dominant frequency), then by frequency."""
     dt = float(np.median(np.diff(t)))
     d = (x - x.mean()) * np.hanning(len(x))
     amp = np.abs(np.fft.rfft(d))
@@ -124,7 +124,9 @@ def _spectrum_peaks(t: np.ndarray, x: np.ndarray) -> list[float]:
     idx, _ = find_peaks(amp[1:])
     idx = idx + 1
     top = idx[np.argsort(amp[idx])[::-1][:N_PEAKS]]
-    return [float(f[i]) for i in top]
+    # the dominant one first, the others by frequency: two spectra with the same peaks
+    # but a different order of the weaker ones compare peak by peak
+    return [float(f[top[0]]), *sorted(float(f[i]) for i in top[1:])] if len(top) else []
 
 
 def window_figures(
@@ -256,6 +258,8 @@ def assess(
 
 def verdict(figures: list[FigureFit], measured: dict[str, float | None]) -> str:
     by = {f.name: f for f in figures}
+    # a spectrum with fewer peaks is no miss of its own (the period says what matters)
+    figures = [f for f in figures if f.simulated is not None or not f.name.startswith("spectrum")]
     missing = [f for f in figures if f.simulated is None]
     if missing:
         return f"does not fit: the model has no {FLOORS[missing[0].name][0].removeprefix('the ')}"

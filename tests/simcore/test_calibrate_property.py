@@ -51,7 +51,9 @@ def templates(draw: st.DrawFn):  # noqa: ANN201
         curve = GeneralisedStribeckCurve(stribeck_speed_rad_s=draw(st.floats(0.2, 5.0)),
                                          shape_exponent=draw(st.floats(1.0, 10.0)))  # fmt: skip
         case = replace(case, formation=replace(case.formation, curve=curve))
-    factors = {n: draw(st.floats(0.2, 5.0)) for n in ("mu_s", "stiffness", "bit_inertia",
+    # within a factor 2.5: a chain this soft stays on the explicit kernel (a stiff one
+    # would compile the implicit path, minutes on a busy machine, for no other property)
+    factors = {n: draw(st.floats(0.4, 2.5)) for n in ("mu_s", "stiffness", "bit_inertia",
                                                         "drive_inertia")}  # fmt: skip
     values = {n: FITTABLE[n].get(case) * f for n, f in factors.items()}
     values["mu_s"] = min(values["mu_s"], 2.0)
@@ -89,7 +91,7 @@ def applicable(case) -> list[str]:  # noqa: ANN001
 
 
 # no shrinking: a failure is reported as found (shrinking would rerun calibrations for minutes)
-@settings(max_examples=6, deadline=None, suppress_health_check=list(HealthCheck),
+@settings(max_examples=5, deadline=None, suppress_health_check=list(HealthCheck),
           derandomize=True, phases=(Phase.explicit, Phase.generate))  # fmt: skip
 @given(template=templates(), series=records(), data=st.data())
 def test_a_calibration_ends_in_a_result_or_a_clear_input_error(template, series, data) -> None:

@@ -4,12 +4,13 @@ The record and the rig: ``../shared/data/ufrj-rig/NOTE.md`` (F.F. Real, D.M. Lob
 F.A.N.C. Pinto, J. Petroleum Sci. Eng. 170 (2018) 755-762; D.M. Lobo, T.G. Ritto, D.A.
 Castello, M.L.M. de Souza, Int. J. Mech. Sci. 177 (2020) 105578). The template is the rig as
 NOTE.md describes it (two inertias on a 3.2 N m/rad shaft damped by 0.046 N m s/rad, a
-0.003 kg m^2 bit of radius 0.05 m, the motor's line 3.84 N m / 18.3 rad/s, a generalised
-Stribeck curve); the calibration fits the friction curve and the bit inertia from the bit's
-equation of motion and the shaft's stiffness and the drive inertia by the search, on
-0.5-7.5 s. The other windows are predicted by replaying their measured top speed and WOB
-(a hindcast, the drive imposed) with the calibrated string and friction: nothing of them
-enters the fit. Stick: bit speed below 2 r/min.
+0.003 kg m^2 bit of radius 0.05 m, a generalised Stribeck curve). The calibration is a
+hindcast: every run replays the record's measured top speed (the drive imposed) and WOB,
+so the motor leaves the fit; the friction curve and the bit inertia come from the bit's
+equation of motion, the shaft's stiffness and damping from the search, on 0.5-7.5 s. The
+other windows are predicted by replaying their own measured top speed and WOB with the
+calibrated string and friction: nothing else of them enters. Stick: bit speed below
+2 r/min.
 """
 
 from __future__ import annotations
@@ -44,10 +45,12 @@ TEMPLATE = {
     "drive": {"kind": "motor_line", "stall_torque_nm": 3.84, "no_load_speed_rad_s": 18.3},
     "wob_n": 552.0,
 }  # fmt: skip
+# the hindcast's template: the measured top speed imposed (the motor leaves the fit)
+IMPOSED = {**TEMPLATE, "drive": {"kind": "imposed_speed", "speed_rad_s": 8.5}}
 FIT = ("mu_s", "mu_c", "stribeck_speed", "shape_exponent", "bit_inertia", "stiffness",
-       "drive_inertia")  # fmt: skip
-OPTIONS = CalibrationOptions(popsize=5, maxiter=5, local_nfev=6, warmup_s=3.0,
-                             stick_threshold_rad_s=THRESHOLD)  # fmt: skip
+       "link_damping")  # fmt: skip
+OPTIONS = CalibrationOptions(popsize=5, maxiter=5, local_nfev=6, warmup_s=1.0,
+                             stick_threshold_rad_s=THRESHOLD, replay_inputs=True)  # fmt: skip
 WARMUP_S = 3.0
 
 
@@ -60,18 +63,47 @@ def record():  # noqa: ANN201
 
 @cache
 def calibration():  # noqa: ANN201
-    template = case_from_model(TEMPLATE, 1.0)
+    template = case_from_model(IMPOSED, 1.0)
     return calibrate(template, record().window(0.5, 7.5), fit=list(FIT), options=OPTIONS)
 
 
-def predicted(model, window: tuple[float, float]) -> dict[str, float | None]:  # noqa: ANN001
+def _run(case, warmup_s: float = WARMUP_S):  # noqa: ANN001, ANN202
+    run = simulate(case, output=OutputOptions(sample_hz=1000.0, stick_threshold_rad_s=THRESHOLD))
+    return measured_from_result(run).window(warmup_s, None)
+
+
+def at_operating_point(model, window: tuple[float, float]):  # noqa: ANN001, ANN201
+    """``model`` at the window's mean WOB, its motor's no-load speed (the voltage) set so
+    that the simulated top speed's mean is the window's (a secant on the one number)."""
+    series = record().window(*window)
+    target = float(series.top_speed_rad_s.mean())
+    duration = WARMUP_S + series.duration_s
+    base = replace(model, wob_n=float(series.wob_n.mean()), duration_s=duration)
+
+    def miss(w_nl: float) -> float:
+        case = replace(base, drive=replace(base.drive, no_load_speed_rad_s=w_nl))
+        return float(_run(case).top_speed_rad_s.mean()) - target
+
+    a, b = base.drive.no_load_speed_rad_s, base.drive.no_load_speed_rad_s + 1.0
+    fa, fb = miss(a), miss(b)
+    for _ in range(3):
+        if fb == fa:
+            break
+        a, b, fa = b, b - fb * (b - a) / (fb - fa), fb
+        fb = miss(b)
+    return replace(base, drive=replace(base.drive, no_load_speed_rad_s=b))
+
+
+def at_point(model, window: tuple[float, float]) -> dict[str, float | None]:  # noqa: ANN001
+    """The window's figures of the motor-driven ``model`` at the window's top speed and WOB."""
+    return window_figures(_run(at_operating_point(model, window)), THRESHOLD, None)
+
+
+def replayed(model, window: tuple[float, float]) -> dict[str, float | None]:  # noqa: ANN001
     """The window's figures of ``model`` replaying the window's measured top speed and WOB."""
     series = record().window(*window)
     imposed = replace(model, drive=ImposedSpeedDrive(speed_rad_s=1.0), initial=None)
-    case = hindcast_case(imposed, series, warmup_s=WARMUP_S)
-    run = simulate(case, output=OutputOptions(sample_hz=1000.0, stick_threshold_rad_s=THRESHOLD))
-    sim = measured_from_result(run).window(WARMUP_S, None)
-    return window_figures(sim, THRESHOLD, None)
+    return window_figures(_run(hindcast_case(imposed, series, warmup_s=WARMUP_S)), THRESHOLD, None)
 
 
 def measured(window: tuple[float, float]) -> dict[str, float | None]:
@@ -91,18 +123,18 @@ def test_the_calibrated_window_is_reproduced() -> None:
 @pytest.mark.slow
 def test_the_other_windows_are_predicted() -> None:
     model = calibration().case
-    smooth = predicted(model, (8.0, 11.0))
+    smooth = replayed(model, (8.0, 11.0))
     assert smooth["period_s"] is not None and smooth["stick_fraction"] == 0.0
-    m, p = measured((12.0, 27.8)), predicted(model, (12.0, 27.8))
+    m, p = measured((12.0, 27.8)), replayed(model, (12.0, 27.8))
     assert p["period_s"] == pytest.approx(m["period_s"], rel=0.15)
     assert p["stick_fraction"] == pytest.approx(m["stick_fraction"], abs=0.04)
 
 
 if __name__ == "__main__":  # the table of docs/validation.md
-    first = case_from_model(TEMPLATE, 1.0)
+    first = case_from_model(IMPOSED, 1.0)
     cal = calibration()
     print(cal.verdict)
     print(json.dumps(cal.values))
     for w in ((0.5, 7.5), (8.0, 11.0), (12.0, 27.8)):
-        m, g, c = measured(w), predicted(first, w), predicted(cal.case, w)
+        m, g, c = measured(w), replayed(first, w), replayed(cal.case, w)
         print(w, *(f"{d['period_s']} {d['stick_fraction']}" for d in (m, g, c)), sep=" | ")
