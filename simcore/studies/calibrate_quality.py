@@ -214,6 +214,8 @@ def _describe(f: FigureFit) -> str:
     label = FLOORS[f.name][0]
     m, s = f.measured, f.simulated
     assert m is not None and s is not None
+    if f.name == "waveform_correlation":
+        return f"{label} is {s:.2f}"
     if f.name == "period_s" and m > 0:
         rel = (s - m) / m
         return f"{label} is {abs(rel) * 100:.0f} % {'long' if rel > 0 else 'short'}"
