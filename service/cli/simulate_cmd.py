@@ -78,6 +78,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     hind.add_argument("--window", metavar="A:B", help="replay A <= t <= B [s] of the record")
     hind.add_argument("--warmup", type=float, default=3.0, metavar="S",
                       help="simulated time before the replayed part, inputs held [s]")  # fmt: skip
+    hind.add_argument("--archive", metavar="DIR", help="write the replayed window and the run "
+                      "as MCAP archives in DIR, on one clock (the run's warm-up before the "
+                      "record's start): open both in Lichtblick/Foxglove to overlay them")  # fmt: skip
     p.set_defaults(func=run)
 
 
@@ -231,8 +234,11 @@ def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
         window = measured_from_result(result).window(args.warmup, None)
         sim = _replace(window, t_s=window.t_s - args.warmup + float(series.t_s[0]))
     quality = assess(series, sim, threshold, waveform=True)
+    archives = _hindcast_archives(args, series, result, threshold) if args.archive else None
     if args.json:
         out = result.to_dict()
+        if archives is not None:
+            out["archive"] = archives
         out["hindcast"] = {"replayed": list(replayed(series, template)),
                            "window_s": [float(series.t_s[0]), float(series.t_s[-1])],
                            **quality.to_dict()}  # fmt: skip
@@ -248,6 +254,29 @@ def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
                          f"{_fmt(f.simulated, ''):>12s}{_fmt(f.error_in_spread, ''):>14s}")  # fmt: skip
         print("\n".join([*lines, format_summary(result)]))
     return 0 if result.status.ok else 1
+
+
+def _hindcast_archives(
+    args: argparse.Namespace, series: Any, result: SimulationResult, threshold: float
+) -> dict[str, str]:
+    """The measured window and the run, side by side in one directory, the run's epoch its
+    warm-up before the record's so that their clocks agree."""
+    import re
+    import time
+    from pathlib import Path
+
+    from service.archive import save_run_archive
+    from service.measured.archive import measured_run, save_measured_archive
+    from simcore.results.figures import measured_figures
+
+    name = re.sub(r"[^A-Za-z0-9_-]", "_", Path(args.inputs).stem)[:100]
+    epoch_ns = time.time_ns() // 1_000_000_000 * 1_000_000_000
+    figures = measured_figures(series, stick_threshold_rad_s=threshold)
+    measured = save_measured_archive(measured_run(series, figures), args.archive,
+                                     run_id=f"measured-{name}", epoch_ns=epoch_ns)  # fmt: skip
+    run = save_run_archive(result, args.archive, run_id=f"hindcast-{name}",
+                           epoch_ns=epoch_ns - int(round(args.warmup * 1e9)))  # fmt: skip
+    return {"measured": str(measured), "hindcast": str(run)}
 
 
 def _finite(obj: object) -> object:

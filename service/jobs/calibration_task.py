@@ -81,6 +81,7 @@ def _calibrate(
         warmup_s=req.warmup_s,
         stick_threshold_rad_s=rpm_to_rad_s(req.stick_threshold_rpm),
         bootstrap_windows=req.bootstrap_windows,
+        replay_inputs=req.replay_inputs,
     )
     cal = calibrate(case_from_model(req.model, 1.0), series, fit=req.fit, bounds=req.bounds,
                     options=options, map_fn=map_fn, progress=progress,

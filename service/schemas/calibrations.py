@@ -9,6 +9,8 @@ from typing import Any
 
 from pydantic import Field, model_validator
 
+from simcore.studies.calibrate_params import FITTABLE
+
 from .common import CustomFormation, FieldError, Name, Strict
 from .measurements import Format
 
@@ -53,7 +55,11 @@ class CalibrationRequest(Strict):
         description="the template {string, formation, drive, wob_n}: structure, first guess "
         "and every value not fitted"
     )
-    fit: list[str] = Field(min_length=1, max_length=16, description="parameters to fit")
+    fit: list[str] = Field(
+        min_length=1,
+        max_length=16,
+        description=f"parameters to fit, of: {', '.join(FITTABLE)}",
+    )
     bounds: dict[str, tuple[float, float]] = Field(
         default_factory=dict, description="search range per fitted parameter [SI]"
     )
@@ -63,6 +69,12 @@ class CalibrationRequest(Strict):
     seed: int = Field(0, ge=0, le=2**31)
     warmup_s: float = Field(6.0, ge=0, le=600)
     stick_threshold_rpm: float = Field(1.0, ge=0, le=1000)
+    replay_inputs: bool = Field(
+        False,
+        description="drive every run with the measurement's WOB and, with an imposed_speed "
+        "drive, its top speed (a hindcast: the drive leaves the fit; the bit speed's waveform "
+        "correlation joins the verdict's figures)",
+    )
     bootstrap_windows: int = Field(
         0,
         ge=0,

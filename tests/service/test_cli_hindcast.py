@@ -1,0 +1,51 @@
+"""``stickslip simulate --inputs``: the UFRJ rig's record replayed (its top speed imposed, its
+WOB), the verdict on the first line, and both archives read back by the MCAP reader."""
+
+from __future__ import annotations
+
+import json
+
+from mcap.reader import make_reader
+
+from tests.real_data import UFRJ_MAP, ufrj_rig_csv
+from tests.service.test_cli_simulate import stickslip
+
+MODEL = {
+    "string": {"lumped": {"drive_inertia_kg_m2": 0.03, "bit_inertia_kg_m2": 0.00428,
+                          "stiffness_nm_per_rad": [0.336], "damping_nms_per_rad": [0.206],
+                          "drive_damping_nms_per_rad": 0.0, "bit_radius_m": 0.05,
+                          "bit_damping_nms_per_rad": 0.0}},
+    "formation": {"name": "ufrj", "mu_s": 0.0913, "mu_c": 0.0453,
+                  "curve": {"kind": "generalised_stribeck", "stribeck_speed_rad_s": 8.91,
+                            "shape_exponent": 5.18}},
+    "drive": {"kind": "imposed_speed", "speed_rad_s": 8.5},
+    "wob_n": 552.0,
+}  # fmt: skip
+
+
+def test_a_record_is_replayed_and_archived_beside_the_run(tmp_path) -> None:  # noqa: ANN001
+    csv = ufrj_rig_csv()
+    out = stickslip("simulate", "--model-json", json.dumps(MODEL), "--inputs", str(csv),
+                    "--map", UFRJ_MAP, "--window", "8:10", "--warmup", "1",
+                    "--sample-hz", "500", "--stick-threshold-rpm", "2", "--json",
+                    "--archive", str(tmp_path))  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    data = json.loads(out.stdout)
+    hind = data["hindcast"]
+    assert hind["replayed"] == ["wob", "top_speed"]
+    assert hind["verdict"].startswith(("fits", "does not fit"))
+    top = hind["figures"]["top_speed_mean_rad_s"]
+    assert abs(top["simulated"] - top["measured"]) < 0.01 * top["measured"]  # imposed: its own
+    for path in data["archive"].values():
+        with open(path, "rb") as f:
+            assert sum(1 for _ in make_reader(f).iter_messages()) > 0
+
+
+def test_inputs_without_any_the_model_can_take_are_refused() -> None:
+    csv = ufrj_rig_csv()
+    model = {**MODEL, "drive": {"kind": "motor_line", "stall_torque_nm": 3.84,
+                                "no_load_speed_rad_s": 18.3}}  # fmt: skip
+    bit_only = "time=Time_Sample_175_complete:s,bit_speed=Bit_Speed_Sample_175_complete:rpm"
+    out = stickslip("simulate", "--model-json", json.dumps(model), "--inputs", str(csv),
+                    "--map", bit_only, "--window", "8:9")  # fmt: skip
+    assert out.returncode == 2 and "inputs" in out.stderr and "Traceback" not in out.stderr
