@@ -160,10 +160,15 @@ def _integrated_breakaway(y: np.ndarray, m: ChainModel, rtol: float) -> bool:
 
     event.terminal = True  # type: ignore[attr-defined]
     event.direction = 1.0  # type: ignore[attr-defined]
+    # LSODA, not RK45: a PI loop's gain on a light drive inertia makes the locked chain
+    # stiff, and an explicit method then crawls through a horizon of up to an hour (a
+    # calibration's candidate stuck at the end of its run took minutes here); LSODA
+    # switches to a BDF method where it is stiff and stays explicit where it is not
     sol = solve_ivp(
         lambda _t, yy: derivatives(yy, m, STICK, 1.0),
         (0.0, horizon),
         y,
+        method="LSODA",
         rtol=rtol,
         atol=1e-10,
         events=event,

@@ -13,6 +13,7 @@ from dataclasses import replace
 from functools import cache
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
@@ -90,6 +91,7 @@ def applicable(case) -> list[str]:  # noqa: ANN001
     return out
 
 
+@pytest.mark.slow
 # no shrinking: a failure is reported as found (shrinking would rerun calibrations for minutes)
 @settings(max_examples=5, deadline=None, suppress_health_check=list(HealthCheck),
           derandomize=True, phases=(Phase.explicit, Phase.generate))  # fmt: skip
