@@ -12,10 +12,11 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
     NUMBA_CACHE_DIR=/tmp/numba
 
 WORKDIR /app
-COPY pyproject.toml README.md ./
+COPY pyproject.toml setup.py README.md ./
 COPY simcore ./simcore
 COPY service ./service
-# not editable: the migrations are package data (service/migrations)
+COPY migrations ./migrations
+# not editable: the build copies migrations/ into the package (setup.py)
 RUN pip install '.[dask]' \
     && useradd --create-home --uid 1000 stickslip \
     && mkdir -p /data \

@@ -9,8 +9,16 @@ from pathlib import Path
 from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-# Shipped inside the package (package data), so an installed wheel can migrate too.
-MIGRATIONS_DIR = Path(__file__).resolve().parent / "migrations"
+
+
+def _migrations_dir() -> Path:
+    """The SQL migrations: ``migrations/`` at the top of a checkout (an editable install), or
+    the copy the build puts inside the package (``setup.py``), so an installed wheel migrates."""
+    packaged = Path(__file__).resolve().parent / "migrations"
+    return packaged if packaged.is_dir() else Path(__file__).resolve().parents[1] / "migrations"
+
+
+MIGRATIONS_DIR = _migrations_dir()
 
 
 class Settings(BaseSettings):

@@ -114,3 +114,26 @@ def test_serve_refuses_an_unmigrated_database(tmp_path: Path) -> None:
 
     with pytest.raises(SchemaOutOfDate, match="stickslip migrate"):
         create_app(Settings(data_dir=tmp_path), start_runner=False)
+
+
+@pytest.mark.slow
+def test_a_built_wheel_carries_every_migration(tmp_path: Path) -> None:
+    """The migrations sit at the top of the checkout; a non-editable install must still find
+    them: build the wheel as pip would and read its member list back."""
+    import subprocess
+    import sys
+    import zipfile
+
+    repo = Path(__file__).resolve().parents[2]
+    done = subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(repo)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    (wheel,) = tmp_path.glob("stickslip-*.whl")
+    names = set(zipfile.ZipFile(wheel).namelist())
+    shipped = sorted(n.rsplit("/", 1)[1] for n in names if n.startswith("service/migrations/"))
+    assert shipped == sorted(p.name for p in (repo / "migrations").glob("*.sql"))
+    assert len(shipped) == head_version(repo / "migrations")
