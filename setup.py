@@ -2,7 +2,7 @@
 
 The SQL migrations live at the top of the repository (beside the code they migrate for, as the
 project's layout has it) but an installed wheel must migrate too, so the build copies them into
-the package as ``service/migrations/`` (``service.config.migrations_dir`` finds either).
+the package as ``service/migrations/`` (``service.config.MIGRATIONS_DIR`` finds either).
 """
 
 from pathlib import Path

@@ -10,7 +10,6 @@ from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 
-
 def _migrations_dir() -> Path:
     """The SQL migrations: ``migrations/`` at the top of a checkout (an editable install), or
     the copy the build puts inside the package (``setup.py``), so an installed wheel migrates."""
