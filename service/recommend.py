@@ -16,7 +16,8 @@ boundary of an optimisation.
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from dataclasses import replace
+from typing import Any
 
 from simcore import (
     Boundary,
@@ -30,12 +31,13 @@ from simcore import (
     select,
 )
 from simcore.spec.presets import default_string_for, string_preset
+from simcore.studies.selection import StrategyName
 
 from .db import Database, loads
 from .jobs.optimisation_task import build_request
 from .schemas.optimisations import OptimisationRequest
 
-Strategy = Literal["max_rop", "min_change"]
+Strategy = StrategyName
 
 
 class AmbiguousString(Exception):
@@ -161,7 +163,8 @@ def recommend(
             target_rop_m_per_h if target_rop_m_per_h is not None else request.target_rop_m_per_h
         ),
         limits=request.limits,
-        safety_margin=request.margin,
+        # the job's own margin if it set one, else the asked strategy's default (none for paper)
+        safety_margin=replace(request, strategy=strategy).margin,
         boundary=boundary,
         robust_only=robust_only,
     )

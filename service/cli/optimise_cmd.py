@@ -36,10 +36,12 @@ from simcore.results.plain import json_safe
 from simcore.spec.drive import DRIVE_LAWS, grid_drive
 from simcore.spec.model_plain import case_from_model
 from simcore.spec.presets import case_study, case_study_of, default_string_for
+from simcore.studies.paper_compare import compare_with_paper
 from simcore.studies.selection import STRATEGIES
 from simcore.units import kn_to_n, knm_to_nm, n_to_kn, nm_to_knm, rad_s_to_rpm, rpm_to_rad_s
 
 from . import CliError
+from .paper_output import format_comparison
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -110,7 +112,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--target-rop",
         type=float,
         metavar="M_PER_H",
-        help="ROP target [m/h] (min_change default: current ROP)",
+        help="ROP target [m/h] (min_change default: current ROP; paper default: none)",
     )
     p.add_argument(
         "--current",
@@ -125,7 +127,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--margin",
         type=float,
         help="safety margin every strategy keeps above the boundary [kN m or rad/s]"
-        " (default: one grid step)",
+        " (default: one grid step; none for --strategy paper, as in the paper)",
     )
     p.add_argument("--tolerance", type=float, help="boundary bisection tolerance [kN m or rad/s]")
     p.add_argument("--plot", type=Path, metavar="FILE", help="also draw the map (.svg or .png)")
@@ -395,8 +397,9 @@ def format_recommendation(r: OptimisationResult) -> str:
             f"ROP {c.rop_mean_m_per_h:.3f} m/h ({'robust' if c.robust else 'not robust'})",
             f"  current {_x(cur.value, torque)}, WOB {n_to_kn(cur.wob_n):g} kN ({cur_text}): "
             f"ROP mean {cur.rop_mean_m_per_h or 0:.3f} m/h, peak {cur.rop_peak_m_per_h or 0:.3f} m/h",
-            f"  gain {_pct(rec.rop_gain_vs_mean_pct)} vs current mean ROP, {_pct(rec.rop_gain_vs_peak_pct)} vs "
-            f"current peak ROP; {rec.distance_grid_steps:.2f} grid steps from the current point; {bound}",
+            f"  gain {_pct(rec.rop_gain_vs_mean_pct)} vs current mean ROP (the product's measure), "
+            f"{_pct(rec.rop_gain_vs_peak_pct)} vs current peak ROP (the paper's); "
+            f"{rec.distance_grid_steps:.2f} grid steps from the current point; {bound}",
             f"  safety margin {_x(rec.safety_margin, torque)} above the boundary"
             " (change it with --margin)",
             f"  {rec.note}",
@@ -474,10 +477,21 @@ def run_case_study(args: argparse.Namespace) -> int:
                 rq, progress=report if bar else None, workers=args.workers, method=args.method
             )
         )
+    compared = [
+        compare_with_paper(r, study.paper) for r, study in zip(results, case_study(), strict=True)
+    ]
     if args.json:
-        print(dumps({"formations": [r.to_dict() for r in results]}))
+        formations = [
+            r.to_dict() | {"paper": c.to_dict()} for r, c in zip(results, compared, strict=True)
+        ]
+        print(dumps({"formations": formations}))
     else:
-        print("\n\n".join(format_result(r) for r in results))
+        print(
+            "\n\n".join(
+                f"{format_result(r)}\n{format_comparison(c)}"
+                for r, c in zip(results, compared, strict=True)
+            )
+        )
     if folder is not None:
         _plots().write_maps(results, folder)
     return 0

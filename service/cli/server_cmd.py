@@ -12,6 +12,7 @@ from typing import Any
 
 import duckdb
 
+from simcore.studies.selection import STRATEGIES
 from simcore.units import kn_to_n, knm_to_nm, rpm_to_rad_s
 
 
@@ -234,7 +235,7 @@ def register(subparsers: Any) -> None:
     p.add_argument("--sample-hz", dest="sample_hz", type=float, help="archive sample rate [Hz]")
     p.add_argument("--drive-json", help='simulate: the drive, {"kind": "motor_line", ...} (SI)')
     p.add_argument("--wob-schedule-json", help='simulate: {"times_s": [...], "values": [N]}')
-    p.add_argument("--strategy", choices=("min_change", "max_rop"), help="optimise: selection rule")
+    p.add_argument("--strategy", choices=sorted(STRATEGIES), help="optimise: selection rule")
     p.add_argument("--target-rop", type=float, help="optimise: ROP target [m/h]")
     p.add_argument(
         "--model",
@@ -250,6 +251,6 @@ def register(subparsers: Any) -> None:
         "recommend", help="ask a running service for a formation's best parameters"
     )
     p.add_argument("--formation", required=True)
-    p.add_argument("--strategy", choices=("min_change", "max_rop"), default="min_change")
+    p.add_argument("--strategy", choices=sorted(STRATEGIES), default="min_change")
     _remote(p)
     p.set_defaults(func=cmd_recommend)

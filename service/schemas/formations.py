@@ -6,6 +6,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
+from simcore.studies.selection import StrategyName
+
 
 class FormationOut(BaseModel):
     name: str
@@ -31,7 +33,7 @@ class RecommendationOut(BaseModel):
     formation: str
     string_name: str = Field(description="the string the recommendation is for")
     string_key: str = Field(description="hash of the string's parameters (its content)")
-    strategy: Literal["max_rop", "min_change"]
+    strategy: StrategyName
     drive_kind: Literal["constant_torque", "speed_pi"]
     torque_nm: float | None = Field(description="constant drive torque [N m] (torque drive)")
     speed_rad_s: float | None = Field(description="drive set speed [rad/s] (speed drive)")

@@ -8,6 +8,7 @@ from pydantic import Field, model_validator
 
 from simcore.spec.bounds import MAX_DRIVE_SPEED_RAD_S
 from simcore.spec.presets import case_study
+from simcore.studies.selection import StrategyName
 
 from .common import FieldError, FormationIn, Name, SpeedGains, Strict, StringIn, core, take_model
 
@@ -77,7 +78,7 @@ class OptimisationRequest(SpeedGains):
     duration_s: float = Field(
         300.0, **core("duration_s", le=MAX_DURATION_S), description="simulated time per cell [s]"
     )
-    strategy: Literal["min_change", "max_rop"] = "min_change"
+    strategy: StrategyName = "min_change"
     target_rop_m_per_h: float | None = Field(None, ge=0, le=1000, description="ROP target [m/h]")
     current_torque_nm: float | None = Field(
         None, **core("drive.torque_nm"), description="current torque [N m]"

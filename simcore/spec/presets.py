@@ -153,12 +153,60 @@ CASE_STUDY_DURATION_S = 300.0  # the paper reports 105-125 s of transient before
 
 
 @dataclass(frozen=True)
+class PaperOptimum:
+    """What Wang et al. (2023), Section 4 and Figs. 13-15, report for one formation's case study.
+
+    Attributes:
+        current: the unoptimised point (torque N m, WOB N), in stick-slip.
+        current_bit_speed_peak_rad_s, current_rop_peak_m_per_h: its peaks, read off the
+            paper's figures ("about").
+        target_rop_m_per_h: the ROP the chosen cell must reach (the paper's rule), as printed.
+        target_decimals: the decimals the paper prints it with: its tables compare printed
+            values, so a cell meets 0.57 m/h from 0.565 on (:attr:`target_floor_m_per_h`).
+        choice: the optimised point (torque N m, WOB N).
+        steady_bit_speed_rad_s, steady_rop_m_per_h: the optimised steady state.
+        transient_s: how long stick-slip goes on after the change, in the paper's figures.
+        rop_gain_pct: the paper's gain, steady optimised ROP over the unoptimised ROP peak.
+    """
+
+    current: tuple[float, float]
+    current_bit_speed_peak_rad_s: float
+    current_rop_peak_m_per_h: float
+    target_rop_m_per_h: float
+    target_decimals: int
+    choice: tuple[float, float]
+    steady_bit_speed_rad_s: float
+    steady_rop_m_per_h: float
+    transient_s: float
+    rop_gain_pct: float
+
+    @property
+    def target_floor_m_per_h(self) -> float:
+        """The least ROP that prints as the target: half a unit of its last digit below it."""
+        return self.target_rop_m_per_h - 0.5 * 10.0**-self.target_decimals
+
+
+# Wang et al. 2023, Section 4 (Figs. 13-15 and the text around them), per formation.
+PAPER_OPTIMA: dict[str, PaperOptimum] = {
+    "soft": PaperOptimum((3000.0, 93e3), 4.8, 1.3, 1.40, 2, (4200.0, 93e3), 5.6, 1.45, 125.0, 11.5),
+    "medium_hard": PaperOptimum(
+        (5000.0, 93e3), 4.9, 0.51, 0.57, 2, (6200.0, 93e3), 5.6, 0.57, 110.0, 13.7
+    ),
+    "hard": PaperOptimum(
+        (6000.0, 93e3), 4.8, 0.14, 0.159, 3, (7200.0, 93e3), 5.6, 0.16, 105.0, 14.3
+    ),
+}
+
+
+@dataclass(frozen=True)
 class CaseStudy:
-    """One formation of the paper's case study: the template case and its grid."""
+    """One formation of the paper's case study: the template case, its grid and what the
+    paper reports for it (``paper``)."""
 
     name: str
     template: SimulationCase
     grid: Grid
+    paper: PaperOptimum
 
 
 def case_study() -> tuple[CaseStudy, ...]:
@@ -186,6 +234,7 @@ def case_study() -> tuple[CaseStudy, ...]:
                 string, f, ConstantTorqueDrive(t[0]), w[0], CASE_STUDY_DURATION_S
             ),
             grid=Grid(t, w),
+            paper=PAPER_OPTIMA[f.name],
         )
         for f, t, w in grids
     )

@@ -124,7 +124,7 @@ class OptimisationRequest(OnGrid):
         return (
             self.safety_margin
             if self.safety_margin is not None
-            else default_safety_margin(self.values)
+            else default_safety_margin(self.values, self.strategy)
         )
 
     def settings(self) -> dict[str, object]:
@@ -168,6 +168,36 @@ class OptimisationResult:
     @property
     def reason(self) -> str:
         return self.selection.reason
+
+    def reselect(
+        self,
+        strategy: str,
+        *,
+        target_rop_m_per_h: float | None = None,
+        safety_margin: float | None = None,
+    ) -> Selection:
+        """Another strategy's choice on the same sweep, robustness and boundary (no run).
+
+        ``safety_margin`` defaults to ``strategy``'s own default
+        (:func:`simcore.studies.selection.default_safety_margin`). The boundary is the one this
+        result bisected: robust when the request was ``robust_only``.
+        """
+        rq = replace(
+            self.request,
+            strategy=strategy,
+            target_rop_m_per_h=target_rop_m_per_h,
+            safety_margin=safety_margin,
+        )
+        ctx = SelectionContext(
+            sweep=self.sweep,
+            current=self.current,
+            target_rop_m_per_h=rq.target_rop_m_per_h,
+            limits=rq.limits,
+            safety_margin=rq.margin,
+            boundary=self.boundary,
+            robust_only=rq.robust_only,
+        )
+        return select(strategy, ctx)
 
     def to_dict(self) -> dict[str, object]:
         rec = self.recommendation

@@ -23,9 +23,20 @@ formation and the set point drifts.
     boundary). Only grid cells are candidates: a finer grid gives a
     finer answer.
 
-The ROP gain of the choice is reported against the current point's time-mean ROP and,
-as the paper does, against its peak ROP (the paper's Tables 3-5 quote peak values for
-stick-slip cells).
+``paper`` (the rule of Wang et al. 2023, Section 4, taken literally)
+    Keep the current WOB and raise the control (torque) to the first cell of that WOB row
+    the paper's tables mark free of stick-slip: smooth *and* robust, a bistable cell (smooth
+    from rest, stick-slip after a stall or a kick) counting as stick-slip as the tables mark
+    it, whose time-mean ROP meets the target (default: none). The paper keeps no margin above
+    the boundary, so this rule's default margin is 0 (:data:`STRATEGY_MARGIN_GRID_STEPS`);
+    a margin given explicitly still applies. ``min_change`` differs from it in two ways: it
+    may change the WOB too (the nearest cell in grid steps), and it keeps one grid step above
+    the boundary by default.
+
+The ROP gain of the choice is reported two ways: against the current point's time-mean ROP
+(the product's measure: what the driller gains on average) and against its peak ROP (the
+paper's measure: Section 4 quotes the optimised steady ROP against the unoptimised run's ROP
+peak, 1.45 / 1.3 m/h = +11.5 % in the soft formation).
 
 See docs/model.md section 8.
 """
@@ -34,7 +45,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
@@ -98,11 +110,14 @@ class Limits:
 
 
 DEFAULT_MARGIN_GRID_STEPS = 1.0  # one grid step: the resolution the sweep itself has
+# A strategy's own default margin where it is not the product's: the paper's rule keeps none.
+STRATEGY_MARGIN_GRID_STEPS: dict[str, float] = {"paper": 0.0}
 
 
-def default_safety_margin(values: tuple[float, ...]) -> float:
-    """The margin above the boundary every strategy keeps unless told otherwise [control units]."""
-    return DEFAULT_MARGIN_GRID_STEPS * median_step(values)
+def default_safety_margin(values: tuple[float, ...], strategy: str = "min_change") -> float:
+    """The margin above the boundary ``strategy`` keeps unless told otherwise [control units]."""
+    steps = STRATEGY_MARGIN_GRID_STEPS.get(strategy, DEFAULT_MARGIN_GRID_STEPS)
+    return steps * median_step(values)
 
 
 @dataclass(frozen=True)
@@ -360,7 +375,43 @@ def max_rop(ctx: SelectionContext) -> Selection:
     )
 
 
-STRATEGIES: dict[str, Strategy] = {"min_change": min_change, "max_rop": max_rop}
+def paper(ctx: SelectionContext) -> Selection:
+    cur = ctx.current
+    target = ctx.target_rop_m_per_h
+    target_text = f"ROP >= {target:g} m/h" if target is not None else "no ROP target"
+    strict = replace(
+        ctx, robust_only=True
+    )  # bistable cells count as stick-slip, as the tables mark them
+    row = [c for c in ctx.sweep.cells if math.isclose(c.wob_n, cur.wob_n, rel_tol=1e-9)]
+    raised = sorted((c for c in row if c.value > cur.value), key=lambda c: c.value)
+    free = [c for c in raised if eligibility(strict, c, target) is None]
+    unit = CONTROL_UNITS[ctx.sweep.control]
+    where = f"the current WOB ({cur.wob_n / 1e3:g} kN) kept, the {ctx.sweep.control} raised from {cur.value:g} {unit}"
+    if not free:
+        return Selection(
+            "paper",
+            None,
+            f"no eligible cell: none of the {len(raised)} cells with {where} is smooth and robust with {target_text} within the limits {margin_text(ctx)}",
+            0,
+            len(ctx.sweep.cells),
+        )
+    note = (
+        f"the paper's rule (Wang et al. 2023, Section 4): {where} to the first cell free of "
+        f"stick-slip (bistable cells count as stick-slip), {target_text}"
+    )
+    rec = _recommend(strict, "paper", free[0], note)
+    return Selection("paper", rec, "ok", len(free), len(ctx.sweep.cells))
+
+
+STRATEGIES: dict[str, Strategy] = {"min_change": min_change, "max_rop": max_rop, "paper": paper}
+
+
+# The names as a type, built from the table (the service's schemas and routes use it), so a new
+# strategy is one entry above. Type checkers see a plain str.
+if TYPE_CHECKING:
+    StrategyName = str
+else:
+    StrategyName = Literal[tuple(STRATEGIES)]
 
 
 def register_strategy(name: str, strategy: Strategy) -> None:

@@ -268,3 +268,48 @@ def test_every_strategy_keeps_the_margin_above_the_bisected_boundary() -> None:
     # a margin no cell can keep leaves no answer, and says why
     sel = select("min_change", ctx(g, boundary=b, safety_margin=700.0))
     assert sel.recommendation is None and "safety margin of 700 N m" in sel.reason
+
+
+# -- the paper's rule (Wang et al. 2023, Section 4) ----------------------------------------
+
+
+def test_paper_keeps_the_wob_and_takes_the_least_torque_raise_out_of_stick_slip() -> None:
+    # a nearer free cell at a lower WOB (min_change's pick) and a bistable one at 93 kN
+    g = grid(
+        {
+            (3300.0, 86e3): cell(3300.0, 86e3, rop=1.5),
+            (3300.0, 93e3): cell(3300.0, 93e3, rop=1.6, robust=False),  # bistable
+            (3600.0, 93e3): cell(3600.0, 93e3, rop=1.2),  # below the target
+            (3900.0, 93e3): cell(3900.0, 93e3, rop=1.45),
+        }
+    )
+    assert select("min_change", ctx(g)).recommendation.cell.key == (3300.0, 86e3)
+    sel = select("paper", ctx(g, target_rop_m_per_h=1.40))
+    rec = sel.recommendation
+    assert rec is not None and rec.cell.key == (3900.0, 93e3)
+    assert rec.strategy == "paper" and "Section 4" in rec.note
+    # the paper's gain: steady ROP against the unoptimised run's peak (0.9 in grid())
+    assert rec.rop_gain_vs_peak_pct == pytest.approx(100 * (1.45 / 0.9 - 1))
+    # a bistable cell counts as stick-slip even when non-robust points are allowed
+    loose = select("paper", ctx(g, target_rop_m_per_h=1.40, robust_only=False)).recommendation
+    assert loose is not None and loose.cell.key == (3900.0, 93e3)
+    # without a target the first free cell of the row, whatever its ROP
+    assert select("paper", ctx(g)).recommendation.cell.key == (3600.0, 93e3)
+
+
+def test_paper_says_why_when_no_cell_of_the_row_is_free() -> None:
+    g = grid({(3300.0, 86e3): cell(3300.0, 86e3, rop=1.5)})
+    sel = select("paper", ctx(g))
+    assert sel.recommendation is None
+    assert "current WOB (93 kN) kept" in sel.reason and "3 cells" in sel.reason
+
+
+def test_paper_keeps_no_margin_by_default_but_an_explicit_one_applies() -> None:
+    assert default_safety_margin(T, "paper") == 0.0
+    assert default_safety_margin(T, "min_change") == pytest.approx(300.0)
+    g = grid({(3300.0, 93e3): cell(3300.0, 93e3), (3900.0, 93e3): cell(3900.0, 93e3)})
+    b = _boundary({w: 3250.0 for w in W})
+    on_edge = select("paper", ctx(g, boundary=b)).recommendation
+    assert on_edge is not None and on_edge.cell.key == (3300.0, 93e3)
+    kept = select("paper", ctx(g, boundary=b, safety_margin=300.0)).recommendation
+    assert kept is not None and kept.cell.key == (3900.0, 93e3)

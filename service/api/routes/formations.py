@@ -11,6 +11,7 @@ from simcore import presets
 from simcore.spec.case import MAX_WOB_N
 from simcore.spec.drive import MAX_DRIVE_TORQUE_NM
 from simcore.spec.presets import case_study_of
+from simcore.studies.selection import StrategyName
 
 from ... import store
 from ...recommend import AmbiguousString, count_points, recommend
@@ -67,7 +68,7 @@ async def get_recommendation(
     request: Request,
     db: DbDep,
     cache: CacheDep,
-    strategy: Annotated[Literal["max_rop", "min_change"], Query()] = "min_change",
+    strategy: Annotated[StrategyName, Query()] = "min_change",
     string: Annotated[
         str | None,
         Query(

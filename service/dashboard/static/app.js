@@ -85,7 +85,12 @@ function setupToken() {
 async function recommendationText(name, strategy) {
   try {
     const rec = await getJson(`/v1/formations/${encodeURIComponent(name)}/recommendation?strategy=${strategy}`);
-    return `${control(rec)}, ${num(toDisplay("force", rec.wob_n))} ${unit("force")}: ROP ${num(rec.rop_mean_m_per_h, 3)} m/h`;
+    const r = rec.recommendation || {};
+    const pct = (v) => (v === null || v === undefined ? "n/a" : `${v >= 0 ? "+" : ""}${num(v, 1)} %`);
+    // both gains: the product's (against the current mean ROP) and the paper's (against its peak)
+    const gains = r.rop_gain_vs_current_mean_pct === undefined ? ""
+      : ` (${pct(r.rop_gain_vs_current_mean_pct)} vs mean, ${pct(r.rop_gain_vs_current_peak_pct)} vs peak ROP)`;
+    return `${control(rec)}, ${num(toDisplay("force", rec.wob_n))} ${unit("force")}: ROP ${num(rec.rop_mean_m_per_h, 3)} m/h${gains}`;
   } catch (err) {
     if (err.status === 404) return "none qualifies yet";
     throw err;
@@ -100,11 +105,12 @@ async function loadFormations() {
   select.value = formations.some((f) => f.name === chosen) ? chosen : formations[0].name;
   const rows = await Promise.all(formations.map(async (f) => {
     // only formations with stored cells can have a recommendation: no request bound to 404
-    const [minChange, maxRop] = f.n_cells
-      ? await Promise.all([recommendationText(f.name, "min_change"), recommendationText(f.name, "max_rop")])
-      : ["no optimisation stored", ""];
+    const [minChange, maxRop, paper] = f.n_cells
+      ? await Promise.all(["min_change", "max_rop", "paper"].map((s) => recommendationText(f.name, s)))
+      : ["no optimisation stored", "", ""];
     return node("tr", { "data-formation": f.name }, node("td", {}, f.name + (f.custom ? " (custom)" : "")),
-      node("td", { class: "num" }, f.n_cells), node("td", {}, minChange), node("td", {}, maxRop));
+      node("td", { class: "num" }, f.n_cells), node("td", {}, minChange), node("td", {}, maxRop),
+      node("td", {}, paper));
   }));
   $("#formations tbody").replaceChildren(...rows);
 }
