@@ -138,6 +138,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     _common(c)
     c.add_argument(
+        "--preset",
+        default="wang2023_case_study",
+        choices=("wang2023_case_study", "wang2023_case_study_light"),
+        help="the string: Table 1's (default) or the light link damping that reproduces the "
+        "paper's time histories (docs/validation.md)",
+    )
+    c.add_argument(
         "--plot", type=Path, metavar="DIR", help="also draw each formation's map (svg and png)"
     )
     c.set_defaults(func=run_case_study)
@@ -454,6 +461,7 @@ def run_optimise(args: argparse.Namespace) -> int:
 
 def run_case_study(args: argparse.Namespace) -> int:
     _positive("--workers", args.workers, "")
+    studies = case_study(string_preset(args.preset))
     requests = [
         OptimisationRequest(
             template=study.template,
@@ -461,7 +469,7 @@ def run_case_study(args: argparse.Namespace) -> int:
             strategy=args.strategy,
             robust_only=not args.allow_non_robust,
         )
-        for study in case_study()
+        for study in studies
     ]
     folder = _plots().plot_dir(args.plot) if args.plot else None
     bar = progress_bar()
@@ -478,7 +486,7 @@ def run_case_study(args: argparse.Namespace) -> int:
             )
         )
     compared = [
-        compare_with_paper(r, study.paper) for r, study in zip(results, case_study(), strict=True)
+        compare_with_paper(r, study.paper) for r, study in zip(results, studies, strict=True)
     ]
     if args.json:
         formations = [

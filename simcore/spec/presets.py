@@ -11,6 +11,14 @@ Strings
     The paper does not state the bit of its case study (Section 4); this radius is
     *inferred*: it is the one for which Table 1's string reproduces the paper's ROP values.
 
+    ``wang2023_case_study_light``: the case-study string with its three link dampers at
+    :data:`LIGHT_LINK_DAMPING_FACTOR` (11 %) of Table 1's. Not a documented string: the one
+    damping that reproduces the paper's Figures 13-15 (the unoptimised stick-slip peaks within
+    3 %, the bit's peak after the change within 7 %, the same steady states and choices), where
+    Table 1's own damping gives peaks 27 % lower and a change that ends stick-slip within 2 s.
+    The evidence is in docs/validation.md ("The paper's case study"); Table 1's string stays
+    the default.
+
     ``field_5in_8half``: a field string of drill pipe, heavy-weight pipe and collars for an
     8 1/2-inch hole, sized from the API tables (:mod:`simcore.spec.field_string`).
 
@@ -26,7 +34,7 @@ See docs/model.md section 7.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ..errors import ParameterError
 from .case import SimulationCase
@@ -61,6 +69,21 @@ def wang2023_case_study() -> DrillString:
     """Table 1's chain with an 8 1/2-inch bit (R_b = 0.10795 m, inferred; see module doc)."""
     return wang2023().with_bit(
         Bit(radius_m=CASE_STUDY_BIT_RADIUS_M, damping_nms_per_rad=50.0), "wang2023_case_study"
+    )
+
+
+# The link damping, as a fraction of Table 1's, at which the case-study string reproduces the
+# paper's time histories (Figs. 13-15): docs/validation.md, "The paper's case study".
+LIGHT_LINK_DAMPING_FACTOR = 0.11
+
+
+def wang2023_case_study_light() -> DrillString:
+    """The case-study string with :data:`LIGHT_LINK_DAMPING_FACTOR` of Table 1's link damping."""
+    s = wang2023_case_study()
+    return replace(
+        s,
+        damping_nms_per_rad=tuple(LIGHT_LINK_DAMPING_FACTOR * c for c in s.damping_nms_per_rad),
+        name="wang2023_case_study_light",
     )
 
 
@@ -103,6 +126,7 @@ STRINGS: dict[str, Callable[[], DrillString]] = {
     "field_5in_8half": field_5in_8half,
     "wang2023": wang2023,
     "wang2023_case_study": wang2023_case_study,
+    "wang2023_case_study_light": wang2023_case_study_light,
 }
 FORMATIONS: dict[str, Callable[[], Formation]] = {
     "wang2023_base": wang2023_base,
@@ -166,6 +190,8 @@ class PaperOptimum:
         choice: the optimised point (torque N m, WOB N).
         steady_bit_speed_rad_s, steady_rop_m_per_h: the optimised steady state.
         transient_s: how long stick-slip goes on after the change, in the paper's figures.
+        transient_bit_speed_peak_rad_s, transient_rop_peak_m_per_h: how fast the bit and the
+            ROP get in that transient.
         rop_gain_pct: the paper's gain, steady optimised ROP over the unoptimised ROP peak.
     """
 
@@ -178,6 +204,8 @@ class PaperOptimum:
     steady_bit_speed_rad_s: float
     steady_rop_m_per_h: float
     transient_s: float
+    transient_bit_speed_peak_rad_s: float
+    transient_rop_peak_m_per_h: float
     rop_gain_pct: float
 
     @property
@@ -188,12 +216,14 @@ class PaperOptimum:
 
 # Wang et al. 2023, Section 4 (Figs. 13-15 and the text around them), per formation.
 PAPER_OPTIMA: dict[str, PaperOptimum] = {
-    "soft": PaperOptimum((3000.0, 93e3), 4.8, 1.3, 1.40, 2, (4200.0, 93e3), 5.6, 1.45, 125.0, 11.5),
+    "soft": PaperOptimum(
+        (3000.0, 93e3), 4.8, 1.3, 1.40, 2, (4200.0, 93e3), 5.6, 1.45, 125.0, 8.4, 1.9, 11.5
+    ),
     "medium_hard": PaperOptimum(
-        (5000.0, 93e3), 4.9, 0.51, 0.57, 2, (6200.0, 93e3), 5.6, 0.57, 110.0, 13.7
+        (5000.0, 93e3), 4.9, 0.51, 0.57, 2, (6200.0, 93e3), 5.6, 0.57, 110.0, 8.2, 0.74, 13.7
     ),
     "hard": PaperOptimum(
-        (6000.0, 93e3), 4.8, 0.14, 0.159, 3, (7200.0, 93e3), 5.6, 0.16, 105.0, 14.3
+        (6000.0, 93e3), 4.8, 0.14, 0.159, 3, (7200.0, 93e3), 5.6, 0.16, 105.0, 8.3, 0.21, 14.3
     ),
 }
 
@@ -209,7 +239,7 @@ class CaseStudy:
     paper: PaperOptimum
 
 
-def case_study() -> tuple[CaseStudy, ...]:
+def case_study(string: DrillString | None = None) -> tuple[CaseStudy, ...]:
     """The paper's three formation grids (Wang et al. 2023, Section 4; docs/model.md section 7).
 
     String ``wang2023_case_study`` (8 1/2-inch bit, inferred), constant-torque drive, from
@@ -220,8 +250,10 @@ def case_study() -> tuple[CaseStudy, ...]:
     * hard: torque 6.0 to 7.5 kN m step 0.3, WOB 93 down to 73 kN step 4.
 
     The template's torque and WOB are the grid's first point (each cell replaces them).
+    ``string`` replaces the case-study string (``wang2023_case_study_light`` reproduces the
+    paper's time histories; docs/validation.md).
     """
-    string = wang2023_case_study()
+    string = string if string is not None else wang2023_case_study()
     grids = (
         (soft(), stepped(3000.0, 4500.0, 300.0), stepped(93e3, 58e3, 7e3)),
         (medium_hard(), stepped(5000.0, 6500.0, 300.0), stepped(93e3, 73e3, 4e3)),

@@ -61,6 +61,8 @@ class PaperComparison:
                 "steady_bit_speed_rad_s": p.steady_bit_speed_rad_s,
                 "steady_rop_m_per_h": p.steady_rop_m_per_h,
                 "transient_s": p.transient_s,
+                "transient_bit_speed_peak_rad_s": p.transient_bit_speed_peak_rad_s,
+                "transient_rop_peak_m_per_h": p.transient_rop_peak_m_per_h,
                 "rop_gain_vs_current_peak_pct": p.rop_gain_pct,
             },
             "paper_rule": rec(self.paper_rule),
