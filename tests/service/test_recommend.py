@@ -35,7 +35,7 @@ def stored(tmp_path_factory, local_pool):
         s: submit(
             svc, "/v1/optimisations", {"formation": "soft", **GRID, "strategy": s, "sample_hz": 0}
         )  # fmt: skip
-        for s in ("min_change", "max_rop")
+        for s in ("min_change", "max_rop", "paper")
     }
     svc.drain(timeout_s=300)
     yield svc, {s: job(svc, j) for s, j in jobs.items()}
@@ -49,7 +49,7 @@ def cli(strategy: str, capsys: pytest.CaptureFixture[str]) -> dict:
     return json.loads(out.out)["recommendation"]
 
 
-@pytest.mark.parametrize("strategy", ["min_change", "max_rop"])
+@pytest.mark.parametrize("strategy", ["min_change", "max_rop", "paper"])
 def test_route_job_and_cli_agree(stored, strategy, capsys) -> None:
     svc, jobs = stored
     j = jobs[strategy]
