@@ -25,6 +25,13 @@ def _pct(v: float | None) -> str:
     return "-" if v is None else f"{v:+.1f} %"
 
 
+def _of(r: Recommendation | None, field: str) -> float | None:
+    """A figure of a recommendation or of its cell, None without one."""
+    if r is None:
+        return None
+    return getattr(r, field) if hasattr(r, field) else getattr(r.cell, field)
+
+
 def format_comparison(c: PaperComparison) -> str:
     p = c.published
     ruled, mine = c.paper_rule.recommendation, c.product.recommendation
@@ -40,26 +47,26 @@ def format_comparison(c: PaperComparison) -> str:
         (
             "steady bit speed",
             f"{p.steady_bit_speed_rad_s:g} rad/s",
-            _num(ruled and ruled.cell.bit_speed_mean_rad_s, ".3g") + " rad/s",
-            _num(mine and mine.cell.bit_speed_mean_rad_s, ".3g") + " rad/s",
+            _num(_of(ruled, "bit_speed_mean_rad_s"), ".3g") + " rad/s",
+            _num(_of(mine, "bit_speed_mean_rad_s"), ".3g") + " rad/s",
         ),
         (
             "steady ROP",
             f"{p.steady_rop_m_per_h:g} m/h",
-            _num(ruled and ruled.cell.rop_mean_m_per_h, ".3f") + " m/h",
-            _num(mine and mine.cell.rop_mean_m_per_h, ".3f") + " m/h",
+            _num(_of(ruled, "rop_mean_m_per_h"), ".3f") + " m/h",
+            _num(_of(mine, "rop_mean_m_per_h"), ".3f") + " m/h",
         ),
         (
             "gain vs peak ROP (paper's)",
             f"{p.rop_gain_pct:+.1f} %",
-            _pct(ruled and ruled.rop_gain_vs_peak_pct),
-            _pct(mine and mine.rop_gain_vs_peak_pct),
+            _pct(_of(ruled, "rop_gain_vs_peak_pct")),
+            _pct(_of(mine, "rop_gain_vs_peak_pct")),
         ),
         (
             "gain vs mean ROP (product's)",
             "-",
-            _pct(ruled and ruled.rop_gain_vs_mean_pct),
-            _pct(mine and mine.rop_gain_vs_mean_pct),
+            _pct(_of(ruled, "rop_gain_vs_mean_pct")),
+            _pct(_of(mine, "rop_gain_vs_mean_pct")),
         ),
         (
             "safety margin",

@@ -315,3 +315,28 @@ def test_optimise_a_drive_the_grid_cannot_set_exits_2_naming_it(
 ) -> None:
     rc = main(["optimise", "--formation", "soft", *args, "--wob", "93:79:14"])
     assert rc == 2 and field in capsys.readouterr().err
+
+
+def test_case_study_sets_the_papers_choice_beside_the_products(capsys) -> None:
+    """Wang et al. 2023, Section 4: 4.2, 6.2 and 7.2 kN m at 93 kN; the paper's rule finds
+    them on this model, the product's default does not, and the output says why."""
+    assert main(["case-study"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("the paper's choice beside the product's") == 3
+    for point in ("4.2 kN m, 93 kN", "6.2 kN m, 93 kN", "7.2 kN m, 93 kN"):
+        row = next(
+            line for line in out.splitlines() if line.strip().startswith("point") and point in line
+        )
+        assert row.count(point) == 2, row  # published, and the paper's rule on this model
+    assert out.count("inside the product's safety margin") == 3
+    assert main(["case-study", "--json"]) == 0
+    formations = json.loads(capsys.readouterr().out)["formations"]
+    for f in formations:
+        paper = f["paper"]
+        rule = paper["paper_rule"]
+        assert (rule["torque_nm"], rule["wob_n"]) == (
+            paper["published"]["choice"]["torque_nm"],
+            paper["published"]["choice"]["wob_n"],
+        )
+        assert rule["safety_margin"] == 0.0 and rule["strategy"] == "paper"
+        assert paper["differences"]
