@@ -1,4 +1,4 @@
-"""Cost of a calibration (issue 11) on 4 s of 1 kHz data, serial against parallel, and how
+"""Cost of a calibration on 4 s of 1 kHz data, serial against parallel, and how
 well a model calibrated on one window predicts another operating point.
 
 The measurement is the synthetic lab rig of the tests (``tests/simcore/rig_data.py``: noise

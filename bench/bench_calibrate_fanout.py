@@ -1,4 +1,4 @@
-"""A calibration job fanned out over workers (issue 16), against serial ``calibrate()``.
+"""A calibration job fanned out over workers, against serial ``calibrate()``.
 
 The measurement and the fit are :mod:`bench.bench_calibrate`'s (the synthetic lab rig, 4 s
 at 1 kHz, surface signals only: the friction by differential evolution then least squares,

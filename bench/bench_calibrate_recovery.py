@@ -1,4 +1,4 @@
-"""How well a calibration recovers known parameters (issue 11): the README's table.
+"""How well a calibration recovers known parameters: docs/validation.md, 'Calibration on synthetic data'.
 
 The synthetic lab rig of the tests (``tests/simcore/rig_data.py``: two inertias, PI drive
 at 1.5 rad/s, WOB 500 N; noise 1 % of range, a 40 Hz sensor filter), window 6-10 s, the

@@ -1,4 +1,4 @@
-"""Fan-out of a 1,600-cell stability map over workers (issue 16).
+"""Fan-out of a 1,600-cell stability map over workers.
 
 A 40 x 40 map (soft formation, the case-study string, 300 s per cell as in the paper, no series) run by
 ``simcore.sweep(..., map_cells=ChunkMap)``: the service's own coordinator, chunking and

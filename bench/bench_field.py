@@ -1,4 +1,4 @@
-"""Field-scale strings on the implicit path against the explicit kernel, same run (issue 12).
+"""Field-scale strings on the implicit path against the explicit kernel, same run.
 
 Cases (all PI speed control, from rest, 50 Hz sampling, rtol 1e-6 / atol 1e-9):
 
@@ -141,7 +141,7 @@ def bench_scaling() -> None:
         print(f"scaling_{what}: {costs} slope={slope:.2f}", flush=True)
     print(
         "# scaling: CPU per simulated second of the implicit path on field_N, fitted "
-        "cost ~ N^slope (issue 12: slope <= 1). solver = the integrator without samples; "
+        "cost ~ N^slope (the target: slope <= 1). solver = the integrator without samples; "
         "_50Hz with the 50 Hz series it keeps; simulate_50Hz adds the derived series and "
         "summary (simcore.results.assemble: O(T N), on the samples' own layout)",
         flush=True,

@@ -27,7 +27,7 @@ PIPE_M, COLLAR_M = 3000.0, 200.0
 
 
 def field_chain(n_pipe: int, n_collar: int, *, rpm: float = 30.0, duration_s: float = 60.0):
-    """The issue-12 chain: 5-in pipe, 6.5-in collars, 8.5-in bit, PI at ``rpm``, 80 kN."""
+    """A field chain: 5-in pipe, 6.5-in collars, 8.5-in bit, PI at ``rpm``, 80 kN."""
     string = from_sections(
         sections=[
             Section(PIPE_M, 0.127, 0.1086, n_pipe, label="pipe"),
@@ -82,7 +82,7 @@ def test_the_paper_chain_agrees_with_the_explicit_kernel() -> None:
 
 
 def lab_rig(duration_s: float) -> SimulationCase:
-    """A lab rig: a 6 mm steel rod of four light elements, a stiff PI loop (issue 12)."""
+    """A lab rig: a 6 mm steel rod of four light elements, a stiff PI loop."""
     string = from_sections(
         sections=[Section(1.0, 0.006, 0.0, 4, label="rod")],
         drive_inertia_kg_m2=2e-3,
@@ -108,7 +108,7 @@ def test_a_stiff_lab_rig_agrees_with_the_explicit_kernel_and_is_chosen_implicit(
 
 
 def test_steps_do_not_grow_with_the_number_of_elements() -> None:
-    """The cost budget of issue 12: steps set by the dynamics, not by the elements."""
+    """The cost budget of the implicit path: steps set by the dynamics, not by the elements."""
     steps = {
         n: simulate(field_chain(n - 2 - (n - 2) // 10, (n - 2) // 10), method="implicit")
         for n in (22, 102, 402)

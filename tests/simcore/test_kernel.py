@@ -1,4 +1,4 @@
-"""The compiled kernel against the scipy reference path (issue 3).
+"""The compiled kernel against the scipy reference path.
 
 Agreement at tight tolerance on the benchmark cases: the same events in the same order,
 event times within 1e-4 s, settled means within 1e-4 relative, sampled series close, and

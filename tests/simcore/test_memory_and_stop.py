@@ -67,7 +67,7 @@ def test_stop_flag_ends_a_compiled_run_early() -> None:
 
 
 def field_case(n: int, duration_s: float) -> SimulationCase:
-    """The issue-12 chain: 4,800 m of 5-in pipe, 200 m of collars, PI speed control."""
+    """A field chain: 4,800 m of 5-in pipe, 200 m of collars, PI speed control."""
     string = from_sections(
         sections=[
             Section(4800.0, 0.127, 0.1086, n - 2 - n // 10, label="pipe"),
