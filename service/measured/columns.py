@@ -6,7 +6,9 @@
 A column is named as the file names it (a CSV header, a Parquet column, a MATLAB variable,
 an MCAP ``/topic.field``) or by its 1-based number ``#N`` (a headerless CSV; ``VAR#N`` is
 column N of a MATLAB matrix). Every signal needs its unit (a unit of the registry in
-:mod:`simcore.units`: a forgotten "rpm" would silently be a factor 9.5); time defaults to s.
+:mod:`simcore.units`: a forgotten "rpm" would silently be a factor 9.5): given in the map,
+or, for a file that declares its units (LAS), left out (``bit_speed=RPMB``) to take the
+file's; time defaults to s (or the file's).
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 from simcore.errors import ParameterError, check_positive
-from simcore.results.measured import SIGNALS
+from simcore.results.measured import MAP_SIGNALS
 from simcore.units import Unit, unit_named
 
 TIME = "time"
@@ -27,7 +29,11 @@ class ColumnRef:
 
     signal: str
     column: str
-    unit: Unit
+    unit: Unit | None  # None: the file's own (LAS headers); an error for a file without
+
+    @property
+    def quantity(self) -> str:
+        return "time" if self.signal == TIME else MAP_SIGNALS[self.signal][1]
 
     @property
     def number(self) -> int | None:
@@ -47,7 +53,7 @@ class ColumnMap:
 
     def __post_init__(self) -> None:
         if not self.signals:
-            raise ParameterError("map", "", f"a map of at least one signal of {list(SIGNALS)}")
+            raise ParameterError("map", "", f"a map of at least one signal of {list(MAP_SIGNALS)}")
         if self.time is not None and self.sample_hz is not None:
             raise ParameterError(
                 "sample_hz", self.sample_hz, "a rate given only without a time column", "Hz"
@@ -60,8 +66,9 @@ def parse_entry(text: str) -> ColumnRef:
     """``signal=column[:unit]``.
 
     Raises:
-        ParameterError: no ``=``, an unknown signal, an empty column, a signal without its
-            unit, or a unit that is unknown or of another quantity (naming the signal).
+        ParameterError: no ``=``, an unknown signal, an empty column, or a unit that is
+            unknown or of another quantity (naming the signal). A signal without a unit
+            takes the file's, at reading (an error there for a file that declares none).
     """
     name, sep, rest = text.partition("=")
     name = name.strip()
@@ -69,21 +76,17 @@ def parse_entry(text: str) -> ColumnRef:
         raise ParameterError(
             "map", text, "a signal=column:unit entry, e.g. bit_speed=Bit_Speed:rpm"
         )
-    if name != TIME and name not in SIGNALS:
-        raise ParameterError("map", name, f"one of {[*SIGNALS, TIME]}")
+    if name != TIME and name not in MAP_SIGNALS:
+        raise ParameterError("map", name, f"one of {[*MAP_SIGNALS, TIME]}")
     column, colon, unit_text = rest.rpartition(":")
     if not colon:
         column, unit_text = rest, ""
     column = column.strip()
     if not column:
         raise ParameterError(f"map.{name}", text, "a column name or #number before the ':'")
-    quantity = "time" if name == TIME else SIGNALS[name][1]
+    quantity = "time" if name == TIME else MAP_SIGNALS[name][1]
     if not unit_text.strip():
-        if name != TIME:
-            raise ParameterError(
-                f"map.{name}.unit", "", f"a unit after the column, e.g. {name}={column}:<unit>"
-            )
-        unit_text = "s"
+        return ColumnRef(name, column, None)
     return ColumnRef(name, column, unit_named(unit_text, quantity, f"map.{name}"))
 
 

@@ -2,7 +2,9 @@
 
 Any subset of the five signals may be present: surface-only logs (top speed and surface
 torque, as on most rigs) are as valid as a laboratory rig's downhole channels. Readers of
-files live in the service (:mod:`service.measured`); this is what they hand to the core.
+files live in the service (:mod:`service.measured`); they hand the core a
+:class:`simcore.results.log.MeasuredLog` (missing values, gaps), whose stretches without a
+gap are MeasuredSeries: a MeasuredSeries holds no missing value, ever.
 """
 
 from __future__ import annotations
@@ -21,6 +23,22 @@ SIGNALS: dict[str, tuple[str, str]] = {
     "surface_torque": ("surface_torque_nm", "torque"),
     "wob": ("wob_n", "force"),
 }
+
+# The rig's channels: not stick-slip signals, but what tells what the rig was doing
+# (:mod:`simcore.results.activities`). A log carries them (:mod:`simcore.results.log`); a
+# MeasuredSeries does not.
+RIG_SIGNALS: dict[str, tuple[str, str]] = {
+    "hook_load": ("hook_load_n", "force"),
+    "block_height": ("block_height_m", "length"),
+    "bit_depth": ("bit_depth_m", "length"),
+    "hole_depth": ("hole_depth_m", "length"),
+    "standpipe_pressure": ("standpipe_pressure_pa", "pressure"),
+    "flow_in": ("flow_in_m3_s", "flow_rate"),
+    "flow_out": ("flow_out_m3_s", "flow_rate"),
+}
+
+# Every signal a column map may name.
+MAP_SIGNALS: dict[str, tuple[str, str]] = {**SIGNALS, **RIG_SIGNALS}
 
 
 @dataclass(frozen=True)
@@ -59,7 +77,7 @@ class MeasuredSeries:
         if np.any(steps <= 0):
             i = int(np.argmax(steps <= 0)) + 1
             raise ParameterError(
-                f"time[{i}]{where}", float(t[i]), f"> time[{i - 1}] = {t[i - 1]!r}", "s"
+                f"time[{i}]{where}", float(t[i]), f"> time[{i - 1}] = {float(t[i - 1])!r}", "s"
             )
         present = 0
         for name, (attr, _) in SIGNALS.items():

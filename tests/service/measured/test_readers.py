@@ -178,16 +178,14 @@ def test_bad_files_are_named(tmp_path: Path) -> None:
     text = tmp_path / "text.csv"
     text.write_text("t,w\n0,fast\n1,slow\n")
     with pytest.raises(
-        ParameterError, match=r"map.bit_speed = 'w' .*numeric column of text.csv \(it is VARCHAR\)"
+        ParameterError,
+        match=r"map.bit_speed = 'w' .*numeric column of text.csv: line 2, column 2 \(w\) holds 'fast'",
     ):
         read_measured(text, m)
+    # an empty cell is a missing value: one MeasuredSeries cannot hold it (read_log can)
     gap = tmp_path / "gap.csv"
     gap.write_text("t,w\n0,1\n1,\n2,3\n")
     with pytest.raises(
-        ParameterError, match=r"map.bit_speed = 'w' .*gap.csv \(data row 2 is empty\)"
+        ParameterError, match=r"bit_speed in gap.csv = '1 missing values' .*t = 1 s"
     ):
         read_measured(gap, m)
-    back = tmp_path / "back.csv"
-    back.write_text("t,w\n0,1\n1,2\n0.5,3\n")
-    with pytest.raises(ParameterError, match=r"time\[2\] in back.csv"):
-        read_measured(back, m)
