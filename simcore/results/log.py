@@ -122,6 +122,18 @@ class MeasuredLog:
             source=self.source,
         )
 
+    def rows(self, first: int, stop: int) -> MeasuredLog:
+        """Samples ``[first, stop)`` (at least 2), the quality the file's."""
+        gap = self.gap_after[first:stop].copy()
+        gap[-1] = False
+        return MeasuredLog(
+            t_s=self.t_s[first:stop],
+            values={k: v[first:stop] for k, v in self.values.items()},
+            gap_after=gap,
+            quality=self.quality,
+            source=self.source,
+        )
+
     def pieces(self, required: Sequence[str] | None = None) -> list[MeasuredSeries]:
         """The stretches without a gap and without a missing value of ``required`` (default:
         every stick-slip signal of the log), as MeasuredSeries of the stick-slip signals
