@@ -4,6 +4,7 @@
 /events   foxglove.Log              one message per slip / stick
 /tf       foxglove.FrameTransforms  well -> <element name>, at ArchiveOptions.tf_hz
 /scene    foxglove.SceneUpdate      the drawn string (frame-locked)
+/rig      stickslip.RigState        a measured log's only: activity, severity in time
 
 One wide message per sample, not a channel per element: each message costs 16 uncompressed
 bytes of message index and a 31-byte record header, which for ~6 narrow messages a sample
@@ -21,6 +22,7 @@ TOPIC_STRING = "/string"
 TOPIC_EVENTS = "/events"
 TOPIC_TF = "/tf"
 TOPIC_SCENE = "/scene"
+TOPIC_RIG = "/rig"
 
 
 @dataclass(frozen=True)
@@ -56,3 +58,42 @@ def string_channel(
 EVENTS_CHANNEL = ChannelSpec(TOPIC_EVENTS, "foxglove.Log")
 TF_CHANNEL = ChannelSpec(TOPIC_TF, "foxglove.FrameTransforms")
 SCENE_CHANNEL = ChannelSpec(TOPIC_SCENE, "foxglove.SceneUpdate")
+
+
+@dataclass(frozen=True)
+class ExtraChannel:
+    """A channel a result brings of its own (a measured log's ``/rig``): written beside the
+    run's, each message at ``t_s`` [s from the run's start] (``result.extra_channels``)."""
+
+    spec: ChannelSpec
+    schema: dict[str, object]
+    t_s: Sequence[float]
+    data: Sequence[bytes]
+
+
+def rig_state_schema() -> dict[str, object]:
+    """``stickslip.RigState``: one message per sample of a measured log."""
+    number = {"type": ["number", "null"]}
+    return {
+        "type": "object",
+        "title": "stickslip.RigState",
+        "properties": {
+            "activity": {
+                "type": "string",
+                "description": "what the rig was doing (docs/model.md, Rig activities)",
+            },
+            "activity_code": {
+                "type": "integer",
+                "description": "the activity's index in simcore.results.activities.KINDS",
+            },
+            "torque_index": {
+                **number,
+                "description": "surface-torque index (T_max - T_min) / T_mean over the window",
+            },
+            "speed_ssi": {
+                **number,
+                "description": "bit speed SSI (w_max - w_min) / (2 w_mean) over the window",
+            },
+        },
+        "required": ["activity", "activity_code"],
+    }

@@ -150,18 +150,23 @@ def suggested_layout(string: StringGeometry, *, rop: bool = True) -> dict[str, A
 
 
 def measured_layout(
-    speeds: list[tuple[str, str]], torques: list[tuple[str, str]]
+    speeds: list[tuple[str, str]],
+    torques: list[tuple[str, str]],
+    severity: list[tuple[str, str]] | None = None,
+    activity: str | None = None,
 ) -> dict[str, Any]:
     """The layout of a measured run's archive (:mod:`service.measured.archive`): the same
     panels as a simulated run's, with the series that were measured, each a pair
     ``(message path, label)``; the 3D view at the measurement's normalised depth (0..1).
+    A log's archive adds, on the right under the 3D view, a plot of the ``severity`` series
+    and the rig's ``activity`` (a message path of a string) as state transitions in time.
 
     Raises:
         ValueError: nothing to plot (no speed and no torque).
     """
     if not speeds and not torques:
         raise ValueError("a measured layout needs a speed or a torque to plot")
-    return _assemble(
+    layout = _assemble(
         (
             "Measured speeds",
             [_path(v, _PALETTE[i], label) for i, (v, label) in enumerate(speeds)],
@@ -173,6 +178,26 @@ def measured_layout(
         1.0,
         rop=False,
     )
+    if not severity and activity is None:
+        return layout
+    config = layout["configById"]
+    below: Any = "RosOut!events"
+    if activity is not None:
+        config["StateTransitions!activity"] = _titled(
+            "Rig activity",
+            {"paths": [{"value": activity, "timestampMethod": "receiveTime"}], "isSynced": True},
+        )
+        below = _split("StateTransitions!activity", below, "column", 50)
+    if severity:
+        config["Plot!severity"] = _plot(
+            "Stick-slip severity in time",
+            [_path(v, _PALETTE[i + 2], label) for i, (v, label) in enumerate(severity)],
+            "index [-]",
+        )
+        below = _split("Plot!severity", below, "column", 55)
+    layout["layout"] = _split(layout["layout"]["first"], _split("3D!string", below, "column", 35),
+                              "row", 55)  # fmt: skip
+    return layout
 
 
 def _assemble(

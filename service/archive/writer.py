@@ -22,7 +22,7 @@ from simcore import SimulationResult
 
 from ..jobs.model import JobCancelled
 from . import messages
-from .channels import EVENTS_CHANNEL, SCENE_CHANNEL, TF_CHANNEL, string_channel
+from .channels import EVENTS_CHANNEL, SCENE_CHANNEL, TF_CHANNEL, ExtraChannel, string_channel
 from .container import ChannelRecord, Messages, SchemaRecord, write_mcap
 from .messages import ArchiveOptions
 from .schemas import FOXGLOVE_SCHEMAS, schema_bytes, string_state
@@ -189,17 +189,20 @@ def _write(
         raise ValueError("result.series.t_s is not strictly increasing at ns resolution")
 
     keyed = messages.keyed_fields(result)
+    extra: tuple[ExtraChannel, ...] = tuple(getattr(result, "extra_channels", ()))
     specs = [
         string_channel(string.element_names(), string.element_depths_m(), keyed),
         TF_CHANNEL,
         EVENTS_CHANNEL,
         SCENE_CHANNEL,
+        *(e.spec for e in extra),
     ]
     bodies = {
         "stickslip.StringState": string_state(
             options.resolution, rop=messages.has_rop(result), keyed=keyed
         ),
         **FOXGLOVE_SCHEMAS,
+        **{e.spec.schema: e.schema for e in extra},
     }
     schemas = [
         SchemaRecord(i, spec.schema, "jsonschema", schema_bytes(bodies[spec.schema]))
@@ -223,13 +226,15 @@ def _write(
     events = messages.event_messages(result, epoch_ns)
     scene_times = _scene_times(times, options.scene_period_s)
 
-    # Ties keep this order: the scene, then events, then /string, then /tf.
+    # Ties keep this order: the scene, then events, then /string, then /tf, then extras.
+    extra_times = [messages.to_ns(epoch_ns, np.asarray(e.t_s, dtype=np.float64)) for e in extra]
     log = np.concatenate(
         [
             np.asarray(scene_times, dtype=np.int64),
             np.asarray([t for t, _ in events], dtype=np.int64),
             times,
             tf_times,
+            *extra_times,
         ]
     )
     channel = np.concatenate(
@@ -238,6 +243,7 @@ def _write(
             np.full(len(events), ids[EVENTS_CHANNEL.topic]),
             np.full(n_t, ids[specs[0].topic]),
             np.full(len(tf_times), ids[TF_CHANNEL.topic]),
+            *(np.full(len(e.data), ids[e.spec.topic]) for e in extra),
         ]
     )
     sequence = np.concatenate(
@@ -246,12 +252,15 @@ def _write(
             np.arange(len(events)),
             np.arange(n_t),
             np.arange(len(tf_times)),
+            *(np.arange(len(e.data)) for e in extra),
         ]
     )
     data: list[bytes] = messages.scene_messages(result, scene_times)
     data += [d for _, d in events]
     data += sampled
     data += tf
+    for e in extra:
+        data += list(e.data)
     check()
     order = np.argsort(log, kind="stable")
     ordered = Messages(

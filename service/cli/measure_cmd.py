@@ -1,8 +1,11 @@
-"""``stickslip measure FILE --map ...``: a measured run's stick-slip figures.
+"""``stickslip measure FILE --map ...``: a measured log's quality, activities and figures.
 
 The figures are those of a simulated run, by the same code (:mod:`simcore.results.figures`):
 regime, stick fraction (below the stick threshold), period, bit speed mean and max, SSI,
-and the levels of every mapped signal.
+and the levels of every mapped signal; for a log with gaps, over its longest stretch
+without one. Beside them (:mod:`simcore.results.log_report`): what reading found
+(``quality``), what the rig was doing (``activities``, with the figures per drilling
+interval) and the stick-slip severity in time.
 """
 
 from __future__ import annotations
@@ -15,12 +18,15 @@ import sys
 import time
 from pathlib import Path
 
-from service.measured import default_map, parse_map, read_measured
-from service.measured.archive import measured_run, save_measured_archive, save_measured_layout
-from simcore.errors import ParameterError
-from simcore.results.figures import MeasuredFigures, measured_figures
+from service.measured import DEFAULT_NULLS, default_map, parse_map, read_log
+from service.measured.archive import measured_log_run, save_measured_archive, save_measured_layout
+from simcore.errors import ParameterError, check_positive
+from simcore.results.activities import ActivityRules
+from simcore.results.figures import MeasuredFigures
+from simcore.results.log_report import LogReport, log_report
+from simcore.results.severity import DEFAULT_WINDOW_S
 from simcore.results.threshold import STICK_THRESHOLD_RPM
-from simcore.units import rpm_to_rad_s
+from simcore.units import rad_s_to_rpm, rpm_to_rad_s
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -34,9 +40,40 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=[],
         metavar="SIGNAL=COLUMN:UNIT",
         help="signal=column:unit, repeatable or comma-separated; signals: bit_speed, top_speed, "
-        "bit_torque, surface_torque, wob, time (unit default s); a column is a name or #N "
-        "(1-based); e.g. --map bit_speed=Bit_Speed:rpm,surface_torque=TQ:kft lbf,time=Time:s. "
-        "An MCAP run archive of ours needs none.",
+        "bit_torque, surface_torque, wob, hook_load, block_height, bit_depth, hole_depth, "
+        "standpipe_pressure, flow_in, flow_out, time (unit default s); a column is a name "
+        "(a LAS mnemonic) or #N (1-based); e.g. --map bit_speed=Bit_Speed:rpm,surface_torque="
+        "TQ:kft lbf,time=Time:s. A LAS file's units are taken when the map gives none "
+        "(--map top_speed=RPM). An MCAP run archive of ours needs none.",
+    )
+    p.add_argument(
+        "--null",
+        action="append",
+        type=float,
+        metavar="VALUE",
+        help="a value that means 'no value' (repeatable; default "
+        f"{', '.join(f'{v:g}' for v in DEFAULT_NULLS)}, and a LAS file's NULL)",
+    )
+    p.add_argument(
+        "--severity-window-s",
+        type=float,
+        default=DEFAULT_WINDOW_S,
+        metavar="S",
+        help=f"rolling window of the severity in time (default {DEFAULT_WINDOW_S:g} s)",
+    )
+    p.add_argument(
+        "--rotating-rpm",
+        type=float,
+        default=rad_s_to_rpm(ActivityRules().rotating_rad_s),
+        metavar="RPM",
+        help="the string rotates above this top-drive speed (default %(default)g r/min)",
+    )
+    p.add_argument(
+        "--min-activity-s",
+        type=float,
+        default=ActivityRules().min_duration_s,
+        metavar="S",
+        help="an activity shorter than this joins its neighbour (default %(default)g s)",
     )
     p.add_argument(
         "--sample-hz", type=float, metavar="HZ", help="sample rate, instead of a time column"
@@ -88,25 +125,61 @@ def run(args: argparse.Namespace) -> int:
             "map", "", "a column map (--map signal=column:unit) for this file type"
         )
     columns = parse_map(entries, sample_hz=args.sample_hz)
-    read = read_measured(args.file, columns, header=args.header, drop_empty=not args.map)
-    series = read.window(*parse_window(args.window))
-    figures = measured_figures(series, stick_threshold_rad_s=rpm_to_rad_s(args.stick_threshold_rpm))
-    out = figures.to_dict()  # non-finite values are None already
+    check_positive("severity_window_s", args.severity_window_s, "s")
+    rules = ActivityRules(
+        rotating_rad_s=rpm_to_rad_s(args.rotating_rpm), min_duration_s=args.min_activity_s
+    )
+    nulls = DEFAULT_NULLS if args.null is None else tuple(args.null)
+    log = read_log(
+        args.file, columns, header=args.header, drop_empty=not args.map, nulls=nulls
+    ).window(*parse_window(args.window))
+    report = log_report(
+        log,
+        rules=rules,
+        stick_threshold_rad_s=rpm_to_rad_s(args.stick_threshold_rpm),
+        severity_window_s=args.severity_window_s,
+    )
+    figures = whole_figures(report)
+    out = {**figures.to_dict(), **report.to_dict()}  # non-finite values are None already
     if args.archive:
         run_id = "measured-" + re.sub(r"[^A-Za-z0-9_-]", "_", Path(args.file).stem)[:100]
         epoch_ns = time.time_ns() // 1_000_000_000 * 1_000_000_000
-        run = measured_run(series, figures)
+        run = measured_log_run(report, figures)
         path = save_measured_archive(run, args.archive, run_id=run_id, epoch_ns=epoch_ns)
         out["archive"] = str(path)
         out["layout"] = str(save_measured_layout(run, args.archive, run_id=run_id))
     if args.json:
-        print(json.dumps(out, allow_nan=False))
+        print(json.dumps(_finite(out), allow_nan=False))
     else:
+        print(format_quality(report))
         print(format_figures(figures))
+        print(format_activities(report))
         if args.archive:
             print(f"archive              {out['archive']}")
             print(f"layout               {out['layout']}")
     return 0
+
+
+def whole_figures(report: LogReport) -> MeasuredFigures:
+    """The log's figures (its longest stretch without a gap), or an error if it has none."""
+    if report.figures is None:
+        raise ParameterError(
+            f"signals in {report.log.source}",
+            "no stretch of 2 samples",
+            "a log with at least 2 consecutive samples where every stick-slip signal has a value",
+        )
+    return report.figures
+
+
+def _finite(value: object) -> object:
+    """JSON has no NaN: a non-finite float is null."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_finite(v) for v in value]
+    return value
 
 
 def _fmt(value: float | None, unit: str, digits: int = 4) -> str:
@@ -139,6 +212,77 @@ def format_figures(f: MeasuredFigures) -> str:
     for name, lv in f.levels.items():
         lines.append(f"{name:20s} mean {lv.mean:.4g}, min {lv.min:.4g}, max {lv.max:.4g} (SI)")
     return "\n".join(lines)
+
+
+def format_quality(r: LogReport) -> str:
+    q = r.quality
+    missing = ", ".join(f"{k} {v}" for k, v in q.missing.items() if v) or "none"
+    lines = [
+        f"rows read            {q.rows_read} at {q.sample_hz:.4g} Hz"
+        + (f" ({q.rows_without_time} without a time, dropped)" if q.rows_without_time else ""),
+        f"missing values       {missing}"
+        + (f" (nulls {', '.join(f'{v:g}' for v in q.nulls)}, empty, NaN)" if q.nulls else ""),
+        f"repeated times       {q.repeated_timestamps} (first value kept)"
+        f"; out of order {q.out_of_order} (sorted)",
+        f"gaps                 {q.gaps}"
+        + (f", longest {q.longest_gap_s:.4g} s, total {q.gap_total_s:.4g} s" if q.gaps else ""),
+    ]
+    return "\n".join(lines)
+
+
+def _clock(t: float) -> str:
+    sign = "-" if t < 0 else ""
+    t = abs(t)
+    return f"{sign}{int(t // 3600):d}:{int(t % 3600 // 60):02d}:{t % 60:04.1f}"
+
+
+MAX_LISTED = 40
+
+
+def format_activities(r: LogReport) -> str:
+    """Per kind: intervals, time, share; then each interval with figures, one line each."""
+    b = r.basis
+    lines = [
+        f"activities           from rotation: {b.rotating or '-'}, on bottom: "
+        f"{b.on_bottom or 'unknown (no depths, no WOB)'}, circulation: "
+        f"{b.circulating or 'unknown (no flow, no standpipe pressure)'}",
+    ]
+    for kind, t in r.totals().items():
+        lines.append(
+            f"  {kind:20s} {int(t['intervals']):4d} intervals {t['duration_s'] / 60:9.1f} min "
+            f"{100 * t['share']:5.1f} %"
+        )
+    listed = [a for a in r.activities if a.figures is not None]
+    if listed:
+        kinds = "/".join(r.figures_kinds)
+        lines.append(
+            f"{kinds} intervals (torque index (max-min)/mean over {r.severity_window_s:g} s):"
+        )
+        lines.append(
+            "  start       end         min    top r/min  torque N m  TSI mean/max  "
+            "regime      stick  SSI"
+        )
+    shown = sorted(listed, key=lambda a: -a.activity.duration_s)[:MAX_LISTED]
+    for a in sorted(shown, key=lambda a: a.activity.start_s):
+        f = a.figures
+        bit = f.bit if f is not None else None
+        rpm = None if a.top_speed_mean_rad_s is None else rad_s_to_rpm(a.top_speed_mean_rad_s)
+        lines.append(
+            f"  {_clock(a.activity.start_s):11s} {_clock(a.activity.end_s):11s} "
+            f"{a.activity.duration_s / 60:6.1f} {_num(rpm, 9)} {_num(a.surface_torque_mean_nm, 11)} "
+            f"{_num(a.torque_index_mean, 6, 3)}/{_num(a.torque_index_max, 5, 3)}  "
+            f"{(bit.regime if bit else '-'):10s} {_num(bit.stick_fraction if bit else None, 6, 3)} "
+            f"{_num(bit.ssi if bit else None, 5, 3)}"
+        )
+    if len(listed) > len(shown):
+        lines.append(f"  ... and {len(listed) - len(shown)} shorter ones (all in --json)")
+    return "\n".join(lines)
+
+
+def _num(value: float | None, width: int, digits: int = 4) -> str:
+    if value is None or not math.isfinite(value):
+        return "-".rjust(width)
+    return f"{value:{width}.{digits}g}"
 
 
 if __name__ == "__main__":

@@ -18,14 +18,20 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import cast
 
 import numpy as np
 
-from service.archive import archive_filename, save_run_archive
-from service.archive.channels import TOPIC_STRING
+from service.archive import archive_filename, encode, save_run_archive
+from service.archive.channels import (
+    TOPIC_RIG,
+    TOPIC_STRING,
+    ChannelSpec,
+    ExtraChannel,
+    rig_state_schema,
+)
 from service.archive.layout import measured_layout
 from service.archive.messages import keyed_fields
 from simcore import (
@@ -36,7 +42,9 @@ from simcore import (
     SolverStats,
     Status,
 )
+from simcore.results.activities import KINDS
 from simcore.results.figures import MeasuredFigures, trace_events_and_rows
+from simcore.results.log_report import LogReport
 from simcore.results.measured import MeasuredSeries
 from simcore.results.result import Series
 from simcore.spec.codes import EVENT_SLIP
@@ -103,6 +111,7 @@ class MeasuredRun:
     )
     solver_options: SolverOptions = field(default_factory=SolverOptions)
     output_options: OutputOptions = field(default_factory=OutputOptions)
+    extra_channels: tuple[ExtraChannel, ...] = ()  # a log's /rig
 
 
 def measured_run(series: MeasuredSeries, figures: MeasuredFigures) -> MeasuredRun:
@@ -110,26 +119,70 @@ def measured_run(series: MeasuredSeries, figures: MeasuredFigures) -> MeasuredRu
     threshold decides the bit's mode and events. Time is shifted to start at 0 (the
     archive's epoch is the record's start).
     """
+    signals = {name: series.signal(name) for name in series.signals}
+    return _view(series.t_s, signals, [series], figures, series.source)
+
+
+def measured_log_run(report: LogReport, figures: MeasuredFigures) -> MeasuredRun:
+    """The view of a whole log (missing values left out of the messages, stick events from
+    its stretches without a gap), with a ``/rig`` channel: the activity and the severity
+    (surface-torque index, speed SSI) at every sample, as :func:`log_report` found them."""
+    log = report.log
+    run = _view(log.t_s, dict(log.values), log.pieces(), figures, log.source)
+    t = log.t_s - log.t_s[0]
+    data = [
+        encode.dumps(
+            {
+                "activity": KINDS[int(k)],
+                "activity_code": int(k),
+                "torque_index": float(tsi),
+                "speed_ssi": float(ssi),
+            }
+        ).encode()
+        for k, tsi, ssi in zip(report.kind, report.torque_index, report.speed_ssi, strict=True)
+    ]
+    rig = ExtraChannel(ChannelSpec(TOPIC_RIG, "stickslip.RigState"), rig_state_schema(), t, data)
+    return replace(run, extra_channels=(rig,))
+
+
+def _view(
+    t_abs: np.ndarray,
+    signals: dict[str, np.ndarray | None],
+    pieces: list[MeasuredSeries],
+    figures: MeasuredFigures,
+    name: str,
+) -> MeasuredRun:
     stick_threshold_rad_s = figures.stick_threshold_rad_s
-    t = series.t_s - series.t_s[0]
+    t0 = float(t_abs[0])
+    t = t_abs - t0
     n = len(t)
     nan = np.full(n, np.nan)
-    top = series.top_speed_rad_s if series.top_speed_rad_s is not None else nan
-    bit = series.bit_speed_rad_s if series.bit_speed_rad_s is not None else nan
+
+    def got(key: str) -> np.ndarray:
+        x = signals.get(key)
+        return nan if x is None else np.asarray(x, dtype=np.float64)
+
+    top, bit = got("top_speed"), got("bit_speed")
     speed = np.column_stack([top, bit])
     angle = np.column_stack([_integral(t, top), _integral(t, bit)])  # NaN where not measured
     accel = np.column_stack([np.gradient(top, t), np.gradient(bit, t)])
-    events: tuple[Event, ...] = ()
+    events: list[Event] = []
     mode = np.ones(n, dtype=np.int8)
-    if series.bit_speed_rad_s is not None:
-        event_t, event_kind, _, stuck = trace_events_and_rows(t, bit, stick_threshold_rad_s, 1.0)
-        events = tuple(
-            Event(float(e), "slip" if k == EVENT_SLIP else "stick")
-            for e, k in zip(event_t, event_kind, strict=True)
-        )
-        mode = np.where(np.abs(bit) < stick_threshold_rad_s, 0, 1).astype(np.int8)
-    surface = series.surface_torque_nm if series.surface_torque_nm is not None else nan
-    tob = series.bit_torque_nm if series.bit_torque_nm is not None else nan
+    if "bit_speed" in signals and signals["bit_speed"] is not None:
+        for piece in pieces:
+            w = piece.bit_speed_rad_s
+            if w is None:
+                continue
+            tp = piece.t_s - piece.t_s[0]
+            event_t, event_kind, _, _ = trace_events_and_rows(tp, w, stick_threshold_rad_s, 1.0)
+            shift = float(piece.t_s[0]) - t0
+            events += [
+                Event(float(e) + shift, "slip" if k == EVENT_SLIP else "stick")
+                for e, k in zip(event_t, event_kind, strict=True)
+            ]
+        with np.errstate(invalid="ignore"):
+            mode = np.where(np.abs(bit) < stick_threshold_rad_s, 0, 1).astype(np.int8)
+    surface, tob = got("surface_torque"), got("bit_torque")
     out = Series(
         t_s=t,
         angle_rad=angle,
@@ -141,16 +194,17 @@ def measured_run(series: MeasuredSeries, figures: MeasuredFigures) -> MeasuredRu
         mode=mode,
         rop_m_per_h=nan.copy(),
     )
-    wob = float(np.mean(series.wob_n)) if series.wob_n is not None else math.nan
-    source = MeasuredSource(series.source or "measured")
+    wob_n = got("wob")
+    wob = float(np.nanmean(wob_n)) if np.isfinite(wob_n).any() else math.nan
+    source = MeasuredSource(name or "measured")
     case = MeasuredCase(MeasuredChain(), source, source, source, wob, float(t[-1]))
     rate = (n - 1) / float(t[-1])
     return MeasuredRun(
         case=case,
         series=out,
-        events=events,
+        events=tuple(events),
         summary=figures,
-        message=f"measured run from {series.source or 'a measurement'}",
+        message=f"measured run from {name or 'a measurement'}",
         output_options=OutputOptions(sample_hz=min(rate, 1000.0)),
     )
 
@@ -189,7 +243,15 @@ def measured_layout_of(run: MeasuredRun) -> dict[str, object]:
         torques.append((f"{TOPIC_STRING}.motor_torque_nm", "surface torque [N m]"))
     if measured(s.link_torque_nm[:, 0]):
         torques.append((element("link_torque_nm", 0), "torque on bit [N m]"))
-    return measured_layout(speeds, torques)
+    rig = any(e.spec.topic == TOPIC_RIG for e in run.extra_channels)
+    if not rig:
+        return measured_layout(speeds, torques)
+    severity = []
+    if measured(np.asarray(s.drive_torque_nm)):
+        severity.append((f"{TOPIC_RIG}.torque_index", "surface torque (max-min)/mean"))
+    if measured(s.speed_rad_s[:, 1]):
+        severity.append((f"{TOPIC_RIG}.speed_ssi", "bit speed SSI"))
+    return measured_layout(speeds, torques, severity, f"{TOPIC_RIG}.activity")
 
 
 def save_measured_layout(run: MeasuredRun, directory: str | Path, *, run_id: str) -> Path:
@@ -201,5 +263,8 @@ def save_measured_layout(run: MeasuredRun, directory: str | Path, *, run_id: str
 
 
 def _integral(t: np.ndarray, w: np.ndarray) -> np.ndarray:
-    start = 0.0 if np.isfinite(w[0]) else np.nan
-    return np.concatenate([[start], np.cumsum(0.5 * (w[:-1] + w[1:]) * np.diff(t))])
+    """The angle: NaN for a signal not measured; a missing stretch adds nothing to it."""
+    if not np.isfinite(w).any():
+        return np.full(len(t), np.nan)
+    steps = np.nan_to_num(0.5 * (w[:-1] + w[1:]) * np.diff(t), nan=0.0)
+    return np.concatenate([[0.0], np.cumsum(steps)])
