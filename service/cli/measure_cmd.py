@@ -18,12 +18,13 @@ import sys
 import time
 from pathlib import Path
 
-from service.measured import DEFAULT_NULLS, default_map, parse_map, read_log
+from service.measured import DEFAULT_NULLS, default_map, parse_map
 from service.measured.archive import measured_log_run, save_measured_archive, save_measured_layout
-from simcore.errors import ParameterError, check_positive
+from service.measured.measure import measure_log, measurement_dict
+from simcore.errors import ParameterError
 from simcore.results.activities import ActivityRules
 from simcore.results.figures import MeasuredFigures
-from simcore.results.log_report import LogReport, log_report
+from simcore.results.log_report import LogReport
 from simcore.results.severity import DEFAULT_WINDOW_S
 from simcore.results.threshold import STICK_THRESHOLD_RPM
 from simcore.units import rad_s_to_rpm, rpm_to_rad_s
@@ -31,9 +32,11 @@ from simcore.units import rad_s_to_rpm, rpm_to_rad_s
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
-        "measure", help="stick-slip figures of a measured run (CSV, Parquet, .mat, MCAP)"
+        "measure",
+        help="a measured log's quality, rig activities and stick-slip figures "
+        "(CSV, LAS, Parquet, .mat, MCAP)",
     )
-    p.add_argument("file", help="the measurement: .csv, .parquet, .mat or .mcap")
+    p.add_argument("file", help="the measurement: .csv, .las, .parquet, .mat or .mcap")
     p.add_argument(
         "--map",
         action="append",
@@ -125,22 +128,21 @@ def run(args: argparse.Namespace) -> int:
             "map", "", "a column map (--map signal=column:unit) for this file type"
         )
     columns = parse_map(entries, sample_hz=args.sample_hz)
-    check_positive("severity_window_s", args.severity_window_s, "s")
     rules = ActivityRules(
         rotating_rad_s=rpm_to_rad_s(args.rotating_rpm), min_duration_s=args.min_activity_s
     )
-    nulls = DEFAULT_NULLS if args.null is None else tuple(args.null)
-    log = read_log(
-        args.file, columns, header=args.header, drop_empty=not args.map, nulls=nulls
-    ).window(*parse_window(args.window))
-    report = log_report(
-        log,
+    report, figures = measure_log(
+        args.file,
+        columns,
+        header=args.header,
+        window=parse_window(args.window),
+        nulls=DEFAULT_NULLS if args.null is None else tuple(args.null),
+        drop_empty=not args.map,
         rules=rules,
         stick_threshold_rad_s=rpm_to_rad_s(args.stick_threshold_rpm),
         severity_window_s=args.severity_window_s,
     )
-    figures = whole_figures(report)
-    out = {**figures.to_dict(), **report.to_dict()}  # non-finite values are None already
+    out = measurement_dict(report, figures)
     if args.archive:
         run_id = "measured-" + re.sub(r"[^A-Za-z0-9_-]", "_", Path(args.file).stem)[:100]
         epoch_ns = time.time_ns() // 1_000_000_000 * 1_000_000_000
@@ -149,7 +151,7 @@ def run(args: argparse.Namespace) -> int:
         out["archive"] = str(path)
         out["layout"] = str(save_measured_layout(run, args.archive, run_id=run_id))
     if args.json:
-        print(json.dumps(_finite(out), allow_nan=False))
+        print(json.dumps(out, allow_nan=False))
     else:
         print(format_quality(report))
         print(format_figures(figures))
@@ -158,28 +160,6 @@ def run(args: argparse.Namespace) -> int:
             print(f"archive              {out['archive']}")
             print(f"layout               {out['layout']}")
     return 0
-
-
-def whole_figures(report: LogReport) -> MeasuredFigures:
-    """The log's figures (its longest stretch without a gap), or an error if it has none."""
-    if report.figures is None:
-        raise ParameterError(
-            f"signals in {report.log.source}",
-            "no stretch of 2 samples",
-            "a log with at least 2 consecutive samples where every stick-slip signal has a value",
-        )
-    return report.figures
-
-
-def _finite(value: object) -> object:
-    """JSON has no NaN: a non-finite float is null."""
-    if isinstance(value, float):
-        return value if math.isfinite(value) else None
-    if isinstance(value, dict):
-        return {k: _finite(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_finite(v) for v in value]
-    return value
 
 
 def _fmt(value: float | None, unit: str, digits: int = 4) -> str:

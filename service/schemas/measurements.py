@@ -1,4 +1,4 @@
-"""Measurement resources: the figures of an uploaded measured run."""
+"""Measurement resources: the figures, quality and rig activities of an uploaded log."""
 
 from __future__ import annotations
 
@@ -6,7 +6,10 @@ from typing import Literal
 
 from pydantic import BaseModel, Field
 
-Format = Literal["csv", "parquet", "mat", "mcap"]
+from simcore.results.activities import KINDS
+
+Format = Literal["csv", "las", "parquet", "mat", "mcap"]
+ActivityKind = Literal[KINDS]  # type: ignore[valid-type]
 
 
 class SignalLevels(BaseModel):
@@ -47,3 +50,64 @@ class MeasuredFiguresOut(BaseModel):
     )
     period_signal: str | None
     levels: dict[str, SignalLevels] = Field(description="per signal (SI, unit in the key)")
+
+
+class Quality(BaseModel):
+    """What reading the file found and did, each count in rows."""
+
+    rows_read: int
+    rows_without_time: int = Field(description="dropped: no time to place them at")
+    missing: dict[str, int] = Field(
+        description="per signal: null sentinels, empty cells, NaN (missing, never data)"
+    )
+    repeated_timestamps: int = Field(description="rows dropped: their time was read before")
+    out_of_order: int = Field(description="steps backwards in time in the file (rows sorted)")
+    gaps: int = Field(description="steps longer than 1.5 times the median step")
+    longest_gap_s: float
+    gap_total_s: float
+    sample_hz: float = Field(description="1 / median step")
+    nulls: list[float] = Field(description="values taken for missing, in the file's units")
+
+
+class ActivityBasis(BaseModel):
+    """The channel each fact was read from; null: the log cannot tell."""
+
+    rotating: str | None
+    on_bottom: str | None
+    circulating: str | None
+
+
+class ActivityTotal(BaseModel):
+    intervals: int
+    duration_s: float
+    share: float = Field(description="of the log's span")
+
+
+class ActivityOut(BaseModel):
+    kind: ActivityKind
+    start_s: float
+    end_s: float
+    duration_s: float
+    samples: int
+    top_speed_mean_rad_s: float | None
+    surface_torque_mean_nm: float | None
+    torque_index_mean: float | None = Field(
+        description="surface-torque index (T_max - T_min) / T_mean over the rolling window"
+    )
+    torque_index_max: float | None
+    speed_ssi_mean: float | None
+    speed_ssi_max: float | None
+    figures: MeasuredFiguresOut | None = Field(
+        description="stick-slip figures of a drilling interval (rotating, when on bottom "
+        "cannot be told)"
+    )
+
+
+class MeasurementOut(MeasuredFiguresOut):
+    """The log's figures (over its longest stretch without a gap), and its report."""
+
+    quality: Quality
+    activity_basis: ActivityBasis
+    severity_window_s: float
+    activity_totals: dict[str, ActivityTotal]
+    activities: list[ActivityOut]

@@ -8,8 +8,9 @@ interval, and the severity in time.
   :func:`simcore.results.figures.measured_figures` over it;
 * ``figures``: those figures for the whole log when it has no gap nor missing value, else
   for its longest stretch without one (``figures.window_s`` says which);
-* the severity is defined while the string rotates: elsewhere it is NaN (a torque swinging
-  about zero at rest has no meaningful ratio to its mean).
+* the severity is defined while the string rotates, from windows of rotating samples only:
+  elsewhere it is NaN (a torque about zero at rest has no meaningful ratio to its mean, and
+  a window over the start of rotation would measure the torque's rise, not stick-slip).
 
 No figure is ever taken across a gap: each is computed on :meth:`MeasuredLog.pieces`.
 """
@@ -131,18 +132,15 @@ def log_report(
     tq = log.signal("surface_torque")
     bit = log.signal("bit_speed")
     nan = np.full(len(log.t_s), np.nan)
+    # only rotating samples enter a window: one straddling the start of rotation would
+    # measure the torque's rise from rest, not a swing of stick-slip
+    window = {"window_s": severity_window_s, "step_s": step}
     tsi = (
-        nan
-        if tq is None
-        else torque_index(tq, log.gap_after, window_s=severity_window_s, step_s=step)
+        nan if tq is None else torque_index(np.where(rotating, tq, np.nan), log.gap_after, **window)
     )
     ssi = (
-        nan
-        if bit is None
-        else speed_ssi(bit, log.gap_after, window_s=severity_window_s, step_s=step)
+        nan if bit is None else speed_ssi(np.where(rotating, bit, np.nan), log.gap_after, **window)
     )
-    tsi = np.where(rotating, tsi, np.nan)
-    ssi = np.where(rotating, ssi, np.nan)
     with_figures = (ROTATING,) if basis.on_bottom is None else (DRILLING,)
     reports = []
     for a in activities(log, rules):

@@ -1,4 +1,4 @@
-"""POST /v1/measurements/figures: a measured run's stick-slip figures, computed at once."""
+"""POST /v1/measurements/figures: a measured log's figures, quality and activities, at once."""
 
 from __future__ import annotations
 
@@ -9,14 +9,16 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Query, Request
 from starlette.concurrency import run_in_threadpool
 
-from simcore.results.figures import MeasuredFigures, measured_figures
+from simcore.results.activities import ActivityRules
+from simcore.results.severity import DEFAULT_WINDOW_S
 from simcore.results.threshold import STICK_THRESHOLD_RPM
-from simcore.units import rpm_to_rad_s
+from simcore.units import rad_s_to_rpm, rpm_to_rad_s
 
 from ...cli.measure_cmd import parse_window
-from ...measured import parse_map, read_measured
+from ...measured import DEFAULT_NULLS, parse_map
+from ...measured.measure import measure_log, measurement_dict
 from ...schemas.errors import INVALID, TOO_LARGE, UNAUTHORIZED
-from ...schemas.measurements import Format, MeasuredFiguresOut
+from ...schemas.measurements import Format, MeasurementOut
 from ..deps import Authorized
 
 router = APIRouter(prefix="/v1/measurements", tags=["measurements"], dependencies=[Authorized])
@@ -24,7 +26,7 @@ router = APIRouter(prefix="/v1/measurements", tags=["measurements"], dependencie
 BODY = {
     "requestBody": {
         "required": True,
-        "description": "the measurement file's bytes (CSV, Parquet, MATLAB .mat or MCAP)",
+        "description": "the measurement file's bytes (CSV, LAS, Parquet, MATLAB .mat or MCAP)",
         "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}},
     }
 }
@@ -37,7 +39,7 @@ RESPONSES: dict[int | str, dict[str, Any]] = {
 
 @router.post(
     "/figures",
-    response_model=MeasuredFiguresOut,
+    response_model=MeasurementOut,
     responses=RESPONSES,
     openapi_extra=BODY,
 )
@@ -52,20 +54,40 @@ async def measurement_figures(
     window: Annotated[str | None, Query(description="A:B [s], either end may be empty")] = None,
     stick_threshold_rpm: Annotated[float, Query(ge=0, le=1000)] = STICK_THRESHOLD_RPM,
     header: Annotated[bool | None, Query(description="CSV: a header row (default: detect)")] = None,
-) -> MeasuredFiguresOut:
-    """The figures of the uploaded measurement, by the definitions of a simulated run.
+    null: Annotated[
+        list[float] | None,
+        Query(description=f"values meaning 'no value' (default {list(DEFAULT_NULLS)})"),
+    ] = None,
+    severity_window_s: Annotated[float, Query(gt=0, le=3600)] = DEFAULT_WINDOW_S,
+    rotating_rpm: Annotated[float, Query(ge=0, le=1000)] = rad_s_to_rpm(
+        ActivityRules().rotating_rad_s
+    ),
+    min_activity_s: Annotated[float, Query(ge=0, le=86400)] = ActivityRules().min_duration_s,
+) -> MeasurementOut:
+    """The figures of the uploaded log (by the definitions of a simulated run), what reading
+    it found (``quality``), the rig's activities with figures per drilling interval.
 
     Nothing is stored: the file is read from a temporary copy and the figures returned.
     """
     columns = parse_map(map, sample_hz=sample_hz)
     span = parse_window(window)
+    rules = ActivityRules(rotating_rad_s=rpm_to_rad_s(rotating_rpm), min_duration_s=min_activity_s)
     body = await request.body()
 
-    def figures() -> MeasuredFigures:  # file I/O and numpy: off the event loop
+    def measured() -> dict[str, object]:  # file I/O and numpy: off the event loop
         with tempfile.TemporaryDirectory(prefix="stickslip-upload-") as tmp:
             path = Path(tmp) / f"upload.{format}"
             path.write_bytes(body)
-            series = read_measured(path, columns, header=header).window(*span)
-        return measured_figures(series, stick_threshold_rad_s=rpm_to_rad_s(stick_threshold_rpm))
+            report, figures = measure_log(
+                path,
+                columns,
+                header=header,
+                window=span,
+                nulls=DEFAULT_NULLS if null is None else tuple(null),
+                rules=rules,
+                stick_threshold_rad_s=rpm_to_rad_s(stick_threshold_rpm),
+                severity_window_s=severity_window_s,
+            )
+        return measurement_dict(report, figures)
 
-    return MeasuredFiguresOut.model_validate((await run_in_threadpool(figures)).to_dict())
+    return MeasurementOut.model_validate(await run_in_threadpool(measured))
