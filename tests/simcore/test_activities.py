@@ -142,7 +142,7 @@ def test_torque_index_of_a_sinusoid() -> None:
     inside = index[k // 2 : len(t) - k // 2]
     assert np.all(np.isfinite(inside)) and np.all(np.isnan(index[: k // 2]))
     e = a / t0 / k
-    assert inside == pytest.approx(2 * a / t0, rel=e / (1 - e))
+    assert inside == pytest.approx(2 * a / t0, rel=e / (1 - e) + 1e-9)  # the bound is reached
     # the speed SSI of w0 + a sin is a / w0
     w = 8.0 + 2.0 * np.sin(2 * np.pi * t / period)
     assert speed_ssi(w, gap, window_s=period, step_s=0.01)[k // 2 : -(k // 2)] == pytest.approx(
