@@ -27,7 +27,7 @@ from simcore.results.figures import MeasuredFigures
 from simcore.results.log_report import LogReport
 from simcore.results.severity import DEFAULT_WINDOW_S
 from simcore.results.threshold import STICK_THRESHOLD_RPM
-from simcore.units import rad_s_to_rpm, rpm_to_rad_s
+from simcore.units import kn_to_n, rad_s_to_rpm, rpm_to_rad_s
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -70,6 +70,14 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=rad_s_to_rpm(ActivityRules().rotating_rad_s),
         metavar="RPM",
         help="the string rotates above this top-drive speed (default %(default)g r/min)",
+    )
+    p.add_argument(
+        "--on-bottom-wob-kn",
+        type=float,
+        default=ActivityRules().on_bottom_wob_n / 1000.0,
+        metavar="KN",
+        help="without bit and hole depths, on bottom above this WOB (default %(default).3g kN, "
+        "1 klbf: a well's; a laboratory rig's bit may carry less than that in all)",
     )
     p.add_argument(
         "--min-activity-s",
@@ -129,7 +137,9 @@ def run(args: argparse.Namespace) -> int:
         )
     columns = parse_map(entries, sample_hz=args.sample_hz)
     rules = ActivityRules(
-        rotating_rad_s=rpm_to_rad_s(args.rotating_rpm), min_duration_s=args.min_activity_s
+        rotating_rad_s=rpm_to_rad_s(args.rotating_rpm),
+        on_bottom_wob_n=kn_to_n(args.on_bottom_wob_kn),
+        min_duration_s=args.min_activity_s,
     )
     report, figures = measure_log(
         args.file,
@@ -154,6 +164,12 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(out, allow_nan=False))
     else:
         print(format_quality(report))
+        span = (float(report.log.t_s[0]), float(report.log.t_s[-1]))
+        if figures.window_s != span:
+            print(
+                f"figures over         {figures.window_s[0]:.6g} .. {figures.window_s[1]:.6g} s "
+                "(the longest stretch without a gap or a missing value)"
+            )
         print(format_figures(figures))
         print(format_activities(report))
         if args.archive:

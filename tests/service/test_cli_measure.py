@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import shutil
 import subprocess
 import sys
@@ -80,3 +81,111 @@ def test_measure_errors_name_the_column_and_exit_2(rig_csv: Path) -> None:
         "measure", str(rig_csv), "--map", "time=Time,bit_speed=Bit RPM:rpm", "--window", "50:60"
     )
     assert out.returncode == 2 and "window" in out.stderr
+
+
+def test_measure_the_real_ufrj_record_reads_every_row() -> None:
+    """The UFRJ rig record (Real et al. 2018, J. Petrol. Sci. Eng. 170; tests/real_data.py):
+    29,500 rows at 1 kHz, nothing missing, repeated, reordered or lost."""
+    from tests.real_data import UFRJ_MAP, ufrj_rig_csv
+
+    out = stickslip("measure", str(ufrj_rig_csv()), "--map", UFRJ_MAP, "--json")
+    assert out.returncode == 0, out.stderr
+    q = json.loads(out.stdout)["quality"]
+    assert q["rows_read"] == 29_500 and q["rows_without_time"] == 0
+    assert q["missing"] == {"bit_speed": 0, "top_speed": 0, "bit_torque": 0, "wob": 0}
+    assert q["repeated_timestamps"] == 0 and q["out_of_order"] == 0 and q["gaps"] == 0
+    assert q["sample_hz"] == pytest.approx(1000.0, rel=1e-6)
+
+
+def field_log(path: Path) -> Path:
+    """2 h at 1 Hz, no header: r/min, ft lbf, klbf, psi; three stands drilled with their
+    connections; -999.25 rows, two repeated times, one row out of order."""
+    lines = []
+    for i in range(7200):
+        on = (i % 2400) < 2000
+        rpm = 130 + 20 * math.sin(2 * math.pi * i / 5) if on else 0.0
+        tq = 14_000 + 4_000 * math.sin(2 * math.pi * i / 5) if on else 100.0
+        spp = 3100.0 if on or (i % 2400) > 2300 else 20.0
+        row = f"{i:.1f},{rpm:.2f},{tq:.1f},{255 if on else 90:.1f},{spp:.0f}"
+        if 3000 <= i < 3020:
+            row = f"{i:.1f},-999.25,-999.25,-999.25,{spp:.0f}"
+        lines.append(row)
+        if i in (100, 5000):
+            lines.append(row)
+    lines[10], lines[11] = lines[11], lines[10]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+FIELD_MAP = (
+    "time=#1,top_speed=#2:rpm,surface_torque=#3:ft lbf,hook_load=#4:klbf,standpipe_pressure=#5:psi"
+)
+
+
+def test_measure_a_field_log_per_activity(tmp_path: Path) -> None:
+    path = field_log(tmp_path / "well.csv")
+    out = stickslip("measure", str(path), "--map", FIELD_MAP, "--no-header", "--json")
+    assert out.returncode == 0, out.stderr
+    data = json.loads(out.stdout)
+    q = data["quality"]
+    assert q["rows_read"] == 7202 and q["repeated_timestamps"] == 2 and q["out_of_order"] == 1
+    assert q["missing"]["top_speed"] == 20 and q["missing"]["standpipe_pressure"] == 0
+    assert data["activity_basis"] == {
+        "rotating": "top_speed", "on_bottom": None, "circulating": "standpipe_pressure"
+    }  # fmt: skip
+    kinds = [(a["kind"], a["start_s"], a["end_s"]) for a in data["activities"]]
+    assert kinds == [
+        ("rotating", 0.0, 2000.0), ("not_rotating", 2000.0, 2301.0),
+        ("circulating", 2301.0, 2400.0), ("rotating", 2400.0, 3000.0),
+        ("no_data", 3000.0, 3020.0), ("rotating", 3020.0, 4400.0),
+        ("not_rotating", 4400.0, 4701.0), ("circulating", 4701.0, 4800.0),
+        ("rotating", 4800.0, 6800.0), ("not_rotating", 6800.0, 7101.0),
+        ("circulating", 7101.0, 7199.0),
+    ]  # fmt: skip
+    rotating = [a for a in data["activities"] if a["kind"] == "rotating"]
+    assert all(a["figures"]["levels"]["top_speed_rad_s"]["min"] > 0 for a in rotating)
+    # the torque index at 1 Hz of a 5 s swing of +-4000 ft lbf about 14000: over a window of
+    # 11 samples, the samples' max - min is 2 sin(72 deg) x 4000; the mean is 14000 but for
+    # one sample beyond two whole periods (at most 4000 sin(72 deg) / 11)
+    swing = 2 * 4000 * math.sin(math.radians(72))
+    bound = 4000 * math.sin(math.radians(72)) / 11 / 14_000
+    assert rotating[0]["torque_index_mean"] == pytest.approx(swing / 14_000, rel=bound)
+    text = stickslip("measure", str(path), "--map", FIELD_MAP, "--no-header")
+    assert text.returncode == 0, text.stderr
+    assert re.search(r"\n  rotating +4 intervals +99.7 min +83.1 %\n", text.stdout)
+    assert "figures over         3020 .. 7199 s (the longest stretch" in text.stdout
+    assert "repeated times       2 (first value kept); out of order 1 (sorted)" in text.stdout
+    assert text.stdout.count("\n  0:") + text.stdout.count("\n  1:") >= 4  # one line each
+
+
+def test_measure_archive_of_a_log_carries_activity_and_severity(tmp_path: Path) -> None:
+    from mcap.reader import make_reader
+
+    path = field_log(tmp_path / "well.csv")
+    out = stickslip(
+        "measure",
+        str(path),
+        "--map",
+        FIELD_MAP,
+        "--no-header",
+        "--archive",
+        str(tmp_path),
+        "--json",
+    )
+    assert out.returncode == 0, out.stderr
+    data = json.loads(out.stdout)
+    rig = []
+    with open(data["archive"], "rb") as f:
+        for _, _channel, message in make_reader(f).iter_messages(topics=["/rig"]):
+            rig.append((message.log_time, json.loads(message.data)))
+    assert len(rig) == 7200
+    t0 = rig[0][0]
+    at = {round((ns - t0) / 1e9): m for ns, m in rig}
+    assert at[1000]["activity"] == "rotating" and at[2100]["activity"] == "not_rotating"
+    assert at[3010]["activity"] == "no_data" and at[3010]["torque_index"] is None
+    assert at[1000]["torque_index"] == pytest.approx(
+        data["activities"][0]["torque_index_mean"], rel=1e-3
+    )
+    layout = json.loads(Path(data["layout"]).read_text())
+    paths = json.dumps(layout["configById"])
+    assert "/rig.torque_index" in paths and "/rig.activity" in paths

@@ -12,7 +12,7 @@ from starlette.concurrency import run_in_threadpool
 from simcore.results.activities import ActivityRules
 from simcore.results.severity import DEFAULT_WINDOW_S
 from simcore.results.threshold import STICK_THRESHOLD_RPM
-from simcore.units import rad_s_to_rpm, rpm_to_rad_s
+from simcore.units import kn_to_n, n_to_kn, rad_s_to_rpm, rpm_to_rad_s
 
 from ...cli.measure_cmd import parse_window
 from ...measured import DEFAULT_NULLS, parse_map
@@ -62,6 +62,9 @@ async def measurement_figures(
     rotating_rpm: Annotated[float, Query(ge=0, le=1000)] = rad_s_to_rpm(
         ActivityRules().rotating_rad_s
     ),
+    on_bottom_wob_kn: Annotated[
+        float, Query(ge=0, le=10_000, description="without depths: on bottom above this WOB")
+    ] = n_to_kn(ActivityRules().on_bottom_wob_n),
     min_activity_s: Annotated[float, Query(ge=0, le=86400)] = ActivityRules().min_duration_s,
 ) -> MeasurementOut:
     """The figures of the uploaded log (by the definitions of a simulated run), what reading
@@ -71,7 +74,11 @@ async def measurement_figures(
     """
     columns = parse_map(map, sample_hz=sample_hz)
     span = parse_window(window)
-    rules = ActivityRules(rotating_rad_s=rpm_to_rad_s(rotating_rpm), min_duration_s=min_activity_s)
+    rules = ActivityRules(
+        rotating_rad_s=rpm_to_rad_s(rotating_rpm),
+        on_bottom_wob_n=kn_to_n(on_bottom_wob_kn),
+        min_duration_s=min_activity_s,
+    )
     body = await request.body()
 
     def measured() -> dict[str, object]:  # file I/O and numpy: off the event loop
