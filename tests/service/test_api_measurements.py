@@ -81,3 +81,44 @@ def test_bad_uploads_are_422_naming_the_problem(service, params, content, loc, t
     assert r.status_code == 422, r.text
     err = r.json()["detail"][0]
     assert loc in ".".join(str(p) for p in err["loc"]) and text in err["msg"]
+
+
+def test_upload_las_gives_quality_and_activities(service, tmp_path) -> None:
+    """A LAS file written by lasio: units from its ~Curve section, its NULL honoured."""
+    from tests.service.measured.test_field_logs import write_las
+
+    path = tmp_path / "well.las"
+    write_las(path)
+    r = service.client.post(
+        "/v1/measurements/figures",
+        params={
+            "format": "las",
+            "map": ["top_speed=RPM,surface_torque=TQ,bit_depth=BDEP,hole_depth=HDEP,flow_in=FLWI"],
+        },
+        content=path.read_bytes(),
+    )
+    assert r.status_code == 200, r.text
+    body = r.json()
+    assert body["quality"]["rows_read"] == 600 and body["quality"]["missing"]["top_speed"] == 10
+    assert [(a["kind"], a["start_s"], a["end_s"]) for a in body["activities"]] == [
+        ("drilling", 0.0, 100.0),
+        ("no_data", 100.0, 110.0),
+        ("drilling", 110.0, 300.0),
+        ("rotating_off_bottom", 300.0, 599.0),
+    ]
+    drilling = body["activities"][2]
+    assert drilling["figures"]["window_s"] == [110.0, 299.0]
+    assert drilling["torque_index_mean"] > 0
+    assert body["activity_totals"]["drilling"]["intervals"] == 2
+
+
+def test_a_damaged_upload_names_its_line(service) -> None:
+    content = b"time_s,bit_rpm\n0,1\n0.001,2\n0.002\n0.003,4\n"
+    r = service.client.post(
+        "/v1/measurements/figures",
+        params={"format": "csv", "map": ["bit_speed=bit_rpm:rpm", "time=time_s:s"]},
+        content=content,
+    )
+    assert r.status_code == 422, r.text
+    msg = r.json()["detail"][0]["msg"]
+    assert "line 4" in msg and "1 fields" in msg and "np." not in msg
