@@ -307,6 +307,71 @@ async function showRun(run) {
   $("#run-plot").dataset.decimation = data.decimation;
 }
 
+// -- a measured log: its quality, what the rig was doing, figures per drilling interval -----
+
+const MEASURED_FORMATS = { csv: "csv", txt: "csv", tsv: "csv", las: "las", parquet: "parquet", mat: "mat", mcap: "mcap" };
+
+function qualityText(q) {
+  const missing = Object.entries(q.missing).filter(([, n]) => n).map(([k, n]) => `${k} ${n}`).join(", ") || "none";
+  const gaps = q.gaps ? `${q.gaps} (longest ${num(q.longest_gap_s)} s)` : "none";
+  return `${q.rows_read} rows at ${num(q.sample_hz)} Hz; missing: ${missing}; repeated times ${q.repeated_timestamps} (first kept); ` +
+    `out of order ${q.out_of_order} (sorted); gaps ${gaps}`;
+}
+
+function showMeasurement(m) {
+  $("#measure-quality").textContent = qualityText(m.quality);
+  $("#measure-totals tbody").replaceChildren(...Object.entries(m.activity_totals).map(([kind, t]) =>
+    node("tr", { "data-kind": kind }, node("td", {}, kind), node("td", {}, t.intervals), node("td", {}, num(t.duration_s / 60)),
+      node("td", {}, `${num(100 * t.share, 3)} %`))));
+  const listed = m.activities.filter((a) => a.figures !== null);
+  $("#measure-intervals tbody").replaceChildren(...listed.map((a) => {
+    const bit = a.figures.bit;
+    const speed = a.top_speed_mean_rad_s === null ? null : toDisplay("speed", a.top_speed_mean_rad_s);
+    return node("tr", { "data-kind": a.kind }, node("td", {}, num(a.start_s, 6)), node("td", {}, num(a.end_s, 6)), node("td", {}, a.kind),
+      node("td", {}, num(speed)), node("td", {}, `${num(a.torque_index_mean, 3)} / ${num(a.torque_index_max, 3)}`),
+      node("td", {}, bit ? bit.regime : "-"), node("td", {}, bit ? num(bit.stick_fraction, 3) : "-"), node("td", {}, bit ? num(bit.ssi, 3) : "-"));
+  }));
+}
+
+async function submitMeasurement(e) {
+  e.preventDefault();
+  const msg = $("#measure-message");
+  msg.className = "message";
+  const file = $("#measure-file").files[0];
+  const format = file ? MEASURED_FORMATS[file.name.split(".").pop().toLowerCase()] : undefined;
+  if (!format) {
+    msg.className = "message error";
+    msg.textContent = `Choose a file of one of the types ${Object.keys(MEASURED_FORMATS).join(", ")}.`;
+    return;
+  }
+  if (state.config.token_required && !state.token) {
+    msg.className = "message error";
+    msg.textContent = "This server needs an API token to measure a file: enter it at the top.";
+    return;
+  }
+  const params = new URLSearchParams({ format, map: $("#measure-map").value.trim() });
+  if ($("#measure-no-header").checked) params.set("header", "false");
+  const headers = { "Content-Type": "application/octet-stream" };
+  if (state.token) headers.Authorization = `Bearer ${state.token}`;
+  $("#measure-submit").disabled = true;
+  msg.textContent = `Measuring ${file.name} ...`;
+  try {
+    const r = await fetch(`/v1/measurements/figures?${params}`, { method: "POST", headers, body: await file.arrayBuffer() });
+    const body = await r.json().catch(() => ({}));
+    if (!r.ok) {
+      const detail = Array.isArray(body.detail) ? body.detail.map((d) => d.msg).join("; ") : body.message || body.detail || r.statusText;
+      throw new ApiError(r.status, detail);
+    }
+    showMeasurement(body);
+    msg.textContent = `${file.name}: ${body.activities.length} activities.`;
+  } catch (err) {
+    msg.className = "message error";
+    msg.textContent = `${err.status ?? ""}: ${err.message}`;
+  } finally {
+    $("#measure-submit").disabled = false;
+  }
+}
+
 // -- start -----------------------------------------------------------------------------------
 
 async function start() {
@@ -321,6 +386,7 @@ async function start() {
     $("#opt-values").value = speed ? "60, 90, 120" : "3.0, 3.6, 4.2, 4.5";
   });
   $("#optimise-form").addEventListener("submit", submitOptimisation);
+  $("#measure-form").addEventListener("submit", submitMeasurement);
   await loadFormations();
   const jobs = await loadJobs();
   const done = jobs.find((j) => j.status === "succeeded");
