@@ -58,7 +58,7 @@ def read_csv(
     names = [c.strip() for c in first] if has_header else [f"column{i}" for i in range(len(first))]
     body = rows[1:] if has_header else rows
     units: list[str] | None = None
-    if has_header and body and not any(_number(c) for c in body[0][1]):
+    if has_header and body and _units_row(body[0][1]):
         units = [c.strip() for c in body[0][1]]  # a units row under the header
         body = body[1:]
     width = len(first)
@@ -83,6 +83,13 @@ def _delimiter(sample: str) -> str:
     except csv.Error:
         first = sample.splitlines()[0] if sample.splitlines() else ""
         return "," if "," in first or len(first.split()) < 2 else " "
+
+
+def _units_row(cells: list[str]) -> bool:
+    """No number in it and some text that is not a null (a row of empty cells is data)."""
+    if any(_number(c) for c in cells):
+        return False
+    return any(c.strip().lower() not in NULL_TOKENS for c in cells)
 
 
 def _number(cell: str) -> bool:

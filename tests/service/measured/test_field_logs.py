@@ -261,3 +261,10 @@ def test_parquet_and_mat_nulls_are_missing(tmp_path: Path) -> None:
     assert read_log(mat, parse_map(["time=t,bit_speed=w:rad/s"])).quality.missing == {
         "bit_speed": 3
     }
+
+
+def test_a_first_row_of_empty_cells_is_data_not_units(tmp_path: Path) -> None:
+    path = tmp_path / "empty_first.csv"
+    path.write_text("t,rpm\n,\n1,20\n2,30\n")
+    log = read_log(path, parse_map(["time=t,top_speed=rpm:rpm"]))
+    assert log.quality.rows_read == 3 and log.quality.rows_without_time == 1
