@@ -268,3 +268,13 @@ def test_a_first_row_of_empty_cells_is_data_not_units(tmp_path: Path) -> None:
     path.write_text("t,rpm\n,\n1,20\n2,30\n")
     log = read_log(path, parse_map(["time=t,top_speed=rpm:rpm"]))
     assert log.quality.rows_read == 3 and log.quality.rows_without_time == 1
+
+
+def test_a_series_refusing_a_repeated_time_says_it_in_plain_numbers() -> None:
+    from simcore.results.measured import MeasuredSeries
+
+    with pytest.raises(
+        ParameterError, match=r"time\[2\] = 23008.5 s .*> time\[1\] = 23008.5 s"
+    ) as e:
+        MeasuredSeries(t_s=np.array([23007.5, 23008.5, 23008.5]), top_speed_rad_s=np.ones(3))
+    assert "np." not in str(e.value)
