@@ -1,0 +1,169 @@
+"""A steady-state Kalman filter and Rauch-Tung-Striebel smoother on the chain's own model.
+
+The model (:mod:`.chain`) is linear with constant coefficients, so the filter's gain and the
+smoother's gain converge to constants: they are computed once (a discrete algebraic Riccati
+equation and a Stein equation) and the record is run through two fixed linear recursions.
+A stored log is smoothed (each sample uses the whole record, so the bit's estimate has no
+lag); the band is the smoother's stationary standard deviation.
+
+Kalman (1960); Rauch, Tung and Striebel, AIAA J. 3 (1965) 1445; the discrete noise by Van
+Loan, IEEE TAC 23 (1978) 395. See docs/model.md, "Seeing downhole from the surface".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import expm, solve_discrete_are, solve_discrete_lyapunov
+
+from ..spec.drillstring import DrillString
+from .chain import ChainStateSpace, chain_state_space, fastest_free_period_s, link_torque_row
+from .constrained import smooth_with_stuck
+from .options import EstimateOptions
+from .signals import SurfaceSignals
+
+# the speeds' own process noise, relative to the unknown torque's: the chain's model error
+SPEED_NOISE_RELATIVE = 1e-2
+# reruns with the stuck intervals imposed (simcore.estimate.constrained): the first where the
+# free estimate is below the threshold, the second where the first rerun is; more creep (each
+# imposed stop pulls its neighbours below the threshold), measured in docs/validation.md
+STUCK_PASSES = 2
+
+
+@dataclass(frozen=True)
+class Outputs:
+    """Each estimated quantity's series and its standard deviation (constant: stationary)."""
+
+    values: dict[str, np.ndarray]
+    std: dict[str, np.ndarray]
+    stuck_passes: int = 0
+
+
+def discretise(a: np.ndarray, qc: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """``(A_d, Q_d)`` of ``dx = A x dt + dW``, ``E[dW dW^T] = Q_c dt`` (Van Loan's block)."""
+    n = a.shape[0]
+    block = np.zeros((2 * n, 2 * n))
+    block[:n, :n] = -a
+    block[:n, n:] = qc
+    block[n:, n:] = a.T
+    e = expm(block * dt)
+    ad = e[n:, n:].T
+    qd = ad @ e[:n, n:]
+    return ad, 0.5 * (qd + qd.T)
+
+
+def _scales(string: DrillString, ss: ChainStateSpace, speed: float, torque: float) -> np.ndarray:
+    _, k, _ = string.arrays()
+    s = np.ones(ss.n_states)
+    n = ss.n_elements
+    s[: n - 1] = torque / k
+    s[n - 1 : 2 * n - 1] = speed
+    s[2 * n - 1 :] = torque
+    if ss.has_filter:
+        s[-2] = speed
+    return s
+
+
+def initial_state(string: DrillString, ss: ChainStateSpace, w0: float, tm: float) -> np.ndarray:
+    """Steady rotation at the first sample's speed and torque: every element at ``w0``, each
+    link carrying the motor's torque less the losses above it."""
+    _, k, _ = string.arrays()
+    n = ss.n_elements
+    d = string.wall_damping()
+    loss = np.concatenate([[string.drive_damping_nms_per_rad + d[0]], d[1:]]) * w0
+    loss[-1] += string.bit.damping_nms_per_rad * w0
+    carried = tm - np.cumsum(loss)  # carried[i]: the torque below element i
+    x = np.zeros(ss.n_states)
+    x[: n - 1] = carried[:-1] / k
+    x[ss.speed(0) : ss.speed(n - 1) + 1] = w0
+    x[ss.rock_torque] = carried[-1]
+    x[ss.motor_torque] = tm
+    if ss.has_filter:
+        x[-2], x[-1] = w0, tm
+    return x
+
+
+def kalman_estimate(
+    string: DrillString, signals: SurfaceSignals, options: EstimateOptions
+) -> Outputs:
+    """Bit speed, torque on bit (the link above the bit), bit-rock torque and total twist,
+    smoothed over the record, with their stationary standard deviations."""
+    ss = chain_state_space(string, options.sensor_time_constant_s)
+    n = ss.n_elements
+    dt = signals.dt_s
+    t_scale = max(float(np.mean(np.abs(signals.torque_nm))), 1e-9)
+    w_scale = max(float(np.mean(np.abs(signals.speed_rad_s))), 1e-9)
+    t_bt = options.bit_torque_time_s or 0.1 * fastest_free_period_s(string)
+    j = np.asarray(string.inertia_kg_m2)
+    q = np.zeros(ss.n_states)
+    q[ss.rock_torque] = q[ss.motor_torque] = t_scale**2 / t_bt
+    q[ss.speed(0) : ss.speed(n - 1) + 1] = (SPEED_NOISE_RELATIVE * t_scale / j) ** 2 / t_bt
+    s = _scales(string, ss, w_scale, t_scale)
+    a = ss.a * s[None, :] / s[:, None]  # x = S x~
+    cm = ss.c * s[None, :]
+    ad, qd = discretise(a, np.diag(q / s**2), dt)
+    r = np.diag([signals.speed_noise_rad_s**2, signals.torque_noise_nm**2])
+    qd += 1e-12 * np.eye(ss.n_states)  # stabilisable in every direction, for the Riccati solver
+    p_pred = solve_discrete_are(ad.T, cm.T, qd, r)
+    p_pred = 0.5 * (p_pred + p_pred.T)
+    gain = p_pred @ cm.T @ np.linalg.inv(cm @ p_pred @ cm.T + r)
+    p_filt = (np.eye(ss.n_states) - gain @ cm) @ p_pred
+    smooth = p_filt @ ad.T @ np.linalg.inv(p_pred)
+    p_smooth = solve_discrete_lyapunov(smooth, p_filt - smooth @ p_pred @ smooth.T)
+    y = np.column_stack([signals.speed_rad_s, signals.torque_nm])
+    x0 = initial_state(string, ss, float(y[0, 0]), float(y[0, 1])) / s
+    xf, xp = _filter(ad, cm, gain, y, x0)
+    xs = _smooth(smooth, xf, xp)
+    rows = _output_rows(string, ss) * s[None, :]
+    m = len(y)
+    var = np.tile(np.diag(rows @ p_smooth @ rows.T), (m, 1))
+    stuck = np.zeros(m, dtype=bool)
+    for _ in range(STUCK_PASSES):
+        now = xs @ rows[0] < options.stick_threshold_rad_s
+        if not now.any() or np.array_equal(now, stuck):
+            break
+        stuck = now
+        xs, ps = smooth_with_stuck(ad, qd, cm, r, y, x0, p_pred, rows[0], stuck)
+        var = np.einsum("oi,mij,oj->mo", rows, ps, rows)
+    est = xs @ rows.T
+    names = ("bit_speed", "bit_torque", "rock_torque", "twist")
+    return Outputs(
+        values={nm: est[:, i] for i, nm in enumerate(names)},
+        std={nm: np.sqrt(np.maximum(var[:, i], 0.0)) for i, nm in enumerate(names)},
+        stuck_passes=int(stuck.any()),
+    )
+
+
+def _output_rows(string: DrillString, ss: ChainStateSpace) -> np.ndarray:
+    n = ss.n_elements
+    rows = np.zeros((4, ss.n_states))
+    rows[0, ss.speed(n - 1)] = 1.0
+    rows[1] = link_torque_row(string, ss, n - 2)
+    rows[2, ss.rock_torque] = 1.0
+    rows[3, : n - 1] = 1.0
+    return rows
+
+
+def _filter(
+    ad: np.ndarray, cm: np.ndarray, gain: np.ndarray, y: np.ndarray, x0: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Filtered states and one-step predictions (the prediction of sample k is ``xp[k]``)."""
+    m = len(y)
+    xf = np.empty((m, len(x0)))
+    xp = np.empty((m, len(x0)))
+    x = x0
+    for i in range(m):
+        xp[i] = x
+        x = x + gain @ (y[i] - cm @ x)
+        xf[i] = x
+        x = ad @ x
+    return xf, xp
+
+
+def _smooth(smooth: np.ndarray, xf: np.ndarray, xp: np.ndarray) -> np.ndarray:
+    xs = np.empty_like(xf)
+    xs[-1] = xf[-1]
+    for i in range(len(xf) - 2, -1, -1):
+        xs[i] = xf[i] + smooth @ (xs[i + 1] - xp[i + 1])
+    return xs
