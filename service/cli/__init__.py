@@ -21,6 +21,7 @@ COMMAND_MODULES = (
     "service.cli.optimise_cmd",
     "service.cli.measure_cmd",
     "service.cli.calibrate_cmd",
+    "service.cli.estimate_cmd",
     "service.cli.server_cmd",
 )
 

@@ -98,9 +98,9 @@ def estimate(
     t = signals.t_s[keep]
     values = {k: np.ascontiguousarray(v[keep]) for k, v in out.values.items()}
     std = {k: np.ascontiguousarray(v[keep]) for k, v in out.std.items()}
-    threshold = max(
-        options.stick_threshold_rad_s, options.band_sigma * float(np.median(std["bit_speed"]))
-    )
+    threshold = options.stick_threshold_rad_s
+    if method == WAVE:  # the smoother imposes its stops; the inverse's noise would make some
+        threshold = max(threshold, options.band_sigma * float(np.median(std["bit_speed"])))
     details["stick_threshold_rad_s"] = threshold
     est_series = MeasuredSeries(
         t_s=t,

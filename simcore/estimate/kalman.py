@@ -29,6 +29,8 @@ SPEED_NOISE_RELATIVE = 1e-2
 # free estimate is below the threshold, the second where the first rerun is; more creep (each
 # imposed stop pulls its neighbours below the threshold), measured in docs/validation.md
 STUCK_PASSES = 2
+# the reruns start from a wide prior: the record may open with the bit stuck, not rotating
+DIFFUSE = 1e4
 
 
 @dataclass(frozen=True)
@@ -124,7 +126,7 @@ def kalman_estimate(
         if not now.any() or np.array_equal(now, stuck):
             break
         stuck = now
-        xs, ps = smooth_with_stuck(ad, qd, cm, r, y, x0, p_pred, rows[0], stuck)
+        xs, ps = smooth_with_stuck(ad, qd, cm, r, y, x0, DIFFUSE * p_pred, rows[0], stuck)
         var = np.einsum("oi,mij,oj->mo", rows, ps, rows)
     est = xs @ rows.T
     names = ("bit_speed", "bit_torque", "rock_torque", "twist")
