@@ -179,6 +179,13 @@ def _num(v: float | None, unit: str = "") -> str:
     return "-" if v is None or not math.isfinite(v) else f"{v:.4g} {unit}".rstrip()
 
 
+def _torque(v: float | None) -> str:
+    """kN m, a rig's unit; N m below 1 kN m (a laboratory rig's torques)."""
+    if v is None or not math.isfinite(v):
+        return "-"
+    return f"{v * 1e-3:.4g} kN m" if abs(v) >= 1000.0 else f"{v:.4g} N m"
+
+
 def _figure_lines(label: str, f: MeasuredFigures) -> list[str]:
     s = f.bit
     if s is None:
@@ -197,12 +204,12 @@ def format_estimate(e: Estimate) -> str:
         f"{e.source or 'record'}: {e.t_s[0]:.6g} .. {e.t_s[-1]:.6g} s, {len(e.t_s)} samples; "
         f"string {e.string_name}",
         f"method               {e.method} ({e.method_reason})",
-        f"surface noise        {_rpm(e.noise['speed_rad_s'])}, {_num(e.noise['torque_nm'] * 1e-3, 'kN m')}",
+        f"surface noise        {_rpm(e.noise['speed_rad_s'])}, {_torque(e.noise['torque_nm'])}",
         f"band                 +-{e.band_sigma:g} sigma: bit speed +-{_rpm(e.band_sigma * float(np.median(e.std['bit_speed'])))}"
-        f", torque on bit +-{_num(e.band_sigma * float(np.median(e.std['bit_torque'])) * 1e-3, 'kN m')} (median)",
+        f", torque on bit +-{_torque(e.band_sigma * float(np.median(e.std['bit_torque'])))} (median)",
         f"bit speed            mean {_rpm(float(np.mean(w)))}, min {_rpm(float(np.min(w)))}, "
         f"max {_rpm(float(np.max(w)))}; stuck {_num(stuck)} of the time",
-        f"torque on bit        mean {_num(float(np.mean(e.values['bit_torque'])) * 1e-3, 'kN m')}",
+        f"torque on bit        mean {_torque(float(np.mean(e.values['bit_torque'])))}",
         f"twist                mean {_num(float(np.mean(e.values['twist'])), 'rad')} "
         f"({_num(float(np.mean(e.values['twist'])) / (2 * math.pi), 'turns')})",
         *_figure_lines("estimated", e.figures),
@@ -212,7 +219,7 @@ def format_estimate(e: Estimate) -> str:
             lines += _figure_lines("measured", c.measured)
         lines.append(
             f"{c.signal:20s} vs measured: correlation {_num(c.correlation)}, RMS error "
-            + (_rpm(c.rms_error) if c.signal == "bit_speed" else _num(c.rms_error * 1e-3, "kN m"))
+            + (_rpm(c.rms_error) if c.signal == "bit_speed" else _torque(c.rms_error))
             + f", inside the band {_num(100 * c.band_coverage, '%')}"
         )
     return "\n".join(lines)

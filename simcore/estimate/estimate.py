@@ -29,7 +29,7 @@ def _kalman(
     string: DrillString, signals: SurfaceSignals, options: EstimateOptions
 ) -> tuple[Outputs, slice, dict[str, float]]:
     out = kalman_estimate(string, signals, options)
-    return out, slice(None), {"stuck_passes": float(out.stuck_passes)}
+    return out, slice(None), {"bit_torque_time_s": out.bit_torque_time_s}
 
 
 def _wave(

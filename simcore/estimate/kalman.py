@@ -31,6 +31,8 @@ SPEED_NOISE_RELATIVE = 1e-2
 STUCK_PASSES = 2
 # the reruns start from a wide prior: the record may open with the bit stuck, not rotating
 DIFFUSE = 1e4
+# the random walk's time is chosen among these multiples of its default by likelihood
+TIME_FACTORS = (0.01, 0.1, 1.0, 10.0, 100.0)
 
 
 @dataclass(frozen=True)
@@ -40,6 +42,7 @@ class Outputs:
     values: dict[str, np.ndarray]
     std: dict[str, np.ndarray]
     stuck_passes: int = 0
+    bit_torque_time_s: float = float("nan")
 
 
 def discretise(a: np.ndarray, qc: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -86,17 +89,37 @@ def initial_state(string: DrillString, ss: ChainStateSpace, w0: float, tm: float
     return x
 
 
-def kalman_estimate(
-    string: DrillString, signals: SurfaceSignals, options: EstimateOptions
-) -> Outputs:
-    """Bit speed, torque on bit (the link above the bit), bit-rock torque and total twist,
-    smoothed over the record, with their stationary standard deviations."""
-    ss = chain_state_space(string, options.sensor_time_constant_s)
+@dataclass(frozen=True)
+class Design:
+    """The discrete model and the steady gains for one random-walk time ``t_bt``."""
+
+    t_bt: float
+    scale: np.ndarray
+    ad: np.ndarray
+    qd: np.ndarray
+    cm: np.ndarray
+    r: np.ndarray
+    p_pred: np.ndarray
+    gain: np.ndarray
+
+    def log_likelihood(self, y: np.ndarray, x0: np.ndarray) -> float:
+        """Gaussian log-likelihood of the record's innovations under this design (the
+        noise's maximum-likelihood choice; e.g. Shumway and Stoffer, *Time Series Analysis
+        and Its Applications*, sec. 6.3), the first tenth left out as the start-up."""
+        _, xp = _filter(self.ad, self.cm, self.gain, y, x0)
+        nu = y - xp @ self.cm.T
+        s = self.cm @ self.p_pred @ self.cm.T + self.r
+        nu = nu[len(nu) // 10 :]
+        quad = np.einsum("mi,ij,mj->m", nu, np.linalg.inv(s), nu)
+        return float(-0.5 * (np.sum(quad) + len(nu) * np.log(np.linalg.det(s))))
+
+
+def design(
+    string: DrillString, ss: ChainStateSpace, signals: SurfaceSignals, t_bt: float
+) -> Design:
     n = ss.n_elements
-    dt = signals.dt_s
     t_scale = max(float(np.mean(np.abs(signals.torque_nm))), 1e-9)
     w_scale = max(float(np.mean(np.abs(signals.speed_rad_s))), 1e-9)
-    t_bt = options.bit_torque_time_s or 0.1 * fastest_free_period_s(string)
     j = np.asarray(string.inertia_kg_m2)
     q = np.zeros(ss.n_states)
     q[ss.rock_torque] = q[ss.motor_torque] = t_scale**2 / t_bt
@@ -104,17 +127,39 @@ def kalman_estimate(
     s = _scales(string, ss, w_scale, t_scale)
     a = ss.a * s[None, :] / s[:, None]  # x = S x~
     cm = ss.c * s[None, :]
-    ad, qd = discretise(a, np.diag(q / s**2), dt)
+    ad, qd = discretise(a, np.diag(q / s**2), signals.dt_s)
     r = np.diag([signals.speed_noise_rad_s**2, signals.torque_noise_nm**2])
     qd += 1e-12 * np.eye(ss.n_states)  # stabilisable in every direction, for the Riccati solver
     p_pred = solve_discrete_are(ad.T, cm.T, qd, r)
     p_pred = 0.5 * (p_pred + p_pred.T)
     gain = p_pred @ cm.T @ np.linalg.inv(cm @ p_pred @ cm.T + r)
+    return Design(t_bt, s, ad, qd, cm, r, p_pred, gain)
+
+
+def kalman_estimate(
+    string: DrillString, signals: SurfaceSignals, options: EstimateOptions
+) -> Outputs:
+    """Bit speed, torque on bit (the link above the bit), bit-rock torque and total twist,
+    smoothed over the record, with their standard deviations.
+
+    Without ``options.bit_torque_time_s`` the random walk's time is the one of
+    :data:`TIME_FACTORS` times a tenth of the chain's fastest free period that makes the
+    record's innovations most likely."""
+    ss = chain_state_space(string, options.sensor_time_constant_s)
+    y = np.column_stack([signals.speed_rad_s, signals.torque_nm])
+    x0_si = initial_state(string, ss, float(y[0, 0]), float(y[0, 1]))
+    if options.bit_torque_time_s is not None:
+        d = design(string, ss, signals, options.bit_torque_time_s)
+    else:
+        base = 0.1 * fastest_free_period_s(string)
+        trials = [design(string, ss, signals, f * base) for f in TIME_FACTORS]
+        d = max(trials, key=lambda t: t.log_likelihood(y, x0_si / t.scale))
+    ad, qd, cm, r, p_pred, gain = d.ad, d.qd, d.cm, d.r, d.p_pred, d.gain
+    s = d.scale
     p_filt = (np.eye(ss.n_states) - gain @ cm) @ p_pred
     smooth = p_filt @ ad.T @ np.linalg.inv(p_pred)
     p_smooth = solve_discrete_lyapunov(smooth, p_filt - smooth @ p_pred @ smooth.T)
-    y = np.column_stack([signals.speed_rad_s, signals.torque_nm])
-    x0 = initial_state(string, ss, float(y[0, 0]), float(y[0, 1])) / s
+    x0 = x0_si / s
     xf, xp = _filter(ad, cm, gain, y, x0)
     xs = _smooth(smooth, xf, xp)
     rows = _output_rows(string, ss) * s[None, :]
@@ -134,6 +179,7 @@ def kalman_estimate(
         values={nm: est[:, i] for i, nm in enumerate(names)},
         std={nm: np.sqrt(np.maximum(var[:, i], 0.0)) for i, nm in enumerate(names)},
         stuck_passes=int(stuck.any()),
+        bit_torque_time_s=d.t_bt,
     )
 
 

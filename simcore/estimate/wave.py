@@ -18,7 +18,8 @@ goes through in the frequency domain (even extension, so the FFT sees no jump at
 the top's torque into the string is the motor's less the drive's inertia and losses; the
 sensors' first-order filter is undone by ``1 + s tau``. The inverse needs the surface's
 future by the travel time (a stored log has it; the first and last ``tau`` are not valid).
-Sources: Auriol, Aarsnes and Shor, ACC 2020; Aarsnes and Shor, J. Sound Vib. 2018. See
+Sources: Auriol, Aarsnes and Shor, ACC 2020; Aarsnes and Shor, J. Petroleum Sci. Eng. 163
+(2018). See
 docs/model.md, "Seeing downhole from the surface".
 """
 

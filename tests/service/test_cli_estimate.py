@@ -60,7 +60,7 @@ def test_text_is_in_drillers_units(rig_csv, capsys) -> None:
     path, model = rig_csv
     assert main(["estimate", str(path), "--model-json", model, "--map", MAP]) == 0
     text = capsys.readouterr().out
-    assert "r/min" in text and "kN m" in text and "correlation" in text
+    assert "r/min" in text and " N m" in text and "correlation" in text  # a rig: N m
 
 
 def test_a_record_without_surface_torque_is_refused_by_name(rig_csv, capsys) -> None:
