@@ -80,3 +80,11 @@ def test_a_motor_line_gives_the_surface_torque(rig_csv, capsys) -> None:
                  "--motor-line", f"{10 / 3}:3"]) == 0  # fmt: skip
     out = json.loads(capsys.readouterr().out)
     assert out["comparisons"][0]["correlation"] >= 0.9
+
+
+def test_a_model_name_without_a_database_is_refused_by_name(rig_csv, capsys, tmp_path) -> None:
+    path, _ = rig_csv
+    code = main(["estimate", str(path), "--model", "rig", "--data-dir", str(tmp_path),
+                 "--map", MAP])  # fmt: skip
+    err = capsys.readouterr().err
+    assert code == 2 and "model" in err and "stickslip.duckdb" in err and "Traceback" not in err
