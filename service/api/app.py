@@ -26,6 +26,7 @@ from .middleware import ConcurrencyLimit, GuardMiddleware
 from .replay import Replay
 from .routes import (
     calibrations,
+    estimates,
     formations,
     health,
     jobs,
@@ -117,8 +118,8 @@ def create_app(
     app = FastAPI(title="stickslip", version="1", description=DESCRIPTION, lifespan=lifespan)
     app.state.stickslip = state
     errors.install(app)
-    routers = (simulations, optimisations, calibrations, models, jobs, runs, formations,
-               measurements)  # fmt: skip
+    routers = (simulations, optimisations, calibrations, estimates, models, jobs, runs,
+               formations, measurements)  # fmt: skip
     for module in (*routers, health):
         app.include_router(module.router)
     for router in (maps_router, series_router, dashboard_router):  # what people look at

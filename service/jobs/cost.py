@@ -47,6 +47,7 @@ from simcore.studies.optimise import BISECTION_STEPS
 from ..config import Settings
 from ..convert import case_of
 from ..schemas.calibrations import CalibrationRequest
+from ..schemas.estimates import EstimateRequest
 from ..schemas.optimisations import OptimisationRequest
 from ..schemas.simulations import SimulationRequest
 
@@ -165,11 +166,21 @@ def calibration_cost(req: CalibrationRequest) -> JobCost:
     return _cost([case], None, runs, 1, 1, 1000.0)
 
 
+def estimate_cost(req: EstimateRequest) -> JobCost:
+    """No simulation: the string's elements are what a budget bounds (the wave inversion
+    is linear in them, the Kalman smoother is used on short chains only)."""
+    from simcore.spec.model_plain import model_from_dict
+
+    n = model_from_dict(req.model)[0].n_elements if isinstance(req.model, dict) else 2
+    return JobCost(elements=n, runs=0, cells=1, steps=0.0, element_steps=0.0, sampled_values=0.0)
+
+
 # the cost rule of each request type (a new job kind adds its row)
 COSTS: dict[type, Callable[[Any], JobCost]] = {
     SimulationRequest: simulation_cost,
     OptimisationRequest: optimisation_cost,
     CalibrationRequest: calibration_cost,
+    EstimateRequest: estimate_cost,
 }
 
 

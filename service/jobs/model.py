@@ -24,6 +24,7 @@ class JobKind(enum.StrEnum):
     simulation = "simulation"
     optimisation = "optimisation"
     calibration = "calibration"
+    estimate = "estimate"
 
 
 _RUN_NS = uuid.UUID("6b1f9d0e-5c1a-4a57-9a59-2f3c54a7e001")

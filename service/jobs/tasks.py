@@ -44,6 +44,10 @@ def run_job(job: JobSpec, channel: Channel | None = None) -> TaskOutcome:
                 from .calibration_task import run_calibration
 
                 return run_calibration(job, channel)
+            if job.kind == JobKind.estimate.value:
+                from .estimate_task import run_estimate
+
+                return run_estimate(job, channel)
             return TaskOutcome(job.job_id, ok=False, error=f"unknown job kind {job.kind!r}")
     except JobCancelled:
         if watch.expired:  # the archive writer saw the flag the deadline raised

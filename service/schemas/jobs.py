@@ -20,7 +20,7 @@ class JobAccepted(BaseModel):
 
 class JobOut(BaseModel):
     id: str
-    kind: Literal["simulation", "optimisation", "calibration"]
+    kind: Literal["simulation", "optimisation", "calibration", "estimate"]
     status: Status
     progress: float = Field(
         ge=0, le=1, description="fraction done, 0 to 1; 1 once finished, whatever the status"
