@@ -28,13 +28,11 @@ def smooth_with_stuck(
     bit_row: np.ndarray,
     stuck: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Smoothed states and their covariances' diagonals... of the record ``y`` with
-    ``w_b = 0`` measured at the samples where ``stuck``.
+    """Smoothed states and covariances of the record ``y`` with ``w_b = 0`` measured (row
+    ``bit_row``) at the samples where ``stuck``; ``x0``, ``p0``: the prior at the first sample.
 
     Returns:
-        ``(xs, var)``: smoothed states ``(m, n)`` and the smoothed covariance of each
-        sample projected on nothing -- the full ``(m, n, n)`` would be large, so the
-        caller's output rows are applied by :func:`output_variance` instead.
+        ``(xs, ps)``: the smoothed states ``(m, n)`` and their covariances ``(m, n, n)``.
     """
     m, n = len(y), len(x0)
     r_stuck = STUCK_VARIANCE_RELATIVE * float(r[0, 0])

@@ -15,6 +15,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from ..errors import ParameterError
 from ..results.figures import measured_figures
 from ..results.measured import MeasuredSeries
 from ..spec.drillstring import DrillString
@@ -35,20 +36,18 @@ def _kalman(
 def _wave(
     string: DrillString, signals: SurfaceSignals, options: EstimateOptions
 ) -> tuple[Outputs, slice, dict[str, float]]:
-    out, cutoff = wave_estimate(string, signals, options)
     tau = pieces_of(string).travel_time_s
     drop = int(np.ceil(tau / signals.dt_s))
     m = len(signals.t_s)
     if m - 2 * drop < 16:
-        from ..errors import ParameterError
-
         raise ParameterError(
             "time",
             f"{signals.t_s[-1] - signals.t_s[0]:.4g}",
-            f"longer than twice the string's "
-            f"travel time ({2 * tau:.4g}) and 16 samples for the wave inversion",
+            "longer than twice the string's travel time plus 16 samples (the wave inversion "
+            f"drops the travel time at each end), {2 * tau + 16 * signals.dt_s:.4g}",
             "s",
         )
+    out, cutoff = wave_estimate(string, signals, options)
     return out, slice(drop, m - drop), {"cutoff_hz": cutoff, "travel_time_s": tau}
 
 

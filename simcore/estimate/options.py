@@ -35,9 +35,9 @@ class EstimateOptions:
         speed_noise_rad_s, torque_noise_nm: standard deviation of the surface signals'
             white noise per sample; None: estimated from the record (second differences).
         bit_torque_time_s: the unknown torque on bit is a random walk that can move by its
-            own size (the mean surface torque) in this time; None: a tenth of the chain's
-            fastest free mode's period (for a lumped chain) -- the break-away of a stuck bit
-            is that fast.
+            own size (the mean surface torque) in this time; None: chosen by the likelihood
+            of the record's innovations among 0.01 to 100 times a tenth of the chain's
+            fastest free period (the break-away of a stuck bit is that fast).
         cutoff_hz: the wave inversion keeps frequencies below this (its inverse grows with
             the string's losses and the sensor filter's correction); None: a quarter of the
             sample rate, lowered to where the inverse's noise gain reaches 10.

@@ -58,8 +58,9 @@ def surface_signals(
             raise ParameterError(
                 f"{name}{where}",
                 "absent",
-                "a mapped signal: an estimate needs both "
-                "top_speed and surface_torque (surface torque from a motor line: see docs)",
+                "a mapped signal: an estimate needs both top_speed and surface_torque (a "
+                "record without surface torque: derive it from the motor's torque-speed line, "
+                "stickslip estimate --motor-line, POST /v1/estimates motor_line)",
             )
     if len(series.t_s) < 16:
         raise ParameterError(f"time{where}", f"{len(series.t_s)} samples", "at least 16 samples")
