@@ -1,4 +1,4 @@
-"""Estimates of the bit's speed from the surface against truth (issue 23): ``python -m bench
+"""Estimates of the bit's speed from the surface against truth: ``python -m bench
 estimate``.
 
 Synthetic: the three strings of tests/simcore/test_estimate_synthetic.py (a two-inertia rig

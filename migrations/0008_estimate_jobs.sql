@@ -1,4 +1,4 @@
--- Estimate jobs (issue 23): a fourth job kind. DuckDB cannot drop a CHECK constraint, so
+-- Estimate jobs: a fourth job kind. DuckDB cannot drop a CHECK constraint, so
 -- the jobs table is rebuilt with the wider one, rows copied unchanged (as 0004 did; no other
 -- table references it by a foreign key).
 CREATE TABLE jobs_v8 (

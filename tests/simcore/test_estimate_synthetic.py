@@ -4,7 +4,7 @@ Three strings, each simulated (simcore.simulate) into stick-slip; the surface si
 speed, motor torque) go through a first-order sensor filter and get white noise, and only
 they reach the estimator. The truth is the simulated bit speed, which the estimator never
 sees: its stick fraction within 0.03, its period within 5 %, the waveform's correlation at
-least 0.9 (issue 23). The figures on both sides are ``measure``'s.
+least 0.9. The figures on both sides are ``measure``'s.
 """
 
 from __future__ import annotations

@@ -7,7 +7,7 @@ T = 0.21 (18.3 - w_top) N m. The model is the NOTE's rig: two inertias on a shaf
 the NOTE does not give, is fitted on the 0.5-7.5 s window alone (the estimate's RMS error
 against the measured bit speed there, over a decade grid). The estimate on 12-27.8 s, from
 the top speed and that torque only, is then held to the measured bit speed: stick fraction
-within 0.03, oscillation period within 5 %, correlation at least 0.8 (issue 23). The NOTE
+within 0.03, oscillation period within 5 %, correlation at least 0.8. The NOTE
 warns that the period between stick events is not the oscillation's on this record (not
 every cycle sticks), so the period compared is the oscillation's (both by measure's code).
 """
