@@ -11,6 +11,14 @@ Strings
     The paper does not state the bit of its case study (Section 4); this radius is
     *inferred*: it is the one for which Table 1's string reproduces the paper's ROP values.
 
+    ``wang2023_case_study_light``: the case-study string with its three link dampers at
+    :data:`LIGHT_LINK_DAMPING_FACTOR` (11 %) of Table 1's. Not a documented string: the one
+    damping that reproduces the paper's Figures 13-15 (the unoptimised stick-slip peaks within
+    3 %, the bit's peak after the change within 7 %, the same steady states and choices), where
+    Table 1's own damping gives peaks 27 % lower and a change that ends stick-slip within 2 s.
+    The evidence is in docs/validation.md ("The paper's case study"); Table 1's string stays
+    the default.
+
     ``field_5in_8half``: a field string of drill pipe, heavy-weight pipe and collars for an
     8 1/2-inch hole, sized from the API tables (:mod:`simcore.spec.field_string`).
 
@@ -26,7 +34,7 @@ See docs/model.md section 7.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ..errors import ParameterError
 from .case import SimulationCase
@@ -61,6 +69,21 @@ def wang2023_case_study() -> DrillString:
     """Table 1's chain with an 8 1/2-inch bit (R_b = 0.10795 m, inferred; see module doc)."""
     return wang2023().with_bit(
         Bit(radius_m=CASE_STUDY_BIT_RADIUS_M, damping_nms_per_rad=50.0), "wang2023_case_study"
+    )
+
+
+# The link damping, as a fraction of Table 1's, at which the case-study string reproduces the
+# paper's time histories (Figs. 13-15): docs/validation.md, "The paper's case study".
+LIGHT_LINK_DAMPING_FACTOR = 0.11
+
+
+def wang2023_case_study_light() -> DrillString:
+    """The case-study string with :data:`LIGHT_LINK_DAMPING_FACTOR` of Table 1's link damping."""
+    s = wang2023_case_study()
+    return replace(
+        s,
+        damping_nms_per_rad=tuple(LIGHT_LINK_DAMPING_FACTOR * c for c in s.damping_nms_per_rad),
+        name="wang2023_case_study_light",
     )
 
 
@@ -103,6 +126,7 @@ STRINGS: dict[str, Callable[[], DrillString]] = {
     "field_5in_8half": field_5in_8half,
     "wang2023": wang2023,
     "wang2023_case_study": wang2023_case_study,
+    "wang2023_case_study_light": wang2023_case_study_light,
 }
 FORMATIONS: dict[str, Callable[[], Formation]] = {
     "wang2023_base": wang2023_base,
@@ -153,15 +177,69 @@ CASE_STUDY_DURATION_S = 300.0  # the paper reports 105-125 s of transient before
 
 
 @dataclass(frozen=True)
+class PaperOptimum:
+    """What Wang et al. (2023), Section 4 and Figs. 13-15, report for one formation's case study.
+
+    Attributes:
+        current: the unoptimised point (torque N m, WOB N), in stick-slip.
+        current_bit_speed_peak_rad_s, current_rop_peak_m_per_h: its peaks, read off the
+            paper's figures ("about").
+        target_rop_m_per_h: the ROP the chosen cell must reach (the paper's rule), as printed.
+        target_decimals: the decimals the paper prints it with: its tables compare printed
+            values, so a cell meets 0.57 m/h from 0.565 on (:attr:`target_floor_m_per_h`).
+        choice: the optimised point (torque N m, WOB N).
+        steady_bit_speed_rad_s, steady_rop_m_per_h: the optimised steady state.
+        transient_s: how long stick-slip goes on after the change, in the paper's figures.
+        transient_bit_speed_peak_rad_s, transient_rop_peak_m_per_h: how fast the bit and the
+            ROP get in that transient.
+        rop_gain_pct: the paper's gain, steady optimised ROP over the unoptimised ROP peak.
+    """
+
+    current: tuple[float, float]
+    current_bit_speed_peak_rad_s: float
+    current_rop_peak_m_per_h: float
+    target_rop_m_per_h: float
+    target_decimals: int
+    choice: tuple[float, float]
+    steady_bit_speed_rad_s: float
+    steady_rop_m_per_h: float
+    transient_s: float
+    transient_bit_speed_peak_rad_s: float
+    transient_rop_peak_m_per_h: float
+    rop_gain_pct: float
+
+    @property
+    def target_floor_m_per_h(self) -> float:
+        """The least ROP that prints as the target: half a unit of its last digit below it."""
+        return self.target_rop_m_per_h - 0.5 * 10.0**-self.target_decimals
+
+
+# Wang et al. 2023, Section 4 (Figs. 13-15 and the text around them), per formation.
+PAPER_OPTIMA: dict[str, PaperOptimum] = {
+    "soft": PaperOptimum(
+        (3000.0, 93e3), 4.8, 1.3, 1.40, 2, (4200.0, 93e3), 5.6, 1.45, 125.0, 8.4, 1.9, 11.5
+    ),
+    "medium_hard": PaperOptimum(
+        (5000.0, 93e3), 4.9, 0.51, 0.57, 2, (6200.0, 93e3), 5.6, 0.57, 110.0, 8.2, 0.74, 13.7
+    ),
+    "hard": PaperOptimum(
+        (6000.0, 93e3), 4.8, 0.14, 0.159, 3, (7200.0, 93e3), 5.6, 0.16, 105.0, 8.3, 0.21, 14.3
+    ),
+}
+
+
+@dataclass(frozen=True)
 class CaseStudy:
-    """One formation of the paper's case study: the template case and its grid."""
+    """One formation of the paper's case study: the template case, its grid and what the
+    paper reports for it (``paper``)."""
 
     name: str
     template: SimulationCase
     grid: Grid
+    paper: PaperOptimum
 
 
-def case_study() -> tuple[CaseStudy, ...]:
+def case_study(string: DrillString | None = None) -> tuple[CaseStudy, ...]:
     """The paper's three formation grids (Wang et al. 2023, Section 4; docs/model.md section 7).
 
     String ``wang2023_case_study`` (8 1/2-inch bit, inferred), constant-torque drive, from
@@ -172,8 +250,10 @@ def case_study() -> tuple[CaseStudy, ...]:
     * hard: torque 6.0 to 7.5 kN m step 0.3, WOB 93 down to 73 kN step 4.
 
     The template's torque and WOB are the grid's first point (each cell replaces them).
+    ``string`` replaces the case-study string (``wang2023_case_study_light`` reproduces the
+    paper's time histories; docs/validation.md).
     """
-    string = wang2023_case_study()
+    string = string if string is not None else wang2023_case_study()
     grids = (
         (soft(), stepped(3000.0, 4500.0, 300.0), stepped(93e3, 58e3, 7e3)),
         (medium_hard(), stepped(5000.0, 6500.0, 300.0), stepped(93e3, 73e3, 4e3)),
@@ -186,6 +266,7 @@ def case_study() -> tuple[CaseStudy, ...]:
                 string, f, ConstantTorqueDrive(t[0]), w[0], CASE_STUDY_DURATION_S
             ),
             grid=Grid(t, w),
+            paper=PAPER_OPTIMA[f.name],
         )
         for f, t, w in grids
     )
