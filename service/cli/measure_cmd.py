@@ -45,9 +45,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--stick-threshold-rpm",
         type=float,
-        default=STICK_THRESHOLD_RPM,
+        default=None,
         metavar="RPM",
-        help=f"the bit counts as stuck below this speed (default {STICK_THRESHOLD_RPM:g} r/min)",
+        help="the bit counts as stuck below this fixed speed (default: 3 x the bit speed's "
+        f"noise floor, estimated from the record, at least {STICK_THRESHOLD_RPM:g} r/min)",
     )
     header = p.add_mutually_exclusive_group()
     header.add_argument(
@@ -80,8 +81,9 @@ def parse_window(text: str | None) -> tuple[float | None, float | None]:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.stick_threshold_rpm < 0 or not math.isfinite(args.stick_threshold_rpm):
-        raise ParameterError("stick_threshold_rpm", args.stick_threshold_rpm, ">= 0", "rpm")
+    fixed = args.stick_threshold_rpm
+    if fixed is not None and (fixed < 0 or not math.isfinite(fixed)):
+        raise ParameterError("stick_threshold_rpm", fixed, ">= 0", "rpm")
     entries = args.map or default_map(args.file)
     if not entries:
         raise ParameterError(
@@ -90,7 +92,9 @@ def run(args: argparse.Namespace) -> int:
     columns = parse_map(entries, sample_hz=args.sample_hz)
     read = read_measured(args.file, columns, header=args.header, drop_empty=not args.map)
     series = read.window(*parse_window(args.window))
-    figures = measured_figures(series, stick_threshold_rad_s=rpm_to_rad_s(args.stick_threshold_rpm))
+    figures = measured_figures(
+        series, stick_threshold_rad_s=None if fixed is None else rpm_to_rad_s(fixed)
+    )
     out = figures.to_dict()  # non-finite values are None already
     if args.archive:
         run_id = "measured-" + re.sub(r"[^A-Za-z0-9_-]", "_", Path(args.file).stem)[:100]
@@ -115,11 +119,17 @@ def _fmt(value: float | None, unit: str, digits: int = 4) -> str:
     return f"{value:.{digits}g} {unit}".rstrip()
 
 
+def _count(value: int | None) -> str:
+    return "-" if value is None else str(value)
+
+
 def format_figures(f: MeasuredFigures) -> str:
     lines = [
         f"{f.source}: {', '.join(f.signals)}; window {f.window_s[0]:.6g} .. {f.window_s[1]:.6g} s",
-        f"stick threshold      {_fmt(f.stick_threshold_rad_s, 'rad/s')}",
-        f"oscillation period   {_fmt(f.oscillation_period_s, 's')} (of {f.period_signal or '-'})",
+        f"stick threshold      {_fmt(f.stick_threshold_rad_s, 'rad/s')} ({f.stick_threshold_rule};"
+        f" noise floor {_fmt(f.noise_floor_rad_s, 'rad/s')})",
+        f"oscillation period   {_fmt(f.oscillation_period_s, 's')} (of {f.period_signal or '-'};"
+        f" {'-' if f.cycles is None else f.cycles} cycles)",
     ]
     s = f.bit
     if s is None:
@@ -134,6 +144,7 @@ def format_figures(f: MeasuredFigures) -> str:
             f"SSI                  {_fmt(s.ssi, '')}",
             f"stick fraction       {_fmt(s.stick_fraction, '')}",
             f"stick-slip period    {_fmt(s.period_s, 's')}",
+            f"cycles (stuck)       {_count(s.cycles)} ({_count(s.cycles_stuck)})",
             f"events               {s.n_events}",
         ]
     for name, lv in f.levels.items():

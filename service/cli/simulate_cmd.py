@@ -60,10 +60,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--stick-threshold-rpm",
         type=float,
-        default=STICK_THRESHOLD_RPM,
+        default=None,
         metavar="RPM",
-        help="the stick fraction counts the bit as stuck below this speed, as a measured "
-        f"run's (default {STICK_THRESHOLD_RPM:g} r/min; applied to the sampled series)",
+        help="the stick fraction counts the bit as stuck below this fixed speed, as a "
+        "measured run's (default: 3 x the sampled speed's noise floor, at least "
+        f"{STICK_THRESHOLD_RPM:g} r/min, which a simulated speed gets; applied to the sampled "
+        "series)",
     )
     p.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance")
     p.add_argument("--atol", type=float, default=1e-9, help="absolute tolerance")
@@ -170,7 +172,10 @@ def run(args: argparse.Namespace) -> int:
         case,
         solver=SolverOptions(rtol=args.rtol, atol=args.atol),
         output=OutputOptions(
-            sample_hz=args.sample_hz, stick_threshold_rad_s=rpm_to_rad_s(args.stick_threshold_rpm)
+            sample_hz=args.sample_hz,
+            stick_threshold_rad_s=None
+            if args.stick_threshold_rpm is None
+            else rpm_to_rad_s(args.stick_threshold_rpm),
         ),
         method=args.method,
     )
@@ -218,9 +223,11 @@ def format_summary(r: SimulationResult) -> str:
         f"settled window       {s.settled_window_s[0]:.4g} .. {s.settled_window_s[1]:.4g} s",
         f"bit speed mean/max   {_fmt(_rpm(s.bit_speed_mean_rad_s), 'r/min')} / {_fmt(_rpm(s.bit_speed_max_rad_s), 'r/min')}",
         f"SSI                  {_fmt(s.ssi, '')}",
-        f"stick fraction       {_fmt(s.stick_fraction, '')} (stuck below {_fmt(s.stick_threshold_rad_s, 'rad/s')})",
+        f"stick fraction       {_fmt(s.stick_fraction, '')} (stuck below {_fmt(s.stick_threshold_rad_s, 'rad/s')}, {s.stick_threshold_rule or 'exact stick only'})",
         f"period               {_fmt(s.period_s, 's')}",
-        f"oscillation period   {_fmt(s.oscillation_period_s, 's')}",
+        f"oscillation period   {_fmt(s.oscillation_period_s, 's')}"
+        f" ({'-' if s.cycles is None else s.cycles} cycles,"
+        f" {'-' if s.cycles_stuck is None else s.cycles_stuck} stuck)",
         f"drive-bit lag        {_fmt(s.drive_bit_lag_rad, 'rad')}",
         f"ROP mean/peak        {_fmt(s.rop_mean_m_per_h, 'm/h')} / {_fmt(s.rop_peak_m_per_h, 'm/h')}",
         f"events               {len(r.events)} ({sum(e.kind == 'slip' for e in r.events)} slips)",

@@ -20,7 +20,9 @@ class RunOut(BaseModel):
     bit_speed_max_rad_s: float | None
     ssi: float | None = Field(description="stick-slip severity index (w_max - w_min) / (2 w_mean)")
     stick_fraction: float | None
-    period_s: float | None
+    period_s: float | None = Field(
+        description="the oscillation's time per cycle when the regime is stick_slip"
+    )
     drive_bit_lag_rad: float | None
     rop_mean_m_per_h: float | None
     rop_peak_m_per_h: float | None
@@ -31,6 +33,18 @@ class RunOut(BaseModel):
         " verdict without a sustained cycle in the settled window); null for runs stored"
         " before this was recorded"
     )
+    stick_threshold_rad_s: float | None = Field(
+        None, description="the bit counts as stuck below this speed (null for older runs)"
+    )
+    stick_threshold_rule: str | None = Field(
+        None, description="fixed (given), noise (3 x noise floor) or floor (1 r/min)"
+    )
+    noise_floor_rad_s: float | None = Field(None, description="the sampled bit speed's")
+    oscillation_period_s: float | None = Field(
+        None, description="the bit speed's time per cycle, also when it never sticks"
+    )
+    cycles: int | None = Field(None, description="peak-to-peak cycles in the settled window")
+    cycles_stuck: int | None = Field(None, description="of those, the cycles holding a stick")
     drive_kind: str
     torque_nm: float | None
     speed_rad_s: float | None

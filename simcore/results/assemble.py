@@ -22,7 +22,7 @@ from ..physics.model import (
 from ..spec.case import SLIP, SimulationCase
 from ..spec.codes import EVENT_SLIP
 from ..spec.options import OutputOptions, SolverOptions
-from .metrics import classify, period_s, ssi, window_start, window_stats
+from .metrics import classify, cycles_stuck, period_s, ssi, window_start, window_stats
 from .raw import RawRun
 from .result import (
     EnergyBalance,
@@ -34,7 +34,7 @@ from .result import (
     Status,
     Summary,
 )
-from .threshold import oscillation_period_s, slip_time_below_s
+from .threshold import slip_time_below_s, speed_oscillation, stick_threshold, stuck_intervals
 
 
 def build_series(raw: RawRun, m: ChainModel) -> Series:
@@ -83,13 +83,25 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
     slips = raw.event_t[raw.event_kind == EVENT_SLIP]
     has_rop = case.formation.rop is not None
     n = m.n
-    threshold, extra, oscillation = 0.0, 0.0, None
+    threshold, extra, osc, noise, rule, stuck_cycles = 0.0, 0.0, None, None, None, None
     if len(raw.sample_t) >= 2:  # the threshold rule needs the sampled bit speed
-        threshold = output.stick_threshold_rad_s
         w, mode, t = raw.sample_y[:, 2 * n - 1], raw.sample_mode, raw.sample_t
-        extra = slip_time_below_s(t, w, mode, threshold, t_w, t_end)
         inside = t >= t_w - 1e-12
-        oscillation = oscillation_period_s(t[inside], w[inside], threshold)
+        ti, wi = t[inside], w[inside]
+        if len(ti) >= 2:
+            # the same threshold, oscillation and counts as a measured speed's (figures.py)
+            chosen = stick_threshold(ti, wi, output.stick_threshold_rad_s)
+            threshold, noise, rule = chosen.rad_s, chosen.noise.sigma_rad_s, chosen.rule
+            extra = slip_time_below_s(t, w, mode, threshold, t_w, t_end)
+            osc = speed_oscillation(ti, wi, chosen)
+            if osc is not None:
+                stuck_cycles = cycles_stuck(osc.peak_t_s, stuck_intervals(ti, wi, threshold))
+    if osc is not None:
+        period = osc.period_s
+    elif len(raw.sample_t) < 2:  # no series: the exact break-aways are all there is
+        period = period_s(raw.event_t, raw.event_kind, t_w)
+    else:
+        period = None
     length = t_end - t_w
     return Summary(
         regime=regime,
@@ -99,7 +111,7 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
         bit_speed_max_rad_s=stats["max"],
         ssi=ssi(stats["max"], stats["min"], stats["mean"]),
         stick_fraction=stats["stick_fraction"] + (extra / length if length > 0 else 0.0),
-        period_s=period_s(raw.event_t, raw.event_kind, t_w) if regime == "stick_slip" else None,
+        period_s=period if regime == "stick_slip" else None,
         drive_bit_lag_rad=float(raw.final_y[0] - raw.final_y[n - 1]),
         rop_mean_m_per_h=stats["rop_mean_m_per_h"] if has_rop else None,
         rop_peak_m_per_h=float(rop_of(np.asarray(stats["max"]), m)) if has_rop else None,
@@ -107,7 +119,11 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
         settled=verdict.settled,
         n_events=len(raw.event_t),
         stick_threshold_rad_s=threshold,
-        oscillation_period_s=oscillation,
+        oscillation_period_s=None if osc is None else osc.period_s,
+        cycles=None if osc is None else osc.cycles,
+        cycles_stuck=stuck_cycles,
+        noise_floor_rad_s=noise,
+        stick_threshold_rule=rule,
     )
 
 

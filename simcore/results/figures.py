@@ -5,9 +5,11 @@ events (a stick where ``|w|`` falls below the stick threshold, a break-away wher
 above it, see :mod:`simcore.results.threshold`) and statistics rows (one per interval of
 constant mode, split at :func:`simcore.results.raw.split_times`), with the same columns as
 a simulated run's (the angle change is the exact integral of the piecewise-linear speed).
-The regime, settled window, stick fraction, speed mean and max, SSI and period then come
-from the same functions :func:`classify`, :func:`window_start`, :func:`window_stats`,
-:func:`ssi` and :func:`period_s` as for a simulation.
+The regime, settled window, stick fraction, speed mean and max and SSI then come from the
+same functions :func:`classify`, :func:`window_start`, :func:`window_stats` and :func:`ssi`
+as for a simulation, and the period, cycles and stuck cycles from the same oscillation
+(:func:`simcore.results.threshold.speed_oscillation`). The stick threshold is by default
+the speed's own (:func:`simcore.results.threshold.stick_threshold`: from its noise floor).
 
 Differences a measurement forces, each stated:
 
@@ -30,10 +32,17 @@ import numpy as np
 
 from ..spec.codes import EVENT_SLIP, EVENT_STICK
 from .measured import SIGNALS, MeasuredSeries
-from .metrics import classify, period_s, ssi, window_start, window_stats
+from .metrics import classify, cycles_stuck, ssi, window_start, window_stats
+from .oscillation import Oscillation, oscillation_of
 from .raw import split_times
 from .result import SEGMENT_DTYPE, SimulationResult, Summary
-from .threshold import STICK_THRESHOLD_RAD_S, oscillation_period_s, stuck_intervals
+from .threshold import (
+    STICK_THRESHOLD_RAD_S,
+    StickThreshold,
+    speed_oscillation,
+    stick_threshold,
+    stuck_intervals,
+)
 
 
 @dataclass(frozen=True)
@@ -50,10 +59,15 @@ class MeasuredFigures:
     """The figures of a measured run.
 
     Attributes:
+        stick_threshold_rad_s: the threshold applied to the bit speed (the top speed's
+            when there is none); ``stick_threshold_rule`` says how it was chosen (``fixed``:
+            given; ``noise``: 3 x ``noise_floor_rad_s``; ``floor``: the 1 r/min floor).
+        noise_floor_rad_s: that speed's noise floor (None without a speed).
         bit: the bit's summary (same fields and definitions as a simulated run's), or None
             when the record has no bit speed (surface-only).
-        oscillation_period_s: dominant period of the first present of bit speed, top speed,
+        oscillation_period_s: period of the first present of bit speed, top speed,
             surface torque, bit torque (``period_signal``); defined without sticking too.
+            ``cycles``: the peak-to-peak cycles of that signal.
         levels: per present signal, its mean, min and max in SI.
     """
 
@@ -65,6 +79,9 @@ class MeasuredFigures:
     oscillation_period_s: float | None
     period_signal: str | None
     levels: dict[str, Levels]
+    stick_threshold_rule: str = "floor"
+    noise_floor_rad_s: float | None = None
+    cycles: int | None = None
 
     def to_dict(self) -> dict[str, object]:
         out: dict[str, object] = {
@@ -72,9 +89,12 @@ class MeasuredFigures:
             "window_s": list(self.window_s),
             "signals": list(self.signals),
             "stick_threshold_rad_s": self.stick_threshold_rad_s,
+            "stick_threshold_rule": self.stick_threshold_rule,
+            "noise_floor_rad_s": self.noise_floor_rad_s,
             "bit": None if self.bit is None else self.bit.to_dict(),
             "oscillation_period_s": self.oscillation_period_s,
             "period_signal": self.period_signal,
+            "cycles": self.cycles,
             "levels": {SIGNALS[name][0]: asdict(lv) for name, lv in self.levels.items()},
         }
         return out
@@ -83,30 +103,52 @@ class MeasuredFigures:
 def measured_figures(
     series: MeasuredSeries,
     *,
-    stick_threshold_rad_s: float = STICK_THRESHOLD_RAD_S,
+    stick_threshold_rad_s: float | None = None,
     settled_fraction: float = 1.0,
 ) -> MeasuredFigures:
-    """The stick-slip figures of ``series`` (see the module docstring for the definitions)."""
+    """The stick-slip figures of ``series`` (see the module docstring for the definitions).
+
+    ``stick_threshold_rad_s``: a fixed threshold; None (default) derives it from the bit
+    speed's noise floor (:func:`simcore.results.threshold.stick_threshold`).
+    """
     t = series.t_s
     bit = series.bit_speed_rad_s
-    summary = None if bit is None else bit_summary(t, bit, stick_threshold_rad_s, settled_fraction)
-    period, which = None, None
+    speed = bit if bit is not None else series.top_speed_rad_s
+    threshold = None if speed is None else stick_threshold(t, speed, stick_threshold_rad_s)
+    summary = None if bit is None else bit_summary(t, bit, threshold, settled_fraction)
+    period, cycles, which = None, None, None
+    if summary is not None and math.isclose(summary.settled_window_s[0], t[0], abs_tol=1e-9):
+        # the bit's own oscillation over the whole window: the same numbers, computed once
+        period, cycles, which = summary.oscillation_period_s, summary.cycles, "bit_speed"
     for name in ("bit_speed", "top_speed", "surface_torque", "bit_torque"):
         x = series.signal(name)
-        if x is not None:
-            floor = stick_threshold_rad_s if name.endswith("speed") else 0.0
-            period, which = oscillation_period_s(t, x, floor), name
-            break
+        if which is None and x is not None:
+            osc: Oscillation | None
+            if name.endswith("speed"):
+                osc = speed_oscillation(t, x, threshold)  # type: ignore[arg-type]
+            else:
+                osc = oscillation_of(t, x)
+            period, cycles = (None, None) if osc is None else (osc.period_s, osc.cycles)
+            which = name
     levels = {name: levels_of(t, series.signal(name)) for name in series.signals}  # type: ignore[arg-type]
+    if threshold is None:  # no speed: a torque's period needs no threshold
+        applied = stick_threshold_rad_s
+        rule = "fixed" if applied is not None else "floor"
+        value = float(applied) if applied is not None else STICK_THRESHOLD_RAD_S
+    else:
+        rule, value = threshold.rule, threshold.rad_s
     return MeasuredFigures(
         source=series.source,
         window_s=(float(t[0]), float(t[-1])),
         signals=series.signals,
-        stick_threshold_rad_s=float(stick_threshold_rad_s),
+        stick_threshold_rad_s=value,
         bit=summary,
         oscillation_period_s=period,
         period_signal=which,
         levels=levels,
+        stick_threshold_rule=rule,
+        noise_floor_rad_s=None if threshold is None else threshold.noise.sigma_rad_s,
+        cycles=cycles,
     )
 
 
@@ -169,13 +211,22 @@ def _integral(t: np.ndarray, w: np.ndarray, x: np.ndarray) -> np.ndarray:
 
 
 def bit_summary(
-    t_abs: np.ndarray, w: np.ndarray, threshold: float, settled_fraction: float = 1.0
+    t_abs: np.ndarray,
+    w: np.ndarray,
+    threshold: StickThreshold | float | None = None,
+    settled_fraction: float = 1.0,
 ) -> Summary:
-    """A :class:`Summary` of a measured bit speed, times in the record's own clock."""
+    """A :class:`Summary` of a measured bit speed, times in the record's own clock.
+
+    ``threshold``: the :class:`StickThreshold` to apply, a fixed value [rad/s], or None
+    for the default from the speed's noise floor."""
+    if not isinstance(threshold, StickThreshold):
+        threshold = stick_threshold(t_abs, w, threshold)
+    thr = threshold.rad_s
     t0 = float(t_abs[0])
     t = t_abs - t0
     duration = float(t[-1])
-    event_t, event_kind, rows, stuck = trace_events_and_rows(t, w, threshold, settled_fraction)
+    event_t, event_kind, rows, stuck = trace_events_and_rows(t, w, thr, settled_fraction)
     final_mode = 0 if (len(stuck) and stuck[-1, 1] >= duration) else 1
     stuck_for_good = final_mode == 0 and stuck[-1, 0] <= 0.5 * duration
     verdict = classify(event_t, event_kind, duration, final_mode, stuck_for_good, settled_fraction)
@@ -183,6 +234,8 @@ def bit_summary(
     stats = window_stats(rows, t_w, duration)
     slips = event_t[event_kind == EVENT_SLIP]
     inside = t >= t_w - 1e-12
+    osc = speed_oscillation(t[inside], w[inside], threshold)
+    period = None if osc is None else osc.period_s
     return Summary(
         regime=verdict.regime,
         first_slip_s=float(slips[0]) + t0 if len(slips) else None,
@@ -193,15 +246,19 @@ def bit_summary(
         bit_speed_max_rad_s=stats["max"],
         ssi=ssi(stats["max"], stats["min"], stats["mean"]),
         stick_fraction=stats["stick_fraction"],
-        period_s=period_s(event_t, event_kind, t_w) if verdict.regime == "stick_slip" else None,
+        period_s=period if verdict.regime == "stick_slip" else None,
         drive_bit_lag_rad=math.nan,
         rop_mean_m_per_h=None,
         rop_peak_m_per_h=None,
         settled_window_s=(t_w + t0, duration + t0),
         n_events=len(event_t),
         settled=verdict.settled,
-        stick_threshold_rad_s=float(threshold),
-        oscillation_period_s=oscillation_period_s(t[inside], w[inside], threshold),
+        stick_threshold_rad_s=thr,
+        oscillation_period_s=period,
+        cycles=None if osc is None else osc.cycles,
+        cycles_stuck=None if osc is None else cycles_stuck(osc.peak_t_s, stuck),
+        noise_floor_rad_s=threshold.noise.sigma_rad_s,
+        stick_threshold_rule=threshold.rule,
     )
 
 
@@ -225,7 +282,8 @@ def measured_from_result(result: SimulationResult) -> MeasuredSeries:
 def figures_of_result(result: SimulationResult) -> MeasuredFigures | None:
     """A simulated run's figures as a measurement's, over its settled window (so that a
     measured record cut to its settled part compares like with like); None without a
-    sampled series. The threshold is the run's own (``OutputOptions.stick_threshold_rad_s``)."""
+    sampled series. The threshold is the run's own (``OutputOptions.stick_threshold_rad_s``:
+    a fixed one, or by default derived from the sampled speed as a measurement's)."""
     if result.series is None or len(result.series) < 2:
         return None
     t_w, t_end = result.summary.settled_window_s

@@ -116,8 +116,24 @@ def ssi(speed_max: float, speed_min: float, speed_mean: float) -> float | None:
 
 
 def period_s(event_t: np.ndarray, event_kind: np.ndarray, t_w: float) -> float | None:
-    """Mean interval between break-aways inside the window (None with fewer than two)."""
+    """Mean interval between break-aways inside the window (None with fewer than two).
+
+    The period of a run kept without a sampled series only: with samples the period is the
+    oscillation's (:mod:`simcore.results.oscillation`), which also counts the cycles that
+    slow down without sticking. An exact simulated stick has no noise to split it, so
+    without samples the two differ only by the cycles that do not stick."""
     slips = event_t[(event_kind == EVENT_SLIP) & (event_t >= t_w)]
     if len(slips) < 2:
         return None
     return float(np.mean(np.diff(slips)))
+
+
+def cycles_stuck(peak_t: np.ndarray, stuck: np.ndarray) -> int:
+    """How many of the peak-to-peak cycles ``[peak_t[i], peak_t[i + 1]]`` hold a stick
+    (overlap one of the disjoint, ascending ``stuck`` intervals, shape ``(k, 2)``)."""
+    if len(peak_t) < 2 or len(stuck) == 0:
+        return 0
+    a, b = peak_t[:-1], peak_t[1:]
+    # the last interval starting before a cycle's end has the latest end of those that do
+    k = np.searchsorted(stuck[:, 0], b, side="left") - 1
+    return int(np.count_nonzero((k >= 0) & (stuck[np.maximum(k, 0), 1] > a)))

@@ -98,8 +98,16 @@ class Summary:
 
     ``stick_fraction`` counts the bit as stuck below ``stick_threshold_rad_s``, as for a
     measured run (:mod:`simcore.results.threshold`; 0 when the run kept no sampled series,
-    which the rule needs: then only exact stick counts). ``oscillation_period_s`` is the
-    bit speed's dominant period in the settled window, also when it never sticks.
+    which the rule needs: then only exact stick counts). The threshold is the one given, or
+    by default 3 x the speed's ``noise_floor_rad_s`` and at least 1 r/min
+    (``stick_threshold_rule``: ``fixed``, ``noise`` or ``floor``; None without a series).
+
+    ``oscillation_period_s`` is the bit speed's period in the settled window, also when it
+    never sticks (:mod:`simcore.results.oscillation`: time per peak-to-peak cycle, cycles
+    found so that noise does not split them); ``period_s`` is the same number when the
+    regime is ``stick_slip`` (for a run without a series, the mean interval between
+    break-aways). ``cycles`` counts the peak-to-peak cycles in the window and
+    ``cycles_stuck`` those that hold a stick (None without a series).
     """
 
     regime: Regime
@@ -118,6 +126,10 @@ class Summary:
     settled: bool = True
     stick_threshold_rad_s: float = 0.0
     oscillation_period_s: float | None = None
+    cycles: int | None = None
+    cycles_stuck: int | None = None
+    noise_floor_rad_s: float | None = None
+    stick_threshold_rule: str | None = None
 
     def to_dict(self) -> dict[str, object]:
         d = asdict(self)

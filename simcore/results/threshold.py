@@ -1,37 +1,114 @@
-"""The stick threshold and the oscillation period: the rules a measured speed needs.
+"""The stick threshold and its default from the record's noise; the oscillation period.
 
-A measured bit speed is never exactly zero (sensor noise, encoder quantisation, the bit
-creeping), so "stuck" for a measurement means **below a threshold speed**: the bit counts
-as stuck while ``|w(t)| < stick_threshold_rad_s``, where ``w(t)`` is the piecewise-linear
-interpolant of the samples, with hysteresis: an excursion above the threshold that does
-not reach twice it (noise on a stuck bit, chatter on a flank) does not end the stick. The default, :data:`STICK_THRESHOLD_RAD_S` = 1 r/min, is about
-the resolution of a rig's RPM readout and of downhole tools; a slip phase of the paper's
-strings runs at ~10 rad/s, so the ramps through 1 r/min are well under 1 % of a cycle.
-The same rule applies to a simulated run's sampled bit speed (a slip phase that dips below
-the threshold without reaching exactly zero counts as stuck there too), so that measured
-and simulated figures compare like with like.
+A measured bit speed is never exactly zero (sensor noise, a filtered readout's wander, an
+offset, the bit creeping), so "stuck" for a measurement means **below a threshold speed**:
+the bit counts as stuck while ``|w(t)| < stick_threshold_rad_s``, where ``w(t)`` is the
+piecewise-linear interpolant of the samples, with hysteresis: an excursion above the
+threshold that does not reach twice it (noise on a stuck bit, chatter on a flank) does not
+end the stick. The same rule applies to a simulated run's sampled bit speed (a slip phase
+that dips below the threshold without reaching exactly zero counts as stuck there too), so
+that measured and simulated figures compare like with like.
 
-The oscillation period is defined also for a speed that never sticks: the mean interval
-between upward crossings of its mean, counted with hysteresis so that
-noise does not add crossings.
+The default threshold follows from the speed's own **noise floor** (:func:`noise_floor`),
+``max(STICK_THRESHOLD_RAD_S, NOISE_MULTIPLE x sigma)``: a still bit's readout then stays
+below the threshold (3 sigma) and never reaches the release speed (6 sigma), so noise
+neither ends a stick nor splits one in two. The floor, :data:`STICK_THRESHOLD_RAD_S` =
+1 r/min, is about the resolution of a rig's RPM readout and of downhole tools; it is what a
+simulated run (no noise) gets. A fixed threshold can still be given instead. See
+docs/model.md section 5.
+
+The oscillation period (:mod:`simcore.results.oscillation`) is defined also for a speed
+that never sticks.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Literal
+
 import numpy as np
 
 from ..units import RAD_S_PER_RPM
+from .oscillation import Oscillation, oscillation_of, white_noise_sigma
 
+# The floor of the default threshold, and the threshold a noiseless (simulated) speed gets.
 STICK_THRESHOLD_RPM = 1.0
 STICK_THRESHOLD_RAD_S = STICK_THRESHOLD_RPM * RAD_S_PER_RPM
 # A slip must take the bit past this multiple of the threshold (hysteresis against noise).
 RELEASE_OF_THRESHOLD = 2.0
-# An oscillation is reported when its 5-95 % spread exceeds this fraction of the mean
-# magnitude: below it the "period" would be a period of noise.
-OSCILLATION_MIN_RELATIVE = 0.02
-# Crossings count only once the detrended signal has left the band +- this x its rms.
-HYSTERESIS_OF_RMS = 0.5
-MIN_PERIODS = 2
+# The default threshold in noise floors: a Gaussian readout of a still bit exceeds 3 sigma
+# 0.3 % of the time and the release speed (6 sigma) ~1e-9 of the time.
+NOISE_MULTIPLE = 3.0
+
+ThresholdRule = Literal["fixed", "noise", "floor"]
+
+
+@dataclass(frozen=True)
+class NoiseFloor:
+    """What a speed reads that is not the bit's motion [rad/s].
+
+    Attributes:
+        sigma_rad_s: the noise floor, ``max(white_rad_s, rest_rad_s)``.
+        white_rad_s: the sample-to-sample noise (:func:`white_noise_sigma`).
+        rest_rad_s: the rms about zero of the readout while the bit is at rest at the floor
+            threshold (wander of a filtered readout and offset included; 0 with no rest).
+        rest_s: how long the bit was at rest at the floor threshold.
+    """
+
+    sigma_rad_s: float
+    white_rad_s: float
+    rest_rad_s: float
+    rest_s: float
+
+
+@dataclass(frozen=True)
+class StickThreshold:
+    """The threshold applied, how it was chosen, and the noise floor behind it."""
+
+    rad_s: float
+    rule: ThresholdRule
+    noise: NoiseFloor
+
+
+def noise_floor(t: np.ndarray, w: np.ndarray) -> NoiseFloor:
+    """The noise floor of the speed ``w(t)`` [rad/s]: the larger of two estimates.
+
+    * the white noise, by the robust second difference (:func:`white_noise_sigma`): what
+      every sample carries, whatever the bit does;
+    * the rest spread: the rms about zero of the samples inside the stuck intervals at the
+      floor threshold (:data:`STICK_THRESHOLD_RAD_S`, released at twice it). A filtered
+      readout's noise is smooth from sample to sample, so the second difference misses it;
+      what the readout shows while the bit is still is that noise, offset included. It
+      is bounded by the release speed the intervals are found with (2 r/min), which the
+      estimate then cannot exceed: the white part covers a noisier sensor.
+    """
+    t = np.asarray(t, dtype=np.float64)
+    w = np.asarray(w, dtype=np.float64)
+    white = white_noise_sigma(w)
+    rest, rest_s = 0.0, 0.0
+    stuck = stuck_intervals(t, w, STICK_THRESHOLD_RAD_S)
+    if len(stuck):
+        k = np.searchsorted(stuck[:, 0], t, side="right") - 1
+        inside = (k >= 0) & (t <= stuck[np.maximum(k, 0), 1])
+        if np.any(inside):
+            rest = float(np.sqrt(np.mean(w[inside] ** 2)))
+            rest_s = float(np.sum(stuck[:, 1] - stuck[:, 0]))
+    return NoiseFloor(
+        sigma_rad_s=max(white, rest), white_rad_s=white, rest_rad_s=rest, rest_s=rest_s
+    )
+
+
+def stick_threshold(t: np.ndarray, w: np.ndarray, fixed: float | None = None) -> StickThreshold:
+    """The threshold for the speed ``w(t)``: ``fixed`` when given, else
+    ``max(STICK_THRESHOLD_RAD_S, NOISE_MULTIPLE x noise floor)`` (rule ``noise`` or, when
+    the floor is the larger, ``floor``). The noise floor is reported either way."""
+    noise = noise_floor(t, w)
+    if fixed is not None:
+        return StickThreshold(float(fixed), "fixed", noise)
+    derived = NOISE_MULTIPLE * noise.sigma_rad_s
+    if derived > STICK_THRESHOLD_RAD_S:
+        return StickThreshold(derived, "noise", noise)
+    return StickThreshold(STICK_THRESHOLD_RAD_S, "floor", noise)
 
 
 def below_band(w_a: np.ndarray, w_b: np.ndarray, threshold: float) -> tuple[np.ndarray, np.ndarray]:
@@ -103,65 +180,19 @@ def slip_time_below_s(
     return float(np.sum(np.where(both_slip & (b > a), b - a, 0.0)))
 
 
+def speed_oscillation(
+    t: np.ndarray, w: np.ndarray, threshold: StickThreshold | float
+) -> Oscillation | None:
+    """The oscillation of a bit (or top) speed under the stick rule: none for a speed that
+    never reaches the release speed (a bit at rest: its noise has no period), peaks
+    standing out from the speed's noise floor."""
+    thr = threshold.rad_s if isinstance(threshold, StickThreshold) else float(threshold)
+    sigma = threshold.noise.sigma_rad_s if isinstance(threshold, StickThreshold) else None
+    return oscillation_of(t, w, noise=sigma, floor=RELEASE_OF_THRESHOLD * thr)
+
+
 def oscillation_period_s(t: np.ndarray, x: np.ndarray, floor: float = 0.0) -> float | None:
-    """Dominant period of ``x(t)``: mean interval between upward crossings of its centre
-    line, with hysteresis (a crossing counts once the signal has gone below ``-h`` and then
-    above ``+h``, ``h = HYSTERESIS_OF_RMS x rms``).
-
-    The centre line is first the mean; then, with that first period ``p0``, the moving
-    average over ``p0`` (which a periodic signal leaves constant and a drifting one, a
-    ring-down whose centre settles, follows), and the period is measured again on the
-    samples it covers.
-
-    None when there are fewer than :data:`MIN_PERIODS` periods, when ``|x|`` stays below
-    ``floor`` (a bit at rest: its noise has no period), or when the oscillation's 5-95 %
-    spread is below ``OSCILLATION_MIN_RELATIVE x mean |x|`` (steady).
-    """
-    if len(t) < 4:
-        return None
-    x = np.asarray(x, dtype=np.float64)
-    if float(np.max(np.abs(x))) < floor:
-        return None
-    # the mean, not a fitted line: a line fitted to a window of a non-whole number of
-    # periods tilts, and a tilt shifts every crossing by a growing amount (a biased period)
-    d = x - float(np.mean(x))
-    lo, hi = np.percentile(d, [5.0, 95.0])
-    if hi - lo <= OSCILLATION_MIN_RELATIVE * float(np.mean(np.abs(x))):
-        return None
-    p0 = _crossing_period(t, d)
-    if p0 is None:
-        return None
-    inner = (t >= t[0] + 0.5 * p0) & (t <= t[-1] - 0.5 * p0)
-    if np.count_nonzero(inner) < 4:
-        return p0
-    ti = t[inner]
-    ends = _running_integral(t, x, np.concatenate([ti + 0.5 * p0, ti - 0.5 * p0]))
-    centre = (ends[: len(ti)] - ends[len(ti) :]) / p0
-    p1 = _crossing_period(ti, x[inner] - centre)
-    return p0 if p1 is None else p1
-
-
-def _crossing_period(t: np.ndarray, d: np.ndarray) -> float | None:
-    """Mean interval between upward zero crossings of ``d`` (with hysteresis)."""
-    h = HYSTERESIS_OF_RMS * float(np.sqrt(np.mean(d * d)))
-    state = np.where(d > h, 1, np.where(d < -h, -1, 0))
-    idx = np.nonzero(state)[0]
-    s = state[idx]
-    rising = idx[1:][(s[:-1] == -1) & (s[1:] == 1)]  # first sample above +h after a low
-    if len(rising) < MIN_PERIODS + 1:
-        return None
-    below = np.where(d < 0.0, np.arange(len(d)), -1)
-    last_below = np.maximum.accumulate(below)
-    j = last_below[rising - 1]  # the last sample below zero before it: cross in [j, j+1]
-    tc = t[j] + (0.0 - d[j]) / (d[j + 1] - d[j]) * (t[j + 1] - t[j])
-    return float((tc[-1] - tc[0]) / (len(tc) - 1))
-
-
-def _running_integral(t: np.ndarray, x: np.ndarray, at: np.ndarray) -> np.ndarray:
-    """``int_{t0}^{at} x`` of the piecewise-linear interpolant of the samples."""
-    h = np.diff(t)
-    cum = np.concatenate([[0.0], np.cumsum(0.5 * (x[:-1] + x[1:]) * h)])
-    i = np.clip(np.searchsorted(t, at, side="right") - 1, 0, len(t) - 2)
-    dx = at - t[i]
-    slope = (x[i + 1] - x[i]) / h[i]
-    return cum[i] + x[i] * dx + 0.5 * slope * dx * dx
+    """Dominant period of ``x(t)`` (:func:`simcore.results.oscillation.oscillation_of`);
+    None when ``|x|`` stays below ``floor`` or there is no one period."""
+    osc = oscillation_of(t, x, floor=floor)
+    return None if osc is None else osc.period_s

@@ -8,7 +8,6 @@ from typing import Literal
 
 from ..errors import ParameterError, check_range
 from ..physics.friction import FRICTION_LAWS
-from ..results.threshold import STICK_THRESHOLD_RAD_S
 from .bounds import MAX_SAMPLE_HZ, check
 
 FrictionModel = Literal["hybrid", "karnopp_band"]
@@ -68,17 +67,21 @@ class OutputOptions:
             stick-slip ended). Default: the second half of the run.
         stick_threshold_rad_s: the bit counts as stuck below this speed in the summary's
             stick fraction, as a measured run's (:mod:`simcore.results.threshold`; applied
-            on the sampled series, so only when ``sample_hz > 0``).
+            on the sampled series, so only when ``sample_hz > 0``). None (default): derived
+            from the sampled speed's noise floor as a measurement's, which for a simulated
+            speed is the floor
+            :data:`simcore.results.threshold.STICK_THRESHOLD_RAD_S` (1 r/min).
     """
 
     sample_hz: float = 50.0
     settled_fraction: float = 0.5
-    stick_threshold_rad_s: float = STICK_THRESHOLD_RAD_S
+    stick_threshold_rad_s: float | None = None
 
     def __post_init__(self) -> None:
         check("sample_hz", self.sample_hz)
         check_range("settled_fraction", self.settled_fraction, 0.0, 1.0, lo_open=True)
-        check("stick_threshold_rad_s", self.stick_threshold_rad_s)
+        if self.stick_threshold_rad_s is not None:
+            check("stick_threshold_rad_s", self.stick_threshold_rad_s)
 
     def check_budget(self, duration_s: float, n_elements: int) -> None:
         """Refuse a request whose kept series would not fit the memory budget."""

@@ -50,7 +50,15 @@ async def measurement_figures(
     ],
     sample_hz: Annotated[float | None, Query(gt=0, le=1e7)] = None,
     window: Annotated[str | None, Query(description="A:B [s], either end may be empty")] = None,
-    stick_threshold_rpm: Annotated[float, Query(ge=0, le=1000)] = STICK_THRESHOLD_RPM,
+    stick_threshold_rpm: Annotated[
+        float | None,
+        Query(
+            ge=0,
+            le=1000,
+            description="a fixed stick threshold [r/min]; default: 3 x the bit speed's noise"
+            f" floor, at least {STICK_THRESHOLD_RPM:g} r/min",
+        ),
+    ] = None,
     header: Annotated[bool | None, Query(description="CSV: a header row (default: detect)")] = None,
 ) -> MeasuredFiguresOut:
     """The figures of the uploaded measurement, by the definitions of a simulated run.
@@ -66,6 +74,7 @@ async def measurement_figures(
             path = Path(tmp) / f"upload.{format}"
             path.write_bytes(body)
             series = read_measured(path, columns, header=header).window(*span)
-        return measured_figures(series, stick_threshold_rad_s=rpm_to_rad_s(stick_threshold_rpm))
+        fixed = None if stick_threshold_rpm is None else rpm_to_rad_s(stick_threshold_rpm)
+        return measured_figures(series, stick_threshold_rad_s=fixed)
 
     return MeasuredFiguresOut.model_validate((await run_in_threadpool(figures)).to_dict())
