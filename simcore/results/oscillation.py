@@ -7,7 +7,7 @@ A cycle runs from one peak of the signal to the next. Peaks are found by
 * a **prominence** of at least ``max(PROMINENCE_OF_NOISE x sigma, PROMINENCE_OF_SPREAD x
   spread)``, where ``sigma`` is the signal's noise floor and ``spread`` its 5-95 %
   range: a wiggle on a flank or a flat top is not a peak;
-* a **distance** of at least ``DISTANCE_OF_PERIOD x`` the autocorrelation's period: two
+* a **distance** of at least ``DISTANCE_OF_PERIOD x`` the autocorrelation's period (half): two
   peaks closer than that are one cycle's top, split by noise.
 
 The autocorrelation's period is the lag of the first local maximum of the autocorrelation
@@ -15,7 +15,8 @@ The autocorrelation's period is the lag of the first local maximum of the autoco
 noise spike does not move it, and it cross-checks the count. The period is timed on the
 steepest part of each cycle, where noise moves a time least: the rising crossing of the
 level halfway between the cycle's trough and the next peak (a break-away, for a cycle that
-sticks). The period is the least-squares slope of these marks' times on the cycle number:
+sticks). The period is the least-squares slope of these marks' times on the cycle number
+(of the peaks' when there are only two marks, a window of just over two periods):
 the record's time per cycle (for cycles alternating in length, their mean). When it and the
 autocorrelation's period differ by more than :data:`AGREEMENT` there is no one period to
 report (None).
@@ -26,6 +27,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.fft import irfft, next_fast_len, rfft
 from scipy.signal import find_peaks
 
 # An oscillation is reported when its 5-95 % spread exceeds this fraction of the mean
@@ -38,7 +40,7 @@ PROMINENCE_OF_NOISE = 6.0
 # humps within a cycle by <= 0.3 (measured; docs/model.md section 5)
 PROMINENCE_OF_SPREAD = 0.4
 # two peaks closer than this fraction of the autocorrelation's period are one
-DISTANCE_OF_PERIOD = 0.3
+DISTANCE_OF_PERIOD = 0.5
 ACF_MIN = 0.2
 AGREEMENT = 0.25
 MIN_PERIODS = 2
@@ -90,8 +92,9 @@ def acf_period_s(t: np.ndarray, x: np.ndarray) -> float | None:
     n = len(y)
     if n < 8 or not np.any(y):
         return None
-    f = np.fft.rfft(y, 2 * n)
-    acf = np.fft.irfft(f * np.conj(f))[:n]
+    size = next_fast_len(2 * n, real=True)  # zero-padded past 2n: no wrap-around; a length
+    f = rfft(y, size)  # with a large prime factor would take seconds, not ms
+    acf = irfft(f * np.conj(f), size)[:n]
     acf = acf / (acf[0] * (n - np.arange(n)) / n)  # unbiased: each lag over its own overlap
     half = n // 2  # beyond half the record a lag has too few pairs to mean anything
     below = np.nonzero(acf[:half] < 0.0)[0]
@@ -142,11 +145,13 @@ def oscillation_of(
         dtype=np.int64,
     )
     marks = _rising_marks(t, x, troughs, peaks[1:])
+    # the least-squares slope of mark time on cycle number: every mark counts, so a cycle
+    # whose flank differs (a near-stop beside a stick) does not bias the ends. A window of
+    # just over two periods holds three peaks but only two flanks between them: the peaks.
+    times = marks if len(marks) >= MIN_PERIODS + 1 else t[peaks]
     period = None
-    if len(marks) >= MIN_PERIODS + 1:
-        # the least-squares slope of mark time on cycle number: every mark counts, so a
-        # cycle whose flank differs (a near-stop beside a stick) does not bias the ends
-        period = float(np.polyfit(np.arange(len(marks)), marks, 1)[0])
+    if len(times) >= MIN_PERIODS + 1:
+        period = float(np.polyfit(np.arange(len(times)), times, 1)[0])
         if abs(period - p_acf) > AGREEMENT * p_acf:
             period = None
     return Oscillation(
