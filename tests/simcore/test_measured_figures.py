@@ -136,11 +136,19 @@ def test_simulated_run_through_the_measured_path_agrees_with_its_summary() -> No
     assert exact.summary.stick_threshold_rad_s == 0.0
     assert s.stick_threshold_rad_s == STICK_THRESHOLD_RAD_S
     assert exact.summary.stick_fraction < s.stick_fraction < exact.summary.stick_fraction + 0.05
+    # one period, the oscillation's; a simulated speed has no noise: the 1 r/min floor
+    assert s.period_s == s.oscillation_period_s
+    assert s.stick_threshold_rule == "floor" and exact.summary.stick_threshold_rule == "fixed"
+    assert s.noise_floor_rad_s is not None  # the slow ramps through 1 r/min: ~0.1 r/min
+    assert s.cycles is not None and s.cycles_stuck == s.cycles == m.cycles >= 2
 
 
 def test_a_run_without_series_records_that_no_threshold_was_applied() -> None:
     r = simulate(base_case(10_000.0, duration_s=100.0), output=OutputOptions(sample_hz=0.0))
     assert r.summary.stick_threshold_rad_s == 0.0 and r.summary.oscillation_period_s is None
+    # the exact break-aways are all such a run has: its period, and no cycle counts
+    assert r.summary.period_s is not None and r.summary.cycles is None
+    assert r.summary.stick_threshold_rule is None
 
 
 def test_figures_of_a_simulated_run_cover_its_settled_window() -> None:
