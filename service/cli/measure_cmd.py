@@ -93,9 +93,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--stick-threshold-rpm",
         type=float,
-        default=STICK_THRESHOLD_RPM,
+        default=None,
         metavar="RPM",
-        help=f"the bit counts as stuck below this speed (default {STICK_THRESHOLD_RPM:g} r/min)",
+        help="the bit counts as stuck below this fixed speed (default: 3 x the bit speed's "
+        f"noise floor, estimated from the record, at least {STICK_THRESHOLD_RPM:g} r/min)",
     )
     header = p.add_mutually_exclusive_group()
     header.add_argument(
@@ -128,8 +129,9 @@ def parse_window(text: str | None) -> tuple[float | None, float | None]:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.stick_threshold_rpm < 0 or not math.isfinite(args.stick_threshold_rpm):
-        raise ParameterError("stick_threshold_rpm", args.stick_threshold_rpm, ">= 0", "rpm")
+    fixed = args.stick_threshold_rpm
+    if fixed is not None and (fixed < 0 or not math.isfinite(fixed)):
+        raise ParameterError("stick_threshold_rpm", fixed, ">= 0", "rpm")
     entries = args.map or default_map(args.file)
     if not entries:
         raise ParameterError(
@@ -149,7 +151,7 @@ def run(args: argparse.Namespace) -> int:
         nulls=DEFAULT_NULLS if args.null is None else tuple(args.null),
         drop_empty=not args.map,
         rules=rules,
-        stick_threshold_rad_s=rpm_to_rad_s(args.stick_threshold_rpm),
+        stick_threshold_rad_s=None if fixed is None else rpm_to_rad_s(fixed),
         severity_window_s=args.severity_window_s,
     )
     out = measurement_dict(report, figures)
@@ -184,11 +186,17 @@ def _fmt(value: float | None, unit: str, digits: int = 4) -> str:
     return f"{value:.{digits}g} {unit}".rstrip()
 
 
+def _count(value: int | None) -> str:
+    return "-" if value is None else str(value)
+
+
 def format_figures(f: MeasuredFigures) -> str:
     lines = [
         f"{f.source}: {', '.join(f.signals)}; window {f.window_s[0]:.6g} .. {f.window_s[1]:.6g} s",
-        f"stick threshold      {_fmt(f.stick_threshold_rad_s, 'rad/s')}",
-        f"oscillation period   {_fmt(f.oscillation_period_s, 's')} (of {f.period_signal or '-'})",
+        f"stick threshold      {_fmt(f.stick_threshold_rad_s, 'rad/s')} ({f.stick_threshold_rule};"
+        f" noise floor {_fmt(f.noise_floor_rad_s, 'rad/s')})",
+        f"oscillation period   {_fmt(f.oscillation_period_s, 's')} (of {f.period_signal or '-'};"
+        f" {'-' if f.cycles is None else f.cycles} cycles)",
     ]
     s = f.bit
     if s is None:
@@ -203,6 +211,7 @@ def format_figures(f: MeasuredFigures) -> str:
             f"SSI                  {_fmt(s.ssi, '')}",
             f"stick fraction       {_fmt(s.stick_fraction, '')}",
             f"stick-slip period    {_fmt(s.period_s, 's')}",
+            f"cycles (stuck)       {_count(s.cycles)} ({_count(s.cycles_stuck)})",
             f"events               {s.n_events}",
         ]
     for name, lv in f.levels.items():

@@ -11,7 +11,6 @@ from simcore.results.activities import ActivityRules
 from simcore.results.figures import MeasuredFigures
 from simcore.results.log_report import LogReport, log_report
 from simcore.results.severity import DEFAULT_WINDOW_S
-from simcore.results.threshold import STICK_THRESHOLD_RAD_S
 
 from .columns import ColumnMap
 from .read import DEFAULT_NULLS, read_log
@@ -26,11 +25,12 @@ def measure_log(
     nulls: Sequence[float] = DEFAULT_NULLS,
     drop_empty: bool = False,
     rules: ActivityRules | None = None,
-    stick_threshold_rad_s: float = STICK_THRESHOLD_RAD_S,
+    stick_threshold_rad_s: float | None = None,
     severity_window_s: float = DEFAULT_WINDOW_S,
 ) -> tuple[LogReport, MeasuredFigures]:
     """The report of the log in ``path`` and its stick-slip figures (over the log, or its
-    longest stretch without a gap or a missing value).
+    longest stretch without a gap or a missing value). ``stick_threshold_rad_s``: a fixed
+    threshold; None derives it from the bit speed's noise floor.
 
     Raises:
         ParameterError: as :func:`read_log`; a bad window; no stretch of 2 samples with

@@ -52,7 +52,15 @@ async def measurement_figures(
     ],
     sample_hz: Annotated[float | None, Query(gt=0, le=1e7)] = None,
     window: Annotated[str | None, Query(description="A:B [s], either end may be empty")] = None,
-    stick_threshold_rpm: Annotated[float, Query(ge=0, le=1000)] = STICK_THRESHOLD_RPM,
+    stick_threshold_rpm: Annotated[
+        float | None,
+        Query(
+            ge=0,
+            le=1000,
+            description="a fixed stick threshold [r/min]; default: 3 x the bit speed's noise"
+            f" floor, at least {STICK_THRESHOLD_RPM:g} r/min",
+        ),
+    ] = None,
     header: Annotated[bool | None, Query(description="CSV: a header row (default: detect)")] = None,
     null: Annotated[
         list[float] | None,
@@ -92,7 +100,9 @@ async def measurement_figures(
                 window=span,
                 nulls=DEFAULT_NULLS if null is None else tuple(null),
                 rules=rules,
-                stick_threshold_rad_s=rpm_to_rad_s(stick_threshold_rpm),
+                stick_threshold_rad_s=None
+                if stick_threshold_rpm is None
+                else rpm_to_rad_s(stick_threshold_rpm),
                 severity_window_s=severity_window_s,
             )
         return measurement_dict(report, figures)
