@@ -5,9 +5,12 @@ from __future__ import annotations
 import os
 from functools import cached_property
 from pathlib import Path
+from typing import Annotated
 
 from pydantic import Field, field_validator
-from pydantic_settings import BaseSettings, SettingsConfigDict
+from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
+
+from .measured.limits import UploadLimits
 
 # Shipped inside the package (package data), so an installed wheel can migrate too.
 MIGRATIONS_DIR = Path(__file__).resolve().parent / "migrations"
@@ -80,6 +83,34 @@ class Settings(BaseSettings):
         ge=0,
         description="requests are answered 503 while the event loop runs this late [s]; 0: off",
     )
+    max_event_streams: int = Field(
+        256, ge=1, description="event streams (SSE) open at once; more are answered 503"
+    )
+    allowed_origins: Annotated[list[str], NoDecode] = Field(
+        default_factory=list,
+        description="web origins (scheme://host[:port]) besides the service's own that may"
+        " send mutating requests from a browser, comma-separated; '*' allows any",
+    )
+    # -- uploaded measurements (service/measured/limits.py) ------------------------------
+    max_upload_rows: int = Field(
+        1_000_000, ge=2, description="rows (values, MCAP messages) an uploaded measurement holds"
+    )
+    max_upload_columns: int = Field(
+        1_000, ge=1, description="columns (matrix columns, .mat variables) of an upload"
+    )
+    max_upload_values: int = Field(10_000_000, ge=2, description="rows x columns of an upload")
+    max_upload_decoded_bytes: int = Field(
+        256 * 2**20, ge=1024, description="bytes an upload decompresses to"
+    )
+    upload_memory_mb: int = Field(
+        1024,
+        ge=0,
+        description="memory reading one upload may take [MB] (its process's cap); 0: none",
+    )
+    upload_timeout_s: float = Field(
+        20.0, gt=0, le=3600, description="wall-clock time reading one upload may take [s]"
+    )
+    upload_workers: int = Field(2, ge=1, le=64, description="processes reading uploads at once")
     protect_reads: bool = Field(
         False, description="with api_token set, require it on GET requests too"
     )
@@ -96,6 +127,13 @@ class Settings(BaseSettings):
             raise ValueError("executor must be 'local' or 'dask://HOST:PORT'")
         return v
 
+    @field_validator("allowed_origins", mode="before")
+    @classmethod
+    def _origins(cls, v: object) -> object:
+        if isinstance(v, str):
+            return [o.strip().rstrip("/") for o in v.split(",") if o.strip()]
+        return v
+
     @field_validator("api_token")
     @classmethod
     def _empty_token_is_none(cls, v: str | None) -> str | None:
@@ -108,6 +146,17 @@ class Settings(BaseSettings):
     @cached_property
     def archive_dir(self) -> Path:
         return self.data_dir / "archive"
+
+    @property
+    def upload_limits(self) -> UploadLimits:
+        return UploadLimits(
+            max_rows=self.max_upload_rows,
+            max_columns=self.max_upload_columns,
+            max_values=self.max_upload_values,
+            max_decoded_bytes=self.max_upload_decoded_bytes,
+            memory_mb=self.upload_memory_mb,
+            timeout_s=self.upload_timeout_s,
+        )
 
     @property
     def in_flight_limit(self) -> int:

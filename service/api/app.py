@@ -18,6 +18,7 @@ from ..jobs.executors import Executor, make_executor
 from ..jobs.fanout import FanOut
 from ..jobs.ledger import ChunkLedger
 from ..jobs.runner import JobRunner
+from ..jobs.upload_pool import UploadPool, install
 from ..migrate import current_version, head_version
 from ..storage import StorageHealth
 from . import errors
@@ -52,9 +53,12 @@ class SchemaOutOfDate(RuntimeError):
     pass
 
 
-def build_state(settings: Settings, executor: Executor | None = None) -> AppState:
+def build_state(
+    settings: Settings, executor: Executor | None = None, uploads: UploadPool | None = None
+) -> AppState:
     """Open the database (which must be migrated), the executor and the runner; re-queue
-    jobs a previous process left running."""
+    jobs a previous process left running. An ``uploads`` pool passed in is not closed with
+    the state (tests share one)."""
     settings.data_dir.mkdir(parents=True, exist_ok=True)
     refresh_cache()  # before the executor's workers load compiled kernel code
     # the compiled kernel (numba) loaded here, before the server serves: the first
@@ -87,23 +91,32 @@ def build_state(settings: Settings, executor: Executor | None = None) -> AppStat
     cache = ReadCache(db)
     db.preparers.append(cache.prepare)  # answers recomputed before a change is counted
     # the fan-out closes base only if it made it (owns_base)
+    # uploads are read in capped processes of their own (a calibration's coordinator too)
+    owns_uploads = uploads is None
+    uploads = uploads or UploadPool(settings.upload_limits, settings.upload_workers)
+    install(uploads)
     return AppState(settings=settings, db=db, executor=fanned, runner=runner, cache=cache,
-                    health=health)  # fmt: skip
+                    health=health, uploads=uploads, owns_uploads=owns_uploads)  # fmt: skip
 
 
 def create_app(
-    settings: Settings | None = None, *, start_runner: bool = True, executor: Executor | None = None
+    settings: Settings | None = None,
+    *,
+    start_runner: bool = True,
+    executor: Executor | None = None,
+    uploads: UploadPool | None = None,
 ) -> FastAPI:
     """The app. With ``start_runner=False`` jobs wait until ``app.state.stickslip.runner.drain()``
-    (tests); the caller then closes ``app.state.stickslip``. An ``executor`` passed in (tests
-    share one pool) is not closed with the app."""
+    (tests); the caller then closes ``app.state.stickslip``. An ``executor`` or ``uploads``
+    pool passed in (tests share them) is not closed with the app."""
     settings = settings or Settings()
-    state = build_state(settings, executor)
+    state = build_state(settings, executor, uploads)
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         if start_runner:
             state.runner.start()
+            state.uploads.warm()
             # what the serving process holds by now (modules, numba, the app) is kept out of
             # the collector's sight: a full collection scanned it all, 96-137 ms holding the
             # GIL while every read waited (45 ms after, measured on the 400-cell store)

@@ -16,6 +16,7 @@ from simcore import ParameterError
 from .. import store
 from ..jobs.capacity import Refused
 from ..jobs.cost import OverBudget
+from ..measured.limits import UploadTooLarge
 from ..schemas.common import FieldError
 from ..storage import storage_cause
 
@@ -92,6 +93,10 @@ async def on_over_budget(request: Request, exc: OverBudget) -> JSONResponse:
     return invalid([{"loc": loc, "msg": str(exc), "type": "over_budget"}])
 
 
+async def on_upload_too_large(request: Request, exc: UploadTooLarge) -> JSONResponse:
+    return JSONResponse({"detail": str(exc), "limit": exc.limit}, status_code=exc.status)
+
+
 async def on_refused(request: Request, exc: Refused) -> JSONResponse:
     headers = {"Retry-After": str(exc.retry_after_s)} if exc.retry_after_s else None
     return JSONResponse({"detail": exc.detail}, status_code=exc.status, headers=headers)
@@ -126,6 +131,7 @@ def install(app: FastAPI) -> None:
     app.add_exception_handler(OSError, on_storage_error)
     app.add_exception_handler(OverBudget, on_over_budget)  # type: ignore[arg-type]
     app.add_exception_handler(Refused, on_refused)  # type: ignore[arg-type]
+    app.add_exception_handler(UploadTooLarge, on_upload_too_large)  # type: ignore[arg-type]
     app.add_exception_handler(RequestValidationError, on_validation_error)  # type: ignore[arg-type]
     app.add_exception_handler(ParameterError, on_parameter_error)  # type: ignore[arg-type]
     app.add_exception_handler(store.IdempotencyConflict, on_idempotency_conflict)  # type: ignore[arg-type]

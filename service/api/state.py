@@ -8,6 +8,7 @@ from ..config import Settings
 from ..db import Database
 from ..jobs.executors import Executor
 from ..jobs.runner import JobRunner
+from ..jobs.upload_pool import UploadPool, uninstall
 from ..storage import StorageHealth
 from .cache import ReadCache
 
@@ -20,10 +21,15 @@ class AppState:
     runner: JobRunner
     cache: ReadCache
     health: StorageHealth
+    uploads: UploadPool
     owns_executor: bool = True
+    owns_uploads: bool = True
 
     def close(self) -> None:
         self.runner.stop()
         if self.owns_executor:
             self.executor.close()
         self.db.close()
+        uninstall(self.uploads)
+        if self.owns_uploads:
+            self.uploads.close()

@@ -17,10 +17,8 @@ the same job as one task on one worker, its simulations in turn.
 
 from __future__ import annotations
 
-import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass, replace
-from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
 
 from simcore.results.result import SimulationResult
@@ -29,27 +27,30 @@ from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
 from simcore.units import rpm_to_rad_s
 
 from ..cli.measure_cmd import parse_window
-from ..measured import default_map, parse_map, read_measured
+from ..config import Settings
+from ..measured.limits import UploadLimits
 from ..schemas.calibrations import CalibrationRequest
 from .chunks import chunk_should_stop, keep_run
 from .model import JobCancelled, JobSpec, RunOutcome, TaskOutcome
 from .outcomes import outcome_of_run
 from .phases import ARCHIVED, SIMULATED, Phase, share
 from .rows import clean
+from .upload_pool import read_measurement
 
 if TYPE_CHECKING:
     from .fanout import ChunkMap
 
 
-def read_window(req: CalibrationRequest) -> Any:
+def read_window(req: CalibrationRequest, limits: UploadLimits | None = None) -> Any:
+    """The measurement's window, read under the upload limits: in the API's upload pool
+    where this runs in the API process (a fanned-out calibration's coordinator), else here
+    (a job worker, capped itself); ``limits`` default to the settings' (the environment)."""
     m = req.measurement
-    with tempfile.TemporaryDirectory(prefix="stickslip-calibration-") as tmp:
-        path = Path(tmp) / f"measurement.{m.format}"
-        path.write_bytes(m.data())
-        entries = m.map or default_map(str(path)) or ()  # none: parse_map names the gap
-        columns = parse_map(entries, sample_hz=m.sample_hz)
-        series = read_measured(path, columns, header=m.header, drop_empty=not m.map)
-    return series.window(*parse_window(req.window))
+    return read_measurement(
+        m.data(), f"measurement.{m.format}", limits or Settings().upload_limits,
+        map=tuple(m.map), sample_hz=m.sample_hz, header=m.header,
+        window=parse_window(req.window), drop_empty=not m.map,
+    )  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -82,7 +83,7 @@ def _calibrate(
         stick_threshold_rad_s=rpm_to_rad_s(req.stick_threshold_rpm),
         bootstrap_windows=req.bootstrap_windows,
     )
-    cal = calibrate(case_from_model(req.model, 1.0), series, fit=req.fit, bounds=req.bounds,
+    cal = calibrate(case_from_model(req.model, 1.0), series, fit=req.fit, bounds=req.bound_pairs,
                     options=options, map_fn=map_fn, progress=progress,
                     keep_best=ArchiveBest(archived))  # fmt: skip
     return req, series, cal

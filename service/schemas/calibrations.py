@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import base64
 import binascii
-from typing import Any
+from typing import Annotated, Any
 
 from pydantic import Field, model_validator
 
-from .common import CustomFormation, FieldError, Name, Strict
+from .common import CustomFormation, FieldError, Name, Strict, check_model_names
 from .measurements import Format
 
 MAX_MEASUREMENT_BYTES = 32 * 1024 * 1024
@@ -54,8 +54,9 @@ class CalibrationRequest(Strict):
         "and every value not fitted"
     )
     fit: list[str] = Field(min_length=1, max_length=16, description="parameters to fit")
-    bounds: dict[str, tuple[float, float]] = Field(
-        default_factory=dict, description="search range per fitted parameter [SI]"
+    # a JSON list [lo, hi]: strict mode takes no list for a tuple
+    bounds: dict[str, Annotated[list[float], Field(min_length=2, max_length=2)]] = Field(
+        default_factory=dict, description="search range [lo, hi] per fitted parameter [SI]"
     )
     popsize: int = Field(10, ge=1, le=100)
     maxiter: int = Field(20, ge=0, le=1000)
@@ -93,8 +94,14 @@ class CalibrationRequest(Strict):
     @model_validator(mode="after")
     def _decodes(self) -> CalibrationRequest:
         self.measurement.data()
+        check_model_names(self.model)
         _ = self.formation
         return self
+
+    @property
+    def bound_pairs(self) -> dict[str, tuple[float, float]]:
+        """``bounds`` as simcore takes them, ``{name: (lo, hi)}``."""
+        return {k: (v[0], v[1]) for k, v in self.bounds.items()}
 
     @property
     def formation(self) -> CustomFormation:

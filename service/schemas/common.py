@@ -15,6 +15,8 @@ from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, model_val
 from simcore.spec.bounds import BOUNDS, MAX_ELEMENTS
 from simcore.spec.geometry import STEEL_DENSITY_KG_M3, STEEL_SHEAR_MODULUS_PA
 
+from .names import NAME_HELP, NAME_PATTERN, bad_name
+
 
 def core(name: str, *, le: float | None = None) -> dict[str, Any]:
     """simcore's bound of ``name`` as pydantic constraints; ``le`` is a tighter service cap."""
@@ -28,10 +30,7 @@ StringPreset = Literal["wang2023", "wang2023_case_study", "field_5in_8half"]
 FormationPreset = Literal["wang2023_base", "soft", "medium_hard", "hard"]
 FORMATION_PRESETS: tuple[str, ...] = ("wang2023_base", "soft", "medium_hard", "hard")
 
-Name = Annotated[
-    str,
-    Field(pattern=r"^[A-Za-z0-9_.-]{1,64}$", description="label; letters, digits, _ . - (<= 64)"),
-]
+Name = Annotated[str, Field(pattern=NAME_PATTERN, description=f"label; {NAME_HELP}")]
 Inertia = Annotated[float, Field(**core("string.inertia_kg_m2"), description="inertia [kg m^2]")]
 Stiffness = Annotated[
     float, Field(**core("string.stiffness_nm_per_rad"), description="stiffness [N m/rad]")
@@ -325,6 +324,14 @@ class SpeedGains(Strict):
     )
 
 
+def check_model_names(model: dict[str, Any]) -> None:
+    """Every name and label in a plain model follows :data:`NAME_PATTERN` (the schemas check
+    the others; a model is plain data read by simcore)."""
+    found = bad_name(model, "model")
+    if found is not None:
+        raise FieldError(found[0], f"{found[0]} = {found[1]!r} is invalid: must be {NAME_HELP}")
+
+
 def take_model(request: BaseModel, parts: frozenset[str]) -> None:
     """A request given a whole ``model`` (a calibration's): the model alone says what is
     simulated, so the request's own fields of ``parts`` must not be given too; its
@@ -332,6 +339,7 @@ def take_model(request: BaseModel, parts: frozenset[str]) -> None:
     carries those two back, equal to the model's, so they are accepted again."""
     model = getattr(request, "model")  # noqa: B009
     model = model if isinstance(model, dict) else {}
+    check_model_names(model)
     formation = model.get("formation")
     if not isinstance(formation, dict):
         raise FieldError("model.formation", "model.formation must be an object")

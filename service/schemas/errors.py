@@ -11,6 +11,11 @@ class ErrorBody(BaseModel):
     detail: str
 
 
+class LimitBody(BaseModel):
+    detail: str
+    limit: str | None = None  # an upload limit passed: the UploadLimits attribute
+
+
 class FieldError(BaseModel):
     loc: list[str | int]
     msg: str
@@ -37,7 +42,9 @@ NOT_FOUND: Responses = {404: _doc(ErrorBody, "No such resource")}
 AMBIGUOUS: Responses = {
     409: _doc(ErrorBody, "Several candidates (e.g. strings) fit; the message lists them")
 }
-TOO_LARGE: Responses = {413: _doc(ErrorBody, "Request body larger than the limit")}
+TOO_LARGE: Responses = {
+    413: _doc(LimitBody, "Request body, or the measurement it carries decoded, over a limit")
+}
 INVALID: Responses = {
     422: _doc(ValidationBody, "A field is out of its bound; `detail[].loc` names it")
 }

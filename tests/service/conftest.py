@@ -15,6 +15,7 @@ from service.api.app import create_app
 from service.config import Settings
 from service.db import Database
 from service.jobs.executors import LocalExecutor
+from service.jobs.upload_pool import UploadPool
 from service.migrate import migrate
 
 
@@ -45,6 +46,15 @@ def dask_address() -> Iterator[str]:
 def local_pool() -> Iterator[LocalExecutor]:
     """One spawned pool for the session: its start-up (imports, kernel load) is paid once."""
     pool = LocalExecutor(2)
+    yield pool
+    pool.close()
+
+
+@pytest.fixture(scope="session")
+def upload_pool() -> Iterator[UploadPool]:
+    """One pool of upload readers for the session (at the default limits): a test that sets
+    its own limits gets a pool of its own."""
+    pool = UploadPool(Settings().upload_limits, 1)
     yield pool
     pool.close()
 
@@ -92,9 +102,11 @@ class AsgiClient:
 class Service:
     """The app, an httpx client on it (ASGI, in process) and the runner to drain."""
 
-    def __init__(self, settings: Settings, executor: LocalExecutor | None) -> None:
+    def __init__(
+        self, settings: Settings, executor: LocalExecutor | None, uploads: UploadPool | None = None
+    ) -> None:
         self.settings = settings
-        self.app = create_app(settings, start_runner=False, executor=executor)
+        self.app = create_app(settings, start_runner=False, executor=executor, uploads=uploads)
         self.state = self.app.state.stickslip
         self.client = AsgiClient(self.app)
 
@@ -107,13 +119,15 @@ class Service:
 
 
 @pytest.fixture
-def make_service(tmp_path: Path, local_pool: LocalExecutor) -> Iterator:
+def make_service(tmp_path: Path, local_pool: LocalExecutor, upload_pool: UploadPool) -> Iterator:
     made: list[Service] = []
 
     def make(executor: str = "local", *, own_pool: bool = False, **overrides: object) -> Service:
         data = migrated(overrides.pop("data_dir", tmp_path / "data"))  # type: ignore[arg-type]
         shared = local_pool if executor == "local" and not own_pool else None
-        svc = Service(Settings(data_dir=data, executor=executor, workers=2, **overrides), shared)
+        settings = Settings(data_dir=data, executor=executor, workers=2, **overrides)
+        uploads = upload_pool if settings.upload_limits == upload_pool.limits else None
+        svc = Service(settings, shared, uploads)
         made.append(svc)
         return svc
 

@@ -12,6 +12,7 @@ import pytest
 
 from service.jobs.model import JobSpec, run_id_for
 from service.jobs.tasks import run_job
+from service.schemas.calibrations import CalibrationRequest
 from tests.service.test_jobs import FlagAfter, job, submit
 from tests.simcore.rig_data import TRUE, measure, rig_case
 
@@ -77,17 +78,35 @@ def test_a_calibration_job_and_a_simulation_of_its_model(service) -> None:
 
 
 @pytest.mark.parametrize(
-    ("over", "field"),
+    ("over", "field", "why"),
     [
-        ({"fit": ["mu_q"]}, "fit"),
-        ({"bounds": {"mu_s": [0.9, 0.1]}}, "bounds.mu_s"),
-        ({"model": {**TEMPLATE, "wob_n": -1.0}}, "wob_n"),
+        ({"fit": ["mu_q"]}, "fit", "one of ["),
+        # a JSON list, refused for its values (lo >= hi), not for being a list
+        ({"bounds": {"mu_s": [0.9, 0.1]}}, "bounds.mu_s", "0 <= lo < hi"),
+        ({"bounds": {"mu_s": [0.1, 0.5, 0.9]}}, "bounds.mu_s", "at most 2"),
+        ({"model": {**TEMPLATE, "wob_n": -1.0}}, "wob_n", "wob_n"),
+        ({"model": {**TEMPLATE, "string": {"lumped": {**TEMPLATE["string"]["lumped"],  # type: ignore[dict-item]
+                                                      "name": "$\\undefinedmacro{$"}}}},
+         "model.string.lumped.name", "letters, digits"),
+        ({"model": {**TEMPLATE, "formation": {**TEMPLATE["formation"], "name": ".."}}},  # type: ignore[dict-item]
+         "name", "letters, digits"),
     ],
-)
-def test_bad_calibration_requests_are_422_naming_the_field(service, over, field) -> None:
+)  # fmt: skip
+def test_bad_calibration_requests_are_422_naming_the_field(service, over, field, why) -> None:
     r = service.client.post("/v1/calibrations", json=request(**over))
     assert r.status_code == 422, r.text
-    assert field in json.dumps(r.json())
+    text = json.dumps(r.json())
+    assert field in text and why in text, text
+    assert "valid tuple" not in text
+
+
+def test_bounds_given_as_json_lists_are_taken(service) -> None:
+    """The API's bounds are usable: strict mode once refused every JSON list for a tuple."""
+    body = request(fit=["mu_s"], bounds={"mu_s": [0.5, 0.8]})
+    r = service.client.post("/v1/calibrations", json=body)
+    assert r.status_code == 202, r.text
+    req = CalibrationRequest.model_validate(body)
+    assert req.bound_pairs == {"mu_s": (0.5, 0.8)}
 
 
 def test_a_calibration_task_stops_at_the_next_generation_once_cancelled() -> None:

@@ -7,6 +7,7 @@ from fastapi import APIRouter, Response, status
 from simcore.spec.model_plain import case_from_model
 from simcore.studies.calibrate_params import check_fit, resolve_bounds
 
+from ...jobs.calibration_task import read_window
 from ...schemas.calibrations import CalibrationRequest
 from ...schemas.errors import MUTATING
 from ...schemas.jobs import JobAccepted
@@ -30,5 +31,8 @@ def create_calibration(
     the best fit's, archived. Progress and cancel as for any job (``/v1/jobs/{id}``)."""
     template = case_from_model(request.model, 1.0)  # a ParameterError is a 422 here
     names = check_fit(request.fit, template)
-    resolve_bounds(names, template, request.bounds)
+    resolve_bounds(names, template, request.bound_pairs)
+    # read now, in the upload pool (capped): a file over a limit or unreadable is a 413 or
+    # a 422 naming it, not a failed job (the job reads it again, under the same limits)
+    read_window(request, state.settings.upload_limits)
     return submit(state, "calibration", request, idempotency_key, response)

@@ -2,22 +2,19 @@
 
 from __future__ import annotations
 
-import tempfile
-from pathlib import Path
 from typing import Annotated, Any
 
 from fastapi import APIRouter, Query, Request
 from starlette.concurrency import run_in_threadpool
 
-from simcore.results.figures import MeasuredFigures, measured_figures
 from simcore.results.threshold import STICK_THRESHOLD_RPM
 from simcore.units import rpm_to_rad_s
 
 from ...cli.measure_cmd import parse_window
-from ...measured import parse_map, read_measured
-from ...schemas.errors import INVALID, TOO_LARGE, UNAUTHORIZED
+from ...measured import parse_map
+from ...schemas.errors import FULL, INVALID, TOO_LARGE, UNAUTHORIZED
 from ...schemas.measurements import Format, MeasuredFiguresOut
-from ..deps import Authorized
+from ..deps import Authorized, StateDep
 
 router = APIRouter(prefix="/v1/measurements", tags=["measurements"], dependencies=[Authorized])
 
@@ -31,7 +28,7 @@ BODY = {
 
 
 RESPONSES: dict[int | str, dict[str, Any]] = {
-    code: doc for part in (UNAUTHORIZED, TOO_LARGE, INVALID) for code, doc in part.items()
+    code: doc for part in (UNAUTHORIZED, TOO_LARGE, INVALID, FULL) for code, doc in part.items()
 }
 
 
@@ -43,6 +40,7 @@ RESPONSES: dict[int | str, dict[str, Any]] = {
 )
 async def measurement_figures(
     request: Request,
+    state: StateDep,
     format: Annotated[Format, Query(description="the file's type")],  # noqa: A002
     map: Annotated[  # noqa: A002
         list[str],
@@ -55,17 +53,15 @@ async def measurement_figures(
 ) -> MeasuredFiguresOut:
     """The figures of the uploaded measurement, by the definitions of a simulated run.
 
-    Nothing is stored: the file is read from a temporary copy and the figures returned.
+    Nothing is stored: the file is read from a temporary copy, in a process capped in memory
+    and time, and the figures returned. A file that decodes to more than the upload limits
+    (rows, columns, values, decoded bytes, memory, time) is answered 413 naming the limit.
     """
-    columns = parse_map(map, sample_hz=sample_hz)
+    parse_map(map, sample_hz=sample_hz)  # a bad map is a 422 before the body is read
     span = parse_window(window)
     body = await request.body()
-
-    def figures() -> MeasuredFigures:  # file I/O and numpy: off the event loop
-        with tempfile.TemporaryDirectory(prefix="stickslip-upload-") as tmp:
-            path = Path(tmp) / f"upload.{format}"
-            path.write_bytes(body)
-            series = read_measured(path, columns, header=header).window(*span)
-        return measured_figures(series, stick_threshold_rad_s=rpm_to_rad_s(stick_threshold_rpm))
-
-    return MeasuredFiguresOut.model_validate((await run_in_threadpool(figures)).to_dict())
+    figures = await run_in_threadpool(
+        state.uploads.read, body, f"upload.{format}", map=tuple(map), sample_hz=sample_hz,
+        header=header, window=span, figures_at_rad_s=rpm_to_rad_s(stick_threshold_rpm),
+    )  # fmt: skip
+    return MeasuredFiguresOut.model_validate(figures)
