@@ -7,7 +7,6 @@ from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
-from fastapi.middleware.cors import CORSMiddleware
 
 from simcore.solvers.dispatch import default_method
 from simcore.solvers.kernel import refresh_cache
@@ -23,7 +22,7 @@ from ..migrate import current_version, head_version
 from ..storage import StorageHealth
 from . import errors
 from .cache import ReadCache
-from .middleware import ConcurrencyLimit, GuardMiddleware
+from .middleware import ConcurrencyLimit, CorsByRoute, GuardMiddleware
 from .replay import Replay
 from .routes import (
     calibrations,
@@ -143,6 +142,7 @@ def create_app(
         max_body_bytes=settings.max_body_bytes,
         token=settings.api_token,
         protect_reads=settings.protect_reads,
+        allowed_origins=settings.allowed_origins,
     )
     # outermost (after CORS): past the limit a request costs a 503, not a place in a queue
     app.add_middleware(
@@ -150,28 +150,7 @@ def create_app(
         limit=settings.max_concurrent_requests,
         max_lag_s=settings.max_loop_lag_s,
     )
-    # Viewers (Foxglove, Lichtblick) open an archive by URL from their own origin, with Range.
-    app.add_middleware(
-        CORSMiddleware,
-        allow_origins=["*"],
-        allow_methods=["GET", "HEAD", "OPTIONS", "POST", "DELETE"],
-        # a viewer's cache revalidates (If-None-Match, If-Modified-Since) and resumes (If-Range)
-        allow_headers=[
-            "Range",
-            "Authorization",
-            "Content-Type",
-            "Idempotency-Key",
-            "If-None-Match",
-            "If-Modified-Since",
-            "If-Range",
-        ],
-        expose_headers=[
-            "Content-Range",
-            "Accept-Ranges",
-            "Content-Length",
-            "Content-Disposition",
-            "ETag",
-            "Last-Modified",
-        ],
-    )
+    # outermost: viewers (Lichtblick, Foxglove) read archives and layouts from their own
+    # origin; other pages only from STICKSLIP_ALLOWED_ORIGINS
+    app.add_middleware(CorsByRoute, allowed_origins=settings.allowed_origins)
     return app

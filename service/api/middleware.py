@@ -1,4 +1,5 @@
-"""ASGI middleware: how many requests are served at once (503), the bearer token (401),
+"""ASGI middleware: how many requests are served at once (503), which web pages may call
+the service (CORS, and the ``Origin`` of a mutating request: 403), the bearer token (401),
 the body's type (415) and size (413).
 
 All act before the application reads the body, so a refused request costs nothing else;
@@ -9,8 +10,12 @@ from __future__ import annotations
 
 import asyncio
 import json
+import re
 from collections.abc import Sequence
 from typing import Any
+from urllib.parse import urlsplit
+
+from starlette.middleware.cors import CORSMiddleware
 
 from .deps import token_ok
 
@@ -20,6 +25,16 @@ MUTATING = {"POST", "PUT", "PATCH", "DELETE"}
 # never refused for being busy: health probes must answer under load (a 503 from them would
 # read as "not ready"), and an event stream is one long request that mostly sleeps
 UNLIMITED_PATHS = ("/healthz", "/readyz")
+# what a viewer on its own origin (Lichtblick, Foxglove) fetches of a run: its archive (with
+# Range) and its layout; no other route answers a foreign page
+VIEWER_READS = re.compile(r"^/v1/runs/[^/]+/(mcap|layout|run-[^/]+\.(mcap|json))$")
+READ_METHODS = ["GET", "HEAD", "OPTIONS"]
+# a viewer's cache revalidates (If-None-Match, If-Modified-Since) and resumes (If-Range)
+VIEWER_HEADERS = ["Range", "Authorization", "If-None-Match", "If-Modified-Since", "If-Range"]
+EXPOSED = ["Content-Range", "Accept-Ranges", "Content-Length", "Content-Disposition", "ETag",
+           "Last-Modified"]  # fmt: skip
+TRUSTED_HEADERS = ["Authorization", "Content-Type", "Idempotency-Key", "Range", "If-None-Match",
+                   "If-Modified-Since", "If-Range"]  # fmt: skip
 RETRY_AFTER_S = 1
 LAG_PROBE_S = 0.02
 LAG_PROBES = 3
@@ -96,14 +111,96 @@ class ConcurrencyLimit:
             self.active -= 1
 
 
+def _headers(scope: Any) -> dict[str, str]:
+    return {k.decode("latin-1").lower(): v.decode("latin-1") for k, v in scope["headers"]}
+
+
+_DEFAULT_PORTS = {"http": "80", "https": "443"}
+
+
+def _netloc(scheme: str, netloc: str) -> str:
+    host, _, port = netloc.lower().rpartition(":") if ":" in netloc else (netloc.lower(), "", "")
+    return host if port in ("", _DEFAULT_PORTS.get(scheme, "")) else f"{host}:{port}"
+
+
+def own_origin(origin: str, host: str | None) -> bool:
+    """Whether ``origin`` (``scheme://host[:port]``) is the page's own: the host it asked."""
+    parts = urlsplit(origin)
+    if not host or parts.scheme not in _DEFAULT_PORTS or not parts.netloc:
+        return False
+    return _netloc(parts.scheme, parts.netloc) == _netloc(parts.scheme, host)
+
+
+class CorsByRoute:
+    """CORS where a browser on another origin needs it, and nowhere else.
+
+    * The viewer's reads (:data:`VIEWER_READS`: GET, HEAD and Range of an archive or layout)
+      answer any origin (``*``): a hosted viewer opens a run by URL.
+    * Every route answers the origins of ``STICKSLIP_ALLOWED_ORIGINS`` (a dashboard hosted
+      elsewhere), mutating methods included.
+    * Any other preflight is answered 403 without an ``Access-Control-Allow-*`` header, so the
+      browser does not send the request; a request that needs no preflight (a form's POST)
+      is refused by :class:`GuardMiddleware` for its ``Origin``.
+    """
+
+    def __init__(self, app: Any, *, allowed_origins: Sequence[str]) -> None:
+        self.app = app
+        self.viewer = CORSMiddleware(app, allow_origins=["*"], allow_methods=READ_METHODS,
+                                     allow_headers=VIEWER_HEADERS, expose_headers=EXPOSED)  # fmt: skip
+        self.trusted = (
+            CORSMiddleware(app, allow_origins=list(allowed_origins),
+                           allow_methods=["GET", "HEAD", "OPTIONS", "POST", "DELETE"],
+                           allow_headers=TRUSTED_HEADERS, expose_headers=EXPOSED)
+            if allowed_origins else None
+        )  # fmt: skip
+        self.allowed = frozenset(allowed_origins)
+
+    async def __call__(self, scope: Any, receive: Any, send: Any) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        headers = _headers(scope)
+        origin = headers.get("origin")
+        if origin is None or own_origin(origin, headers.get("host")):
+            await self.app(scope, receive, send)
+            return
+        if VIEWER_READS.match(scope.get("path", "")) and (
+            scope["method"] in READ_METHODS
+            and headers.get("access-control-request-method", "GET") in READ_METHODS
+        ):
+            await self.viewer(scope, receive, send)
+            return
+        if self.trusted is not None and (origin in self.allowed or "*" in self.allowed):
+            await self.trusted(scope, receive, send)
+            return
+        if scope["method"] == "OPTIONS" and "access-control-request-method" in headers:
+            await _reply(
+                send, 403,
+                f"cross-origin requests from {origin} are not allowed here: only archive and"
+                " layout reads answer any origin (STICKSLIP_ALLOWED_ORIGINS names others)",
+            )  # fmt: skip
+            return
+        await self.app(scope, receive, send)
+
+
 class GuardMiddleware:
     def __init__(
-        self, app: Any, *, max_body_bytes: int, token: str | None, protect_reads: bool = False
-    ) -> None:
+        self, app: Any, *, max_body_bytes: int, token: str | None, protect_reads: bool = False,
+        allowed_origins: Sequence[str] = (),
+    ) -> None:  # fmt: skip
         self.app = app
         self.max_body_bytes = max_body_bytes
         self.token = token
         self.protect_reads = protect_reads
+        self.allowed_origins = frozenset(allowed_origins)
+
+    def _foreign(self, headers: dict[str, str]) -> str | None:
+        """The ``Origin`` of a browser's request from a page not ours nor allowed, else None
+        (a client that is no browser sends none)."""
+        origin = headers.get("origin")
+        if origin is None or "*" in self.allowed_origins or origin in self.allowed_origins:
+            return None
+        return None if own_origin(origin, headers.get("host")) else origin
 
     async def __call__(self, scope: Any, receive: Any, send: Any) -> None:
         if scope["type"] != "http":
@@ -116,7 +213,16 @@ class GuardMiddleware:
         if not guarded:
             await self.app(scope, receive, send)
             return
-        headers = {k.decode("latin-1").lower(): v.decode("latin-1") for k, v in scope["headers"]}
+        headers = _headers(scope)
+        foreign = self._foreign(headers) if method in MUTATING else None
+        if foreign is not None:
+            # with no token set (the default) nothing else would stop a page on any site
+            await _reply(
+                send, 403,
+                f"cross-origin request refused: the page's origin {foreign} is not this"
+                " service's own nor one of STICKSLIP_ALLOWED_ORIGINS",
+            )  # fmt: skip
+            return
         if not token_ok(self.token, headers.get("authorization")):
             await _reply(
                 send, 401, "missing or wrong bearer token", [(b"www-authenticate", b"Bearer")]

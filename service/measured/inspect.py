@@ -25,6 +25,7 @@ import struct
 import zlib
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import duckdb
 
@@ -39,6 +40,7 @@ _MAT_CLASS_BYTES = {1: 112, 2: 112, 3: 112, 4: 4, 5: 8, 6: 8, 7: 4, 8: 1, 9: 1, 
 _MI_MATRIX, _MI_COMPRESSED = 14, 15
 _MAT_SPARSE = 5
 _READ = 1 << 16
+_HEAD = 512  # bytes of an inflated element that hold its flags, dimensions and name
 
 
 def inspect_file(path: Path, limits: UploadLimits) -> None:
@@ -101,6 +103,10 @@ def inspect_mat(path: Path, limits: UploadLimits) -> None:
             return
         endian = "<" if head[126:128] == b"IM" else ">"
         total, variables = 0, 0
+
+        def matrix(first: bytes) -> None:  # an inflated element: its tag, then its data
+            _mat_matrix(first[8:], endian, limits)
+
         while True:
             tag = f.read(8)
             if len(tag) < 8:
@@ -114,10 +120,7 @@ def inspect_mat(path: Path, limits: UploadLimits) -> None:
                     limits, "max_columns", variables, "the .mat file", at_least=True
                 )
             if kind == _MI_COMPRESSED:
-                first, size = _inflated(f, nbytes, limits.max_decoded_bytes - total)
-                total += size
-                if len(first) >= 8:  # the inflated element's own tag, then the matrix
-                    _mat_matrix(first[8:], endian, limits)
+                total += _inflated(f, nbytes, limits.max_decoded_bytes - total, matrix)
             else:
                 start = f.tell()
                 if kind == _MI_MATRIX:
@@ -130,14 +133,14 @@ def inspect_mat(path: Path, limits: UploadLimits) -> None:
                 )
 
 
-def _inflated(f: object, nbytes: int, budget: int) -> tuple[bytes, int]:
-    """The first bytes of a compressed element and its decompressed size, reading ``nbytes``
-    of ``f``; stops once the size passes ``budget`` (its size then reported as over)."""
+def _inflated(f: Any, nbytes: int, budget: int, first: Callable[[bytes], None]) -> int:
+    """The decompressed size of a compressed element of ``nbytes``, read from ``f``;
+    ``first`` is handed its first bytes as soon as they are out (a refusal then costs no
+    more). Stops once the size passes ``budget``; nothing decompressed is kept."""
     inflater = zlib.decompressobj()
-    first, size, left = b"", 0, nbytes
-    read = f.read  # type: ignore[attr-defined]
+    head, size, left, seen = b"", 0, nbytes, False
     while left > 0 and size <= budget:
-        piece = read(min(_READ, left))
+        piece = f.read(min(_READ, left))
         if not piece:
             break
         left -= len(piece)
@@ -145,16 +148,21 @@ def _inflated(f: object, nbytes: int, budget: int) -> tuple[bytes, int]:
             out = inflater.decompress(piece, _READ)
             while True:
                 size += len(out)
-                if len(first) < 4096:
-                    first += out[: 4096 - len(first)]
+                if not seen:
+                    head += out[: _HEAD - len(head)]
+                    if len(head) >= _HEAD:
+                        seen = True
+                        first(head)
                 if size > budget or not inflater.unconsumed_tail:
                     break
                 out = inflater.decompress(inflater.unconsumed_tail, _READ)
         except zlib.error:
             break  # a broken stream: the reader names it
+    if not seen and len(head) >= 8:
+        first(head)
     if left > 0:
-        f.seek(left, 1)  # type: ignore[attr-defined]
-    return first, size
+        f.seek(left, 1)
+    return size
 
 
 def _mat_matrix(body: bytes, endian: str, limits: UploadLimits) -> None:
@@ -223,52 +231,87 @@ def _mat_v4(f: object, limits: UploadLimits) -> None:
 
 
 def inspect_mcap(path: Path, limits: UploadLimits) -> None:
-    from mcap.exceptions import McapError
     from mcap.reader import make_reader
-    from mcap.records import Chunk, Message
-    from mcap.stream_reader import StreamReader
 
-    where = "the MCAP file"
     try:
         with path.open("rb") as f:
             summary = make_reader(f).get_summary()
-    except (McapError, ValueError, OSError, struct.error, EOFError):
-        summary = None  # not indexed, or not MCAP: scanned, or the reader names it
-    except Exception:  # the library's parser fails on foreign bytes in many ways
+    except Exception:  # not indexed, or not MCAP (the library fails in many ways): scanned
         summary = None
     if summary is not None and summary.statistics is not None:
         unpacked = sum(c.uncompressed_size for c in summary.chunk_indexes)
-        count = summary.statistics.message_count
-        check(limits, where, rows=count, columns=summary.statistics.channel_count,
-              nbytes=unpacked)  # fmt: skip
+        stats = summary.statistics
+        check(limits, _MCAP, rows=stats.message_count, columns=stats.channel_count,
+              nbytes=unpacked, noun="messages")  # fmt: skip
         return
-    try:
-        with path.open("rb") as f:
-            unpacked = 0
-            for record in StreamReader(
-                f, emit_chunks=True, record_size_limit=_limit(limits)
-            ).records:
-                if isinstance(record, Chunk):
-                    unpacked += record.uncompressed_size
-                    if unpacked > limits.max_decoded_bytes:
-                        raise UploadTooLarge.over(
-                            limits, "max_decoded_bytes", unpacked, where, at_least=True
-                        )
-        with path.open("rb") as f:
-            count = 0
-            for record in StreamReader(f, record_size_limit=_limit(limits)).records:
-                if isinstance(record, Message):
-                    count += 1
-                    if count > limits.max_rows:
-                        raise UploadTooLarge.over(limits, "max_rows", count, where, at_least=True)
-    except UploadTooLarge:
-        raise
-    except Exception:
-        return  # a broken file: the reader names it
+    data = path.read_bytes()
+    if data[:8] != _MCAP_MAGIC:
+        return  # the reader names it
+    _McapCount(limits).records(data, 8, declared_first=True)
 
 
-def _limit(limits: UploadLimits) -> int:
-    return max(limits.max_decoded_bytes, 1 << 20)
+# MCAP records (https://mcap.dev/spec): opcode (1 byte) and length (uint64 LE), then the body
+_MCAP = "the MCAP file"
+_MCAP_MAGIC = b"\x89MCAP0\r\n"
+_OP_MESSAGE, _OP_CHUNK = 0x05, 0x06
+
+
+class _McapCount:
+    """Messages and decompressed bytes of an MCAP file without a summary, walking the
+    records' headers (the library's stream reader decodes every record: 23,000 a second)."""
+
+    def __init__(self, limits: UploadLimits) -> None:
+        self.limits = limits
+        self.messages = 0
+        self.unpacked = 0
+
+    def records(self, data: bytes, at: int, *, declared_first: bool = False) -> None:
+        if declared_first:  # every chunk's declared size, before any is decompressed
+            self._walk(data, at, count=False)
+        self._walk(data, at, count=True)
+
+    def _walk(self, data: bytes, at: int, *, count: bool) -> None:
+        limits, end = self.limits, len(data)
+        while at + 9 <= end:
+            op = data[at]
+            (length,) = struct.unpack_from("<Q", data, at + 1)
+            body = at + 9
+            at = body + length
+            if op == _OP_MESSAGE and count:
+                self.messages += 1
+                if self.messages > limits.max_rows:
+                    raise UploadTooLarge.over(limits, "max_rows", self.messages, _MCAP,
+                                              at_least=True, noun="messages")  # fmt: skip
+            elif op == _OP_CHUNK and body + 28 <= end:
+                (size,) = struct.unpack_from("<Q", data, body + 16)
+                if not count:
+                    self.unpacked += size
+                    if self.unpacked > limits.max_decoded_bytes:
+                        raise UploadTooLarge.over(limits, "max_decoded_bytes", self.unpacked,
+                                                  _MCAP, at_least=True)  # fmt: skip
+                    continue
+                self._walk(self._chunk(data, body, size), 0, count=True)
+
+    @staticmethod
+    def _chunk(data: bytes, body: int, size: int) -> bytes:
+        """A chunk's records, decompressed to (at most) its declared ``size``."""
+        (name_len,) = struct.unpack_from("<I", data, body + 28)
+        name = data[body + 32 : body + 32 + name_len].decode("ascii", "replace")
+        start = body + 32 + name_len
+        (n,) = struct.unpack_from("<Q", data, start)
+        packed = data[start + 8 : start + 8 + n]
+        try:
+            if name == "zstd":
+                import zstandard
+
+                return zstandard.ZstdDecompressor().decompress(packed, max_output_size=size)
+            if name == "lz4":
+                import lz4.frame
+
+                return bytes(lz4.frame.decompress(packed))[:size]
+        except Exception:
+            return b""  # a broken chunk: the reader names it
+        return packed if not name else b""
 
 
 INSPECTORS: dict[str, Inspector] = {

@@ -74,12 +74,13 @@ class UploadTooLarge(ParameterError):
 
     @classmethod
     def over(
-        cls, limits: UploadLimits, attr: str, found: int, where: str, *, at_least: bool = False
-    ) -> UploadTooLarge:
+        cls, limits: UploadLimits, attr: str, found: int, where: str, *, at_least: bool = False,
+        noun: str | None = None,
+    ) -> UploadTooLarge:  # fmt: skip
         """``the Parquet file holds 10000000 rows, more than the limit of 1000000 rows
-        (STICKSLIP_MAX_UPLOAD_ROWS)``."""
+        (STICKSLIP_MAX_UPLOAD_ROWS)``; ``noun`` names what a row is (``messages``)."""
         bound = getattr(limits, attr)
-        what = _WHAT[attr]
+        what = (noun or _WHAT[attr]) if attr == "max_rows" else _WHAT[attr]
         holds = f"at least {found}" if at_least else str(found)
         return cls(
             f"{where} holds {holds} {what}, more than the upload limit of {bound} {what}"
@@ -104,11 +105,14 @@ class UploadTooLarge(ParameterError):
         )
 
 
-def check(limits: UploadLimits, where: str, *, rows: int, columns: int, nbytes: int) -> None:
+def check(
+    limits: UploadLimits, where: str, *, rows: int, columns: int, nbytes: int,
+    noun: str | None = None,
+) -> None:  # fmt: skip
     """Raise :class:`UploadTooLarge` for the first bound ``rows`` x ``columns`` (of
     ``nbytes`` decoded) passes; ``where`` names the part of the file (``the Parquet file``)."""
     if rows > limits.max_rows:
-        raise UploadTooLarge.over(limits, "max_rows", rows, where)
+        raise UploadTooLarge.over(limits, "max_rows", rows, where, noun=noun)
     if columns > limits.max_columns:
         raise UploadTooLarge.over(limits, "max_columns", columns, where)
     if rows * columns > limits.max_values:

@@ -1,0 +1,160 @@
+"""Issue 27's probes against a real ``stickslip serve``: each hostile file posted once, the
+server's memory (RSS of the API process and of its children, sampled at 20 Hz) and CPU
+time (``/proc/<pid>/stat`` utime+stime, API and children) measured around the request.
+
+    python -m bench.probe_hostile [--code DIR] [--only NAME ...] [--big]
+
+``--code DIR`` serves another checkout's code (``PYTHONPATH``), e.g. the commit before the
+fix. The heaviest probes (3x10^7-row Parquet, 490,000-column CSV) run only with ``--big``:
+before the fix they take GBs and minutes of a shared machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import json
+import os
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import httpx
+
+from bench.service_process import ServiceProcess, _children, free_port
+from tests.service.measured import hostile
+
+URL = "/v1/measurements/figures"
+
+
+def _rss_kb(pid: int) -> int:
+    try:
+        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    except OSError:
+        pass
+    return 0
+
+
+def _cpu_s(pid: int) -> float:
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return 0.0
+    # utime, stime, cutime, cstime (children waited for)
+    return sum(int(x) for x in fields[11:15]) / os.sysconf("SC_CLK_TCK")
+
+
+class Sampler(threading.Thread):
+    def __init__(self, pid: int) -> None:
+        super().__init__(daemon=True)
+        self.pid = pid
+        self.stop = threading.Event()
+        self.api_kb = 0
+        self.children_kb = 0
+        self.children_cpu: dict[int, float] = {}
+
+    def run(self) -> None:
+        while not self.stop.wait(0.05):
+            self.api_kb = max(self.api_kb, _rss_kb(self.pid))
+            kids = _children(self.pid)
+            self.children_kb = max(self.children_kb, sum(_rss_kb(k) for k in kids))
+            for k in kids:
+                self.children_cpu[k] = max(self.children_cpu.get(k, 0.0), _cpu_s(k))
+
+
+def files(folder: Path, big: bool) -> dict[str, tuple[str, bytes]]:
+    out = {
+        "parquet_1e7_rows": ("parquet", hostile.parquet_rows(folder / "a.parquet", 10**7)),
+        "mat_2e7_rows": ("mat", hostile.mat_rows(folder / "a.mat", 2 * 10**7)),
+        "mcap_3e5_messages": ("mcap", hostile.mcap_messages(folder / "a.mcap", 3 * 10**5)),
+        "csv_60000_columns": ("csv", hostile.wide_csv(folder / "a.csv", 60_000)),
+    }
+    if big:
+        out["parquet_3e7_rows"] = ("parquet", hostile.parquet_rows(folder / "b.parquet", 3 * 10**7))
+        out["csv_490000_columns"] = ("csv", hostile.wide_csv(folder / "b.csv", 490_000))
+    return {k: (fmt, Path(p).read_bytes()) for k, (fmt, p) in out.items()}
+
+
+def post(url: str, name: str, fmt: str, data: bytes) -> httpx.Response:
+    if name.startswith("calibration"):
+        body = {
+            "name": "probe", "window": None, "fit": ["mu_s"],
+            "measurement": {"format": fmt, "map": ["bit_speed=x:rpm"], "sample_hz": 1000,
+                            "data_base64": base64.b64encode(data).decode()},
+            "model": {"string": {"lumped": {"drive_inertia_kg_m2": 0.5, "bit_inertia_kg_m2": 0.1,
+                      "stiffness_nm_per_rad": [8.0], "damping_nms_per_rad": [0.05],
+                      "drive_damping_nms_per_rad": 0.1, "bit_radius_m": 0.02,
+                      "bit_damping_nms_per_rad": 0.5}},
+                      "formation": {"name": "rig", "mu_c": 0.6, "mu_s": 0.65,
+                                    "stribeck_gamma_s_per_rad": 0.9},
+                      "drive": {"kind": "speed_pi", "speed_rad_s": 1.5, "kp_nms_per_rad": 0.8,
+                                "ki_nm_per_rad": 1.5, "torque_limit_nm": 12.0},
+                      "wob_n": 500.0},
+        }  # fmt: skip
+        return httpx.post(url + "/v1/calibrations", json=body, timeout=300)
+    column = "#1" if fmt == "csv" else "x"
+    params = {"format": fmt, "map": f"bit_speed={column}:rpm", "sample_hz": 1000}
+    if fmt == "mcap":
+        params["map"] = "bit_speed=/m.v:rpm"
+        del params["sample_hz"]
+    return httpx.post(url + URL, params=params, content=data, timeout=300,
+                      headers={"content-type": "application/octet-stream"})  # fmt: skip
+
+
+def probe(svc: ServiceProcess, name: str, fmt: str, data: bytes, tmp: Path) -> dict[str, object]:
+    before_cpu = _cpu_s(svc.pid)
+    sampler = Sampler(svc.pid)
+    sampler.start()
+    t0 = time.monotonic()
+    try:
+        r = post(svc.url, name, fmt, data)
+        status, text = r.status_code, r.text[:300]
+    except httpx.HTTPError as exc:
+        status, text = 0, f"{type(exc).__name__}: {exc}"
+    wall = time.monotonic() - t0
+    time.sleep(0.3)
+    sampler.stop.set()
+    sampler.join()
+    return {
+        "probe": name, "bytes": len(data), "status": status, "wall_s": round(wall, 2),
+        "api_peak_rss_mb": round(sampler.api_kb / 1024), "api_cpu_s": round(_cpu_s(svc.pid) - before_cpu, 2),
+        "children_peak_rss_mb": round(sampler.children_kb / 1024),
+        "children_cpu_s_total": round(sum(sampler.children_cpu.values()), 2),
+        "left_in_tmp": len([p for p in tmp.iterdir() if p.name.startswith("stickslip-")]),
+        "answer": text,
+    }  # fmt: skip
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--code", type=Path)
+    ap.add_argument("--only", nargs="*")
+    ap.add_argument("--big", action="store_true")
+    args = ap.parse_args(argv)
+    with tempfile.TemporaryDirectory(prefix="probe-") as top:
+        top_p = Path(top)
+        made = files(top_p, args.big)
+        made["calibration_parquet_1e7_rows"] = made["parquet_1e7_rows"]
+        tmp = top_p / "server-tmp"
+        tmp.mkdir()
+        env = {"TMPDIR": str(tmp)}
+        if args.code:
+            env["PYTHONPATH"] = str(args.code)
+        svc = ServiceProcess(top_p / "data", free_port(), **env)
+        svc.migrate()
+        svc.start()
+        try:
+            for name, (fmt, data) in made.items():
+                if args.only and not any(o in name for o in args.only):
+                    continue
+                print(json.dumps(probe(svc, name, fmt, data, tmp)), flush=True)
+        finally:
+            svc.stop()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
