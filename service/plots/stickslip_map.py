@@ -23,6 +23,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 
 from .map_data import REGIME_LABELS, REGIMES, WOB_UNIT, MapData
+from .plain_text import plain_text
 
 REGIME_COLOURS: dict[str, str] = {
     "stuck": "#4a4a4a",
@@ -156,9 +157,10 @@ def render_map(data: MapData, fmt: str) -> bytes:
         raise ValueError(f"format must be one of {sorted(MEDIA_TYPES)}, got {fmt!r}")
     # SVGs are deterministic: no date, the same ids for the same map, text kept as text
     with matplotlib.rc_context(
-        {"svg.hashsalt": "stickslip-map", "svg.fonttype": "none", "font.size": 10.0}
-    ):
-        fig = figure(data)
+        {"svg.hashsalt": "stickslip-map", "svg.fonttype": "none", "font.size": 10.0,
+         "text.usetex": False}
+    ):  # fmt: skip
+        fig = plain_text(figure(data))
         buf = io.BytesIO()
         metadata = {"Date": None} if fmt == "svg" else {"Software": None}
         fig.savefig(buf, format=fmt, dpi=PNG_DPI, metadata=metadata)

@@ -130,3 +130,15 @@ def test_large_grids_draw_rop_as_contours(small_result: dict) -> None:
     assert len(svg.cells()) == 600
     assert svg.group("rop-contours") is not None and "m/h" in svg.texts()
     assert "0.5 " not in svg.texts() and ">0.5<" not in svg.xml()  # no per-cell labels
+
+
+@pytest.mark.parametrize("name", ["$\\undefinedmacro{$", "$x$ and $", "a$b", "\\$\\frac{1}{0}$"])
+def test_a_stored_name_is_drawn_as_it_is(small_result: dict, name: str) -> None:
+    """No stored value is parsed as math-text: ``$\\undefinedmacro{$`` as a string name made
+    every drawing of the map fail (a 500 for that job for good)."""
+    from dataclasses import replace
+
+    data = replace(map_data(small_result), string=name, reason=name)
+    svg = render_map(data, "svg").decode()
+    assert f"string {name}" in svg.replace("&amp;", "&").replace("&lt;", "<")
+    assert render_map(data, "png")[:8] == b"\x89PNG\r\n\x1a\n"
