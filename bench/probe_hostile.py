@@ -55,6 +55,7 @@ class Sampler(threading.Thread):
         self.api_kb = 0
         self.children_kb = 0
         self.children_cpu: dict[int, float] = {}
+        self.children_cpu0: dict[int, float] = {k: _cpu_s(k) for k in _children(pid)}
 
     def run(self) -> None:
         while not self.stop.wait(0.05):
@@ -63,6 +64,7 @@ class Sampler(threading.Thread):
             self.children_kb = max(self.children_kb, sum(_rss_kb(k) for k in kids))
             for k in kids:
                 self.children_cpu[k] = max(self.children_cpu.get(k, 0.0), _cpu_s(k))
+                self.children_cpu0.setdefault(k, 0.0)  # started during the probe
 
 
 def files(folder: Path, big: bool) -> dict[str, tuple[str, bytes]]:
@@ -122,7 +124,8 @@ def probe(svc: ServiceProcess, name: str, fmt: str, data: bytes, tmp: Path) -> d
         "probe": name, "bytes": len(data), "status": status, "wall_s": round(wall, 2),
         "api_peak_rss_mb": round(sampler.api_kb / 1024), "api_cpu_s": round(_cpu_s(svc.pid) - before_cpu, 2),
         "children_peak_rss_mb": round(sampler.children_kb / 1024),
-        "children_cpu_s_total": round(sum(sampler.children_cpu.values()), 2),
+        "children_cpu_s": round(sum(c - sampler.children_cpu0[k]
+                                    for k, c in sampler.children_cpu.items()), 2),
         "left_in_tmp": len([p for p in tmp.iterdir() if p.name.startswith("stickslip-")]),
         "answer": text,
     }  # fmt: skip

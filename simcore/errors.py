@@ -27,11 +27,22 @@ class ParameterError(ValueError):
         self.bound = bound
         self.unit = unit
         u = f" {unit}" if unit else ""
+        shown = _plain(value)
         # A wrong kind of value is "invalid"; a number past its bound is "out of range".
         what = (
             "invalid" if bound.startswith(("a ", "an ", "one of", "the fields")) else "out of range"
         )
-        super().__init__(f"{field} = {value!r}{u} is {what}: must be {bound}{u}")
+        super().__init__(f"{field} = {shown!r}{u} is {what}: must be {bound}{u}")
+
+
+def _plain(value: object) -> object:
+    """``value`` with numpy scalars as Python numbers: a message says ``0.0``, not
+    ``np.float64(0.0)`` (numpy 2's repr)."""
+    if type(value).__module__ == "numpy" and getattr(value, "shape", None) == ():
+        return value.item()  # type: ignore[attr-defined]
+    if isinstance(value, list | tuple):
+        return type(value)(_plain(v) for v in value)
+    return value
 
 
 def check_finite(field: str, value: float, unit: str = "") -> float:

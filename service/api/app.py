@@ -149,6 +149,7 @@ def create_app(
         ConcurrencyLimit,
         limit=settings.max_concurrent_requests,
         max_lag_s=settings.max_loop_lag_s,
+        stream_limit=settings.max_event_streams,
     )
     # outermost: viewers (Lichtblick, Foxglove) read archives and layouts from their own
     # origin; other pages only from STICKSLIP_ALLOWED_ORIGINS

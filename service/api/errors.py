@@ -126,7 +126,16 @@ async def on_storage_error(request: Request, exc: Exception) -> JSONResponse:
     return storage_unavailable(cause)
 
 
+async def on_unexpected(request: Request, exc: Exception) -> JSONResponse:
+    """Any other exception: a JSON 500 (Starlette's own is text/plain), the traceback to the
+    log only: no input gets a traceback, a path or a repr back."""
+    log.error("unexpected error on %s %s", request.method, request.url.path, exc_info=exc)
+    return JSONResponse({"detail": "internal error; the server log has the details"},
+                        status_code=500)  # fmt: skip
+
+
 def install(app: FastAPI) -> None:
+    app.add_exception_handler(Exception, on_unexpected)
     app.add_exception_handler(duckdb.Error, on_storage_error)
     app.add_exception_handler(OSError, on_storage_error)
     app.add_exception_handler(OverBudget, on_over_budget)  # type: ignore[arg-type]

@@ -12,7 +12,8 @@ replaced here:
 - a set where one range starts past the end (``bytes=0-9,5000-`` on a 4,000-byte file) is
   a 416 there; §14.1.1 says a set is satisfiable if *any* range is: the others are served.
 
-Also, too many ranges (more than :data:`MAX_RANGES`) are ignored rather than served, and
+Also, too many ranges (more than :data:`MAX_RANGES`) or a header longer than
+:data:`MAX_RANGE_CHARS` are ignored rather than served, and
 overlapping ones are merged, so a request cannot make the answer larger than the file by
 much (§15.3.7.3's warning about range sets built to amplify).
 """
@@ -28,6 +29,7 @@ from starlette.datastructures import Headers
 from starlette.responses import FileResponse, RangeNotSatisfiable, Response
 
 MAX_RANGES = 16
+MAX_RANGE_CHARS = 1000  # a longer header is ignored (the whole file), not refused
 
 
 def parse_byte_ranges(header: str, size: int) -> list[tuple[int, int]]:
@@ -38,6 +40,8 @@ def parse_byte_ranges(header: str, size: int) -> list[tuple[int, int]]:
     Raises:
         RangeNotSatisfiable: every range is valid but none overlaps the file (416).
     """
+    if len(header) > MAX_RANGE_CHARS:
+        return []
     unit, _, specs = header.partition("=")
     if unit.strip().lower() != "bytes" or not specs.strip():
         return []

@@ -63,11 +63,19 @@ class ConcurrencyLimit:
     once when ``limit`` requests are already in the app, or when the event loop runs late
     by more than ``max_lag_s`` in ``LAG_PROBES`` probes in a row (requests then wait before any handler sees them: uvicorn
     has read them, the loop has not come to them yet). The lag is measured by a task that
-    sleeps ``LAG_PROBE_S`` and notes how late it wakes."""
+    sleeps ``LAG_PROBE_S`` and notes how late it wakes.
 
-    def __init__(self, app: Any, *, limit: int, max_lag_s: float = 0.5) -> None:
+    An event stream (``.../events``) is one long request that mostly sleeps: it does not
+    take one of the ``limit`` places, it is counted against ``stream_limit`` of its own
+    (each polls the database: 1,000 of them made ``/readyz`` take 2.7 s)."""
+
+    def __init__(
+        self, app: Any, *, limit: int, max_lag_s: float = 0.5, stream_limit: int = 256
+    ) -> None:
         self.app = app
         self.limit = limit
+        self.stream_limit = stream_limit
+        self.streams = 0
         self.max_lag_s = max_lag_s
         self.active = 0
         self.refused = 0
@@ -88,8 +96,11 @@ class ConcurrencyLimit:
         if self._probe is None and self.max_lag_s > 0:  # the first call runs in the loop
             self._probe = asyncio.get_running_loop().create_task(self._watch_lag())
         path = scope.get("path", "")
-        if scope["type"] != "http" or path in UNLIMITED_PATHS or path.endswith("/events"):
+        if scope["type"] != "http" or path in UNLIMITED_PATHS:
             await self.app(scope, receive, send)
+            return
+        if path.endswith("/events"):
+            await self._stream(scope, receive, send)
             return
         late = self.max_lag_s > 0 and self.lag_s > self.max_lag_s
         if self.active >= self.limit or late:
@@ -109,6 +120,23 @@ class ConcurrencyLimit:
             await self.app(scope, receive, send)
         finally:
             self.active -= 1
+
+    async def _stream(self, scope: Any, receive: Any, send: Any) -> None:
+        if self.streams >= self.stream_limit:
+            self.refused += 1
+            await _reply(
+                send, 503,
+                f"the server is busy: {self.streams} event streams are open, the limit is"
+                f" {self.stream_limit} (STICKSLIP_MAX_EVENT_STREAMS); retry after"
+                f" {RETRY_AFTER_S} s or poll GET /v1/jobs/{{id}}",
+                [(b"retry-after", str(RETRY_AFTER_S).encode())],
+            )  # fmt: skip
+            return
+        self.streams += 1
+        try:
+            await self.app(scope, receive, send)
+        finally:
+            self.streams -= 1
 
 
 def _headers(scope: Any) -> dict[str, str]:

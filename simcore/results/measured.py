@@ -59,7 +59,7 @@ class MeasuredSeries:
         if np.any(steps <= 0):
             i = int(np.argmax(steps <= 0)) + 1
             raise ParameterError(
-                f"time[{i}]{where}", float(t[i]), f"> time[{i - 1}] = {t[i - 1]!r}", "s"
+                f"time[{i}]{where}", float(t[i]), f"> time[{i - 1}] = {float(t[i - 1])!r}", "s"
             )
         present = 0
         for name, (attr, _) in SIGNALS.items():

@@ -99,7 +99,14 @@ class Section:
         label = str(fields.get("label", "section"))
         check_range(f"{label}.element_length_m", element_length_m, 0.0, 20_000.0, "m", lo_open=True)
         length = check_range(f"{label}.length_m", length_m, 0.0, 20_000.0, "m", lo_open=True)
-        count = max(1, math.ceil(length / element_length_m * (1.0 - 1e-12)))
+        ratio = length / element_length_m * (1.0 - 1e-12)
+        if not ratio <= MAX_ELEMENTS:  # 5e-324 m overflowed to inf: ceil() raised
+            raise ParameterError(
+                f"{label}.element_length_m", element_length_m,
+                f">= {length / MAX_ELEMENTS:g} m (the section's length in at most"
+                f" {MAX_ELEMENTS} elements)",
+            )  # fmt: skip
+        count = max(1, math.ceil(ratio))
         return cls(length_m=length, n_elements=count, **fields)
 
     @property

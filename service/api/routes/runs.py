@@ -158,9 +158,9 @@ _MCAP_RESPONSES: dict[int | str, dict[str, Any]] = {
 }
 _RANGE_HEADER = Header(
     alias="Range",
-    max_length=1000,
     description="bytes=START-END, bytes=START-, bytes=-SUFFIX, or several, comma-separated;"
-    " an invalid one (END below START) is ignored, ranges past the end are dropped",
+    " an invalid one (END below START), more than 16 ranges or over 1000 characters is"
+    " ignored, ranges past the end are dropped",
 )
 _IF_NONE_MATCH = Header(alias="If-None-Match", max_length=1000,
                         description="the `ETag` of a copy the client has: 304 if current")  # fmt: skip

@@ -189,10 +189,21 @@ async function selectJob(id) {
     $("#map-links").replaceChildren(node("a", { href: `/v1/optimisations/${id}/map.svg`, target: "_blank" }, "SVG"), " ",
       node("a", { href: `/v1/optimisations/${id}/map.png`, target: "_blank" }, "PNG"));
   } catch (err) {
-    if (err.status !== 409) throw err;
-    $("#map").replaceChildren(node("p", { class: "muted" }, `${err.message}; the map appears when it is done.`));
+    if (err.status === 409) {
+      $("#map").replaceChildren(node("p", { class: "muted" }, `${err.message}; the map appears when it is done.`));
+    } else { // one job's map that cannot be drawn leaves the rest of the page working
+      document.querySelector(`#jobs tr[data-job="${id}"]`)?.classList.add("broken");
+      $("#map").replaceChildren(node("p", { class: "message error", "data-failed-job": id },
+        `the map of optimisation ${id.slice(0, 8)} could not be shown: ${err.message}`));
+      $("#map-links").replaceChildren();
+    }
   }
-  await loadRuns(id);
+  try {
+    await loadRuns(id);
+  } catch (err) {
+    $("#runs tbody").replaceChildren(node("tr", {}, node("td", { class: "message error" },
+      `the runs of optimisation ${id.slice(0, 8)} could not be listed: ${err.message}`)));
+  }
 }
 
 async function submitOptimisation(e) {
