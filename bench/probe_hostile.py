@@ -117,11 +117,20 @@ def probe(svc: ServiceProcess, name: str, fmt: str, data: bytes, tmp: Path) -> d
     except httpx.HTTPError as exc:
         status, text = 0, f"{type(exc).__name__}: {exc}"
     wall = time.monotonic() - t0
+    if status == 202:  # a job: its cost is the job's, measured until it ends
+        job_id = r.json()["id"]
+        while time.monotonic() - t0 < 600:
+            j = httpx.get(f"{svc.url}/v1/jobs/{job_id}", timeout=30).json()
+            if j["status"] in ("succeeded", "failed", "cancelled"):
+                text = f"job {j['status']}: {j.get('error')}"[:300]
+                break
+            time.sleep(0.5)
     time.sleep(0.3)
     sampler.stop.set()
     sampler.join()
     return {
         "probe": name, "bytes": len(data), "status": status, "wall_s": round(wall, 2),
+        "until_end_s": round(time.monotonic() - t0, 2),
         "api_peak_rss_mb": round(sampler.api_kb / 1024), "api_cpu_s": round(_cpu_s(svc.pid) - before_cpu, 2),
         "children_peak_rss_mb": round(sampler.children_kb / 1024),
         "children_cpu_s": round(sum(c - sampler.children_cpu0[k]

@@ -21,7 +21,8 @@ import queue
 import shutil
 import signal
 import tempfile
-from concurrent.futures import ProcessPoolExecutor
+import threading
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from concurrent.futures import TimeoutError as FutureTimeout
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
@@ -33,6 +34,9 @@ from .capacity import Refused
 
 FOLDER_PREFIX = "stickslip-upload-"
 RETRY_AFTER_S = 1
+# a worker's start (spawn, imports: seconds on a busy machine) is not the read's time
+STARTUP_S = 120.0
+SPAWNER = "stickslip-upload-spawner"
 
 
 def _vm_size_mb() -> int:
@@ -44,16 +48,23 @@ def _vm_size_mb() -> int:
 
 
 def _worker_init(parent_pid: int, memory_mb: int) -> None:
-    """Load the readers (and start DuckDB's threads), then cap the address space at what
-    that took plus ``memory_mb``."""
-    import duckdb
-    import mcap.reader  # noqa: F401
-    import scipy.io  # noqa: F401
-
+    """Read one small file through every step (loading the readers, DuckDB's threads, the
+    figures' code), then cap the address space at what that took plus ``memory_mb``."""
     from .executors import die_with_parent
     from .limits import limit_memory
 
-    con = duckdb.connect()
+    folder = tempfile.mkdtemp(prefix=FOLDER_PREFIX)
+    try:
+        Path(folder, "warm.csv").write_bytes(
+            b"t,x\n" + b"".join(b"%d,%d\n" % (i, i % 3) for i in range(64))
+        )
+        read_upload(UploadRead(folder=folder, filename="warm.csv", map=("bit_speed=x:rpm", "time=t:s"),
+                               limits=UploadLimits(), figures_at_rad_s=0.1))  # fmt: skip
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+    import duckdb
+
+    con = duckdb.connect()  # a second connection's threads, as inspection and reader take
     con.execute("SELECT 1").fetchall()
     base = _vm_size_mb()
     con.close()
@@ -67,9 +78,25 @@ def _ready() -> int:
 
 
 class _Worker:
-    def __init__(self, memory_mb: int) -> None:
+    def __init__(self, memory_mb: int, spawner: ThreadPoolExecutor) -> None:
         self.memory_mb = memory_mb
+        self.spawner = spawner
         self.pool = self._new()
+        self.started = False
+
+    def start(self) -> None:
+        """Wait until the process is up and capped (once per process). It is spawned from
+        the pool's own long-lived thread: the kernel's parent-death signal (set by
+        :func:`~service.jobs.executors.die_with_parent`) follows the *thread* that forked,
+        and a request's thread ends when idle, killing the reader it spawned."""
+        if self.started:
+            return
+        if threading.current_thread().name.startswith(SPAWNER):
+            first = self.pool.submit(_ready)
+        else:
+            first = self.spawner.submit(self.pool.submit, _ready).result(timeout=STARTUP_S)
+        first.result(timeout=STARTUP_S)
+        self.started = True
 
     def _new(self) -> ProcessPoolExecutor:
         return ProcessPoolExecutor(
@@ -90,6 +117,7 @@ class _Worker:
         for proc in procs:
             proc.join(timeout=5)
         self.pool = self._new()
+        self.started = False
 
     def close(self) -> None:
         procs = list((self.pool._processes or {}).values())
@@ -106,14 +134,17 @@ class UploadPool:
     def __init__(self, limits: UploadLimits, workers: int = 2) -> None:
         self.limits = limits
         self._idle: queue.Queue[_Worker] = queue.Queue()
-        self._all = [_Worker(limits.memory_mb) for _ in range(workers)]
+        self._spawner = ThreadPoolExecutor(1, thread_name_prefix=SPAWNER)
+        self._all = [_Worker(limits.memory_mb, self._spawner) for _ in range(workers)]
         for w in self._all:
             self._idle.put(w)
 
-    def warm(self) -> None:
-        """Start every worker now (returns at once; the first upload then finds them up)."""
-        for w in self._all:
-            w.pool.submit(_ready)
+    def warm(self, *, wait: bool = False) -> None:
+        """Start every worker now (returns at once unless ``wait``; the first uploads then
+        find them up)."""
+        started = [self._spawner.submit(w.start) for w in self._all]
+        for future in started if wait else ():
+            future.result()
 
     def read(self, data: bytes, filename: str, **options: Any) -> Any:
         """The series (or figures, with ``figures_at_rad_s``) of the file ``data``, named
@@ -143,8 +174,14 @@ class UploadPool:
             self._idle.put(worker)
 
     def _run(self, worker: _Worker, job: UploadRead) -> UploadOutcome:
-        future = worker.pool.submit(read_upload, job)
         try:
+            worker.start()
+        except (FutureTimeout, BrokenProcessPool):
+            worker.kill()
+            raise Refused(503, "the upload reader could not start; retry later",
+                          RETRY_AFTER_S) from None  # fmt: skip
+        try:
+            future = worker.pool.submit(read_upload, job)
             outcome: UploadOutcome = future.result(timeout=self.limits.timeout_s)
             return outcome
         except FutureTimeout:
@@ -159,6 +196,7 @@ class UploadPool:
     def close(self) -> None:
         for w in self._all:
             w.close()
+        self._spawner.shutdown(wait=False, cancel_futures=True)
 
 
 def read_in_process(data: bytes, filename: str, limits: UploadLimits, **options: Any) -> Any:

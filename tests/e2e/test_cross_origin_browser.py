@@ -29,7 +29,10 @@ pytestmark = [pytest.mark.e2e, pytest.mark.slow]
 
 SCRIPT = Path(__file__).resolve().parents[1] / "js" / "cross_origin_check.mjs"
 SHORT = {"torque_nm": 10000, "wob_n": 97347, "duration_s": 5, "sample_hz": 10}
-LONG = {"torque_nm": 10000, "wob_n": 97347, "duration_s": 1500, "sample_hz": 10}
+# the job to cancel: long enough to be still running (or queued) when the pages try
+LONG = {"formation": "soft", "torque_nm": [3000 + 250 * i for i in range(10)],
+        "wob_n": [58000 + 4000 * i for i in range(10)], "duration_s": 1000,
+        "sample_hz": 10}  # fmt: skip
 SMALL_OPT = {"formation": "soft", "torque_nm": [3000, 4500], "wob_n": [93000],
              "duration_s": 20, "sample_hz": 10}  # fmt: skip
 
@@ -76,7 +79,9 @@ def test_a_foreign_page_cannot_act_for_the_user_and_the_dashboard_can(tmp_path: 
             assert _wait(c, short)["status"] == "succeeded"
             assert _wait(c, opt)["status"] == "succeeded"
             run_id = c.get(f"/v1/jobs/{short}").json()["run_ids"][0]
-            long = c.post("/v1/simulations", json=LONG).json()["id"]
+            r = c.post("/v1/optimisations", json=LONG)
+            assert r.status_code == 202, r.text
+            long = r.json()["id"]
             env = {**os.environ, "BASE_URL": srv.url, "FOREIGN_URL": foreign, "JOB_ID": long,
                    "RUN_ID": run_id, "BROKEN_JOB": opt, "CHROMIUM": chromium()}  # fmt: skip
 
@@ -87,7 +92,7 @@ def test_a_foreign_page_cannot_act_for_the_user_and_the_dashboard_can(tmp_path: 
             assert str(seen["remove"]).startswith("blocked"), seen
             assert seen["form"] == 403, seen
             assert seen["read"] == 200, seen  # a viewer's read of a layout: allowed anywhere
-            assert c.get(f"/v1/jobs/{long}").json()["status"] in ("queued", "running")
+            assert c.get(f"/v1/jobs/{long}").json()["status"] != "cancelled"
             assert c.get(f"/v1/runs/{run_id}").status_code == 200
 
             own = _browse("own", env)["own"]
@@ -104,7 +109,7 @@ def test_a_foreign_page_cannot_act_for_the_user_and_the_dashboard_can(tmp_path: 
     finally:
         httpd.shutdown()
         srv.stop()
-    # short, the optimisation, long and the dashboard's one: none from the foreign page
+    # short, the two optimisations and the dashboard's one: none from the foreign page
     con = duckdb.connect(str(tmp_path / "data" / "stickslip.duckdb"), read_only=True)
     try:
         assert con.execute("SELECT count(*) FROM jobs").fetchone() == (4,)

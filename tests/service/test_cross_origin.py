@@ -62,7 +62,9 @@ def test_an_allowed_origin_can(make_service) -> None:
     r = svc.client.post("/v1/simulations", json=BASE, headers={"Origin": "https://dash.example"})
     assert r.status_code == 202, r.text
     assert r.headers["access-control-allow-origin"] == "https://dash.example"
-    assert svc.client.post("/v1/simulations", json=BASE, headers={"Origin": EVIL}).status_code == 403
+    assert (
+        svc.client.post("/v1/simulations", json=BASE, headers={"Origin": EVIL}).status_code == 403
+    )
 
 
 def test_viewer_reads_answer_any_origin_and_nothing_else_does(service) -> None:
