@@ -67,7 +67,9 @@ class PlainParameterError(ParameterError):
 
 
 def read_upload(job: UploadRead) -> UploadOutcome:
-    """Inspect, read and reduce the file; never raises (but for an interrupt)."""
+    """Inspect, read and reduce the file; never raises (but for an interrupt). A library's
+    unexpected exception is a bad file named by the exception's type (its text may hold the
+    path, or bytes of the file)."""
     folder = job.folder.rstrip("/") + "/"
     try:
         path = Path(job.folder) / job.filename
@@ -88,6 +90,12 @@ def read_upload(job: UploadRead) -> UploadOutcome:
         if _out_of_memory(exc):
             return _memory(job.limits)
         return UploadOutcome(error_field=exc.field, error=str(exc).replace(folder, ""))
+    except Exception as exc:  # a library's own failure on foreign bytes (DuckDB, scipy, mcap)
+        kind = Path(job.filename).suffix.lstrip(".") or "measurement"
+        bound = f"a readable {kind} file (its reader failed: {type(exc).__name__})"
+        return UploadOutcome(
+            error_field="file", error=str(ParameterError("file", job.filename, bound))
+        )
 
 
 def _memory(limits: UploadLimits) -> UploadOutcome:
