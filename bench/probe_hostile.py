@@ -38,13 +38,14 @@ def _rss_kb(pid: int) -> int:
     return 0
 
 
-def _cpu_s(pid: int) -> float:
+def _cpu_s(pid: int, *, reaped: bool = False) -> float:
+    """utime + stime of ``pid`` (``reaped``: cutime + cstime, its children waited for)."""
     try:
         fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
     except OSError:
         return 0.0
-    # utime, stime, cutime, cstime (children waited for)
-    return sum(int(x) for x in fields[11:15]) / os.sysconf("SC_CLK_TCK")
+    part = fields[13:15] if reaped else fields[11:13]
+    return sum(int(x) for x in part) / os.sysconf("SC_CLK_TCK")
 
 
 class Sampler(threading.Thread):
@@ -107,7 +108,7 @@ def post(url: str, name: str, fmt: str, data: bytes) -> httpx.Response:
 
 
 def probe(svc: ServiceProcess, name: str, fmt: str, data: bytes, tmp: Path) -> dict[str, object]:
-    before_cpu = _cpu_s(svc.pid)
+    before_cpu, before_reaped = _cpu_s(svc.pid), _cpu_s(svc.pid, reaped=True)
     sampler = Sampler(svc.pid)
     sampler.start()
     t0 = time.monotonic()
@@ -133,8 +134,10 @@ def probe(svc: ServiceProcess, name: str, fmt: str, data: bytes, tmp: Path) -> d
         "until_end_s": round(time.monotonic() - t0, 2),
         "api_peak_rss_mb": round(sampler.api_kb / 1024), "api_cpu_s": round(_cpu_s(svc.pid) - before_cpu, 2),
         "children_peak_rss_mb": round(sampler.children_kb / 1024),
+        # live children's CPU in the probe, and what those that ended (a killed reader) took
         "children_cpu_s": round(sum(c - sampler.children_cpu0[k]
-                                    for k, c in sampler.children_cpu.items()), 2),
+                                    for k, c in sampler.children_cpu.items())
+                                + _cpu_s(svc.pid, reaped=True) - before_reaped, 2),
         "left_in_tmp": len([p for p in tmp.iterdir() if p.name.startswith("stickslip-")]),
         "answer": text,
     }  # fmt: skip

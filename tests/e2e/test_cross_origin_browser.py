@@ -108,6 +108,7 @@ def test_a_foreign_page_cannot_act_for_the_user_and_the_dashboard_can(tmp_path: 
             assert broken["pageErrors"] == [], broken
     finally:
         httpd.shutdown()
+        httpd.server_close()
         srv.stop()
     # short, the two optimisations and the dashboard's one: none from the foreign page
     con = duckdb.connect(str(tmp_path / "data" / "stickslip.duckdb"), read_only=True)
