@@ -143,6 +143,52 @@ def probe(svc: ServiceProcess, name: str, fmt: str, data: bytes, tmp: Path) -> d
     }  # fmt: skip
 
 
+def probe_streams(svc: ServiceProcess, n: int = 1000) -> dict[str, object]:
+    """``n`` event streams of one long job held open, then ``/readyz`` timed (5 times)."""
+    import asyncio
+
+    long = {"formation": "soft", "torque_nm": [3000 + 250 * i for i in range(10)],
+            "wob_n": [58000 + 4000 * i for i in range(10)], "duration_s": 1000, "sample_hz": 10}  # fmt: skip
+    job_id = httpx.post(f"{svc.url}/v1/optimisations", json=long, timeout=60).json()["id"]
+
+    async def run() -> dict[str, object]:
+        limits = httpx.Limits(max_connections=n + 50, max_keepalive_connections=0)
+        async with httpx.AsyncClient(base_url=svc.url, timeout=120, limits=limits) as c:
+            opened: list[int] = []
+            idle = []
+            for _ in range(5):
+                t0 = time.monotonic()
+                await c.get("/readyz")
+                idle.append(round(time.monotonic() - t0, 3))
+
+            async def hold() -> None:
+                async with c.stream("GET", f"/v1/jobs/{job_id}/events") as r:
+                    opened.append(r.status_code)
+                    if r.status_code == 200:
+                        await asyncio.sleep(3600)
+
+            streams = [asyncio.create_task(hold()) for _ in range(n)]
+            while len(opened) < n:
+                await asyncio.sleep(0.2)
+            await asyncio.sleep(2.0)
+            times = []
+            for _ in range(5):
+                t0 = time.monotonic()
+                r = await c.get("/readyz")
+                times.append(round(time.monotonic() - t0, 3))
+                assert r.status_code == 200
+            for t in streams:
+                t.cancel()
+            await asyncio.gather(*streams, return_exceptions=True)
+            return {"probe": f"{n}_event_streams", "streams_200": opened.count(200),
+                    "streams_503": opened.count(503), "readyz_s": times,
+                    "readyz_without_streams_s": idle}  # fmt: skip
+
+    out = asyncio.run(run())
+    httpx.delete(f"{svc.url}/v1/jobs/{job_id}", timeout=60)
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--code", type=Path)
@@ -162,6 +208,8 @@ def main(argv: list[str] | None = None) -> int:
         svc.migrate()
         svc.start()
         try:
+            if args.only and "streams" in args.only:
+                print(json.dumps(probe_streams(svc)), flush=True)
             for name, (fmt, data) in made.items():
                 if args.only and not any(o in name for o in args.only):
                     continue

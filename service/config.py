@@ -84,7 +84,7 @@ class Settings(BaseSettings):
         description="requests are answered 503 while the event loop runs this late [s]; 0: off",
     )
     max_event_streams: int = Field(
-        256, ge=1, description="event streams (SSE) open at once; more are answered 503"
+        64, ge=1, description="event streams (SSE) open at once; more are answered 503"
     )
     allowed_origins: Annotated[list[str], NoDecode] = Field(
         default_factory=list,

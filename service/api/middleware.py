@@ -70,7 +70,7 @@ class ConcurrencyLimit:
     (each polls the database: 1,000 of them made ``/readyz`` take 2.7 s)."""
 
     def __init__(
-        self, app: Any, *, limit: int, max_lag_s: float = 0.5, stream_limit: int = 256
+        self, app: Any, *, limit: int, max_lag_s: float = 0.5, stream_limit: int = 64
     ) -> None:
         self.app = app
         self.limit = limit

@@ -118,6 +118,7 @@ class _Worker:
             proc.join(timeout=5)
         self.pool = self._new()
         self.started = False
+        self.spawner.submit(self.start)  # up again before the next upload needs it
 
     def close(self) -> None:
         procs = list((self.pool._processes or {}).values())
