@@ -29,7 +29,7 @@ from pathlib import Path
 from typing import Any
 
 from ..measured.limits import UploadLimits, UploadTooLarge
-from ..measured.upload import UploadOutcome, UploadRead, read_upload
+from ..measured.upload import MeasureOptions, UploadOutcome, UploadRead, read_upload
 from .capacity import Refused
 
 FOLDER_PREFIX = "stickslip-upload-"
@@ -59,7 +59,7 @@ def _worker_init(parent_pid: int, memory_mb: int) -> None:
             b"t,x\n" + b"".join(b"%d,%d\n" % (i, i % 3) for i in range(64))
         )
         read_upload(UploadRead(folder=folder, filename="warm.csv", map=("bit_speed=x:rpm", "time=t:s"),
-                               limits=UploadLimits(), figures_at_rad_s=0.1))  # fmt: skip
+                               limits=UploadLimits(), measure=MeasureOptions()))  # fmt: skip
     finally:
         shutil.rmtree(folder, ignore_errors=True)
     import duckdb
@@ -148,7 +148,7 @@ class UploadPool:
             future.result()
 
     def read(self, data: bytes, filename: str, **options: Any) -> Any:
-        """The series (or figures, with ``figures_at_rad_s``) of the file ``data``, named
+        """The series (or the log's report and figures, with ``measure``) of the file ``data``, named
         ``filename`` (its suffix its type). Options are :class:`UploadRead`'s.
 
         Raises:

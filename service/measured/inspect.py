@@ -12,7 +12,7 @@ One inspector per file type (the registry :data:`INSPECTORS`), each raising
 * MCAP: the summary's statistics (message count) and chunk indexes (uncompressed sizes);
   a file without them is scanned: chunks' declared sizes first, then its messages counted,
   stopping past the bound.
-* CSV: its lines and the widest line's delimiters (a 980 KB line of 490,000 columns kept
+* CSV and LAS: their lines and the widest line's delimiters (or fields) (a 980 KB line of 490,000 columns kept
   DuckDB's sniffer busy for minutes).
 
 The header of a hostile file can lie; what it hides is bounded by the parse's memory cap
@@ -65,6 +65,15 @@ def inspect_csv(path: Path, limits: UploadLimits) -> None:
         candidates = sorted(data.splitlines(), key=len, reverse=True)[:8]
         columns = 1 + max(line.count(d) for line in candidates for d in (b",", b";", b"\t", b"|"))
     check(limits, "the CSV file", rows=lines, columns=columns, nbytes=len(data))
+
+
+def inspect_las(path: Path, limits: UploadLimits) -> None:
+    """A LAS file's lines and its widest line's whitespace-separated fields."""
+    data = path.read_bytes()
+    lines = data.splitlines()
+    widest = sorted(lines, key=len, reverse=True)[:8]
+    columns = max((len(line.split()) for line in widest), default=1)
+    check(limits, "the LAS file", rows=len(lines), columns=columns, nbytes=len(data))
 
 
 # -- Parquet ----------------------------------------------------------------------------------
@@ -318,6 +327,7 @@ INSPECTORS: dict[str, Inspector] = {
     ".csv": inspect_csv,
     ".txt": inspect_csv,
     ".tsv": inspect_csv,
+    ".las": inspect_las,
     ".parquet": inspect_parquet,
     ".mat": inspect_mat,
     ".mcap": inspect_mcap,

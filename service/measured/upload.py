@@ -15,12 +15,15 @@ from pathlib import Path
 from typing import Any
 
 from simcore.errors import ParameterError
-from simcore.results.figures import measured_figures
+from simcore.results.activities import ActivityRules
+from simcore.results.severity import DEFAULT_WINDOW_S
+from simcore.results.threshold import STICK_THRESHOLD_RAD_S
 
 from .columns import parse_map
 from .inspect import inspect_file
 from .limits import UploadLimits, UploadTooLarge
-from .read import default_map, read_measured
+from .measure import measure_log, measurement_dict
+from .read import DEFAULT_NULLS, default_map, read_measured
 
 
 @dataclass(frozen=True)
@@ -35,8 +38,18 @@ class UploadRead:
     header: bool | None = None
     window: tuple[float | None, float | None] = (None, None)
     drop_empty: bool = False
-    # the figures (at this stick threshold [rad/s]) instead of the series
-    figures_at_rad_s: float | None = None
+    nulls: tuple[float, ...] = DEFAULT_NULLS
+    # the log's report and figures (measure_log) instead of the series
+    measure: MeasureOptions | None = None
+
+
+@dataclass(frozen=True)
+class MeasureOptions:
+    """What :func:`service.measured.measure.measure_log` takes besides the file."""
+
+    rules: ActivityRules | None = None
+    stick_threshold_rad_s: float = STICK_THRESHOLD_RAD_S
+    severity_window_s: float = DEFAULT_WINDOW_S
 
 
 @dataclass(frozen=True)
@@ -76,12 +89,17 @@ def read_upload(job: UploadRead) -> UploadOutcome:
         inspect_file(path, job.limits)
         entries = job.map or tuple(default_map(path) or ())  # none: parse_map names the gap
         columns = parse_map(entries, sample_hz=job.sample_hz)
-        series = read_measured(path, columns, header=job.header, drop_empty=job.drop_empty)
-        series = series.window(*job.window)
-        if job.figures_at_rad_s is None:
-            return UploadOutcome(value=series)
-        figures = measured_figures(series, stick_threshold_rad_s=job.figures_at_rad_s)
-        return UploadOutcome(value=figures.to_dict())
+        m = job.measure
+        if m is None:
+            series = read_measured(path, columns, header=job.header, drop_empty=job.drop_empty,
+                                   nulls=job.nulls)  # fmt: skip
+            return UploadOutcome(value=series.window(*job.window))
+        report, figures = measure_log(
+            path, columns, header=job.header, window=job.window, nulls=job.nulls,
+            drop_empty=job.drop_empty, rules=m.rules,
+            stick_threshold_rad_s=m.stick_threshold_rad_s, severity_window_s=m.severity_window_s,
+        )  # fmt: skip
+        return UploadOutcome(value=measurement_dict(report, figures))
     except UploadTooLarge as exc:
         return UploadOutcome(too_large=exc.limit, error=str(exc))
     except MemoryError:

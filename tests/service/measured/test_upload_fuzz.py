@@ -27,6 +27,7 @@ from hypothesis import strategies as st
 
 from service.jobs.upload_pool import FOLDER_PREFIX, UploadPool
 from service.measured.limits import UploadLimits, UploadTooLarge
+from service.measured.upload import MeasureOptions
 from simcore.errors import ParameterError
 from tests.service.measured import hostile
 
@@ -70,7 +71,7 @@ def answered(pool: UploadPool, data: bytes, fmt: str, map_: tuple[str, ...]) -> 
     before = {p for p in os.listdir(tempfile.gettempdir()) if p.startswith(FOLDER_PREFIX)}
     t0 = time.monotonic()
     try:
-        pool.read(data, f"upload.{fmt}", map=map_, sample_hz=100.0, figures_at_rad_s=0.1)
+        pool.read(data, f"upload.{fmt}", map=map_, sample_hz=100.0, measure=MeasureOptions())
     except UploadTooLarge as exc:
         assert "STICKSLIP_" in str(exc)
     except ParameterError as exc:
