@@ -9,6 +9,8 @@ from typing import Annotated, Any
 
 from pydantic import Field, model_validator
 
+from simcore.studies.calibrate_params import FITTABLE
+
 from .common import CustomFormation, FieldError, Name, Strict, check_model_names
 from .measurements import Format
 
@@ -53,7 +55,11 @@ class CalibrationRequest(Strict):
         description="the template {string, formation, drive, wob_n}: structure, first guess "
         "and every value not fitted"
     )
-    fit: list[str] = Field(min_length=1, max_length=16, description="parameters to fit")
+    fit: list[str] = Field(
+        min_length=1,
+        max_length=16,
+        description=f"parameters to fit, of: {', '.join(FITTABLE)}",
+    )
     # a JSON list [lo, hi]: strict mode takes no list for a tuple
     bounds: dict[str, Annotated[list[float], Field(min_length=2, max_length=2)]] = Field(
         default_factory=dict, description="search range [lo, hi] per fitted parameter [SI]"
@@ -64,6 +70,12 @@ class CalibrationRequest(Strict):
     seed: int = Field(0, ge=0, le=2**31)
     warmup_s: float = Field(6.0, ge=0, le=600)
     stick_threshold_rpm: float = Field(1.0, ge=0, le=1000)
+    replay_inputs: bool = Field(
+        False,
+        description="drive every run with the measurement's WOB and, with an imposed_speed "
+        "drive, its top speed (a hindcast: the drive leaves the fit; the bit speed's waveform "
+        "correlation joins the verdict's figures)",
+    )
     bootstrap_windows: int = Field(
         0,
         ge=0,
