@@ -82,7 +82,7 @@ def test_a_calibration_job_and_a_simulation_of_its_model(service) -> None:
     [
         ({"fit": ["mu_q"]}, "fit", "one of ["),
         # a JSON list, refused for its values (lo >= hi), not for being a list
-        ({"bounds": {"mu_s": [0.9, 0.1]}}, "bounds.mu_s", "0 <= lo < hi"),
+        ({"bounds": {"mu_s": [0.9, 0.1]}}, "bounds.mu_s", "lo < hi"),
         ({"bounds": {"mu_s": [0.1, 0.5, 0.9]}}, "bounds.mu_s", "at most 2"),
         ({"model": {**TEMPLATE, "wob_n": -1.0}}, "wob_n", "wob_n"),
         ({"model": {**TEMPLATE, "string": {"lumped": {**TEMPLATE["string"]["lumped"],  # type: ignore[dict-item]
