@@ -123,8 +123,13 @@ def test_the_calibrated_window_is_reproduced() -> None:
 @pytest.mark.slow
 def test_the_other_windows_are_predicted() -> None:
     model = calibration().case
-    smooth = replayed(model, (8.0, 11.0))
-    assert smooth["period_s"] is not None and smooth["stick_fraction"] == 0.0
+    # 8-11 s oscillates without sticking: the prediction oscillates at the measured frequency
+    # (the spectrum's first peak; its peak spacing skips a cycle now and then, so the period
+    # rule, which asks peaks and autocorrelation to agree, may give none) and never sticks
+    smooth, seen = replayed(model, (8.0, 11.0)), measured((8.0, 11.0))
+    assert seen["stick_fraction"] == 0.0 and smooth["stick_fraction"] == 0.0
+    peak = smooth["spectrum_peak_1_hz"]
+    assert peak is not None and peak == pytest.approx(seen["spectrum_peak_1_hz"], rel=0.05)
     m, p = measured((12.0, 27.8)), replayed(model, (12.0, 27.8))
     assert p["period_s"] == pytest.approx(m["period_s"], rel=0.15)
     assert p["stick_fraction"] == pytest.approx(m["stick_fraction"], abs=0.04)
@@ -137,4 +142,11 @@ if __name__ == "__main__":  # the table of docs/validation.md
     print(json.dumps(cal.values))
     for w in ((0.5, 7.5), (8.0, 11.0), (12.0, 27.8)):
         m, g, c = measured(w), replayed(first, w), replayed(cal.case, w)
-        print(w, *(f"{d['period_s']} {d['stick_fraction']}" for d in (m, g, c)), sep=" | ")
+        print(
+            w,
+            *(
+                f"{d['period_s']} {d.get('spectrum_peak_1_hz')} {d['stick_fraction']}"
+                for d in (m, g, c)
+            ),
+            sep=" | ",
+        )
