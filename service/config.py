@@ -85,8 +85,10 @@ class Settings(BaseSettings):
     )
     migrations_dir: Path = Field(MIGRATIONS_DIR)
     viewer_url: str = Field(
-        "https://lichtblick-suite.github.io/lichtblick/",
-        description="Lichtblick web app the dashboard opens runs in (a self-hosted one works too)",
+        "/viewer/",
+        description="Lichtblick web app runs open in: a path on this service (the build it"
+        " ships, /viewer/) or another server's URL (https://lichtblick-suite.github.io/"
+        "lichtblick/; it then needs to reach this service's archives, with CORS)",
     )
 
     @field_validator("executor")
@@ -94,6 +96,15 @@ class Settings(BaseSettings):
     def _executor_form(cls, v: str) -> str:
         if v != "local" and not v.startswith("dask://"):
             raise ValueError("executor must be 'local' or 'dask://HOST:PORT'")
+        return v
+
+    @field_validator("viewer_url")
+    @classmethod
+    def _viewer_form(cls, v: str) -> str:
+        if not v.startswith(("/", "http://", "https://")):
+            raise ValueError(
+                "viewer_url must be a path on this service (/viewer/) or an http(s) URL"
+            )
         return v
 
     @field_validator("api_token")

@@ -96,6 +96,12 @@ def get_job(db: Database, job_id: str) -> dict[str, Any] | None:
     return _job(db.row(f"SELECT {JOB_COLUMNS} FROM jobs WHERE id = ?", [job_id]))
 
 
+def job_kind(db: Database, job_id: str) -> str | None:
+    """The kind of job ``job_id`` (``None``: no such job), without reading its spec."""
+    row = db.row("SELECT kind FROM jobs WHERE id = ?", [job_id])
+    return None if row is None else str(row["kind"])
+
+
 def run_ids_of(db: Database, job_id: str) -> list[str]:
     rows = db.rows("SELECT id FROM runs WHERE job_id = ? ORDER BY cell_index", [job_id])
     return [r["id"] for r in rows]

@@ -32,12 +32,14 @@ from .routes import (
     measurements,
     models,
     optimisations,
+    run_views,
     runs,
     simulations,
 )
 from .routes.dashboard import router as dashboard_router
 from .routes.maps import router as maps_router
 from .routes.series import router as series_router
+from .routes.viewer import router as viewer_router
 from .state import AppState
 
 DESCRIPTION = """Drill-string stick-slip simulations and parameter optimisations as jobs.
@@ -117,11 +119,12 @@ def create_app(
     app = FastAPI(title="stickslip", version="1", description=DESCRIPTION, lifespan=lifespan)
     app.state.stickslip = state
     errors.install(app)
-    routers = (simulations, optimisations, calibrations, models, jobs, runs, formations,
-               measurements)  # fmt: skip
+    routers = (simulations, optimisations, calibrations, models, jobs, runs, run_views,
+               formations, measurements)  # fmt: skip
     for module in (*routers, health):
         app.include_router(module.router)
-    for router in (maps_router, series_router, dashboard_router):  # what people look at
+    # what people look at
+    for router in (maps_router, series_router, dashboard_router, viewer_router):
         app.include_router(router)
     # innermost: a kept answer skips routing and serialisation, not the token or the limit
     app.add_middleware(Replay, cache=state.cache)

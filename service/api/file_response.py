@@ -99,7 +99,9 @@ def file_or_not_modified(path: Path, request_headers: Headers, **kwargs: Any) ->
         current = since is not None and _not_after(modified, since)
     if not current:
         return response
-    kept = {k: response.headers[k] for k in ("etag", "last-modified", "accept-ranges")}
+    # a 304 carries the Cache-Control the 200 would (RFC 9110 §15.4.5)
+    validators = ("etag", "last-modified", "accept-ranges", "cache-control")
+    kept = {k: response.headers[k] for k in validators if k in response.headers}
     return Response(status_code=304, headers=kept)
 
 

@@ -4,7 +4,9 @@ Plots of the drive and bit speed, of the bit torques and of the ROP (only for a 
 with an ROP model: ``/string`` has no ROP field otherwise), the 3D panel following the
 ``well`` frame with its camera fitted to the string's depth scale, and the log of
 slip/stick events. ``service/layouts/stickslip.json`` is this layout for the paper's
-string; the HTTP layer serves :func:`suggested_layout` for the run's own string.
+string; the HTTP layer serves :func:`suggested_layout` for the run's own string, and
+:func:`overlay_layout` for the run opened with a measurement of it (each measured series on
+the axes of the simulated one).
 """
 
 from __future__ import annotations
@@ -172,6 +174,69 @@ def measured_layout(
         ),
         1.0,
         rop=False,
+    )
+
+
+# The quantities an overlay pairs, each with the simulated run's message path (from the
+# number of elements n) and its legend label; a measurement's torque on bit is the torque in
+# the string just above the bit, as a downhole sub (and simcore's measured_from_result) sees
+# it, so it is paired with the torque into the bit.
+OVERLAID = {
+    "drive_speed": (lambda n: f"{TOPIC_STRING}.speed_rad_s[0]", "drive speed", "rad/s"),
+    "bit_speed": (lambda n: f"{TOPIC_STRING}.speed_rad_s[{n - 1}]", "bit speed", "rad/s"),
+    "surface_torque": (lambda n: f"{TOPIC_STRING}.motor_torque_nm", "surface torque", "N m"),
+    "bit_torque": (lambda n: f"{TOPIC_STRING}.link_torque_nm[{n - 2}]", "torque on bit", "N m"),
+}
+# (simulated, measured) colours of a plot's first and second pair: four hues at least 50
+# degrees apart, so each series is told from the others (and found in a screenshot)
+PAIR_COLOURS = [("#4e98e2", "#9b6cf0"), ("#f5774d", "#5cd6a9")]
+
+
+def overlay_layout(
+    string: StringGeometry, measured: dict[str, str], *, rop: bool = False
+) -> dict[str, Any]:
+    """The layout of a simulated run opened together with a measurement of it (a second
+    file whose string topic is another, ``/measured/string``): each quantity measured is
+    plotted against the simulated one on the same axes, speeds in one plot and torques in
+    the other; the 3D view, the events and the ROP are the simulated run's.
+
+    Args:
+        string: the simulated run's drill string (its element count and depth scale).
+        measured: quantity of :data:`OVERLAID` -> the measured series' message path.
+        rop: whether the simulated run has an ROP field.
+
+    Raises:
+        ValueError: fewer than 2 elements, an unknown quantity, nothing measured.
+    """
+    names = [str(n) for n in string.element_names()]
+    if len(names) < 2:
+        raise ValueError(f"a string has at least 2 elements, got {len(names)}")
+    unknown = sorted(set(measured) - set(OVERLAID))
+    if unknown:
+        raise ValueError(f"unknown measured quantities {unknown}; known: {sorted(OVERLAID)}")
+    if not measured:
+        raise ValueError("an overlay needs a measured speed or torque")
+    depth_scale = max((abs(float(d)) for d in string.element_depths_m()), default=1.0) or 1.0
+    panels: dict[str, list[dict[str, Any]]] = {"rad/s": [], "N m": []}
+    for quantity, (simulated, label, unit) in OVERLAID.items():
+        if quantity not in measured:
+            continue
+        sim_colour, measured_colour = PAIR_COLOURS[len(panels[unit]) // 2]
+        # the measurement first: the viewer draws the first series on top
+        panels[unit] += [
+            _path(measured[quantity], measured_colour, f"{label}, measured [{unit}]"),
+            _path(simulated(len(names)), sim_colour, f"{label}, simulated [{unit}]"),
+        ]
+    for unit, paths in panels.items():  # nothing of this unit measured: the simulation's
+        if not paths:
+            alone = [(q, s) for q, s in OVERLAID.items() if s[2] == unit]
+            paths += [_path(s[0](len(names)), PAIR_COLOURS[i][0], f"{s[1]}, simulated [{unit}]")
+                      for i, (_, s) in enumerate(alone)]  # fmt: skip
+    return _assemble(
+        ("Speeds: measured against simulated", panels["rad/s"]),
+        ("Torques: measured against simulated", panels["N m"]),
+        depth_scale,
+        rop=rop,
     )
 
 

@@ -166,10 +166,20 @@ def save_measured_archive(
     )
 
 
-def measured_layout_of(run: MeasuredRun) -> dict[str, object]:
-    """The viewer layout of ``run``'s archive: a plot of each speed and torque measured, in
-    the form :func:`service.archive.messages.keyed_fields` gives its field (an array, or an
-    object keyed by element name when the other element was not measured)."""
+# What a measurement may hold, in the order the plots list it, with its legend label.
+MEASURED_LABELS = {
+    "drive_speed": "drive speed [rad/s]",
+    "bit_speed": "bit speed [rad/s]",
+    "surface_torque": "surface torque [N m]",
+    "bit_torque": "torque on bit [N m]",
+}
+
+
+def measured_paths(run: MeasuredRun, topic: str = TOPIC_STRING) -> dict[str, str]:
+    """The message path of each quantity of :data:`MEASURED_LABELS` that ``run`` measured,
+    on its string topic ``topic``, in the form :func:`service.archive.messages.keyed_fields`
+    gives its field (an array, or an object keyed by element name when the other element
+    was not measured)."""
     keyed = keyed_fields(cast(SimulationResult, run))
     s = run.series
 
@@ -177,18 +187,24 @@ def measured_layout_of(run: MeasuredRun) -> dict[str, object]:
         return bool(np.isfinite(values).any())
 
     def element(field: str, i: int) -> str:
-        return f"{TOPIC_STRING}.{field}" + (f".{NAMES[i]}" if field in keyed else f"[{i}]")
+        return f"{topic}.{field}" + (f".{NAMES[i]}" if field in keyed else f"[{i}]")
 
-    speeds = [
-        (element("speed_rad_s", i), f"{label} speed [rad/s]")
-        for i, label in enumerate(("drive", "bit"))
-        if measured(s.speed_rad_s[:, i])
-    ]
-    torques = []
-    if measured(np.asarray(s.drive_torque_nm)):
-        torques.append((f"{TOPIC_STRING}.motor_torque_nm", "surface torque [N m]"))
-    if measured(s.link_torque_nm[:, 0]):
-        torques.append((element("link_torque_nm", 0), "torque on bit [N m]"))
+    candidates = {
+        "drive_speed": (s.speed_rad_s[:, 0], element("speed_rad_s", 0)),
+        "bit_speed": (s.speed_rad_s[:, 1], element("speed_rad_s", 1)),
+        "surface_torque": (np.asarray(s.drive_torque_nm), f"{topic}.motor_torque_nm"),
+        "bit_torque": (s.link_torque_nm[:, 0], element("link_torque_nm", 0)),
+    }
+    return {q: path for q, (values, path) in candidates.items() if measured(values)}
+
+
+def measured_layout_of(run: MeasuredRun) -> dict[str, object]:
+    """The viewer layout of ``run``'s archive: a plot of each speed and torque measured
+    (:func:`measured_paths`)."""
+    paths = measured_paths(run)
+    pairs = [(paths[q], label) for q, label in MEASURED_LABELS.items() if q in paths]
+    speeds = [p for p in pairs if p[1].endswith("[rad/s]")]
+    torques = [p for p in pairs if p[1].endswith("[N m]")]
     return measured_layout(speeds, torques)
 
 

@@ -44,12 +44,24 @@ class RunOut(BaseModel):
     model_version: str
     mcap_url: str | None = Field(description="the archive, or null for a run kept without series")
     archive_bytes: int | None
+    viewer_url: str | None = Field(
+        description="opens the run in Lichtblick with its layout (a redirect to the viewer the"
+        " service ships at /viewer/, or STICKSLIP_VIEWER_URL's); null without an archive"
+    )
 
 
 class RunDetail(RunOut):
     result: dict[str, Any] = Field(description="the run in the CLI's --json shape")
     formation_spec: dict[str, Any]
     string_spec: dict[str, Any]
+    measured_mcap_url: str | None = Field(
+        description="a calibration's run: the measurement it was fitted to, as an archive on"
+        " /measured/* topics that opens beside the run's; null for other runs"
+    )
+    overlay_viewer_url: str | None = Field(
+        description="a calibration's run: opens the run and its measurement together in"
+        " Lichtblick, each measured series plotted against the simulated one; null otherwise"
+    )
 
 
 class RunList(BaseModel):

@@ -57,7 +57,10 @@ def test_dashboard_in_headless_chromium(tmp_path: Path) -> None:
             job = c.get(f"/v1/jobs/{seen['jobId']}").json()
             run = c.get(f"/v1/runs/{seen['runId']}").json()
             clicked = c.get(f"/v1/runs/{seen['clickedRunId']}").json()
-            layout = c.get(httpx.URL(seen["viewerHref"]).params["layoutUrl"]).json()
+            # the link is the run's viewer_url: a redirect to the service's own viewer
+            opened = c.get(seen["viewerHref"])
+            href = httpx.URL(opened.headers.get("location", ""))
+            layout = c.get(href.params["layoutUrl"]).json()
     finally:
         srv.stop()
 
@@ -79,7 +82,8 @@ def test_dashboard_in_headless_chromium(tmp_path: Path) -> None:
     assert all(s["points"] > 100 and s["pathLength"] > 100 for s in seen["series"]), seen["series"]
     # a click on a map cell opened that cell's run
     assert (clicked["job_id"], clicked["cell_index"]) == (job["id"], seen["clickedCell"])
-    href = httpx.URL(seen["viewerHref"])
+    assert seen["viewerHref"] == run["viewer_url"] == f"/v1/runs/{run['id']}/viewer"
+    assert opened.status_code == 307 and str(href).startswith(f"{srv.url}/viewer/?"), href
     assert href.params["ds"] == "remote-file"
     assert href.params["ds.url"] == f"{srv.url}{run['mcap_url']}"
     # the layout beside the archive (run-<id>.json): the viewer names it after the run

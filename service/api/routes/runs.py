@@ -26,19 +26,26 @@ from ...schemas.runs import RunDetail, RunList, RunOut
 from ..deps import Authorized, CacheDep, StateDep
 from ..file_response import file_or_not_modified
 from ..replay import replayable
+from ..run_links import MEASURED_KINDS, measured_url, overlay_path, remove_measured, viewer_path
 from ..state import AppState
 
 router = APIRouter(prefix="/v1/runs", tags=["runs"])
 
 
-def _out(row: dict[str, Any], detail: bool = False) -> RunOut:
+def _out(row: dict[str, Any], detail: bool = False, measured: bool = False) -> RunOut:
+    """The run's resource; ``measured``: it was fitted to a measurement (a calibration's)."""
     fields = {k: row[k] for k in RunOut.model_fields if k in row}
     fields["settled_window_s"] = [row["settled_window_start_s"], row["settled_window_end_s"]]
     fields["string"] = row["string_name"]
-    fields["mcap_url"] = archive_url(row["id"]) if row["archive_path"] else None
+    archived = bool(row["archive_path"])
+    fields["mcap_url"] = archive_url(row["id"]) if archived else None
+    fields["viewer_url"] = viewer_path(row["id"]) if archived else None
     if detail:
+        overlay = archived and measured
         return RunDetail(**fields, result=row["result"], formation_spec=row["formation_spec"],
-                         string_spec=row["string_spec"])  # fmt: skip
+                         string_spec=row["string_spec"],
+                         measured_mcap_url=measured_url(row["id"]) if overlay else None,
+                         overlay_viewer_url=overlay_path(row["id"]) if overlay else None)  # fmt: skip
     return RunOut(**fields)
 
 
@@ -111,6 +118,7 @@ def delete_run(run_id: str, state: StateDep) -> Response:
     if store.get_run(state.db, run_id) is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no run {run_id!r}")
     remove_archives(state.settings.data_dir, store.delete_runs(state.db, run_id=run_id))
+    remove_measured(state.settings.data_dir, run_id)
     return Response(status_code=status.HTTP_204_NO_CONTENT)
 
 
@@ -120,7 +128,10 @@ async def get_run(run_id: str, request: Request, state: StateDep, cache: CacheDe
 
     def one() -> bytes | None:
         row = store.get_run(state.db, run_id)
-        return None if row is None else _out(row, detail=True).model_dump_json().encode()
+        if row is None:
+            return None
+        measured = store.job_kind(state.db, row["job_id"]) in MEASURED_KINDS
+        return _out(row, detail=True, measured=measured).model_dump_json().encode()
 
     found = await cache.aget(("run", run_id), one, stable=True)
     if found is None:

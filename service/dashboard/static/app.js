@@ -252,12 +252,18 @@ function layoutPath(run) {
   return run.mcap_url.endsWith(".mcap") ? run.mcap_url.replace(/\.mcap$/, ".json") : `/v1/runs/${run.id}/layout`;
 }
 
+// The run's viewer_url redirects to the viewer the server names (its own /viewer/ unless
+// STICKSLIP_VIEWER_URL says otherwise) with the archive's and layout's absolute URLs.
 function viewerLink(run) {
-  const url = new URL(state.config.viewer_url);
-  url.searchParams.set("ds", "remote-file");
-  url.searchParams.set("ds.url", new URL(run.mcap_url, location.href).href);
-  url.searchParams.set("layoutUrl", new URL(layoutPath(run), location.href).href);
-  return url.href;
+  return run.viewer_url ?? `/v1/runs/${run.id}/viewer`;
+}
+
+// A calibration's run opens with its measurement too (overlay_viewer_url, in the run's detail).
+async function addOverlayLink(run) {
+  const detail = await getJson(`/v1/runs/${run.id}`);
+  if (!detail.overlay_viewer_url || $("#run-links").dataset.run !== run.id) return; // another run shown since
+  $("#run-links").append(" · ", node("a", { href: detail.overlay_viewer_url, target: "_blank", rel: "noopener", class: "overlay-link" },
+    "open with its measurement (measured against simulated)"));
 }
 
 function runRow(run) {
@@ -289,6 +295,8 @@ async function showRun(run) {
   $("#run-title").textContent = `${run.id}: ${run.formation}, ${control(run)}, ${num(toDisplay("force", run.wob_n))} ${unit("force")}, ${run.regime}`;
   $("#run-links").replaceChildren(node("a", { href: viewerLink(run), target: "_blank", rel: "noopener" }, "open in Lichtblick (with its layout)"),
     " · ", node("a", { href: run.mcap_url }, "MCAP"), " · ", node("a", { href: layoutPath(run) }, "layout"));
+  $("#run-links").dataset.run = run.id;
+  addOverlayLink(run).catch((err) => console.warn(`no overlay link for ${run.id}: ${err.message}`));
   const data = await getJson(`/v1/runs/${run.id}/series?max_points=2000`);
   const s = data.series;
   const line = (name, label, kind, colour) => ({
