@@ -121,11 +121,12 @@ def suggested_layout(string: StringGeometry, *, rop: bool = True) -> dict[str, A
             without one there is no ROP plot (``/string`` has no ROP field).
 
     Raises:
-        ValueError: fewer than 4 elements (drive, a pipe, a collar, bit).
+        ValueError: fewer than 2 elements (a drive and a bit: a lumped rig's string has
+            just these, a field string a pipe and a collar between them).
     """
     names = [str(n) for n in string.element_names()]
-    if len(names) < 4:
-        raise ValueError(f"a string has at least 4 elements, got {len(names)}")
+    if len(names) < 2:
+        raise ValueError(f"a string has at least 2 elements (a drive and a bit), got {len(names)}")
     depth_scale = max((abs(float(d)) for d in string.element_depths_m()), default=1.0) or 1.0
     # Only the series shown: the legend sits above the plot and lists every path, hidden or
     # not (one line per element of a long string would push the curves out of the panel).
@@ -222,11 +223,13 @@ def overlay_layout(
         if quantity not in measured:
             continue
         sim_colour, measured_colour = PAIR_COLOURS[len(panels[unit]) // 2]
-        # the measurement first: the viewer draws the first series on top
+        # the measurement first, thin: the viewer draws the first series on top, so where
+        # the two agree the wider simulated line still shows on both sides of it
         panels[unit] += [
             _path(measured[quantity], measured_colour, f"{label}, measured [{unit}]"),
-            _path(simulated(len(names)), sim_colour, f"{label}, simulated [{unit}]"),
-        ]
+            _path(simulated(len(names)), sim_colour, f"{label}, simulated [{unit}]",
+                  line_size=3),
+        ]  # fmt: skip
     for unit, paths in panels.items():  # nothing of this unit measured: the simulation's
         if not paths:
             alone = [(q, s) for q, s in OVERLAID.items() if s[2] == unit]

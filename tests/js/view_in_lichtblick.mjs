@@ -3,8 +3,13 @@
 //
 //   node view_in_lichtblick.mjs SPEC.json
 //
-// SPEC: {chromium, app, outDir, cases: [{name, mcapUrl, layoutUrl, topics: [...],
+// SPEC: {chromium, outDir, cases: [{name, url, topics: [...],
 //        plots: {panelId: [hex colour of each enabled series]}, scene: [hex colours]}]}
+//
+// `url` is what a user opens: the service's /v1/runs/{id}/viewer (a redirect to the viewer
+// the service serves, with the archive's and the layout's URLs) or the viewer's own URL.
+// Every request the page and its workers make is counted by origin (`origins`), so the
+// test can tell that nothing was fetched from anywhere but the service.
 //
 // One browser, one page (in its own context: no layout or state carried over) per case.
 // Per case: open the archive by URL with its layout, wait until every plot has drawn its series (pixels of each series'
@@ -42,9 +47,10 @@ async function shot(page, locator) {
   return box && box.width > 0 && box.height > 0 ? page.screenshot({ clip: box }) : null;
 }
 
-function viewerUrl(app, mcapUrl, layoutUrl) {
-  const q = new URLSearchParams({ ds: "remote-file", "ds.url": mcapUrl, layoutUrl });
-  return `${app}/?${q}`;
+// "http://host:port" of a request's URL; a data: URL (inline bytes, no network) is "data:"
+function originOf(url) {
+  const u = new URL(url);
+  return u.origin === "null" ? u.protocol : u.origin;
 }
 
 // Colour statistics of a PNG, decoded by the browser itself: for each target colour, the
@@ -142,8 +148,15 @@ async function openCase(browser, spec, c) {
     if (m.type() === "error") consoleErrors.push(m.text().slice(0, 500));
   });
   page.on("pageerror", (e) => pageErrors.push(String(e?.message ?? e).slice(0, 500)));
+  const origins = {};
+  page.context().on("request", (r) => {
+    const o = originOf(r.url());
+    origins[o] = (origins[o] ?? 0) + 1;
+  });
   const t0 = Date.now();
-  await page.goto(viewerUrl(spec.app, c.mcapUrl, c.layoutUrl));
+  // "commit": the redirect followed and the page begun; what the case waits for is polled
+  // below (on a loaded machine the app's scripts alone took 17 s to reach "load")
+  await page.goto(c.url, { waitUntil: "commit", timeout: LOAD_TIMEOUT_MS });
   let plots = {};
   while (Date.now() - t0 < LOAD_TIMEOUT_MS) {
     await page.waitForTimeout(POLL_MS);
@@ -191,6 +204,7 @@ async function openCase(browser, spec, c) {
     panelTitles: Object.fromEntries(panelTitles),
     plots,
     scene,
+    origins,
   };
 }
 

@@ -129,12 +129,12 @@ def test_bundled_layout_is_the_generated_one() -> None:
 
 class _Short:
     def element_names(self) -> tuple[str, ...]:
-        return ("drive", "pipe_1", "bit")
+        return ("bit",)
 
     def element_depths_m(self) -> tuple[float, ...]:
-        return (0.0, 0.5, 1.0)
+        return (0.0,)
 
 
 def test_too_few_elements_is_refused() -> None:
-    with pytest.raises(ValueError, match="at least 4"):
+    with pytest.raises(ValueError, match="at least 2"):
         suggested_layout(_Short())

@@ -1,13 +1,18 @@
 """Every kind of archive the service writes, replayed in a real Lichtblick (headless Chromium).
 
-A real ``stickslip serve`` stores the runs; a static build of the Lichtblick web app (the
-open-source viewer descended from Foxglove Studio, ``../shared/viewer/``) opens each one
-by the URLs the README gives, with its layout, in one Chromium session driven by
-playwright (``tests/js/view_in_lichtblick.mjs``). A case fails on any viewer alert, on
-any console or page error, when a topic the layout reads is missing from the viewer's
-topic list, when a panel is not titled as the layout says, and when a plot has not drawn
-each of its series across most of its width (pixels of the series' colour in a
-screenshot of the plot). Screenshots are kept in ``tests/artifacts/viewer/``.
+A real ``stickslip serve`` stores the runs and serves the Lichtblick web build it ships
+(``service/viewer/``) at ``/viewer/``; each run is opened as the dashboard opens it, by its
+``viewer_url`` (a redirect to the viewer with the archive's and layout's URLs), in one
+Chromium session driven by playwright (``tests/js/view_in_lichtblick.mjs``). So the test
+needs no file outside the repository. A calibration's run is also opened with its
+measurement (``overlay_viewer_url``: two files, each measured series plotted against the
+simulated one). A case fails on any viewer alert, on any console or page error, when a
+topic the layout reads is missing from the viewer's topic list, when a panel is not titled
+as the layout says, when a plot has not drawn each of its series across most of its width
+(pixels of the series' colour in a screenshot of the plot), and when the browser sent a
+request to any origin but the service's (and, for the archive the CLI wrote, the local file
+server holding it): nothing leaves the machine. Screenshots are kept in
+``tests/artifacts/viewer/``.
 """
 
 from __future__ import annotations
@@ -21,12 +26,12 @@ import shutil
 import socket
 import subprocess
 import sys
-import tarfile
 import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
+from urllib.parse import urlencode
 
 import httpx
 import numpy as np
@@ -36,6 +41,7 @@ from service.archive.layout import panel_topics
 from service.measured.archive import measured_run, save_measured_archive, save_measured_layout
 from simcore.results.figures import measured_figures
 from simcore.results.measured import MeasuredSeries
+from tests.service.test_calibrations import request as calibration_request
 
 from .conftest import JS_DIR
 
@@ -43,9 +49,6 @@ pytestmark = pytest.mark.slow
 
 REPO = Path(__file__).resolve().parents[3]
 ARTIFACTS = REPO / "tests" / "artifacts" / "viewer"
-VIEWER_TGZ = Path(
-    os.environ.get("STICKSLIP_VIEWER_TGZ", REPO.parent / "shared" / "viewer" / "lichtblick-web.tgz")
-)
 STICKSLIP = str(Path(sys.executable).parent / "stickslip")
 # Colours of the drawn string (service.archive.messages._COLORS): pipe, collar, bit (the
 # drive's grey is the viewer's own grey).
@@ -80,7 +83,19 @@ CASES: dict[str, tuple[str, dict[str, Any]]] = {
         "/v1/optimisations",
         {"formation": "soft", "torque_nm": [3000], "wob_n": [93000], "duration_s": 60},
     ),  # fmt: skip
+    # the lab rig's synthetic record (tests/simcore/rig_data.py), its friction fitted by the
+    # linear stage alone (no search: a second of work); a 1 s warm-up, so the measured
+    # window (4 s) spans most of the plots' 5 s
+    "calibration": (
+        "/v1/calibrations",
+        calibration_request(
+            fit=["mu_c", "mu_s"], popsize=1, maxiter=0, local_nfev=0, window="6:10", warmup_s=1.0
+        ),
+    ),  # fmt: skip
 }
+# opened with its measurement (the overlay), not alone (its 2-element lumped string has no
+# run layout: suggested_layout draws a string of 4 elements or more)
+OVERLAID = {"calibration"}
 
 
 def chromium_binary() -> str | None:
@@ -142,9 +157,12 @@ def _serve_files(root: Path) -> Iterator[str]:
 
 
 @pytest.fixture(scope="module")
-def measured_case(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
+def measured_case(
+    tmp_path_factory: pytest.TempPathFactory, service_url: str
+) -> Iterator[dict[str, Any]]:
     """A measurement of the surface only (no bit speed, no torque on bit), archived with its
-    layout as the CLI writes them: its speed field is keyed by element name."""
+    layout as the CLI writes them (its speed field is keyed by element name), on a local
+    file server of its own, opened in the service's viewer by URL."""
     root = tmp_path_factory.mktemp("measured")
     t = np.arange(0.0, 30.0, 0.02)
     series = MeasuredSeries(
@@ -161,27 +179,13 @@ def measured_case(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str
         # the keyed field (the bit was not measured) is what its speed plot reads
         speed = [p["value"] for p in layout["configById"]["Plot!speed"]["paths"]]
         assert speed == ["/string.speed_rad_s.drive"]
+        query = urlencode({"ds": "remote-file", "ds.url": f"{url}/run-surface.mcap",
+                           "layoutUrl": f"{url}/run-surface.json"})  # fmt: skip
         yield _case_of(
-            "measured_surface_only", f"{url}/run-surface.mcap", f"{url}/run-surface.json", layout,
+            "measured_surface_only", f"{service_url}/viewer/?{query}", layout,
             scene=[SCENE_COLOURS[-1]],  # the bit (the drive's grey is the viewer's own)
+            origins=[service_url, url],
         )  # fmt: skip
-
-
-@pytest.fixture(scope="module")
-def viewer_app(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
-    """The Lichtblick web build, unpacked and served by a static file server."""
-    if not VIEWER_TGZ.is_file():
-        pytest.fail(f"no Lichtblick build at {VIEWER_TGZ} (set STICKSLIP_VIEWER_TGZ)")
-    root = tmp_path_factory.mktemp("lichtblick")
-    with tarfile.open(VIEWER_TGZ) as tgz:
-        tgz.extractall(root, filter="data")
-    handler = functools.partial(_QuietHandler, directory=str(root))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    yield f"http://127.0.0.1:{server.server_address[1]}"
-    server.shutdown()
-    server.server_close()
 
 
 @pytest.fixture(scope="module")
@@ -244,16 +248,31 @@ def _stored_runs(url: str) -> dict[str, dict[str, Any]]:
 
 
 def _case(url: str, name: str, run: dict[str, Any]) -> dict[str, Any]:
+    """The case of a stored run, opened as the dashboard opens it: by its ``viewer_url``, or
+    a calibration's with its measurement by ``overlay_viewer_url``."""
     rid = run["id"]
-    mcap_url = f"{url}{run['mcap_url']}"
-    layout_url = f"{url}/v1/runs/{rid}/run-{rid}.json"
-    assert mcap_url.endswith(f"/run-{rid}.mcap")  # the viewer picks its reader by extension
-    layout = httpx.get(layout_url).json()
-    return _case_of(name, mcap_url, layout_url, layout, scene=SCENE_COLOURS)
+    overlaid = name in OVERLAID
+    link = run["overlay_viewer_url" if overlaid else "viewer_url"]
+    assert link is not None, (name, run)
+    opened = httpx.get(f"{url}{link}")
+    assert opened.status_code == 307, (name, opened.text)
+    target = httpx.URL(opened.headers["location"])
+    assert str(target).startswith(f"{url}/viewer/?"), target  # the service's own viewer
+    files = target.params.get_list("ds.url")
+    # the viewer picks its reader by the extension: every file's path ends in .mcap
+    expected = [f"{url}{run['mcap_url']}"] + (
+        [f"{url}{run['measured_mcap_url']}"] if overlaid else []
+    )
+    assert files == expected and all(f.endswith(".mcap") for f in files), files
+    assert files[0].endswith(f"/run-{rid}.mcap")
+    layout = httpx.get(target.params["layoutUrl"]).json()
+    # a lumped rig string has a drive and a bit only
+    scene = [SCENE_COLOURS[-1]] if len(run["string_spec"]["inertia_kg_m2"]) == 2 else SCENE_COLOURS
+    return _case_of(name, f"{url}{link}", layout, scene=scene, origins=[url])
 
 
 def _case_of(
-    name: str, mcap_url: str, layout_url: str, layout: dict[str, Any], *, scene: list[str]
+    name: str, url: str, layout: dict[str, Any], *, scene: list[str], origins: list[str]
 ) -> dict[str, Any]:
     plots = {
         pid: [p["color"] for p in config["paths"] if p["enabled"]]
@@ -263,25 +282,24 @@ def _case_of(
     titles = {pid: config["lichtblickPanelTitle"] for pid, config in layout["configById"].items()}
     return {
         "name": name,
-        "mcapUrl": mcap_url,
-        "layoutUrl": layout_url,
+        "url": url,
         "topics": sorted(panel_topics(layout)),
         "titles": titles,
         "plots": plots,
         "scene": scene,
         "has_rop": "Plot!rop" in plots,
+        "origins": origins,
     }
 
 
-def _view(app: str, cases: list[dict[str, Any]], work: Path) -> list[dict[str, Any]]:
+def _view(cases: list[dict[str, Any]], work: Path) -> list[dict[str, Any]]:
     chromium = chromium_binary()
     if chromium is None:
         pytest.fail("chromium is not installed: `make install-test` installs it (apt-get)")
     if not (JS_DIR / "node_modules" / "playwright-core").is_dir():
         pytest.fail("tests/js/node_modules/playwright-core is missing: run `make install-test`")
     spec = work / "viewer-spec.json"
-    spec.write_text(json.dumps({"chromium": chromium, "app": app, "outDir": str(ARTIFACTS),
-                                "cases": cases}))  # fmt: skip
+    spec.write_text(json.dumps({"chromium": chromium, "outDir": str(ARTIFACTS), "cases": cases}))
     done = subprocess.run(["node", str(JS_DIR / "view_in_lichtblick.mjs"), str(spec)],
                           capture_output=True, text=True, timeout=400)  # fmt: skip
     assert done.returncode == 0, f"viewer driver failed:\n{done.stderr[-4000:]}"
@@ -310,22 +328,31 @@ def _problems(case: dict[str, Any], seen: dict[str, Any]) -> list[str]:
                 out.append(f"plot {pid}: series {colour} drawn over {s['columnFraction']:.0%}")
     if seen["scene"] is None or any(s["pixels"] < 20 for s in seen["scene"].values()):
         out.append(f"3D view does not show every kind of element: {seen['scene']}")
+    # nothing fetched from elsewhere: the app, its workers and wasm, the files, the layout
+    out += [f"{n} requests to {o}" for o, n in seen["origins"].items() if o not in case["origins"]]
+    if seen["origins"].get(case["origins"][0], 0) < 50:  # the app's own scripts, for a start
+        out.append(f"too few requests to the service: {seen['origins']}")
     return out
 
 
 def test_every_kind_of_archive_replays_in_lichtblick(
-    viewer_app: str, service_url: str, measured_case: dict[str, Any], tmp_path: Path
+    service_url: str, measured_case: dict[str, Any], tmp_path: Path
 ) -> None:
     runs = _stored_runs(service_url)
     cases = [_case(service_url, name, run) for name, run in runs.items()] + [measured_case]
-    assert [c["has_rop"] for c in cases] == [False, False, True, False, True, True, False]
+    assert [c["has_rop"] for c in cases] == [False, False, True, False, True, True, False, False]
+    # the overlay plots each measured series against the simulated one on the same axes
+    overlay = cases[list(CASES).index("calibration")]
+    assert {pid: len(colours) for pid, colours in overlay["plots"].items()} == {
+        "Plot!speed": 4, "Plot!torque": 4}  # fmt: skip
+    assert "/measured/string" in overlay["topics"] and "/string" in overlay["topics"]
     names = [*CASES, measured_case["name"]]
     t0 = time.monotonic()
-    results = _view(viewer_app, cases, tmp_path)
+    results = _view(cases, tmp_path)
     viewer_s = time.monotonic() - t0
     assert [r["name"] for r in results] == names
     problems = {r["name"]: _problems(c, r) for c, r in zip(cases, results, strict=True)}
     assert not any(problems.values()), json.dumps(problems, indent=1)
     for name in names:
         assert (ARTIFACTS / f"{name}.png").stat().st_size > 10_000, name
-    assert viewer_s < 300, f"the viewer check took {viewer_s:.0f} s"
+    assert viewer_s < 330, f"the viewer check took {viewer_s:.0f} s"
