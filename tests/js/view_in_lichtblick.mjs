@@ -24,8 +24,8 @@ import { join } from "node:path";
 import { chromium } from "playwright-core";
 
 // a ceiling, not a wait: the loop ends as soon as every plot is drawn (20-45 s per case on
-// a loaded 2-core machine)
-const LOAD_TIMEOUT_MS = 75_000;
+// a 2-core machine; 72-83 s seen with a dozen other test runs beside it)
+const LOAD_TIMEOUT_MS = 120_000;
 const SCENE_TIMEOUT_MS = 8_000;
 const TAB_TIMEOUT_MS = 3_000;
 const POLL_MS = 200;
@@ -142,6 +142,9 @@ async function tabText(page, name) {
 
 async function openCase(browser, spec, c) {
   const page = await browser.newPage({ viewport: { width: 1600, height: 1000 } });
+  // a screenshot or a click waits for the page's next frame: on a loaded 2-core machine
+  // (other test runs beside this one) that took over playwright's default 30 s
+  page.setDefaultTimeout(LOAD_TIMEOUT_MS);
   const consoleErrors = [];
   const pageErrors = [];
   page.on("console", (m) => {
@@ -165,6 +168,7 @@ async function openCase(browser, spec, c) {
   }
   const loadSeconds = (Date.now() - t0) / 1000;
   console.error(`${c.name}: plots ${drawn(plots) ? "drawn" : "NOT drawn"} after ${loadSeconds} s`);
+  if (!drawn(plots)) console.error(`${c.name}: ${JSON.stringify(plots)}`);
   // Seek into the run, so that the 3D view shows a twisted string and the log has events;
   // the seek is done once the 3D view has changed and then holds still.
   const scenePanel = page.locator('[data-testid="panel-mouseenter-container 3D!string"] canvas').first();

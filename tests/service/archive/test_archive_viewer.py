@@ -17,8 +17,10 @@ server holding it): nothing leaves the machine. Screenshots are kept in
 
 from __future__ import annotations
 
+import base64
 import functools
 import http.server
+import io
 import json
 import os
 import re
@@ -42,6 +44,7 @@ from service.measured.archive import measured_run, save_measured_archive, save_m
 from simcore.results.figures import measured_figures
 from simcore.results.measured import MeasuredSeries
 from tests.service.test_calibrations import request as calibration_request
+from tests.simcore.rig_data import measure, rig_case
 
 from .conftest import JS_DIR
 
@@ -63,6 +66,25 @@ LONG_STRING = {
     "collar": {"length_m": 200, "outer_diameter_m": 0.1651, "inner_diameter_m": 0.0714,
                "n_elements": 4},
 }  # fmt: skip
+
+
+def rig_calibration(*, sample_hz: float) -> dict[str, Any]:
+    """A calibration of the lab rig's synthetic record (logged at 1 kHz, kept at
+    ``sample_hz``). 50 Hz: under the 60 Hz above which the viewer raises a "High frequency
+    topics" alert (the best fit runs at the record's rate), and ~30 samples a stick-slip
+    period of ~0.6 s."""
+    m = measure(rig_case(), (5.0, 10.0))
+    every = round(1000.0 / sample_hz)
+    table = np.column_stack([m.t_s, m.top_speed_rad_s, m.surface_torque_nm, m.bit_speed_rad_s,
+                             m.bit_torque_nm])[::every]  # fmt: skip
+    out = io.StringIO()
+    np.savetxt(out, table, delimiter=",", header="t,top,tq,bit,tob", comments="", fmt="%.6g")
+    body = calibration_request(fit=["mu_c", "mu_s"], popsize=1, maxiter=0, local_nfev=0,
+                               window="6:10", warmup_s=1.0)  # fmt: skip
+    data = base64.b64encode(out.getvalue().encode()).decode()
+    return {**body, "measurement": {**body["measurement"], "data_base64": data}}
+
+
 # One run of each kind: name -> (POST path, body).
 CASES: dict[str, tuple[str, dict[str, Any]]] = {
     "stick_slip": ("/v1/simulations", {**BASE, "duration_s": 40}),
@@ -86,15 +108,9 @@ CASES: dict[str, tuple[str, dict[str, Any]]] = {
     # the lab rig's synthetic record (tests/simcore/rig_data.py), its friction fitted by the
     # linear stage alone (no search: a second of work); a 1 s warm-up, so the measured
     # window (4 s) spans most of the plots' 5 s
-    "calibration": (
-        "/v1/calibrations",
-        calibration_request(
-            fit=["mu_c", "mu_s"], popsize=1, maxiter=0, local_nfev=0, window="6:10", warmup_s=1.0
-        ),
-    ),  # fmt: skip
+    "calibration": ("/v1/calibrations", rig_calibration(sample_hz=50.0)),
 }
-# opened with its measurement (the overlay), not alone (its 2-element lumped string has no
-# run layout: suggested_layout draws a string of 4 elements or more)
+# opened with its measurement (the overlay) rather than alone (as the others are)
 OVERLAID = {"calibration"}
 
 
@@ -301,7 +317,7 @@ def _view(cases: list[dict[str, Any]], work: Path) -> list[dict[str, Any]]:
     spec = work / "viewer-spec.json"
     spec.write_text(json.dumps({"chromium": chromium, "outDir": str(ARTIFACTS), "cases": cases}))
     done = subprocess.run(["node", str(JS_DIR / "view_in_lichtblick.mjs"), str(spec)],
-                          capture_output=True, text=True, timeout=400)  # fmt: skip
+                          capture_output=True, text=True, timeout=150 * len(cases))  # fmt: skip
     assert done.returncode == 0, f"viewer driver failed:\n{done.stderr[-4000:]}"
     (ARTIFACTS / "driver.log").write_text(done.stderr)
     results = json.loads(done.stdout)["results"]
@@ -355,4 +371,6 @@ def test_every_kind_of_archive_replays_in_lichtblick(
     assert not any(problems.values()), json.dumps(problems, indent=1)
     for name in names:
         assert (ARTIFACTS / f"{name}.png").stat().st_size > 10_000, name
-    assert viewer_s < 330, f"the viewer check took {viewer_s:.0f} s"
+    # about 20-45 s a case on a 2-core machine: the app's scripts are parsed again in each
+    # case's fresh browser context, then the archive is read and drawn
+    assert viewer_s < 45 * len(cases), f"the viewer check took {viewer_s:.0f} s"
