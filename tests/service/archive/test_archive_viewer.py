@@ -372,5 +372,13 @@ def test_every_kind_of_archive_replays_in_lichtblick(
     for name in names:
         assert (ARTIFACTS / f"{name}.png").stat().st_size > 10_000, name
     # about 20-45 s a case on a 2-core machine: the app's scripts are parsed again in each
-    # case's fresh browser context, then the archive is read and drawn
-    assert viewer_s < 45 * len(cases), f"the viewer check took {viewer_s:.0f} s"
+    # case's fresh browser context, then the archive is read and drawn. With other work on
+    # the machine the browser gets its share of the cores only (739 s seen at a load of 16
+    # on 2 cores): the budget is scaled by the load past the core count.
+    cores = os.cpu_count() or 1
+    crowding = max(1.0, os.getloadavg()[0] / cores)
+    budget_s = 45 * len(cases) * crowding
+    assert viewer_s < budget_s, (
+        f"the viewer check took {viewer_s:.0f} s, budget {budget_s:.0f} s"
+        f" (load {os.getloadavg()[0]:.1f} on {cores} cores)"
+    )
