@@ -123,8 +123,10 @@ class Settings(BaseSettings):
     )
     migrations_dir: Path = Field(MIGRATIONS_DIR)
     viewer_url: str = Field(
-        "https://lichtblick-suite.github.io/lichtblick/",
-        description="Lichtblick web app the dashboard opens runs in (a self-hosted one works too)",
+        "/viewer/",
+        description="Lichtblick web app runs open in: a path on this service (the build it"
+        " ships, /viewer/) or another server's URL (https://lichtblick-suite.github.io/"
+        "lichtblick/; it then needs to reach this service's archives, with CORS)",
     )
 
     @field_validator("executor")
@@ -139,6 +141,15 @@ class Settings(BaseSettings):
     def _origins(cls, v: object) -> object:
         if isinstance(v, str):
             return [o.strip().rstrip("/") for o in v.split(",") if o.strip()]
+        return v
+
+    @field_validator("viewer_url")
+    @classmethod
+    def _viewer_form(cls, v: str) -> str:
+        if not v.startswith(("/", "http://", "https://")):
+            raise ValueError(
+                "viewer_url must be a path on this service (/viewer/) or an http(s) URL"
+            )
         return v
 
     @field_validator("api_token")
