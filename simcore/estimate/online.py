@@ -1,0 +1,343 @@
+"""The bit's speed live: the forward Kalman filter stepped batch by batch, and stick-slip
+events as they happen.
+
+A stored log is smoothed (:mod:`.kalman`: each sample uses the whole record); a live well has
+no future samples, so the live estimate is the same model's *filter*: the same chain, the
+same random-walk bit torque, the same steady gain, stepped one sample at a time with its
+state carried from one batch to the next. Streaming a record in batches gives the filter of
+the whole record at once, to the last bit (the same recursion, :func:`filter_record`).
+
+* :func:`open_filter` fixes the design from the first batch (its noise levels and scales,
+  as :func:`.kalman.design` reads them off a record), :func:`step` advances a frozen
+  :class:`OnlineState` by a batch and hands back the new state and the batch's output.
+* Samples sit on the stream's grid ``t0 + k dt``. A missing grid sample is a prediction
+  without a measurement (the filter's own rule for a missing observation); a sample at or
+  before the last one taken cannot be placed any more (a filter does not go back) and is
+  counted as late, never used.
+* Stick-slip onset and end follow the rule :func:`simcore.results.threshold.stuck_intervals`
+  applies to a stored record, on the filtered bit speed's piecewise-linear interpolant:
+  onset where ``|w|`` falls below the threshold; the end, at the last upward crossing of the
+  threshold, is declared once ``|w|`` reaches ``RELEASE_OF_THRESHOLD`` times it (before that
+  it may be noise on a stuck bit). So the live events are the stored rule's intervals, each
+  known as soon as the data can tell it. Intervals never reach across a missing sample.
+* Severity over a trailing window: the SSI ``(w_max - w_min) / (2 w_mean)``
+  (:func:`simcore.results.metrics.ssi`) and the fraction of the window's samples below the
+  threshold, of the filtered bit speed.
+
+docs/model.md, "Seeing downhole live".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ..errors import ParameterError, check_positive
+from ..results.measured import MeasuredSeries
+from ..results.metrics import ssi
+from ..results.severity import DEFAULT_WINDOW_S
+from ..results.threshold import RELEASE_OF_THRESHOLD, below_band
+from ..spec.drillstring import DrillString
+from .chain import chain_state_space, fastest_free_period_s
+from .kalman import TIME_FACTORS, Design, _output_rows, design, initial_state
+from .options import MAX_LUMPED_ELEMENTS, EstimateOptions
+from .signals import surface_signals
+
+# the first batch must hold this many samples: its noise levels come from second differences
+MIN_FIRST_BATCH = 16
+ONSET = "onset"
+END = "end"
+
+
+@dataclass(frozen=True)
+class OnlineFilter:
+    """What does not change while a stream runs: the design and the rules.
+
+    Attributes:
+        design: the discrete model and steady gain (:class:`.kalman.Design`).
+        rows: the estimated quantities' rows over the scaled state (bit speed, torque on
+            bit, rock torque, twist).
+        std: their filtered stationary standard deviations.
+        t0_s, dt_s: the grid ``t0 + k dt`` [s].
+        threshold_rad_s, release: the stick rule.
+        window: the severity window in samples.
+    """
+
+    design: Design
+    rows: np.ndarray
+    std: np.ndarray
+    t0_s: float
+    dt_s: float
+    threshold_rad_s: float
+    release: float
+    window: int
+
+
+@dataclass(frozen=True)
+class OnlineState:
+    """The filter's state between batches (replaced, never changed).
+
+    Attributes:
+        k_next: grid index of the next sample the filter expects.
+        x: the predicted (scaled) state at ``k_next``.
+        last_t_s, last_w: the last estimated sample (time, bit speed), None before any.
+        stuck: the bit is in a stuck interval; ``onset_s`` its start; ``end_s`` the last
+            upward crossing of the threshold inside it (its end if the speed now reaches
+            the release speed), None while below.
+        recent: the last ``window`` estimated bit speeds (NaN before there are that many).
+        samples, missing, late: samples used, grid samples predicted without one, samples
+            that came at or before the last one used.
+    """
+
+    k_next: int
+    x: np.ndarray
+    last_t_s: float | None
+    last_w: float
+    stuck: bool
+    onset_s: float | None
+    end_s: float | None
+    recent: np.ndarray
+    samples: int = 0
+    missing: int = 0
+    late: int = 0
+
+
+@dataclass(frozen=True)
+class StickEvent:
+    kind: str  # ONSET or END
+    t_s: float
+    duration_s: float | None = None  # an end's stuck interval
+
+    def to_dict(self) -> dict[str, object]:
+        return {"kind": self.kind, "t_s": self.t_s, "duration_s": self.duration_s}
+
+
+@dataclass(frozen=True)
+class OnlineBatch:
+    """One batch's output: the estimate at each sample used, the events it settled and the
+    severity of the trailing window at its last sample (None: window not full, or a bit
+    whose mean speed is not positive)."""
+
+    t_s: np.ndarray
+    values: dict[str, np.ndarray]
+    std: dict[str, float]
+    events: tuple[StickEvent, ...]
+    ssi: float | None
+    stick_fraction: float | None
+    late: int
+    missing: int
+
+
+NAMES = ("bit_speed", "bit_torque", "rock_torque", "twist")
+
+
+def open_filter(
+    string: DrillString,
+    sample_hz: float,
+    first: MeasuredSeries,
+    options: EstimateOptions | None = None,
+    *,
+    window_s: float = DEFAULT_WINDOW_S,
+) -> tuple[OnlineFilter, OnlineState]:
+    """The filter for ``string`` at ``sample_hz``, designed on the first batch ``first`` (its
+    top speed and surface torque: their noise unless ``options`` gives it, their scales),
+    and its state before the first sample (steady rotation at ``first``'s first sample).
+
+    The random walk's time is ``options.bit_torque_time_s``, else the offline rule's
+    choice (:data:`.kalman.TIME_FACTORS` times a tenth of the chain's fastest free period)
+    by the likelihood of the first batch's innovations: the only record a live filter has
+    seen when it starts. The stick threshold is raised to ``band_sigma`` times the filtered
+    bit speed's standard deviation where that is wider (as the wave inversion's is).
+
+    Raises:
+        ParameterError: a distributed string (more than MAX_LUMPED_ELEMENTS elements), a
+            first batch shorter than MIN_FIRST_BATCH or without both surface signals.
+    """
+    options = options or EstimateOptions()
+    check_positive("sample_hz", sample_hz, "Hz")
+    check_positive("severity_window_s", window_s, "s")
+    if string.n_elements > MAX_LUMPED_ELEMENTS:
+        raise ParameterError(
+            "model.string",
+            f"{string.n_elements} elements",
+            f"a lumped chain of at most {MAX_LUMPED_ELEMENTS} elements (a live stream uses the "
+            "Kalman filter; a distributed string is estimated offline, stickslip estimate)",
+        )
+    if len(first.t_s) < MIN_FIRST_BATCH:
+        raise ParameterError(
+            "samples", f"{len(first.t_s)} in the first batch", f"at least {MIN_FIRST_BATCH}"
+        )
+    signals = surface_signals(first, options.speed_noise_rad_s, options.torque_noise_nm)
+    dt = 1.0 / sample_hz
+    signals = replace(signals, t_s=signals.t_s[0] + dt * np.arange(len(signals.t_s)))
+    ss = chain_state_space(string, options.sensor_time_constant_s)
+    x0 = initial_state(string, ss, float(signals.speed_rad_s[0]), float(signals.torque_nm[0]))
+    if options.bit_torque_time_s is not None:
+        d = design(string, ss, signals, options.bit_torque_time_s)
+    else:
+        y = np.column_stack([signals.speed_rad_s, signals.torque_nm])
+        base = 0.1 * fastest_free_period_s(string)
+        trials = [design(string, ss, signals, f * base) for f in TIME_FACTORS]
+        d = max(trials, key=lambda t: t.log_likelihood(y, x0 / t.scale))
+    rows = _output_rows(string, ss) * d.scale[None, :]
+    p_filt = (np.eye(ss.n_states) - d.gain @ d.cm) @ d.p_pred
+    std = np.sqrt(np.maximum(np.diag(rows @ p_filt @ rows.T), 0.0))
+    window = max(int(round(window_s * sample_hz)), 3)
+    filt = OnlineFilter(
+        design=d,
+        rows=rows,
+        std=std,
+        t0_s=float(first.t_s[0]),
+        dt_s=dt,
+        # a threshold inside the estimate's own noise would count stops that are not there
+        threshold_rad_s=max(options.stick_threshold_rad_s, options.band_sigma * float(std[0])),
+        release=RELEASE_OF_THRESHOLD,
+        window=window,
+    )
+    state = OnlineState(
+        k_next=0,
+        x=x0 / d.scale,
+        last_t_s=None,
+        last_w=float("nan"),
+        stuck=False,
+        onset_s=None,
+        end_s=None,
+        recent=np.full(window, np.nan),
+    )
+    return filt, state
+
+
+def step(
+    filt: OnlineFilter,
+    state: OnlineState,
+    t_s: np.ndarray,
+    speed_rad_s: np.ndarray,
+    torque_nm: np.ndarray,
+) -> tuple[OnlineState, OnlineBatch]:
+    """Advance ``state`` by a batch (times ascending, as a tidied log's) and return the new
+    state and the batch's output."""
+    d = filt.design
+    ad, cm, gain = d.ad, d.cm, d.gain
+    k_of = np.rint((np.asarray(t_s, dtype=np.float64) - filt.t0_s) / filt.dt_s).astype(np.int64)
+    x, k_next = state.x, state.k_next
+    kept_t: list[float] = []
+    kept_x: list[np.ndarray | None] = []
+    late = missing = 0
+    last_k = k_next - 1
+    for k, w, tq in zip(k_of, speed_rad_s, torque_nm, strict=True):
+        if k <= last_k:
+            late += 1
+            continue
+        if k > k_next:  # missing grid samples: predictions without a measurement
+            x = np.linalg.matrix_power(ad, int(k - k_next)) @ x
+            missing += int(k - k_next)
+            kept_t.append(np.nan)  # marks the break for the stick rule
+            kept_x.append(None)
+        x = x + gain @ (np.array([w, tq]) - cm @ x)
+        kept_t.append(filt.t0_s + k * filt.dt_s)
+        kept_x.append(x)
+        x = ad @ x
+        k_next = int(k) + 1
+        last_k = int(k)
+    xs = np.array([v for v in kept_x if v is not None]).reshape(-1, len(state.x))
+    ts = np.array([v for v in kept_t if not np.isnan(v)])
+    est = xs @ filt.rows.T
+    w_est = est[:, 0]
+    new_state, events = _detect(filt, state, kept_t, w_est)
+    recent = np.concatenate([state.recent, w_est])[-filt.window :]
+    if missing:
+        # a window never reaches across a missing sample: it fills again from here
+        after = w_est[_before_last_break(kept_t) :]
+        recent = np.concatenate([np.full(filt.window, np.nan), after])[-filt.window :]
+    full = bool(np.all(np.isfinite(recent)))
+    severity = ssi(float(recent.max()), float(recent.min()), float(recent.mean())) if full else None
+    fraction = float(np.mean(np.abs(recent) < filt.threshold_rad_s)) if full else None
+    new_state = replace(
+        new_state,
+        k_next=k_next,
+        x=x,
+        recent=recent,
+        samples=state.samples + len(ts),
+        missing=state.missing + missing,
+        late=state.late + late,
+    )
+    batch = OnlineBatch(
+        t_s=ts,
+        values={n: est[:, i] for i, n in enumerate(NAMES)},
+        std={n: float(filt.std[i]) for i, n in enumerate(NAMES)},
+        events=events,
+        ssi=severity,
+        stick_fraction=fraction,
+        late=late,
+        missing=missing,
+    )
+    return new_state, batch
+
+
+def _before_last_break(kept_t: list[float]) -> int:
+    """How many estimated samples come before the last break marker."""
+    n = seen = 0
+    for v in kept_t:
+        if np.isnan(v):
+            n = seen
+        else:
+            seen += 1
+    return n
+
+
+def _detect(
+    filt: OnlineFilter, state: OnlineState, kept_t: list[float], w: np.ndarray
+) -> tuple[OnlineState, tuple[StickEvent, ...]]:
+    """The stick rule of :func:`stuck_intervals` over the new samples (module docstring)."""
+    thr, release = filt.threshold_rad_s, filt.release * filt.threshold_rad_s
+    stuck, onset, end = state.stuck, state.onset_s, state.end_s
+    t_prev, w_prev = state.last_t_s, state.last_w
+    events: list[StickEvent] = []
+    i = 0
+    for t in kept_t:
+        if np.isnan(t):  # a missing sample: no interval spans it; an open stick ends there
+            if stuck and onset is not None and t_prev is not None:
+                stop = end if end is not None else t_prev
+                events.append(StickEvent(END, stop, stop - onset))
+            stuck, onset, end, t_prev = False, None, None, None
+            continue
+        wi = float(w[i])
+        i += 1
+        if t_prev is not None and thr > 0.0:
+            x0, x1 = below_band(np.array([w_prev]), np.array([wi]), thr)
+            h = t - t_prev
+            if x1[0] > x0[0]:  # part of this interval is below the threshold
+                if not stuck:
+                    stuck, onset = True, t_prev + float(x0[0]) * h
+                    events.append(StickEvent(ONSET, onset))
+                end = t_prev + float(x1[0]) * h if x1[0] < 1.0 else None
+            elif stuck and end is None:
+                end = t_prev  # rose above exactly at the sample (a flat or touching step)
+            if stuck and end is not None and abs(wi) >= release and t > end:
+                assert onset is not None
+                events.append(StickEvent(END, end, end - onset))
+                stuck, onset, end = False, None, None
+        t_prev, w_prev = t, wi
+    new = replace(
+        state,
+        stuck=stuck,
+        onset_s=onset,
+        end_s=end,
+        last_t_s=t_prev,
+        last_w=w_prev if t_prev is not None else float("nan"),
+    )
+    return new, tuple(events)
+
+
+def filter_record(filt: OnlineFilter, state: OnlineState, y: np.ndarray) -> np.ndarray:
+    """The filtered estimates ``(m, 4)`` of a whole uniform record ``y = [speed, torque]``
+    at once from ``state``: the reference the batches must reproduce."""
+    d = filt.design
+    x = state.x
+    out = np.empty((len(y), len(state.x)))
+    for i in range(len(y)):
+        x = x + d.gain @ (y[i] - d.cm @ x)
+        out[i] = x
+        x = d.ad @ x
+    return out @ filt.rows.T

@@ -1,0 +1,147 @@
+"""The live estimator against simulated truth and against itself run on the whole record.
+
+The drive-case rig (two inertias on a DC motor's line) is simulated into stick-slip; its
+surface signals go through a sensor filter and get noise; only they reach the filter, in
+batches of uneven sizes. Truths the code cannot bias: the simulated bit speed's stuck
+intervals (the stored rule, simcore.results.threshold.stuck_intervals, on the truth), and the
+same recursion run on the whole record at once.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from simcore import OutputOptions, SimulationCase, simulate
+from simcore.errors import ParameterError
+from simcore.estimate import EstimateOptions
+from simcore.estimate.online import END, ONSET, filter_record, open_filter, step
+from simcore.results.figures import measured_from_result
+from simcore.results.measured import MeasuredSeries
+from simcore.results.threshold import stuck_intervals
+from simcore.spec.drive import MotorLineDrive
+from simcore.spec.field_string import field_5in_8half
+
+sys.path.append(str(Path(__file__).parent))
+from drive_cases import STRIBECK, WOB, rig  # noqa: E402
+from test_estimate_synthetic import sensed  # noqa: E402
+
+HZ = 100.0
+TAU_S = 0.02
+
+
+@pytest.fixture(scope="module")
+def record() -> tuple[MeasuredSeries, MeasuredSeries]:
+    case = SimulationCase(rig(), STRIBECK, MotorLineDrive(10.0, 3.0), WOB, 40.0)
+    truth = measured_from_result(simulate(case, output=OutputOptions(sample_hz=HZ))).window(
+        20.0, 40.0
+    )
+    return truth, sensed(truth, TAU_S, 0.02, 0.05)
+
+
+def stream(series: MeasuredSeries, sizes: list[int], options: EstimateOptions):
+    t, w, tq = series.t_s, np.asarray(series.top_speed_rad_s), np.asarray(series.surface_torque_nm)
+    first = MeasuredSeries(t_s=t[: sizes[0]], top_speed_rad_s=w[: sizes[0]],
+                           surface_torque_nm=tq[: sizes[0]])  # fmt: skip
+    filt, state = open_filter(rig(), HZ, first, options)
+    start, batches = 0, []
+    i = 0
+    while start < len(t):
+        n = sizes[i % len(sizes)]
+        state, out = step(filt, state, t[start : start + n], w[start : start + n],
+                          tq[start : start + n])  # fmt: skip
+        batches.append(out)
+        start += n
+        i += 1
+    return filt, state, batches
+
+
+def test_batches_give_the_whole_record_filter(record) -> None:
+    _, sensed_series = record
+    options = EstimateOptions(sensor_time_constant_s=TAU_S)
+    filt, state, batches = stream(sensed_series, [37, 1, 100, 7, 250], options)
+    _, state0 = open_filter(rig(), HZ, MeasuredSeries(
+        t_s=sensed_series.t_s[:37], top_speed_rad_s=sensed_series.top_speed_rad_s[:37],
+        surface_torque_nm=sensed_series.surface_torque_nm[:37]), options)  # fmt: skip
+    y = np.column_stack([sensed_series.top_speed_rad_s, sensed_series.surface_torque_nm])
+    whole = filter_record(filt, state0, y)
+    got = np.concatenate([b.values["bit_speed"] for b in batches])
+    assert got.shape == (len(y),)
+    np.testing.assert_allclose(got, whole[:, 0], rtol=0, atol=1e-12)
+    assert state.samples == len(y) and state.late == 0 and state.missing == 0
+
+
+def test_events_match_the_true_stick_slip(record) -> None:
+    """Onset and end against the simulated bit's own stuck intervals under the same rule and
+    threshold (the filter's, raised above its noise). A causal filter learns of a break-away
+    only when the released twist reaches the surface: its ends lag, measured 0.04-0.11 s on
+    this 0.69 s cycle (docs/model.md); the first second is the filter's start-up."""
+    truth, sensed_series = record
+    options = EstimateOptions(sensor_time_constant_s=TAU_S)
+    filt, state, batches = stream(sensed_series, [50, 13, 100], options)
+    settled = truth.t_s[0] + 1.0
+    events = [e for b in batches for e in b.events if e.t_s > settled]
+    onsets = np.array([e.t_s for e in events if e.kind == ONSET])
+    ends = np.array([e.t_s for e in events if e.kind == END])
+    if ends[0] < onsets[0]:  # the end of an interval opened in the start-up
+        ends = ends[1:]
+    true = stuck_intervals(truth.t_s, np.asarray(truth.bit_speed_rad_s), filt.threshold_rad_s)
+    true = true[true[:, 0] > settled]
+    period = float(np.mean(np.diff(true[:, 0])))
+    assert len(true) >= 20
+    assert len(onsets) == len(true)
+    assert len(ends) == len(true) - int(state.stuck)
+    assert np.max(np.abs(onsets - true[:, 0])) <= 0.1 * period
+    lag = ends - true[: len(ends), 1]
+    assert np.all(lag > -0.1 * period) and np.all(lag < 0.2 * period)
+    # severity of the trailing window: a stick-slip bit's SSI is near 1
+    last = batches[-1]
+    assert last.ssi is not None and last.ssi > 0.8
+    w_true = np.asarray(truth.bit_speed_rad_s)[-len(state.recent) :]
+    true_fraction = float(np.mean(np.abs(w_true) < filt.threshold_rad_s))
+    assert last.stick_fraction == pytest.approx(true_fraction, abs=0.05)
+
+
+def test_the_events_are_the_stored_rule_on_the_filtered_speed(record) -> None:
+    _, sensed_series = record
+    filt, _, batches = stream(sensed_series, [64, 3], EstimateOptions(sensor_time_constant_s=TAU_S))
+    t = np.concatenate([b.t_s for b in batches])
+    w = np.concatenate([b.values["bit_speed"] for b in batches])
+    stored = stuck_intervals(t, w, filt.threshold_rad_s)
+    events = [e for b in batches for e in b.events]
+    onsets = [e.t_s for e in events if e.kind == ONSET]
+    ends = [e.t_s for e in events if e.kind == END]
+    np.testing.assert_allclose(onsets, stored[: len(onsets), 0], atol=1e-12)
+    np.testing.assert_allclose(ends, stored[: len(ends), 1], atol=1e-12)
+
+
+def test_late_repeated_and_missing_samples(record) -> None:
+    _, s = record
+    options = EstimateOptions(sensor_time_constant_s=TAU_S)
+    t, w, tq = s.t_s, np.asarray(s.top_speed_rad_s), np.asarray(s.surface_torque_nm)
+    first = MeasuredSeries(t_s=t[:20], top_speed_rad_s=w[:20], surface_torque_nm=tq[:20])
+    filt, state = open_filter(rig(), HZ, first, options)
+    state, _ = step(filt, state, t[:100], w[:100], tq[:100])
+    # a batch that repeats 10 old samples, then skips 5
+    idx = np.r_[90:100, 105:200]
+    state, out = step(filt, state, t[idx], w[idx], tq[idx])
+    assert out.late == 10 and out.missing == 5 and len(out.t_s) == 95
+    assert state.samples == 195
+    # the skipped samples are predictions: the filter goes on close to the full record's
+    _, ref = open_filter(rig(), HZ, first, options)
+    whole = filter_record(filt, ref, np.column_stack([w, tq])[:200])
+    assert np.max(np.abs(out.values["bit_speed"][-50:] - whole[150:200, 0])) < 0.05 * np.ptp(w)
+    assert out.ssi is None  # the window restarts after the missing samples
+
+
+def test_a_distributed_string_is_refused_with_the_limit_named() -> None:
+    first = MeasuredSeries(t_s=np.arange(20) / HZ, top_speed_rad_s=np.ones(20),
+                           surface_torque_nm=np.ones(20))  # fmt: skip
+    with pytest.raises(ParameterError, match="at most 12 elements"):
+        open_filter(field_5in_8half(), HZ, first)
+    with pytest.raises(ParameterError, match="at least 16"):
+        open_filter(rig(), HZ, MeasuredSeries(t_s=np.arange(5) / HZ,
+                    top_speed_rad_s=np.ones(5), surface_torque_nm=np.ones(5)))  # fmt: skip
