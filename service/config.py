@@ -78,6 +78,14 @@ class Settings(BaseSettings):
     retention_days: float = Field(
         0.0, ge=0, description="runs older than this are deleted with their archives; 0: kept"
     )
+    # -- live streams (held by the API process, service/streams) ---------------------------
+    max_streams: int = Field(64, ge=0, description="streams open at once; more are refused (503)")
+    max_stream_sample_hz: float = Field(
+        1000.0, gt=0, description="a stream's declared sample rate; more is refused (413) [Hz]"
+    )
+    max_stream_batch_samples: int = Field(
+        10_000, ge=1, description="samples in one batch of a stream; more is refused (413)"
+    )
     # -- HTTP ------------------------------------------------------------------------------
     max_concurrent_requests: int = Field(
         64, ge=1, description="requests served at once; more are answered 503 + Retry-After"

@@ -20,6 +20,7 @@ from ..jobs.ledger import ChunkLedger
 from ..jobs.runner import JobRunner
 from ..migrate import current_version, head_version
 from ..storage import StorageHealth
+from ..streams.registry import StreamRegistry
 from . import errors
 from .cache import ReadCache
 from .middleware import ConcurrencyLimit, GuardMiddleware
@@ -39,6 +40,7 @@ from .routes import (
 from .routes.dashboard import router as dashboard_router
 from .routes.maps import router as maps_router
 from .routes.series import router as series_router
+from .routes.streams import router as streams_router
 from .state import AppState
 
 DESCRIPTION = """Drill-string stick-slip simulations and parameter optimisations as jobs.
@@ -112,16 +114,21 @@ def create_app(
         try:
             yield
         finally:
+            streams.close_all()  # their archives finished, recorded as runs
             if start_runner:
                 state.close()
 
     app = FastAPI(title="stickslip", version="1", description=DESCRIPTION, lifespan=lifespan)
     app.state.stickslip = state
+    # live streams are this process's own (service/streams), counted against their own limit
+    streams = StreamRegistry(settings.max_streams)
+    app.state.streams = streams
     errors.install(app)
     routers = (simulations, optimisations, calibrations, estimates, models, jobs, runs,
                formations, measurements)  # fmt: skip
     for module in (*routers, health):
         app.include_router(module.router)
+    app.include_router(streams_router)
     for router in (maps_router, series_router, dashboard_router):  # what people look at
         app.include_router(router)
     # innermost: a kept answer skips routing and serialisation, not the token or the limit

@@ -16,6 +16,8 @@ from .deps import token_ok
 
 # Routes whose body is a file (a measurement), sent as application/octet-stream.
 BINARY_UPLOADS = frozenset({"/v1/measurements/figures"})
+# a live stream's samples come as NDJSON or CSV (service/streams/body.py)
+SAMPLE_KINDS = frozenset({"application/x-ndjson", "text/csv"})
 MUTATING = {"POST", "PUT", "PATCH", "DELETE"}
 # never refused for being busy: health probes must answer under load (a 503 from them would
 # read as "not ready"), and an event stream is one long request that mostly sleeps
@@ -129,6 +131,9 @@ class GuardMiddleware:
         kind = headers.get("content-type", "").split(";")[0].strip().lower()
         upload = scope.get("path") in BINARY_UPLOADS and kind == "application/octet-stream"
         json_body = kind == "application/json" or kind.endswith("+json")
+        path = str(scope.get("path", ""))
+        samples = path.startswith("/v1/streams/") and path.endswith("/samples")
+        upload = upload or (samples and kind in SAMPLE_KINDS)
         if method == "POST" and kind and not json_body and not upload:
             await _reply(send, 415, f"the body must be application/json, not {kind!r}")
             return

@@ -157,13 +157,7 @@ def open_filter(
     options = options or EstimateOptions()
     check_positive("sample_hz", sample_hz, "Hz")
     check_positive("severity_window_s", window_s, "s")
-    if string.n_elements > MAX_LUMPED_ELEMENTS:
-        raise ParameterError(
-            "model.string",
-            f"{string.n_elements} elements",
-            f"a lumped chain of at most {MAX_LUMPED_ELEMENTS} elements (a live stream uses the "
-            "Kalman filter; a distributed string is estimated offline, stickslip estimate)",
-        )
+    check_streamable(string)
     if len(first.t_s) < MIN_FIRST_BATCH:
         raise ParameterError(
             "samples", f"{len(first.t_s)} in the first batch", f"at least {MIN_FIRST_BATCH}"
@@ -206,6 +200,18 @@ def open_filter(
         recent=np.full(window, np.nan),
     )
     return filt, state
+
+
+def check_streamable(string: DrillString) -> None:
+    """Raises ParameterError for a string the live filter does not take: a distributed one
+    (a geometry's, or more than MAX_LUMPED_ELEMENTS elements)."""
+    if string.depth_m is not None or string.n_elements > MAX_LUMPED_ELEMENTS:
+        raise ParameterError(
+            "model.string",
+            f"{string.n_elements} elements",
+            f"a lumped chain of at most {MAX_LUMPED_ELEMENTS} elements (a live stream uses the "
+            "Kalman filter; a distributed string is estimated offline, stickslip estimate)",
+        )
 
 
 def step(
