@@ -86,6 +86,11 @@ class Settings(BaseSettings):
     max_stream_batch_samples: int = Field(
         10_000, ge=1, description="samples in one batch of a stream; more is refused (413)"
     )
+    stream_archive_chunk_bytes: int = Field(
+        256 * 1024,
+        ge=1024,
+        description="a stream's MCAP chunk: what a crash can lose at most (about 12 s of JSON at 100 Hz)",
+    )
     # -- HTTP ------------------------------------------------------------------------------
     max_concurrent_requests: int = Field(
         64, ge=1, description="requests served at once; more are answered 503 + Retry-After"

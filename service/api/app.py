@@ -121,7 +121,9 @@ def create_app(
     app = FastAPI(title="stickslip", version="1", description=DESCRIPTION, lifespan=lifespan)
     app.state.stickslip = state
     # live streams are this process's own (service/streams), counted against their own limit
-    streams = StreamRegistry(settings.max_streams)
+    streams = StreamRegistry(
+        settings.max_streams, settings.archive_dir / "streams", settings.stream_archive_chunk_bytes
+    )
     app.state.streams = streams
     errors.install(app)
     routers = (simulations, optimisations, calibrations, estimates, models, jobs, runs,

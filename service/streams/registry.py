@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from typing import Any
+import json
+from pathlib import Path
 
+from .archive import StreamArchive, recover
 from .stream import Stream
 
 
@@ -19,11 +20,19 @@ class TooManyStreams(Exception):
 class StreamRegistry:
     """Open streams by id (this process's only: module docstring of :mod:`service.streams`)."""
 
-    def __init__(self, limit: int, on_close: Callable[[Stream], Any] | None = None) -> None:
+    def __init__(self, limit: int, archive_folder: Path, chunk_bytes: int) -> None:
         self.limit = limit
         self.streams: dict[str, Stream] = {}
-        self.on_close = on_close
+        self.archive_folder = archive_folder
+        self.chunk_bytes = chunk_bytes
         self.opened = 0
+        # archives a killed process left unfinished, closed properly before any new stream
+        self.recovered = recover(archive_folder, chunk_bytes)
+
+    def start_archive(self, stream: Stream, request: dict[str, object]) -> None:
+        meta = {"stream_id": stream.id, "string_name": stream.string.name,
+                "sample_hz": repr(stream.sample_hz), "request": json.dumps(request)}  # fmt: skip
+        stream.archive = StreamArchive(self.archive_folder, stream.id, self.chunk_bytes, meta)
 
     def add(self, stream: Stream) -> Stream:
         if len(self.streams) >= self.limit:
@@ -40,8 +49,8 @@ class StreamRegistry:
         if stream is None:
             return None
         stream.closed = True
-        if self.on_close is not None:
-            self.on_close(stream)
+        if stream.archive is not None:
+            stream.archive_path = stream.archive.finish()
         stream.publish("closed", {"id": stream.id, "counts": stream.counts.to_dict(stream.waiting)})
         return stream
 

@@ -13,6 +13,7 @@ import asyncio
 import time
 import uuid
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -75,6 +76,7 @@ class Stream:
     top_speed_now_rad_s: float | None = None
     last_severity: dict[str, Any] | None = None
     archive: Any = None  # .archive.StreamArchive while it is written
+    archive_path: Path | None = None  # the finished archive
     closed: bool = False
 
     @property
@@ -97,7 +99,9 @@ class Stream:
             "dropped_events": self.dropped_events,
             "advice": self.advice,
             "severity": self.last_severity,
-            "archive": self.archive.path.name if self.archive is not None else None,
+            "archive": self.archive_path.name
+            if self.archive_path
+            else (self.archive.path.name if self.archive is not None else None),
             "closed": self.closed,
         }
 

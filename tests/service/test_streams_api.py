@@ -141,3 +141,23 @@ def test_a_websocket_carries_batches_in_and_events_out(service, surface) -> None
     _, out = step(filt, state, s.t_s[:1500], s.top_speed_rad_s[:1500], s.surface_torque_nm[:1500])
     np.testing.assert_allclose(t, out.t_s, atol=1e-9)
     np.testing.assert_allclose(w, out.values["bit_speed"], rtol=1e-9, atol=1e-9)
+
+
+def test_a_closed_stream_leaves_a_complete_archive(service, surface) -> None:
+    """Read back by the official reader with its summary: every sample and estimate."""
+    from mcap.reader import make_reader
+
+    c = service.client
+    sid = c.post("/v1/streams", json=open_body(archive=True)).json()["id"]
+    for a in range(0, 500, 100):
+        c.post(f"/v1/streams/{sid}/samples", content=ndjson(surface, a, a + 100),
+               headers={"content-type": "application/x-ndjson"})  # fmt: skip
+    name = c.delete(f"/v1/streams/{sid}").json()["archive"]
+    path = service.settings.archive_dir / "streams" / name
+    with open(path, "rb") as f:
+        reader = make_reader(f)
+        stats = reader.get_summary().statistics
+        topics = [ch.topic for _, ch, _ in reader.iter_messages()]
+    assert name == f"stream-{sid}.mcap"
+    assert topics.count("/surface") == 500 and topics.count("/estimate") == 500
+    assert stats.message_count == len(topics)

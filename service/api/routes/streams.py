@@ -115,8 +115,8 @@ async def open_stream(state: StateDep, request: Request, body: StreamOpen) -> di
     except TooManyStreams as exc:
         raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, str(exc),
                             {"Retry-After": "5"}) from None  # fmt: skip
-    if body.archive and hasattr(request.app.state, "stream_archives"):
-        request.app.state.stream_archives.start(stream)
+    if body.archive:
+        reg.start_archive(stream, body.model_dump())
     base = f"/v1/streams/{stream.id}"
     return {**stream.view(), "advice_note": advice_note, "samples_url": f"{base}/samples",
             "events_url": f"{base}/events", "ws_url": f"{base}/ws"}  # fmt: skip

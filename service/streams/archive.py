@@ -1,0 +1,155 @@
+"""A stream's MCAP archive, written chunk by chunk as the samples come.
+
+The official writer (the ``mcap`` package) closes a chunk once it holds ``chunk_bytes``; the
+file is flushed after each batch (the writer hands it whole chunks only; it keeps the open
+one in memory), so each closed chunk is in the operating system's hands at once, and a
+process killed (kill -9) leaves a file whose every closed chunk the official reader reads
+(``mcap.reader.NonSeekingReader``: records in order, up to the cut). Such a file is named
+``stream-<id>.mcap.part``; :func:`recover` (at the service's start) reads what it holds and
+writes it again as a complete archive (summary, indexes, footer), ``stream-<id>.mcap``. A
+stream closed normally is finished the same way, by the writer itself.
+
+Channels (JSON, with a JSON schema each, as the run archives' are): ``/surface`` (top
+speed, surface torque), ``/estimate`` (bit speed with its std, torque on bit), ``/events``
+(stick-slip onset and end, severity, advice). Log times are the samples' own clock [ns].
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+from mcap.exceptions import McapError
+from mcap.reader import NonSeekingReader
+from mcap.writer import CompressionType, Writer
+
+from simcore.estimate.online import OnlineBatch
+
+from .body import Batch
+
+LIBRARY = "stickslip-stream"
+PART = ".mcap.part"
+CHANNELS: dict[str, dict[str, str]] = {
+    "/surface": {"t_s": "number", "top_speed_rad_s": "number", "surface_torque_nm": "number"},
+    "/estimate": {
+        "t_s": "number",
+        "bit_speed_rad_s": "number",
+        "bit_speed_std_rad_s": "number",
+        "bit_torque_nm": "number",
+    },  # fmt: skip
+    "/events": {"t_s": "number", "kind": "string"},
+}
+
+
+def _schema(fields: dict[str, str]) -> bytes:
+    props = {k: {"type": v} for k, v in fields.items()}
+    return json.dumps({"type": "object", "properties": props}).encode()
+
+
+class ArchiveWriter:
+    """The official writer on an unbuffered file, with the stream's channels registered."""
+
+    def __init__(self, path: Path, chunk_bytes: int, metadata: dict[str, str]) -> None:
+        self.path = path
+        self.file = open(path, "wb")  # noqa: SIM115 - closed by finish()
+        self.writer = Writer(self.file, chunk_size=chunk_bytes, compression=CompressionType.ZSTD)
+        self.writer.start(profile="", library=LIBRARY)
+        self.writer.add_metadata("stickslip.stream", metadata)
+        self.channel: dict[str, int] = {}
+        for topic, fields in CHANNELS.items():
+            sid = self.writer.register_schema(topic.strip("/"), "jsonschema", _schema(fields))
+            self.channel[topic] = self.writer.register_channel(topic, "json", sid)
+        self.messages = 0
+
+    def write(self, topic: str, t_s: float, data: dict[str, Any]) -> None:
+        ns = max(int(round(t_s * 1e9)), 0)
+        self.writer.add_message(self.channel[topic], ns, json.dumps(data).encode(), ns)
+        self.messages += 1
+
+    def flush(self) -> None:
+        """Hand what the writer has written (whole chunks only: it holds an open chunk in
+        memory) to the operating system, where a killed process cannot lose it."""
+        self.file.flush()
+
+    def finish(self) -> None:
+        self.writer.finish()
+        self.file.close()
+
+
+class StreamArchive:
+    """A live stream's archive: ``stream-<id>.mcap.part`` while written, then ``.mcap``."""
+
+    def __init__(self, folder: Path, stream_id: str, chunk_bytes: int,
+                 metadata: dict[str, str]) -> None:  # fmt: skip
+        folder.mkdir(parents=True, exist_ok=True)
+        self.final = folder / f"stream-{stream_id}.mcap"
+        self.path = folder / f"stream-{stream_id}{PART}"
+        self.out = ArchiveWriter(self.path, chunk_bytes, metadata)
+
+    def add(self, batch: Batch, out: OnlineBatch) -> None:
+        for t, w, tq in zip(batch.t_s, batch.top_speed_rad_s, batch.surface_torque_nm,
+                            strict=True):  # fmt: skip
+            self.out.write("/surface", float(t), {"t_s": float(t), "top_speed_rad_s": float(w),
+                                                  "surface_torque_nm": float(tq)})  # fmt: skip
+        std = out.std["bit_speed"]
+        for t, w, tb in zip(out.t_s, out.values["bit_speed"], out.values["bit_torque"],
+                            strict=True):  # fmt: skip
+            self.out.write("/estimate", float(t), {"t_s": float(t), "bit_speed_rad_s": float(w),
+                                                   "bit_speed_std_rad_s": std,
+                                                   "bit_torque_nm": float(tb)})  # fmt: skip
+        for e in out.events:
+            self.out.write("/events", e.t_s, e.to_dict())
+        if out.ssi is not None and len(out.t_s):
+            t = float(out.t_s[-1])
+            self.out.write("/events", t, {"t_s": t, "kind": "severity", "ssi": out.ssi,
+                                          "stick_fraction": out.stick_fraction})  # fmt: skip
+        self.out.flush()
+
+    def finish(self) -> Path:
+        """Close the archive (summary, footer) and give it its final name."""
+        self.out.finish()
+        os.replace(self.path, self.final)
+        return self.final
+
+
+def read_partial(path: Path) -> tuple[dict[str, str], list[tuple[str, int, bytes]]]:
+    """The metadata and the messages ``(topic, log_time, data)`` of an archive cut short,
+    every one of its complete chunks (the official reader, in order, up to the cut)."""
+    metadata: dict[str, str] = {}
+    messages: list[tuple[str, int, bytes]] = []
+    with open(path, "rb") as f:
+        reader = NonSeekingReader(f)
+        try:
+            for m in reader.iter_metadata():
+                metadata = dict(m.metadata)
+        except (McapError, EOFError, ValueError):
+            pass
+    with open(path, "rb") as f:
+        reader = NonSeekingReader(f)
+        try:
+            for _, channel, message in reader.iter_messages(log_time_order=False):
+                messages.append((channel.topic, message.log_time, message.data))
+        except (McapError, EOFError, ValueError):
+            pass  # the cut: what came before it is kept
+    return metadata, messages
+
+
+def recover(folder: Path, chunk_bytes: int) -> list[Path]:
+    """Close every archive a killed process left unfinished: its messages up to the last
+    complete chunk, written again as a complete ``stream-<id>.mcap``. Returns those written."""
+    done = []
+    for part in sorted(folder.glob(f"stream-*{PART}")) if folder.is_dir() else []:
+        metadata, messages = read_partial(part)
+        metadata = {**metadata, "recovered": "true", "messages": str(len(messages))}
+        final = part.with_name(part.name.removesuffix(PART) + ".mcap")
+        tmp = part.with_name(part.name + ".recovering")
+        out = ArchiveWriter(tmp, chunk_bytes, metadata)
+        for topic, ns, data in messages:
+            out.writer.add_message(out.channel[topic], ns, data, ns)
+        out.finish()
+        os.replace(tmp, final)
+        part.unlink()
+        done.append(final)
+    return done
