@@ -8,14 +8,31 @@ import pytest
 
 from simcore.spec.model_plain import model_to_dict
 
-from .test_recommend import stored  # noqa: F401 - the module's optimisations, stored
+from .test_jobs import submit
+from .test_recommend import GRID
 from .test_streams_api import CASE, HZ
 
 pytestmark = pytest.mark.slow
 
 
-def test_the_advice_is_the_stored_recommendation(stored) -> None:  # noqa: F811
-    svc, _ = stored
+@pytest.fixture(scope="module")
+def stored(tmp_path_factory, local_pool):
+    """One optimisation of the soft formation (the recommendation tests' grid) stored."""
+    from service.config import Settings
+
+    from .conftest import Service, migrated
+
+    svc = Service(Settings(data_dir=migrated(tmp_path_factory.mktemp("adv") / "data"),
+                           workers=2), local_pool)  # fmt: skip
+    submit(svc, "/v1/optimisations", {"formation": "soft", **GRID, "strategy": "min_change",
+                                      "sample_hz": 0})  # fmt: skip
+    svc.drain(timeout_s=300)
+    yield svc
+    svc.close()
+
+
+def test_the_advice_is_the_stored_recommendation(stored) -> None:
+    svc = stored
     rec = svc.client.get("/v1/formations/soft/recommendation",
                          params={"strategy": "min_change"}).json()  # fmt: skip
     body = {"model": model_to_dict(CASE), "sample_hz": HZ, "archive": False,
