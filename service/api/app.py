@@ -20,6 +20,7 @@ from ..jobs.runner import JobRunner
 from ..jobs.upload_pool import UploadPool, install
 from ..migrate import current_version, head_version
 from ..storage import StorageHealth
+from ..streams.registry import StreamRegistry
 from . import errors
 from .cache import ReadCache
 from .middleware import ConcurrencyLimit, CorsByRoute, GuardMiddleware
@@ -40,6 +41,7 @@ from .routes import (
 from .routes.dashboard import router as dashboard_router
 from .routes.maps import router as maps_router
 from .routes.series import router as series_router
+from .routes.streams import router as streams_router
 from .routes.viewer import router as viewer_router
 from .state import AppState
 
@@ -126,16 +128,23 @@ def create_app(
         try:
             yield
         finally:
+            streams.close_all()  # their archives finished, recorded as runs
             if start_runner:
                 state.close()
 
     app = FastAPI(title="stickslip", version="1", description=DESCRIPTION, lifespan=lifespan)
     app.state.stickslip = state
+    # live streams are this process's own (service/streams), counted against their own limit
+    streams = StreamRegistry(
+        settings.max_streams, settings.archive_dir / "streams", settings.stream_archive_chunk_bytes
+    )
+    app.state.streams = streams
     errors.install(app)
     routers = (simulations, optimisations, calibrations, estimates, models, jobs, runs,
                run_views, formations, measurements)  # fmt: skip
     for module in (*routers, health):
         app.include_router(module.router)
+    app.include_router(streams_router)
     # what people look at
     for router in (maps_router, series_router, dashboard_router, viewer_router):
         app.include_router(router)
