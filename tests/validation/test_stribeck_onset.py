@@ -115,7 +115,10 @@ def test_onset_of_the_bit_damped_chain_is_the_textbook_condition() -> None:
     s = string(only_bit_damped=True)
     closed = math.log(R_B_M * W_N * (MU_S - MU_C) * GAMMA / 200.0) / GAMMA  # 3.349 rad/s
     assert closed == pytest.approx(3.349, abs=1e-3)
-    assert onset_speed(s) == pytest.approx(closed, rel=1e-9)
+    # the root is only as accurate as eigvals' real part near 0 (rounding of the order of the
+    # matrix's norm times eps): rel 1e-9 held with one LAPACK build, not with numpy 2.4.6's
+    # (3.1e-7 off)
+    assert onset_speed(s) == pytest.approx(closed, rel=1e-6)
     assert sigma(closed) == pytest.approx(200.0, rel=1e-12)
 
 
