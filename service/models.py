@@ -13,9 +13,12 @@ from __future__ import annotations
 
 from typing import Any
 
+from pydantic import ValidationError
+
 from simcore import ParameterError
 
 from .db import Database, loads
+from .schemas.inputs import ModelIn
 from .schemas.optimisations import OptimisationRequest
 
 NEWEST = """
@@ -39,8 +42,19 @@ def stored_model(db: Database, name: str) -> dict[str, Any] | None:
     if row is None:
         return None
     result = loads(row["result"])
-    return {"name": name, "job_id": row["id"], "finished_at": str(row["finished_at"]),
-            **{k: result.get(k) for k in ("model", "fitted", "comparison")}}  # fmt: skip
+    out = {"name": name, "job_id": row["id"], "finished_at": str(row["finished_at"]),
+           **{k: result.get(k) for k in ("model", "fitted", "comparison")}}  # fmt: skip
+    out["model"] = current_shape(out["model"])
+    return out
+
+
+def current_shape(model: Any) -> Any:
+    """A stored model in today's shape (a model stored with ``{"string": {"lumped": ...}}``
+    is read as ``{"string": {"kind": "lumped", ...}}``); one the schema refuses, as stored."""
+    try:
+        return ModelIn.model_validate(model).plain()
+    except ValidationError:
+        return model
 
 
 def stored_models(db: Database) -> list[dict[str, Any]]:

@@ -6,7 +6,7 @@ import gc
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
-from fastapi import FastAPI
+from fastapi import Depends, FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 
 from simcore.solvers.dispatch import default_method
@@ -23,6 +23,7 @@ from ..storage import StorageHealth
 from . import errors
 from .cache import ReadCache
 from .middleware import ConcurrencyLimit, GuardMiddleware
+from .query import known_query
 from .replay import Replay
 from .routes import (
     calibrations,
@@ -114,7 +115,8 @@ def create_app(
             if start_runner:
                 state.close()
 
-    app = FastAPI(title="stickslip", version="1", description=DESCRIPTION, lifespan=lifespan)
+    app = FastAPI(title="stickslip", version="1", description=DESCRIPTION, lifespan=lifespan,
+                  dependencies=[Depends(known_query)])  # fmt: skip
     app.state.stickslip = state
     errors.install(app)
     routers = (simulations, optimisations, calibrations, models, jobs, runs, formations,

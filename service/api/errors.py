@@ -17,14 +17,14 @@ from .. import store
 from ..jobs.capacity import Refused
 from ..jobs.cost import OverBudget
 from ..schemas.common import FieldError
+from ..schemas.inputs import dotted, message, tag_loc
 from ..storage import storage_cause
 
 log = logging.getLogger("stickslip.api")
 
 
 def _field(loc: Any) -> str:
-    parts = [str(p) for p in loc if p != "body"]
-    return ".".join(parts) or "body"
+    return dotted(p for p in loc if p != "body") or "body"
 
 
 def invalid(errors: list[dict[str, Any]]) -> JSONResponse:
@@ -39,18 +39,27 @@ async def on_validation_error(request: Request, exc: RequestValidationError) -> 
         if e.get("type") == "json_invalid":
             reason = (e.get("ctx") or {}).get("error", "could not be parsed")
             return JSONResponse({"detail": f"malformed JSON body: {reason}"}, status_code=400)
-    clean = [{"loc": _loc(e), "msg": str(e.get("msg", "")),
-              "type": str(e.get("type", "value_error"))} for e in errors]  # fmt: skip
+    root = _body_type(request)
+    # the CLI's words (service.schemas.inputs.message): an unknown key with the field it
+    # was probably meant to be, a bound with its unit
+    clean = [{"loc": _loc(e), "msg": message(e, root) if e.get("loc", ("",))[0] == "body"
+              else str(e.get("msg", "")), "type": str(e.get("type", "value_error"))}
+             for e in errors]  # fmt: skip
     for e, c in zip(errors, clean, strict=True):
         value = e.get("input")
         if isinstance(value, float) and not math.isfinite(value):
-            # a bound's message ("less than or equal to 3600") would be wrong for a NaN
-            c["msg"], c["type"] = f"must be a finite number, not {value}", "finite_number"
+            c["type"] = "finite_number"
     return invalid(clean)
 
 
+def _body_type(request: Request) -> Any:
+    """The route's body model (for the names near an unknown key), or None."""
+    field = getattr(request.scope.get("route"), "body_field", None)
+    return None if field is None else getattr(field.field_info, "annotation", None)
+
+
 def _loc(error: dict[str, Any]) -> list[str | int]:
-    loc = [p if isinstance(p, int) else str(p) for p in error.get("loc", ())] or ["body"]
+    loc = [p if isinstance(p, int) else str(p) for p in tag_loc(error)] or ["body"]
     cause = (error.get("ctx") or {}).get("error")
     if isinstance(cause, FieldError):  # a rule across fields: name the field it blames
         loc = [*loc, *cause.field.split(".")]

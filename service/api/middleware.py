@@ -14,8 +14,14 @@ from typing import Any
 
 from .deps import token_ok
 
-# Routes whose body is a file (a measurement), sent as application/octet-stream.
+# Routes whose body is a file (a measurement), sent as bytes or by its own type.
 BINARY_UPLOADS = frozenset({"/v1/measurements/figures"})
+# a measurement's natural content types, and the format each says (octet-stream: none)
+UPLOAD_TYPES = {"application/octet-stream": None, "text/csv": "csv", "text/plain": "csv",
+                "application/csv": "csv", "application/vnd.apache.parquet": "parquet",
+                "application/x-parquet": "parquet", "application/x-matlab-data": "mat",
+                "application/x-mat": "mat", "application/mcap": "mcap",
+                "application/x-mcap": "mcap"}  # fmt: skip
 MUTATING = {"POST", "PUT", "PATCH", "DELETE"}
 # never refused for being busy: health probes must answer under load (a 503 from them would
 # read as "not ready"), and an event stream is one long request that mostly sleeps
@@ -127,8 +133,12 @@ class GuardMiddleware:
             return
         length = headers.get("content-length")
         kind = headers.get("content-type", "").split(";")[0].strip().lower()
-        upload = scope.get("path") in BINARY_UPLOADS and kind == "application/octet-stream"
+        upload = scope.get("path") in BINARY_UPLOADS
         json_body = kind == "application/json" or kind.endswith("+json")
+        if upload and kind and kind not in UPLOAD_TYPES:
+            types = ", ".join(UPLOAD_TYPES)
+            await _reply(send, 415, f"a measurement is sent as one of {types}, not {kind!r}")
+            return
         if method == "POST" and kind and not json_body and not upload:
             await _reply(send, 415, f"the body must be application/json, not {kind!r}")
             return

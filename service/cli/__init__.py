@@ -9,8 +9,12 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
+from typing import Any
+
+from pydantic import ValidationError
 
 from simcore.errors import ParameterError
 from simcore.solvers.kernel import refresh_cache
@@ -25,10 +29,17 @@ COMMAND_MODULES = (
 )
 
 EXIT_BAD_INPUT = 2
+EXIT_INTERNAL = 70  # sysexits' EX_SOFTWARE
 
 
 class CliError(Exception):
     """A usage error the command reports with exit status 2."""
+
+
+def describe(errors: Sequence[Any], root: object) -> list[str]:
+    from ..schemas.inputs import describe as _describe
+
+    return _describe(errors, root)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -56,6 +67,25 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ParameterError, CliError) as exc:
         print(f"stickslip {args.command}: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except ValidationError as exc:  # a schema of service.schemas, used outside inputs.read
+        print(f"stickslip {args.command}: error: {'; '.join(describe(exc.errors(), None))}",
+              file=sys.stderr)  # fmt: skip
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print(f"stickslip {args.command}: interrupted", file=sys.stderr)
+        return 130
+    except OSError as exc:  # a file that is not there, a folder not writable, a full disk
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"stickslip {args.command}: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 1
+    except Exception as exc:  # the last line: a bug is one line naming it, not a traceback
+        if os.environ.get("STICKSLIP_TRACEBACK"):
+            raise
+        text = str(exc).splitlines()[0] if str(exc) else ""
+        print(f"stickslip {args.command}: internal error ({type(exc).__name__}: {text}); this is"
+              " a bug, please report it with the command (STICKSLIP_TRACEBACK=1 shows where)",
+              file=sys.stderr)  # fmt: skip
+        return EXIT_INTERNAL
 
 
 if __name__ == "__main__":

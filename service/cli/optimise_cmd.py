@@ -34,12 +34,12 @@ from simcore import (
 )
 from simcore.results.plain import json_safe
 from simcore.spec.drive import DRIVE_LAWS, grid_drive
-from simcore.spec.model_plain import case_from_model
 from simcore.spec.presets import case_study, case_study_of, default_string_for
 from simcore.studies.selection import STRATEGIES
 from simcore.units import kn_to_n, knm_to_nm, n_to_kn, nm_to_knm, rad_s_to_rpm, rpm_to_rad_s
 
 from . import CliError
+from .simulate_cmd import model_from_json
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -200,13 +200,7 @@ def _template(args: argparse.Namespace) -> tuple[SimulationCase | None, DrillStr
         for name in ("formation", "preset"):
             if getattr(args, name) is not None:
                 raise ParameterError(name, getattr(args, name), "not given with --model-json")
-        try:
-            data = json.loads(args.model_json)
-        except json.JSONDecodeError as exc:
-            raise ParameterError(
-                "model_json", args.model_json[:60], f"valid JSON ({exc.msg})"
-            ) from None
-        model = case_from_model(data, args.duration)
+        model = model_from_json(args.model_json, args.duration)
         return model, model.string, model.formation
     if args.formation is None:
         raise CliError("--formation or --model-json is required")
@@ -369,6 +363,11 @@ def format_boundary(r: OptimisationResult) -> str:
     return "\n".join(lines)
 
 
+def _rop(v: float | None) -> str:
+    """An ROP in m/h, or why there is none (a formation without an ROP model)."""
+    return "n/a (no ROP model)" if v is None else f"{v:.3f} m/h"
+
+
 def _pct(v: float | None) -> str:
     return "n/a" if v is None else f"{v:+.1f} %"
 
@@ -392,9 +391,9 @@ def format_recommendation(r: OptimisationResult) -> str:
     return "\n".join(
         [
             f"recommendation ({rec.strategy}): {_x(c.value, torque)}, WOB {n_to_kn(c.wob_n):g} kN -> "
-            f"ROP {c.rop_mean_m_per_h:.3f} m/h ({'robust' if c.robust else 'not robust'})",
+            f"ROP {_rop(c.rop_mean_m_per_h)} ({'robust' if c.robust else 'not robust'})",
             f"  current {_x(cur.value, torque)}, WOB {n_to_kn(cur.wob_n):g} kN ({cur_text}): "
-            f"ROP mean {cur.rop_mean_m_per_h or 0:.3f} m/h, peak {cur.rop_peak_m_per_h or 0:.3f} m/h",
+            f"ROP mean {_rop(cur.rop_mean_m_per_h)}, peak {_rop(cur.rop_peak_m_per_h)}",
             f"  gain {_pct(rec.rop_gain_vs_mean_pct)} vs current mean ROP, {_pct(rec.rop_gain_vs_peak_pct)} vs "
             f"current peak ROP; {rec.distance_grid_steps:.2f} grid steps from the current point; {bound}",
             f"  safety margin {_x(rec.safety_margin, torque)} above the boundary"

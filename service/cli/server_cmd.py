@@ -81,11 +81,63 @@ def cmd_serve(args: argparse.Namespace) -> int:
     return 0
 
 
-def _client(args: argparse.Namespace) -> Any:
-    import httpx
+class Unreachable(Exception):
+    """The service did not answer: the one line says where it was looked for and why."""
 
-    headers = {"Authorization": f"Bearer {args.token}"} if args.token else {}
-    return httpx.Client(base_url=args.url, headers=headers, timeout=30.0)
+
+class Remote:
+    """An HTTP client of the service whose transport errors are one line naming the URL."""
+
+    def __init__(self, args: argparse.Namespace) -> None:
+        import httpx
+
+        headers = {"Authorization": f"Bearer {args.token}"} if args.token else {}
+        self.url = args.url
+        self._httpx = httpx
+        self._client = httpx.Client(base_url=args.url, headers=headers, timeout=30.0)
+
+    def __enter__(self) -> Remote:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._client.close()
+
+    def request(self, method: str, path: str, **kwargs: Any) -> Any:
+        try:
+            return self._client.request(method, path, **kwargs)
+        except self._httpx.ConnectError as exc:
+            reason = str(exc).split("] ")[-1] or "connection refused"
+            raise Unreachable(
+                f"cannot reach the service at {self.url} ({reason}); start it with "
+                "`stickslip serve` or give its address with --url"
+            ) from None
+        except self._httpx.TimeoutException:
+            raise Unreachable(f"the service at {self.url} did not answer in 30 s") from None
+        except (self._httpx.HTTPError, ValueError) as exc:  # a malformed --url among them
+            raise Unreachable(f"cannot talk to {self.url}: {exc}; check --url") from None
+
+    def post(self, path: str, **kwargs: Any) -> Any:
+        return self.request("POST", path, **kwargs)
+
+    def get(self, path: str, **kwargs: Any) -> Any:
+        return self.request("GET", path, **kwargs)
+
+
+def _client(args: argparse.Namespace) -> Remote:
+    return Remote(args)
+
+
+def remote_command(run: Any) -> Any:
+    """``run`` with an unreachable service said in one line (exit 1), not a traceback."""
+
+    def wrapped(args: argparse.Namespace) -> int:
+        try:
+            return int(run(args))
+        except Unreachable as exc:
+            print(f"stickslip {args.command}: {exc}", file=sys.stderr)
+            return 1
+
+    return wrapped
 
 
 def _print(data: Any) -> None:
@@ -155,27 +207,88 @@ def _optimisation_body(args: argparse.Namespace) -> dict[str, Any]:
     return body
 
 
+SUBMIT_PATHS = {"simulate": "/v1/simulations", "optimise": "/v1/optimisations",
+                "calibrate": "/v1/calibrations"}  # fmt: skip
+
+
+def _calibration_body(args: argparse.Namespace) -> dict[str, Any]:
+    """``submit calibrate``: the measurement's bytes and map, the template model, the fit."""
+    import base64
+
+    from . import CliError
+
+    missing = [o for o in ("name", "file", "fit", "model") if not getattr(args, o)]
+    if missing:
+        raise CliError(f"submit calibrate needs --{missing[0]}")
+    path = Path(args.file)
+    suffix = path.suffix.lower().lstrip(".")
+    if suffix not in ("csv", "parquet", "mat", "mcap"):
+        raise CliError(f"--file {args.file}: a .csv, .parquet, .mat or .mcap file")
+    model = json.loads(args.model) if args.model.startswith("{") else args.model
+    body: dict[str, Any] = {
+        "name": args.name,
+        "measurement": {
+            "format": suffix,
+            "data_base64": base64.b64encode(path.read_bytes()).decode(),
+            "map": list(args.map),
+        },  # fmt: skip
+        "model": model,
+        "fit": [n.strip() for n in args.fit.split(",") if n.strip()],
+    }
+    if args.window:
+        body["window"] = args.window
+    if args.sample_hz is not None:
+        body["measurement"]["sample_hz"] = args.sample_hz
+    return body
+
+
+def _body(args: argparse.Namespace) -> dict[str, Any]:
+    if args.kind == "simulate":
+        return _simulation_body(args)
+    if args.kind == "calibrate":
+        return _calibration_body(args)
+    return _optimisation_body(args)
+
+
+def error_text(r: Any) -> str:
+    """The service's refusal in one line: a 422's message (field: what is wrong), else its
+    detail, else the status."""
+    try:
+        data = r.json()
+    except ValueError:
+        return f"{r.status_code} {r.text[:200]}"
+    if isinstance(data, dict):
+        if isinstance(data.get("message"), str):
+            return str(data["message"])
+        if isinstance(data.get("detail"), str):
+            return str(data["detail"])
+    return f"{r.status_code} {json.dumps(data)[:200]}"
+
+
 def cmd_submit(args: argparse.Namespace) -> int:
-    kind = args.kind
-    body = _simulation_body(args) if kind == "simulate" else _optimisation_body(args)
-    path = "/v1/simulations" if kind == "simulate" else "/v1/optimisations"
+    body = _body(args)
     headers = {"Idempotency-Key": args.idempotency_key} if args.idempotency_key else {}
     with _client(args) as client:
-        r = client.post(path, json=body, headers=headers)
+        r = client.post(SUBMIT_PATHS[args.kind], json=body, headers=headers)
         if r.status_code != 202:
-            print(f"stickslip submit: {r.status_code} {r.text}", file=sys.stderr)
-            return 2 if r.status_code in (400, 413, 422) else 1
+            print(f"stickslip submit: {r.status_code}: {error_text(r)}", file=sys.stderr)
+            return 2 if r.status_code in (400, 413, 415, 422) else 1
         job = r.json()
-        if not args.wait:
-            _print(job)
-            return 0
-        while True:
-            job = client.get(f"/v1/jobs/{job['id']}").json()
-            if job["status"] in ("succeeded", "failed", "cancelled"):
-                break
-            time.sleep(args.poll)
-    _print(job)
-    return 0 if job["status"] == "succeeded" else 1
+        if args.wait:
+            while job["status"] not in ("succeeded", "failed", "cancelled"):
+                time.sleep(args.poll)
+                r = client.get(f"/v1/jobs/{job['id']}")
+                if r.status_code != 200:
+                    print(f"stickslip submit: {r.status_code}: {error_text(r)}", file=sys.stderr)
+                    return 1
+                job = r.json()
+    if args.json:
+        _print(job)
+    else:
+        from .remote_text import job_text
+
+        print(job_text(job, args.url))
+    return 0 if job["status"] in ("succeeded", "queued", "running") else 1
 
 
 def cmd_recommend(args: argparse.Namespace) -> int:
@@ -184,9 +297,14 @@ def cmd_recommend(args: argparse.Namespace) -> int:
             f"/v1/formations/{args.formation}/recommendation", params={"strategy": args.strategy}
         )
     if r.status_code != 200:
-        print(f"stickslip recommend: {r.json().get('detail', r.text)}", file=sys.stderr)
+        print(f"stickslip recommend: {error_text(r)}", file=sys.stderr)
         return 1
-    _print(r.json())
+    if args.json:
+        _print(r.json())
+    else:
+        from .remote_text import recommendation_text
+
+        print(recommendation_text(r.json()))
     return 0
 
 
@@ -214,7 +332,7 @@ def register(subparsers: Any) -> None:
     p = subparsers.add_parser(
         "submit", help="submit a simulation or optimisation to a running service"
     )
-    p.add_argument("kind", choices=("simulate", "optimise"))
+    p.add_argument("kind", choices=tuple(SUBMIT_PATHS))
     p.add_argument("--string", help="string preset")
     p.add_argument("--formation", help="formation preset, or a custom one as JSON")
     p.add_argument(
@@ -238,18 +356,27 @@ def register(subparsers: Any) -> None:
     p.add_argument("--target-rop", type=float, help="optimise: ROP target [m/h]")
     p.add_argument(
         "--model",
-        help="optimise: a calibrated model's name (a calibration job's name) or its JSON",
+        help="optimise: a calibrated model's name (a calibration job's name) or its JSON;"
+        " calibrate: the template model's JSON {string, formation, drive, wob_n}",
     )
+    p.add_argument("--name", help="calibrate: the calibrated model's name")
+    p.add_argument("--file", help="calibrate: the measurement (.csv, .parquet, .mat, .mcap)")
+    p.add_argument("--map", action="append", default=[], metavar="SIGNAL=COLUMN:UNIT",
+                   help="calibrate: the measurement's column map, as `stickslip measure`")  # fmt: skip
+    p.add_argument("--window", metavar="A:B", help="calibrate: fit on A <= t <= B [s]")
+    p.add_argument("--fit", metavar="NAMES", help="calibrate: comma-separated parameters to fit")
+    p.add_argument("--json", action="store_true", help="print the job as JSON (SI)")
     p.add_argument("--idempotency-key", help="resubmitting with the same key returns the first job")
     p.add_argument("--wait", action="store_true", help="poll until the job finishes; print it")
     p.add_argument("--poll", type=float, default=0.5, help="poll interval [s]")
     _remote(p)
-    p.set_defaults(func=cmd_submit)
+    p.set_defaults(func=remote_command(cmd_submit))
 
     p = subparsers.add_parser(
         "recommend", help="ask a running service for a formation's best parameters"
     )
     p.add_argument("--formation", required=True)
     p.add_argument("--strategy", choices=("min_change", "max_rop"), default="min_change")
+    p.add_argument("--json", action="store_true", help="print the recommendation as JSON (SI)")
     _remote(p)
-    p.set_defaults(func=cmd_recommend)
+    p.set_defaults(func=remote_command(cmd_recommend))

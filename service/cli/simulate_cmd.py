@@ -12,7 +12,6 @@ import json
 import math
 import sys
 from dataclasses import replace
-from typing import Any
 
 from simcore import OutputOptions, SimulationCase, SolverOptions, simulate
 from simcore.errors import ParameterError
@@ -21,7 +20,6 @@ from simcore.results.result import SimulationResult
 from simcore.results.threshold import STICK_THRESHOLD_RPM
 from simcore.spec.friction_curve import curve_from_dict
 from simcore.spec.model_plain import case_from_model
-from simcore.spec.plain import formation_from_dict, string_from_dict
 from simcore.spec.presets import (
     BASE_DURATION_S,
     BASE_WOB_N,
@@ -31,6 +29,8 @@ from simcore.spec.presets import (
 )
 from simcore.units import kn_to_n, n_to_kn, rad_s_to_rpm, rpm_to_rad_s
 
+from ..convert import formation_of, string_of
+from ..schemas.inputs import CURVE, FORMATION, MODEL, STRING, read_json
 from .drive_args import (
     DRIVE_OPTIONS,
     add_drive_arguments,
@@ -84,7 +84,7 @@ def add_case_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--string-json",
         metavar="JSON",
-        help="a custom string: {'lumped': {...}} or {'geometry': {...}}",
+        help='a custom string, as the API\'s: {"kind": "lumped", ...} or {"kind": "geometry", ...}',
     )
     p.add_argument("--formation", help="formation preset (wang2023_base, soft, medium_hard, hard)")
     p.add_argument(
@@ -114,24 +114,25 @@ def add_case_arguments(p: argparse.ArgumentParser) -> None:
     wob.add_argument("--wob-kn", type=float, metavar="KN", help="weight on bit [kN]")
 
 
-def _json_arg(field: str, text: str) -> Any:
-    try:
-        return json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise ParameterError(field, text[:60], f"valid JSON ({exc.msg})") from None
-
-
 CASE_OPTIONS = ("preset", "string_json", "formation", "formation_json", "friction_curve",
                 "wob_kn", *DRIVE_OPTIONS)  # fmt: skip
 
 
+def model_from_json(text: str, duration_s: float) -> SimulationCase:
+    """``--model-json``: the API's model object (:class:`service.schemas.inputs.ModelIn`)."""
+    model = read_json(MODEL, "model", "--model-json", text)
+    return case_from_model(model.plain(), duration_s)
+
+
 def case_from_args(args: argparse.Namespace) -> SimulationCase:
+    """The case the options describe; the JSON options read through the API's schemas
+    (:mod:`service.schemas.inputs`), so both refuse the same keys the same way."""
     if args.model_json:
         given = [n for n in CASE_OPTIONS if getattr(args, n) is not None]
         if given or args.wob is not None:
             name = given[0] if given else "wob"
             raise ParameterError(name, getattr(args, name), "not given with --model-json")
-        return case_from_model(_json_arg("model_json", args.model_json), args.duration)
+        return model_from_json(args.model_json, args.duration)
     if args.formation and args.formation_json:
         raise ParameterError(
             "formation", args.formation, "given once (--formation or --formation-json)"
@@ -139,14 +140,17 @@ def case_from_args(args: argparse.Namespace) -> SimulationCase:
     if args.preset and args.string_json:
         raise ParameterError("preset", args.preset, "given once (--preset or --string-json)")
     if args.formation_json:
-        formation = formation_from_dict(_json_arg("formation_json", args.formation_json))
+        formation_spec = read_json(FORMATION, "formation", "--formation-json", args.formation_json)
+        formation = formation_of(formation_spec)
     else:
         formation = formation_preset(args.formation or "wang2023_base")
     if args.friction_curve:
-        curve = curve_from_dict(_json_arg("friction_curve", args.friction_curve), "friction_curve")
+        curve_spec = read_json(CURVE, "friction_curve", "--friction-curve", args.friction_curve)
+        curve = curve_from_dict(curve_spec.model_dump(), "friction_curve")
         formation = replace(formation, curve=curve)
     if args.string_json:
-        string = string_from_dict(_json_arg("string_json", args.string_json))
+        spec = read_json(STRING, "string", "--string-json", args.string_json)
+        string = string_of(spec, formation.name)
     else:
         string = string_preset(args.preset or default_string_for(args.formation))
     drive = drive_from_args(args)

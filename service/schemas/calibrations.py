@@ -10,6 +10,7 @@ from typing import Any
 from pydantic import Field, model_validator
 
 from .common import CustomFormation, FieldError, Name, Strict
+from .inputs import ModelDict
 from .measurements import Format
 
 MAX_MEASUREMENT_BYTES = 32 * 1024 * 1024
@@ -49,7 +50,7 @@ class CalibrationRequest(Strict):
     name: Name = Field(description="the calibrated model's name (and its formation's)")
     measurement: MeasurementIn
     window: str | None = Field(None, description="A:B [s], either end may be empty")
-    model: dict[str, Any] = Field(
+    model: ModelDict = Field(
         description="the template {string, formation, drive, wob_n}: structure, first guess "
         "and every value not fitted"
     )

@@ -192,6 +192,10 @@ class SectionsString(Strict):
 
 
 def _string_tag(value: object) -> str:
+    """The branch a string was meant for, so its error names that branch's field (a preset
+    name, or the object's ``kind``; a geometry with ``sections`` is the many-section form)."""
+    if isinstance(value, str):
+        return "preset"
     kind = value.get("kind") if isinstance(value, dict) else getattr(value, "kind", None)
     has_sections = (
         "sections" in value if isinstance(value, dict) else isinstance(value, SectionsString)
@@ -199,15 +203,19 @@ def _string_tag(value: object) -> str:
     return "sections" if kind == "geometry" and has_sections else str(kind)
 
 
-StringIn = (
-    StringPreset
-    | Annotated[
-        Annotated[LumpedString, Tag("lumped")]
-        | Annotated[GeometryString, Tag("geometry")]
-        | Annotated[SectionsString, Tag("sections")],
-        Discriminator(_string_tag),
-    ]
-)
+# one tagged union: a preset name or an object told apart by its kind, so a bad field is
+# named under the branch it was meant for (``string.lumped.bit``), not the presets' literal
+StringIn = Annotated[
+    Annotated[StringPreset, Tag("preset")]
+    | Annotated[LumpedString, Tag("lumped")]
+    | Annotated[GeometryString, Tag("geometry")]
+    | Annotated[SectionsString, Tag("sections")],
+    Discriminator(
+        _string_tag,
+        custom_error_type="string_kind",
+        custom_error_message="a string preset name, or an object whose kind is lumped or geometry",
+    ),
+]
 
 
 class RopIn(Strict):

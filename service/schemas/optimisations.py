@@ -2,26 +2,36 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
+from pydantic import Discriminator, Field, Tag, model_validator
 
 from simcore.spec.bounds import MAX_DRIVE_SPEED_RAD_S
+from simcore.spec.bounds import MAX_DURATION_S as SIMCORE_MAX_DURATION_S
 from simcore.spec.presets import case_study
 
 from .common import FieldError, FormationIn, Name, SpeedGains, Strict, StringIn, core, take_model
+from .inputs import ModelDict
 
 MAX_CELLS = 400
 # Grid cells are archived like any run, at a coarser rate than a single simulation's 50 Hz:
 # a sweep is read for its summaries, and 10 Hz still resolves a 5-10 s stick-slip cycle.
 DEFAULT_CELL_SAMPLE_HZ = 10.0
-MAX_DURATION_S = 3600.0
+# one duration limit for the CLI and the API (simcore's); what a job may cost is the
+# budget of service.jobs.cost (element steps, archived samples), named in its 422
+MAX_DURATION_S = SIMCORE_MAX_DURATION_S
 MAX_ARCHIVED_SAMPLES = 4_000_000  # cells x duration_s x sample_hz
 CASE_STUDY = tuple(study.name for study in case_study())  # the paper's grids, from simcore
 # what a model says, so not given with one (the gains: the model's drive carries them)
 MODEL_PARTS = frozenset({"formation", "string", "kp_nms_per_rad", "ki_nm_per_rad",
                          "torque_limit_nm", "drive_kind", "stall_torque_nm"})  # fmt: skip
 SPEED_DRIVES = ("speed_pi", "imposed_speed", "motor_line")  # what a speed grid may drive
+
+# a model object or a stored model's name, told apart so a bad model names its own field
+ModelOrName = Annotated[
+    Annotated[ModelDict, Tag("model")] | Annotated[Name, Tag("name")],
+    Discriminator(lambda v: "name" if isinstance(v, str) else "model"),
+]
 
 Torque = Annotated[float, Field(**core("drive.torque_nm"), description="drive torque [N m]")]
 Speed = Annotated[float, Field(**core("drive.speed_rad_s"), description="drive set speed [rad/s]")]
@@ -47,7 +57,7 @@ class OptimisationRequest(SpeedGains):
     ``torque_nm`` or ``speed_rad_s``. The string defaults to ``wang2023_case_study``.
     """
 
-    model: dict[str, Any] | Name | None = Field(
+    model: ModelOrName | None = Field(
         None,
         description="a whole model {string, formation, drive, wob_n} as a calibration returns "
         "it (its `model`), or the name of a stored calibrated model (a calibration job's "

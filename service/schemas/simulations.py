@@ -2,18 +2,22 @@
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Literal
 
 from pydantic import Field, model_validator
 
 from simcore import presets
 from simcore.spec.bounds import MAX_DRIVE_SPEED_RAD_S
+from simcore.spec.bounds import MAX_DURATION_S as SIMCORE_MAX_DURATION_S
 from simcore.units import rad_s_to_rpm
 
 from .common import FieldError, FormationIn, SpeedGains, StringIn, core, take_model
 from .drives import DriveIn, WobSchedule
+from .inputs import ModelDict
 
-MAX_DURATION_S = 3600.0
+# one duration limit for the CLI and the API (simcore's); what a job may cost is the
+# budget of service.jobs.cost (element steps, archived samples), named in its 422
+MAX_DURATION_S = SIMCORE_MAX_DURATION_S
 MAX_SAMPLE_HZ = 200.0
 MAX_SAMPLES = 360_000
 MODEL_PARTS = frozenset({"string", "formation", "torque_nm", "speed_rad_s", "speed_rpm", "wob_n",
@@ -26,7 +30,7 @@ class SimulationRequest(SpeedGains):
     string in ``wang2023_base`` rock, constant torque 9400 N m, WOB 97,347 N, 100 s from rest.
     A formation given without a string uses ``wang2023_case_study`` (the case-study bit)."""
 
-    model: dict[str, Any] | None = Field(
+    model: ModelDict | None = Field(
         None,
         description="a whole model {string, formation, drive, wob_n} as a calibration returns "
         "it (its `model`), instead of string, formation, the drive fields and wob_n",

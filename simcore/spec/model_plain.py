@@ -3,7 +3,7 @@
 This is what a calibration hands back and what ``stickslip simulate --model-json`` and
 ``POST /v1/simulations`` (``"model"``) accept unchanged::
 
-    {"string": {"lumped": {...}}, "formation": {...}, "drive": {"kind": ..., ...},
+    {"string": {"kind": "lumped", ...}, "formation": {...}, "drive": {"kind": ..., ...},
      "wob_n": 500.0}
 
 The string is always written as lumped values (a fitted string has no geometry any more);
@@ -48,7 +48,7 @@ def model_to_dict(case: SimulationCase) -> dict[str, Any]:
     if f["rop"] is None:
         del f["rop"]
     return {
-        "string": {"lumped": lumped_of(case.string)},
+        "string": {"kind": "lumped", **lumped_of(case.string)},
         "formation": f,
         "drive": case.drive.to_dict(),
         "wob_n": case.wob_n,

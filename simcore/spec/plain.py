@@ -1,6 +1,9 @@
 """Plain-dict descriptions of strings and formations (as a user writes them in JSON).
 
-A string is ``{"preset": NAME}``, or lumped values ``{"lumped": {...}}`` with the keyword
+A string is ``{"kind": "lumped", ...}`` or ``{"kind": "geometry", ...}`` (the shape of the
+CLI's JSON, the API and stored models), which is the same as the older ``{"lumped": {...}}``
+and ``{"geometry": {...}}`` read below. It is ``{"preset": NAME}``, or lumped values
+``{"lumped": {...}}`` with the keyword
 arguments of :meth:`DrillString.from_lumped` (plus ``bit_radius_m`` and
 ``bit_damping_nms_per_rad``), or ``{"geometry": {...}}`` with ``pipe`` and ``collar``
 sections (keyword arguments of :class:`simcore.spec.geometry.Section`) and the arguments of
@@ -50,6 +53,10 @@ def _object(field: str, data: Any) -> dict[str, Any]:
 
 
 def string_from_dict(data: Mapping[str, Any]) -> DrillString:
+    if isinstance(data, Mapping) and data.get("kind") in ("lumped", "geometry"):
+        # the API's shape, {"kind": "lumped", ...}, the one every face writes
+        body = {k: v for k, v in data.items() if k != "kind"}
+        return string_from_dict({str(data["kind"]): body})
     if not isinstance(data, Mapping) or len(data) != 1:
         raise ParameterError(
             "string", data, "one of {'preset': ...}, {'lumped': {...}}, {'geometry': {...}}"

@@ -44,7 +44,7 @@ def test_a_formation_with_its_curve_runs_and_is_listed_with_it(service) -> None:
         ({**GAUSS, "stribeck_speed_rad_s": 0}, "stribeck_speed_rad_s"),
         ({**GAUSS, "viscous_s_per_rad": -1}, "viscous_s_per_rad"),
         ({"kind": "stribeck", "gamma_s_per_rad": 2000}, "gamma_s_per_rad"),
-        ({"kind": "coulomb"}, "curve"),
+        ({"kind": "coulomb"}, "curve.kind"),
         ({"kind": "stribeck", "delta": 2}, "delta"),
     ],
 )
@@ -87,9 +87,9 @@ def test_the_cli_takes_a_friction_curve_for_any_formation() -> None:
 
 def test_the_cli_names_a_bad_curve_field() -> None:
     bad = stickslip("simulate", "--friction-curve", json.dumps({**GAUSS, "shape_exponent": 0.5}))
-    assert bad.returncode == 2 and "formation.curve.shape_exponent = 0.5" in bad.stderr
+    assert bad.returncode == 2 and "friction_curve.generalised_stribeck.shape_exponent:" in bad.stderr
     kind = stickslip("simulate", "--friction-curve", json.dumps({"kind": "coulomb"}))
-    assert kind.returncode == 2 and "friction_curve.kind = 'coulomb'" in kind.stderr
+    assert kind.returncode == 2 and "friction_curve.kind: 'coulomb' is not a kind" in kind.stderr
     model = stickslip("simulate", "--model-json", "{}", "--friction-curve", json.dumps(GAUSS))
     assert model.returncode == 2 and "not given with --model-json" in model.stderr
 

@@ -15,11 +15,11 @@ from tests.service.test_cli_simulate import stickslip
 from tests.simcore.rig_data import TRUE, measure, rig_case
 
 MAP = "time=time:s,top_speed=top_rpm:rpm,surface_torque=tq:N.m,bit_speed=bit_rpm:rpm,bit_torque=tob:N.m"
-GUESS = json.dumps({"lumped": {
+GUESS = json.dumps({"kind": "lumped",
     "drive_inertia_kg_m2": 0.5, "bit_inertia_kg_m2": 0.1, "stiffness_nm_per_rad": [8.0],
     "damping_nms_per_rad": [0.05], "drive_damping_nms_per_rad": 0.1, "bit_radius_m": 0.02,
-    "bit_damping_nms_per_rad": 0.5}})  # fmt: skip
-TEMPLATE = ["--string-json", GUESS, "--formation-json", '{"mu_c": 0.6, "mu_s": 0.65}',
+    "bit_damping_nms_per_rad": 0.5})  # fmt: skip
+TEMPLATE = ["--string-json", GUESS, "--formation-json", '{"name": "rig", "mu_c": 0.6, "mu_s": 0.65}',
             "--speed", "1.5", "--kp", "0.8", "--ki", "1.5", "--torque-limit", "12",
             "--wob", "500"]  # fmt: skip
 

@@ -81,15 +81,15 @@ def test_readable_summary() -> None:
         (["--duration", "0"], "duration_s = 0.0 s is out of range: must be in (0, 86400] s"),
         (["--duration", "90000"], "duration_s"),
         (["--preset", "nope"], "preset = 'nope'"),
-        (["--formation-json", '{"mu_c": 0.6, "mu_s": 0.5}'], "formation.mu_s = 0.5"),
+        (["--formation-json", '{"name": "x", "mu_c": 0.6, "mu_s": 0.5}'], "formation.mu_s = 0.5"),
         (
             [
                 "--string-json",
-                '{"lumped": {"drive_inertia_kg_m2": -1, "pipe_inertia_kg_m2": [1], '
+                '{"kind": "lumped", "drive_inertia_kg_m2": -1, "pipe_inertia_kg_m2": [1], '
                 '"collar_inertia_kg_m2": [1], "bit_inertia_kg_m2": 1, "stiffness_nm_per_rad": [1, 1, 1], '
-                '"damping_nms_per_rad": [0, 0, 0], "drive_damping_nms_per_rad": 0}}',
+                '"damping_nms_per_rad": [0, 0, 0], "drive_damping_nms_per_rad": 0}',
             ],
-            "string.inertia_kg_m2[0] = -1 kg m^2 is out of range: must be in (0, 1e+08]",
+            "string.lumped.drive_inertia_kg_m2: Input should be greater than 0 [kg m^2]",
         ),
         (["--wob", "-3"], "wob_n"),
         (["--sample-hz", "1e6"], "sample_hz"),

@@ -8,15 +8,14 @@ from tests.service.test_cli_simulate import stickslip
 
 RIG = json.dumps(
     {
-        "lumped": {
-            "drive_inertia_kg_m2": 0.5,
-            "bit_inertia_kg_m2": 0.1,
-            "stiffness_nm_per_rad": [10.0],
-            "damping_nms_per_rad": [0.0],
-            "drive_damping_nms_per_rad": 0.0,
-            "bit_radius_m": 0.02,
-            "bit_damping_nms_per_rad": 0.5,
-        }
+        "kind": "lumped",
+        "drive_inertia_kg_m2": 0.5,
+        "bit_inertia_kg_m2": 0.1,
+        "stiffness_nm_per_rad": [10.0],
+        "damping_nms_per_rad": [0.0],
+        "drive_damping_nms_per_rad": 0.0,
+        "bit_radius_m": 0.02,
+        "bit_damping_nms_per_rad": 0.5,
     }
 )
 FRICTION = json.dumps({"name": "rig", "mu_c": 0.5, "mu_s": 0.8, "stribeck_gamma_s_per_rad": 0.9})
