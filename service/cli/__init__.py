@@ -74,6 +74,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"stickslip {args.command}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader went away (`| head`): nothing more to say
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
     except OSError as exc:  # a file that is not there, a folder not writable, a full disk
         where = f"{exc.filename}: " if exc.filename else ""
         print(f"stickslip {args.command}: error: {where}{exc.strerror or exc}", file=sys.stderr)

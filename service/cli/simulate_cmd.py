@@ -29,6 +29,7 @@ from simcore.spec.presets import (
 )
 from simcore.units import kn_to_n, n_to_kn, rad_s_to_rpm, rpm_to_rad_s
 
+from ..advice import case_warnings
 from ..convert import formation_of, string_of
 from ..schemas.inputs import CURVE, FORMATION, MODEL, STRING, read_json
 from .drive_args import (
@@ -168,8 +169,15 @@ def case_from_args(args: argparse.Namespace) -> SimulationCase:
     )
 
 
+def warn(command: str, lines: list[str]) -> None:
+    for line in lines:
+        print(f"stickslip {command}: warning: {line}", file=sys.stderr)
+
+
 def run(args: argparse.Namespace) -> int:
     case = case_from_args(args)
+    warnings = case_warnings(case)
+    warn("simulate", warnings)
     result = simulate(
         case,
         solver=SolverOptions(rtol=args.rtol, atol=args.atol),
@@ -181,7 +189,12 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         out = result.to_dict()
         figures = figures_of_result(result)  # as `stickslip measure` reports a measurement
+        # one place per figure: the run's own (top level, from the integrator's events) is
+        # the answer; the sampled series' bit figures would be a second, different one
         out["figures"] = None if figures is None else figures.to_dict()
+        if isinstance(out["figures"], dict):
+            out["figures"].pop("bit", None)
+        out["warnings"] = warnings
         if not result.status.ok:  # the verdict of a run that did not finish means nothing
             out["regime"], out["settled"] = None, False
         print(json.dumps(out, allow_nan=False, default=_finite))
@@ -214,6 +227,11 @@ def format_summary(r: SimulationResult) -> str:
         f"drive {drive_text(c.drive)}, WOB {n_to_kn(c.wob_n):g} kN{'' if c.wob_schedule is None else ' (scheduled)'}, {c.duration_s:g} s from {c.initial_state.label}",
         f"status {r.status.value}: {r.message}",
         f"regime               {s.regime}"
+        + (
+            ""
+            if s.settled
+            else " (not settled: the run ended before the regime showed; run longer)"
+        )
         if r.status.ok
         else "regime               none: the run failed; the numbers below cover only the"
         " part it integrated",
@@ -222,7 +240,7 @@ def format_summary(r: SimulationResult) -> str:
         f"settled window       {s.settled_window_s[0]:.4g} .. {s.settled_window_s[1]:.4g} s",
         f"bit speed mean/max   {_fmt(_rpm(s.bit_speed_mean_rad_s), 'r/min')} / {_fmt(_rpm(s.bit_speed_max_rad_s), 'r/min')}",
         f"SSI                  {_fmt(s.ssi, '')}",
-        f"stick fraction       {_fmt(s.stick_fraction, '')} (stuck below {_fmt(s.stick_threshold_rad_s, 'rad/s')})",
+        f"stick fraction       {_fmt(s.stick_fraction, '')} (stuck below {_fmt(_rpm(s.stick_threshold_rad_s), 'r/min')})",
         f"period               {_fmt(s.period_s, 's')}",
         f"oscillation period   {_fmt(s.oscillation_period_s, 's')}",
         f"drive-bit lag        {_fmt(s.drive_bit_lag_rad, 'rad')}",

@@ -16,6 +16,12 @@ class JobAccepted(BaseModel):
     status: Status = Field(
         description="'queued' for a new job; an Idempotency-Key replay shows the first job's"
     )
+    warnings: list[str] = Field(
+        default_factory=list,
+        description="what in the request is valid but probably not meant: a schedule after"
+        " the run's end, a value implausible for its unit on this string (4.2 N m on a"
+        " field string)",
+    )
 
 
 class JobOut(BaseModel):

@@ -22,7 +22,7 @@ from ..physics.model import (
 from ..spec.case import SLIP, SimulationCase
 from ..spec.codes import EVENT_SLIP
 from ..spec.options import OutputOptions, SolverOptions
-from .metrics import classify, period_s, ssi, window_start, window_stats
+from .metrics import agreeing, classify, period_s, ssi, window_start, window_stats
 from .raw import RawRun
 from .result import (
     EnergyBalance,
@@ -91,6 +91,9 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
         inside = t >= t_w - 1e-12
         oscillation = oscillation_period_s(t[inside], w[inside], threshold)
     length = t_end - t_w
+    stick_fraction = stats["stick_fraction"] + (extra / length if length > 0 else 0.0)
+    verdict = agreeing(verdict, breakaways=len(slips), stick_fraction=stick_fraction)
+    regime = verdict.regime
     return Summary(
         regime=regime,
         first_slip_s=float(slips[0]) if len(slips) else None,
@@ -98,7 +101,7 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
         bit_speed_mean_rad_s=stats["mean"],
         bit_speed_max_rad_s=stats["max"],
         ssi=ssi(stats["max"], stats["min"], stats["mean"]),
-        stick_fraction=stats["stick_fraction"] + (extra / length if length > 0 else 0.0),
+        stick_fraction=stick_fraction,
         period_s=period_s(raw.event_t, raw.event_kind, t_w) if regime == "stick_slip" else None,
         drive_bit_lag_rad=float(raw.final_y[0] - raw.final_y[n - 1]),
         rop_mean_m_per_h=stats["rop_mean_m_per_h"] if has_rop else None,

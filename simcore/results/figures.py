@@ -30,7 +30,7 @@ import numpy as np
 
 from ..spec.codes import EVENT_SLIP, EVENT_STICK
 from .measured import SIGNALS, MeasuredSeries
-from .metrics import classify, period_s, ssi, window_start, window_stats
+from .metrics import agreeing, classify, period_s, ssi, window_start, window_stats
 from .raw import split_times
 from .result import SEGMENT_DTYPE, SimulationResult, Summary
 from .threshold import STICK_THRESHOLD_RAD_S, oscillation_period_s, stuck_intervals
@@ -183,6 +183,7 @@ def bit_summary(
     stats = window_stats(rows, t_w, duration)
     slips = event_t[event_kind == EVENT_SLIP]
     inside = t >= t_w - 1e-12
+    verdict = agreeing(verdict, breakaways=len(slips), stick_fraction=stats["stick_fraction"])
     return Summary(
         regime=verdict.regime,
         first_slip_s=float(slips[0]) + t0 if len(slips) else None,

@@ -73,6 +73,24 @@ def classify(
     return Classification("stick_slip", None, start, sustained)
 
 
+def agreeing(verdict: Classification, *, breakaways: int, stick_fraction: float) -> Classification:
+    """The verdict made to agree with the run's own figures, for every run and measurement.
+
+    A regime is read beside its figures, so none may contradict them:
+
+    * a bit that never broke away is ``stuck`` (it never turned), not ``stick_slip``; when
+      the look-ahead says it would break away later the verdict is not settled;
+    * a bit below the stick threshold through the whole settled window (stick fraction 1)
+      is ``stuck``, not ``smooth``: it creeps at less than the threshold, a stall to a
+      driller (docs/model.md section 5).
+    """
+    if verdict.regime == "stick_slip" and breakaways == 0:
+        return Classification("stuck", None, verdict.settled_after_s, False)
+    if verdict.regime == "smooth" and stick_fraction >= 1.0 - 1e-9:
+        return Classification("stuck", None, verdict.settled_after_s, True)
+    return verdict
+
+
 def longest_slip_phase_s(event_t: np.ndarray, event_kind: np.ndarray) -> float:
     """Longest completed slip phase: from a break-away to the stick that ends it."""
     longest, last_slip = 0.0, None

@@ -75,7 +75,9 @@ def test_short_runs_are_not_called_settled() -> None:
     assert s.first_slip_s is not None and s.first_slip_s < 8.0
     assert s.regime == "stick_slip" and not s.settled  # 300 s shows sustained stick-slip
     s = simulate(base_case(11_000.0, duration_s=3.0)).summary
-    assert s.first_slip_s is None and s.regime == "stick_slip" and not s.settled
+    # the bit never turned in 3 s: stuck (it would break away later, so not settled), not
+    # stick_slip beside "0 events" (simcore.results.metrics.agreeing)
+    assert s.first_slip_s is None and s.regime == "stuck" and not s.settled
     s = simulate(base_case(11_000.0)).summary
     assert s.regime == "smooth" and s.settled
 

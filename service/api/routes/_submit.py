@@ -25,7 +25,12 @@ IdempotencyKey = Annotated[
 
 
 def submit(
-    state: AppState, kind: str, request: BaseModel, key: str | None, response: Response
+    state: AppState,
+    kind: str,
+    request: BaseModel,
+    key: str | None,
+    response: Response,
+    warnings: list[str] | None = None,
 ) -> JobAccepted:
     cause = state.health.check()
     if cause is not None:  # refused before anything is written
@@ -36,4 +41,4 @@ def submit(
     )
     state.runner.wake()
     response.headers["Location"] = f"/v1/jobs/{job['id']}"
-    return JobAccepted(id=job["id"], status=job["status"])
+    return JobAccepted(id=job["id"], status=job["status"], warnings=warnings or [])

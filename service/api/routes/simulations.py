@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter, Body, Response, status
 
+from ...advice import case_warnings
 from ...convert import case_of
 from ...schemas.errors import MUTATING
 from ...schemas.jobs import JobAccepted
@@ -28,5 +29,5 @@ def create_simulation(
     ),
 ) -> JobAccepted:
     """Queue one run; every field defaults to the paper's base case."""
-    case_of(request)  # a ParameterError here is a 422 before anything is stored
-    return submit(state, "simulation", request, idempotency_key, response)
+    case = case_of(request)  # a ParameterError here is a 422 before anything is stored
+    return submit(state, "simulation", request, idempotency_key, response, case_warnings(case))
