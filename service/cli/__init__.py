@@ -42,6 +42,19 @@ def describe(errors: Sequence[Any], root: object) -> list[str]:
     return _describe(errors, root)
 
 
+SIMULATING = frozenset({"simulate", "optimise", "case-study", "calibrate"})
+
+
+def kernel_cached() -> bool:
+    """Whether numba's on-disk cache holds the compiled kernel (else the first run compiles
+    it, a wait worth a line). With ``NUMBA_CACHE_DIR`` set the caller owns the cache: True."""
+    if os.environ.get("NUMBA_CACHE_DIR"):
+        return True
+    from simcore.solvers.kernel._cache import HERE
+
+    return any((HERE / "__pycache__").glob("hybrid.*.nbi"))
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="stickslip", description="Drill-string stick-slip simulation"
@@ -62,6 +75,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     refresh_cache()  # the CLI is an edge of the program: an edited kernel drops numba's cache
+    if args.command in SIMULATING and not kernel_cached():
+        print("stickslip: compiling the simulation kernel on first use (about 30 s, once per"
+              " install)", file=sys.stderr)  # fmt: skip
     try:
         return int(args.func(args))
     except (ParameterError, CliError) as exc:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -115,7 +116,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--current",
         metavar="X,WOB",
-        help="current point: torque [kN m] (or speed [rad/s]), WOB [kN]",
+        help="current point: the grid's control in the grid's unit (kN m after --torque, N m"
+        " after --torque-nm, rad/s after --speed, r/min after --speed-rpm), WOB [kN]",
     )
     p.add_argument("--max-torque", type=float, metavar="KN_M", help="maximum surface torque [kN m]")
     p.add_argument("--min-wob", type=float, metavar="KN", help="minimum WOB [kN]")
@@ -124,10 +126,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--margin",
         type=float,
-        help="safety margin every strategy keeps above the boundary [kN m or rad/s]"
+        help="safety margin every strategy keeps above the boundary, in the grid's unit"
         " (default: one grid step)",
     )
-    p.add_argument("--tolerance", type=float, help="boundary bisection tolerance [kN m or rad/s]")
+    p.add_argument(
+        "--tolerance", type=float, help="boundary bisection tolerance, in the grid's unit"
+    )
     p.add_argument("--plot", type=Path, metavar="FILE", help="also draw the map (.svg or .png)")
     p.set_defaults(func=run_optimise)
 
@@ -213,6 +217,17 @@ GRID_DRIVE_FLAGS = {"speed_rad_s": "--speed", "drive_kind": "--drive",
                     "stall_torque_nm": "--stall-torque-knm"}  # fmt: skip
 
 
+def grid_unit_of(args: argparse.Namespace) -> tuple[Callable[[float], float], str]:
+    """The grid option's unit (to SI, name): what --current, --margin, --tolerance take."""
+    if args.speed_rpm is not None:
+        return rpm_to_rad_s, "r/min"
+    if args.speed is not None:
+        return float, "rad/s"
+    if args.torque_nm is not None:
+        return float, "N m"
+    return knm_to_nm, "kN m"
+
+
 def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
     model, string, formation = _template(args)
     paper = None if model is not None else case_study_of(formation.name)
@@ -237,23 +252,21 @@ def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
         wobs = paper.grid.wobs_n
     else:
         raise CliError(f"--wob is required for {what} (no paper grid)")
-    # control values on the command line: rad/s, or kN m
-    to_si: Callable[[float], float] = float if speeds is not None else knm_to_nm
+    # --current, --margin and --tolerance are in the grid's own unit (r/min after --speed-rpm)
+    to_si, grid_unit = grid_unit_of(args)
     current = None
     if args.current:
         bits = args.current.split(",")
         try:
             x, w = (float(b) for b in bits)
         except ValueError:
-            raise CliError(
-                f"--current = {args.current!r} is not X,WOB (kN m or rad/s, kN)"
-            ) from None
+            raise CliError(f"--current = {args.current!r} is not X,WOB ({grid_unit}, kN)") from None
         current = (to_si(x), kn_to_n(w))
     for name, v, unit in (
         ("--max-torque", args.max_torque, "kN m"),
         ("--max-bit-speed", args.max_bit_speed, "rad/s"),
-        ("--margin", args.margin, "kN m or rad/s"),
-        ("--tolerance", args.tolerance, "kN m or rad/s"),
+        ("--margin", args.margin, grid_unit),
+        ("--tolerance", args.tolerance, grid_unit),
     ):
         _positive(name, v, unit, zero_ok=name == "--margin")
     limits = Limits(
@@ -363,6 +376,19 @@ def format_boundary(r: OptimisationResult) -> str:
     return "\n".join(lines)
 
 
+_SI_VALUE = re.compile(r"(-?\d+(?:\.\d+)?(?:e[+-]?\d+)?) (rad/s|N m)\b")
+
+
+def _driller_units(text: str) -> str:
+    """simcore's note (SI) in the text's units: rad/s as r/min, N m as kN m."""
+
+    def convert(m: re.Match[str]) -> str:
+        v = float(m.group(1))
+        return _x(v, m.group(2) == "N m")
+
+    return _SI_VALUE.sub(convert, text)
+
+
 def _rop(v: float | None) -> str:
     """An ROP in m/h, or why there is none (a formation without an ROP model)."""
     return "n/a (no ROP model)" if v is None else f"{v:.3f} m/h"
@@ -398,7 +424,7 @@ def format_recommendation(r: OptimisationResult) -> str:
             f"current peak ROP; {rec.distance_grid_steps:.2f} grid steps from the current point; {bound}",
             f"  safety margin {_x(rec.safety_margin, torque)} above the boundary"
             " (change it with --margin)",
-            f"  {rec.note}",
+            f"  {_driller_units(rec.note)}",
         ]
     )
 
