@@ -1,13 +1,14 @@
 """Recommendations per formation and string: simcore's selection on the stored cells.
 
-A recommendation is what :func:`simcore.select` answers for the cells of a stored
-optimisation: the newest succeeded optimisation job of the formation, of one string (by
-content: :meth:`simcore.DrillString.content_key`, never by name alone) and of the current
-model version (:func:`simcore.model_version`; results of other versions are never used).
-Its cells, its bisected boundary and its request (template, grid, limits, margin, current
-point) are read back from the database; the strategy, the current point, the target ROP
-and ``robust_only`` may be overridden by the query. So the CLI, the optimisation job and
-this route apply one rule (``simcore.studies.selection``) to the same cells and agree.
+A recommendation is what :func:`simcore.select` answers for every stored optimisation cell
+of the formation, of one string (by content: :meth:`simcore.DrillString.content_key`,
+never by name alone), of the current model version (:func:`simcore.model_version`;
+results of other versions are never used) and of the newest optimisation's drive kind:
+the newest cell of each grid point, from whichever job computed it, so a small new grid
+adds to what is known instead of replacing it. The boundary of each WOB is the newest
+job's that bisected it. The newest job gives the request (template, limits, margin,
+current point); the strategy, the current point, the target ROP and ``robust_only`` may be
+overridden by the query. When no cell qualifies, the answer says why in simcore's words.
 
 Standalone simulation runs are not evidence here: a run from rest cannot tell a robust
 point from one of two coexisting outcomes, and simcore's strategies need the grid and the
@@ -20,6 +21,7 @@ from typing import Any, Literal
 
 from simcore import (
     Boundary,
+    Grid,
     OutputOptions,
     ParameterError,
     SelectionContext,
@@ -73,6 +75,16 @@ SELECT j.id, spec, result FROM jobs j WHERE j.id = (
 """
 
 
+# every current-model cell of the formation, string and drive kind, newest job first: a
+# recommendation rests on all of them (the newest per grid point), not on one job's grid
+ALL_CELLS = """
+SELECT c.job_id, c.run_id, c.cell FROM optimisation_cells c JOIN jobs j ON j.id = c.job_id
+WHERE c.formation = $formation AND c.model_version = $model AND c.string_key = $key
+  AND c.drive_kind = $kind AND j.kind = 'optimisation' AND j.status = 'succeeded'
+ORDER BY j.finished_at DESC, j.id DESC, c.cell_index
+"""
+
+
 def strings_of(db: Database, formation: str, drive_kind: str | None = None) -> list[dict[str, Any]]:
     """The strings (key, name, number of cells) with current-model cells in a formation."""
     params = {"formation": formation, "model": model_version(), "kind": drive_kind}
@@ -114,9 +126,10 @@ def recommend(
     current_wob_n: float | None = None,
     target_rop_m_per_h: float | None = None,
     robust_only: bool = True,
-) -> dict[str, Any] | None:
-    """simcore's selection on the newest stored optimisation of the formation and string,
-    or None when there is none or no cell qualifies.
+) -> dict[str, Any] | NoneQualifies | None:
+    """simcore's selection on every stored cell of the formation and string (the newest per
+    grid point, of the newest optimisation's drive kind), or None when there is none, or
+    :class:`NoneQualifies` with the reason when no cell qualifies.
 
     Raises:
         AmbiguousString: several strings have results and ``string`` does not pick one.
@@ -132,16 +145,15 @@ def recommend(
         return None
     spec, result = loads(job["spec"]), loads(job["result"])
     request = build_request(OptimisationRequest.model_validate(spec))
-    rows = db.rows(
-        "SELECT run_id, cell FROM optimisation_cells WHERE job_id = $job ORDER BY cell_index",
-        {"job": job["id"]},
-    )
-    cells = [SweepCell.from_dict(loads(r["cell"])) for r in rows]
-    run_of = {c.key: r["run_id"] for c, r in zip(cells, rows, strict=True)}
+    stored = db.rows(ALL_CELLS, {**params, "kind": request.template.drive.kind})
+    cells, run_of, jobs_of = newest_per_point(stored)
+    values = tuple(sorted({c.value for c in cells}))
+    wobs = tuple(sorted({c.wob_n for c in cells}))
+    ordered = sorted(cells, key=lambda c: (c.wob_n, c.value))
     swept = SweepResult(
         template=request.template,
-        grid=request.grid,
-        cells=tuple(cells),
+        grid=Grid(values, wobs),
+        cells=tuple(ordered),
         solver=SolverOptions(),
         output=OutputOptions(sample_hz=0.0),
     )
@@ -149,7 +161,7 @@ def recommend(
         request.control,
         "robust" if request.robust_only else "rest",
         request.tolerance,
-        result["boundary"],
+        newest_boundary(db, [job["id"], *(j for j in dict.fromkeys(jobs_of.values()))]),
     )
     current = _current(request, swept, result, current_control, current_wob_n)
     if current is None:
@@ -165,9 +177,11 @@ def recommend(
         boundary=boundary,
         robust_only=robust_only,
     )
-    rec = select(strategy, ctx).recommendation
+    selection = select(strategy, ctx)
+    rec = selection.recommendation
     if rec is None:
-        return None
+        return NoneQualifies(f"{selection.reason} (among {len(cells)} stored cells of"
+                             f" {len(set(jobs_of.values()))} optimisations)")  # fmt: skip
     torque = rec.cell.control == "torque"
     run_id = run_of.get(rec.cell.key)
     return {
@@ -182,14 +196,14 @@ def recommend(
         "rop_mean_m_per_h": rec.cell.rop_mean_m_per_h,
         "regime": "smooth",
         "change_grid_steps": rec.distance_grid_steps,
-        "job_ids": [job["id"]],
+        "job_ids": [jobs_of[rec.cell.key]],
         "run_ids": [run_id] if run_id else [],
         "n_results": 1,
         "n_cells": 1,
         "n_simulation_runs": 0,
         "robust": rec.robust,
         "robust_only": robust_only,
-        "basis": basis(rec.robust, job["id"]),
+        "basis": basis(rec.robust, jobs_of[rec.cell.key], len(cells), len(set(jobs_of.values()))),
         "model_version": model_version(),
         "recommendation": rec.to_dict(),
     }
@@ -224,11 +238,44 @@ def _current(
         return None
 
 
-def basis(robust: bool | None, job_id: str) -> str:
+def newest_per_point(
+    rows: list[dict[str, Any]],
+) -> tuple[list[SweepCell], dict[tuple[float, float], str | None], dict[tuple[float, float], str]]:
+    """The newest stored cell of each grid point (rows newest first), its run and its job."""
+    cells: dict[tuple[float, float], SweepCell] = {}
+    run_of: dict[tuple[float, float], str | None] = {}
+    job_of: dict[tuple[float, float], str] = {}
+    for r in rows:
+        cell = SweepCell.from_dict(loads(r["cell"]))
+        if cell.key in cells:
+            continue
+        cells[cell.key], run_of[cell.key], job_of[cell.key] = cell, r["run_id"], r["job_id"]
+    return list(cells.values()), run_of, job_of
+
+
+def newest_boundary(db: Database, job_ids: list[str]) -> list[dict[str, Any]]:
+    """The boundary point of each WOB from the newest job that bisected it."""
+    points: dict[float, dict[str, Any]] = {}
+    for job_id in dict.fromkeys(job_ids):
+        row = db.row("SELECT result FROM jobs WHERE id = $id", {"id": job_id})
+        for p in (loads(row["result"]) if row else {}).get("boundary") or []:
+            points.setdefault(float(p["wob_n"]), p)
+    return [points[w] for w in sorted(points)]
+
+
+class NoneQualifies:
+    """No stored cell qualifies; ``reason`` says why (simcore's selection's own words)."""
+
+    def __init__(self, reason: str) -> None:
+        self.reason = reason
+
+
+def basis(robust: bool | None, job_id: str, n_cells: int = 1, n_jobs: int = 1) -> str:
     """Where a recommendation comes from, in words."""
     checked = {
         True: "robust: smooth from rest and after a stall, a stopped bit and a kick",
         False: "not robust: smooth from rest only, it may be bistable",
         None: "robustness not checked",
     }[robust]
-    return f"1 optimisation cell of job {job_id} ({checked})"
+    return (f"the cell of job {job_id} ({checked}), chosen among the newest stored cell of"
+            f" each of {n_cells} grid points from {n_jobs} optimisations")  # fmt: skip

@@ -122,3 +122,24 @@ def _strings(svc) -> list[dict]:
     from service.recommend import strings_of
 
     return strings_of(svc.state.db, "soft")
+
+
+def test_a_small_new_grid_adds_to_the_stored_cells_instead_of_replacing_them(stored) -> None:
+    """Runs last (it stores one more job): a 2x1 grid of stick-slip cells, which on its own
+    recommends nothing, leaves the recommendation resting on the 6 cells stored before."""
+    svc, jobs = stored
+    before = svc.client.get("/v1/formations/soft/recommendation", params={"strategy": "max_rop"})
+    assert before.status_code == 200, before.text
+    small = submit(svc, "/v1/optimisations", {"formation": "soft", "torque_nm": [3000.0, 3100.0],
+                                              "wob_n": [93000.0], "duration_s": 100.0,
+                                              "strategy": "max_rop", "sample_hz": 0})  # fmt: skip
+    svc.drain(timeout_s=300)
+    newest = job(svc, small)
+    assert newest["status"] == "succeeded" and newest["result"]["recommendation"] is None
+    after = svc.client.get("/v1/formations/soft/recommendation", params={"strategy": "max_rop"})
+    assert after.status_code == 200, after.text
+    rec = after.json()
+    assert (rec["torque_nm"], rec["wob_n"]) == (before.json()["torque_nm"], before.json()["wob_n"])
+    assert rec["job_ids"][0] in {j["id"] for j in jobs.values()}
+    # the newest cell of each point: the 6 of the newer full grid and the 2 of the small one
+    assert "8 grid points from 2 optimisations" in rec["basis"]

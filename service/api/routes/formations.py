@@ -13,7 +13,7 @@ from simcore.spec.drive import MAX_DRIVE_TORQUE_NM
 from simcore.spec.presets import case_study_of
 
 from ... import store
-from ...recommend import AmbiguousString, count_points, recommend
+from ...recommend import AmbiguousString, NoneQualifies, count_points, recommend
 from ...schemas.errors import AMBIGUOUS, INVALID, NOT_FOUND
 from ...schemas.formations import FormationList, FormationOut, RecommendationOut
 from ..deps import CacheDep, DbDep
@@ -118,6 +118,12 @@ async def get_recommendation(
                                lambda: recommend(db, name, **args))  # type: ignore[arg-type]  # fmt: skip
     except AmbiguousString as exc:
         raise HTTPException(status.HTTP_409_CONFLICT, str(exc)) from None
+    if isinstance(rec, NoneQualifies):
+        raise HTTPException(
+            status.HTTP_404_NOT_FOUND,
+            f"no stored result in formation {name!r} qualifies: {rec.reason}. Try a finer grid"
+            " near the boundary, a smaller safety_margin, or robust_only=false.",
+        )
     if rec is None:
         n = await cache.aget(("count_points", name), lambda: count_points(db, name))
         raise HTTPException(
