@@ -351,13 +351,23 @@ def archive_references(db: Database) -> tuple[set[str], set[str]]:
     return {r["archive_path"] for r in rows if r["archive_path"]}, ids
 
 
+# a calibration records its template's formation (a first guess), which is no formation
+# anyone drilled: shown only once a run or a cell of it is stored
+FORMATIONS = """
+SELECT * FROM (
+    SELECT f.name, f.custom, f.spec,
+        (SELECT count(*) FROM runs r WHERE r.formation = f.name) AS n_runs,
+        (SELECT count(*) FROM optimisation_cells c WHERE c.formation = f.name) AS n_cells
+    FROM formations f
+) WHERE NOT (custom AND n_runs = 0 AND n_cells = 0 AND EXISTS (
+    SELECT 1 FROM jobs j WHERE j.kind = 'calibration'
+      AND json_extract_string(j.spec, '$.model.formation.name') = name))
+ORDER BY custom, name
+"""
+
+
 def formations(db: Database) -> list[dict[str, Any]]:
-    rows = db.rows(
-        "SELECT f.name, f.custom, f.spec,"
-        " (SELECT count(*) FROM runs r WHERE r.formation = f.name) AS n_runs,"
-        " (SELECT count(*) FROM optimisation_cells c WHERE c.formation = f.name) AS n_cells"
-        " FROM formations f ORDER BY f.custom, f.name"
-    )
+    rows = db.rows(FORMATIONS)
     for r in rows:
         r["spec"] = loads(r["spec"])
     return rows

@@ -13,6 +13,7 @@ and is not thread-safe, and the service renders in its request threads.
 from __future__ import annotations
 
 import io
+import textwrap
 from collections.abc import Sequence
 
 import matplotlib
@@ -125,8 +126,9 @@ def figure(data: MapData) -> Figure:
     note = "cell values: time-mean ROP [m/h] of the settled state"
     if len(data.cells) > MAX_LABELLED_CELLS:
         note = "contours: time-mean ROP [m/h] of the settled state"
-    ax.set_title(note if data.recommendation else f"{note}; no recommendation: {data.reason}",
-                 fontsize=9, loc="left")  # fmt: skip
+    subtitle = note if data.recommendation else f"{note}; no recommendation: {data.reason}"
+    # wrapped at words to the axes' width (about 105 characters at 9 pt), never cut mid-word
+    ax.set_title("\n".join(textwrap.wrap(subtitle, 105)), fontsize=9, loc="left")
     fig.legend(handles=handles, loc="outside lower center", ncols=3, fontsize=9, frameon=False)
     return fig
 

@@ -58,3 +58,14 @@ class RecommendationOut(BaseModel):
     recommendation: dict[str, Any] = Field(
         description="simcore's recommendation (the shape of an optimisation job's result)"
     )
+
+
+class StrategyAnswer(BaseModel):
+    strategy: Literal["max_rop", "min_change"]
+    recommendation: RecommendationOut | None
+    reason: str | None = Field(description="why there is no recommendation, and what to run")
+
+
+class RecommendationsOut(BaseModel):
+    formation: str
+    strategies: list[StrategyAnswer]

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, HTTPException, Query, Request, status
 
@@ -15,7 +15,13 @@ from simcore.spec.presets import case_study_of
 from ... import store
 from ...recommend import AmbiguousString, NoneQualifies, count_points, recommend
 from ...schemas.errors import AMBIGUOUS, INVALID, NOT_FOUND
-from ...schemas.formations import FormationList, FormationOut, RecommendationOut
+from ...schemas.formations import (
+    FormationList,
+    FormationOut,
+    RecommendationOut,
+    RecommendationsOut,
+    StrategyAnswer,
+)
 from ..deps import CacheDep, DbDep
 from ..replay import replayable
 
@@ -102,6 +108,37 @@ async def get_recommendation(
     ] = True,
 ) -> RecommendationOut:
     """The best parameters the stored results support; 404 says what to run when none do."""
+    args = dict(strategy=strategy, string=string, drive_kind=drive,
+                current_control=current_control, current_wob_n=current_wob_n,
+                target_rop_m_per_h=target_rop_m_per_h, robust_only=robust_only)  # fmt: skip
+    out = await answer(name, db, cache, args)
+    replayable(request)
+    return out
+
+
+@router.get("/{name}/recommendations", response_model=RecommendationsOut, responses=NOT_FOUND)
+async def get_recommendations(name: str, db: DbDep, cache: CacheDep) -> RecommendationsOut:
+    """Both strategies' recommendations at once, each with the reason when there is none
+    (200 either way: the dashboard's formations table asks this, not two 404-prone routes)."""
+    rows = []
+    for strategy in ("min_change", "max_rop"):
+        args = dict(strategy=strategy, string=None, drive_kind=None, current_control=None,
+                    current_wob_n=None, target_rop_m_per_h=None, robust_only=True)  # fmt: skip
+        try:
+            rec, reason = await answer(name, db, cache, args), None
+        except HTTPException as exc:
+            if exc.status_code == status.HTTP_404_NOT_FOUND and "unknown formation" in str(
+                exc.detail
+            ):
+                raise
+            rec, reason = None, str(exc.detail)
+        rows.append(StrategyAnswer(strategy=strategy, recommendation=rec, reason=reason))
+    return RecommendationsOut(formation=name, strategies=rows)
+
+
+async def answer(name: str, db: Any, cache: Any, args: dict[str, Any]) -> RecommendationOut:
+    """service.recommend's answer for ``name``; HTTPException 404/409 saying why not."""
+    robust_only, target_rop_m_per_h = args["robust_only"], args["target_rop_m_per_h"]
     formations = await cache.aget("formations", lambda: store.formations(db))
     known = name in presets.FORMATIONS or any(r["name"] == name for r in formations)
     if not known:
@@ -110,12 +147,9 @@ async def get_recommendation(
         )
     # service.recommend's answer, kept until the next results land (then recomputed at
     # once, service/api/cache.py); an exception is not kept
-    args = dict(strategy=strategy, string=string, drive_kind=drive,
-                current_control=current_control, current_wob_n=current_wob_n,
-                target_rop_m_per_h=target_rop_m_per_h, robust_only=robust_only)  # fmt: skip
     try:
         rec = await cache.aget(("recommend", name, *args.items()),
-                               lambda: recommend(db, name, **args))  # type: ignore[arg-type]  # fmt: skip
+                               lambda: recommend(db, name, **args))  # fmt: skip
     except AmbiguousString as exc:
         raise HTTPException(status.HTTP_409_CONFLICT, str(exc)) from None
     if isinstance(rec, NoneQualifies):
@@ -134,5 +168,4 @@ async def get_recommendation(
             f" of this formation and string with the current model; simulation runs are not"
             f" evidence). To get one, run {what_to_run(name)}.",
         )
-    replayable(request)
     return RecommendationOut(**rec)

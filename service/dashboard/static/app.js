@@ -38,11 +38,15 @@ async function api(path, { method = "GET", body } = {}) {
   const r = await fetch(path, { method, headers, body: body === undefined ? undefined : JSON.stringify(body) });
   if (!r.ok) {
     let detail = r.statusText;
+    let fields = null;
     try {
       const j = await r.json();
       detail = j.message || (typeof j.detail === "string" ? j.detail : JSON.stringify(j.detail));
+      if (Array.isArray(j.detail)) fields = j.detail;
     } catch { /* not JSON: keep the status text */ }
-    throw new ApiError(r.status, detail);
+    const err = new ApiError(r.status, detail);
+    err.fields = fields;
+    throw err;
   }
   return r;
 }
@@ -82,14 +86,10 @@ function setupToken() {
 
 // -- formations ----------------------------------------------------------------------------
 
-async function recommendationText(name, strategy) {
-  try {
-    const rec = await getJson(`/v1/formations/${encodeURIComponent(name)}/recommendation?strategy=${strategy}`);
-    return `${control(rec)}, ${num(toDisplay("force", rec.wob_n))} ${unit("force")}: ROP ${num(rec.rop_mean_m_per_h, 3)} m/h`;
-  } catch (err) {
-    if (err.status === 404) return "none qualifies yet";
-    throw err;
-  }
+function recommendationText(answer) {
+  const rec = answer.recommendation;
+  if (!rec) return node("span", { class: "muted", title: answer.reason || "" }, "none qualifies yet");
+  return `${control(rec)}, ${num(toDisplay("force", rec.wob_n))} ${unit("force")}: ROP ${num(rec.rop_mean_m_per_h, 3)} m/h`;
 }
 
 async function loadFormations() {
@@ -100,8 +100,9 @@ async function loadFormations() {
   select.value = formations.some((f) => f.name === chosen) ? chosen : formations[0].name;
   const rows = await Promise.all(formations.map(async (f) => {
     // only formations with stored cells can have a recommendation: no request bound to 404
+    // one request per formation, 200 with the reason when nothing qualifies (no 404s)
     const [minChange, maxRop] = f.n_cells
-      ? await Promise.all([recommendationText(f.name, "min_change"), recommendationText(f.name, "max_rop")])
+      ? (await getJson(`/v1/formations/${encodeURIComponent(f.name)}/recommendations`)).strategies.map(recommendationText)
       : ["no optimisation stored", ""];
     return node("tr", { "data-formation": f.name }, node("td", {}, f.name + (f.custom ? " (custom)" : "")),
       node("td", { class: "num" }, f.n_cells), node("td", {}, minChange), node("td", {}, maxRop));
@@ -237,10 +238,26 @@ async function submitOptimisation(e) {
     follow(job.id);
   } catch (err) {
     msg.className = "message error";
-    msg.textContent = err.status === 401 ? "The server refused the token (401): enter the right one at the top." : `${err.status}: ${err.message}`;
+    msg.textContent = err.status === 401 ? "The server refused the token (401): enter the right one at the top." : formError(err, body);
   } finally {
     $("#opt-submit").disabled = false;
   }
+}
+
+// A 422 on a field the form shows in its own units, said in those units ("3000 kN m is above
+// the limit of 1000 kN m"), not in the API's SI.
+const FIELD_KINDS = { torque_nm: "torque", speed_rad_s: "speed", wob_n: "force" };
+
+function formError(err, body) {
+  const first = err.fields && err.fields[0];
+  const loc = first && Array.isArray(first.loc) ? first.loc.filter((p) => p !== "body") : [];
+  const kind = FIELD_KINDS[loc[0]];
+  const bound = first && /(less|greater) than (?:or equal to )?(-?[\d.]+(?:e[+-]?\d+)?)/.exec(first.msg);
+  if (!kind || !bound) return `${err.status}: ${err.message}`;
+  const given = Array.isArray(body[loc[0]]) ? body[loc[0]][typeof loc[1] === "number" ? loc[1] : 0] : body[loc[0]];
+  const side = bound[1] === "less" ? "above the limit" : "below the limit";
+  const u = unit(kind);
+  return `${num(toDisplay(kind, given))} ${u} is ${side} of ${num(toDisplay(kind, Number(bound[2])))} ${u}`;
 }
 
 // -- runs ------------------------------------------------------------------------------------
@@ -272,7 +289,9 @@ function runRow(run) {
   return node("tr", { "data-run": run.id },
     node("td", { title: run.id }, run.id.length > 14 ? `…${run.id.slice(-12)}` : run.id), node("td", {}, run.formation),
     node("td", { class: `regime-${run.regime}` }, run.regime ?? run.status), node("td", {}, control(run)),
-    node("td", { class: "num" }, num(toDisplay("force", run.wob_n))), node("td", { class: "num" }, num(run.rop_mean_m_per_h, 3)),
+    node("td", { class: "num" }, num(toDisplay("force", run.wob_n))),
+    node("td", { class: "num" }, num(run.bit_speed_mean_rad_s == null ? null : toDisplay("speed", run.bit_speed_mean_rad_s))),
+    node("td", { class: "num" }, num(run.stick_fraction, 2)), node("td", { class: "num" }, num(run.rop_mean_m_per_h, 3)),
     node("td", { class: "num" }, num(run.ssi, 3)), actions);
 }
 
