@@ -88,3 +88,25 @@ def test_dashboard_in_headless_chromium(tmp_path: Path) -> None:
     assert layout["configById"], "the link's layout is the run's viewer layout"
     for shot in seen["screenshots"]:
         assert Path(shot).stat().st_size > 10_000, shot
+
+
+def test_without_a_token_no_token_box_and_errors_in_the_forms_units(tmp_path: Path) -> None:
+    node = shutil.which("node")
+    assert node, "node is needed for playwright-core (tests/js)"
+    srv = Server(tmp_path / "data", tmp_path / "server.log")
+    srv.migrate()
+    srv.start()
+    try:
+        env = {**os.environ, "BASE_URL": srv.url, "ARTIFACTS": str(ARTIFACTS), "CHECK": "plain",
+               "CHROMIUM": chromium()}  # fmt: skip
+        proc = subprocess.run([node, str(SCRIPT)], cwd=SCRIPT.parent, env=env, capture_output=True,
+                              text=True, timeout=120, check=False)  # fmt: skip
+        assert proc.returncode == 0, proc.stderr[-3000:] + srv.log.read_text()[-2000:]
+        seen = json.loads(proc.stdout.strip().splitlines()[-1])
+    finally:
+        srv.stop()
+    assert seen["tokenFormShown"] is False, seen  # hidden stays hidden (no display:flex over it)
+    # 3000 typed into the kN m field: the bound in kN m, not "1000000" in N m
+    assert seen["limitMessage"] == "3000 kN m is above the limit of 1000 kN m", seen
+    # the refused submission (a 422 the page explains) is the only console error allowed
+    assert all("422" in e for e in seen["consoleErrors"]) and seen["pageErrors"] == [], seen

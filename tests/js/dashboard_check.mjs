@@ -31,6 +31,20 @@ try {
   await page.goto(`${base}/`);
   await page.waitForSelector("body[data-ready=true]", { timeout: 30000 });
   out.tokenFormShown = await page.isVisible("#token-form");
+  if (process.env.CHECK === "plain") { // a server without a token: no token box; a value
+    // past its bound is said in the form's units
+    await page.selectOption("#opt-formation", "soft");
+    await page.selectOption("#opt-control", "torque");
+    await page.fill("#opt-values", "3000");
+    await page.fill("#opt-wobs", "93");
+    await page.click("#opt-submit");
+    await page.waitForFunction(() => /limit/.test(document.querySelector("#opt-message").textContent), null, { timeout: 30000 });
+    out.limitMessage = await page.textContent("#opt-message");
+    await shot("05-plain.png");
+    await browser.close();
+    console.log(JSON.stringify(out));
+    process.exit(0);
+  }
   if (out.tokenFormShown) { // without the token the page says so and sends nothing
     let posted = 0;
     page.on("request", (r) => { if (r.method() === "POST") posted += 1; });
