@@ -47,7 +47,10 @@ MAX_INTERRUPTIONS = 5
 MAX_SUBMIT_BACKOFF_S = 30.0
 # what the archive folder holds: run-<id>.mcap and temporary files named ".*.tmp" (those of
 # save_archive_bytes are ".run-<id>.mcap.<random>.tmp"); the sweep touches nothing else
-_ARCHIVE = re.compile(r"run-(?P<id>[A-Za-z0-9][A-Za-z0-9_-]{0,127})\.mcap")
+# the runner's own archives only (run ids are uuid5 hex, service.jobs.model.run_id_for): an
+# archive another command wrote into the folder (`stickslip measure --archive`, its
+# run-measured-NAME.mcap) is not the runner's to remove
+_ARCHIVE = re.compile(r"run-(?P<id>[0-9a-f]{32})\.mcap")
 _TEMPORARY = re.compile(r"\..+\.tmp")
 
 

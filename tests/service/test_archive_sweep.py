@@ -35,7 +35,9 @@ def test_recover_removes_leftovers_and_keeps_every_file_with_a_row(
     other_tmp = archive / ".anything.tmp"
     other_tmp.write_bytes(b"")
     # files the runner never writes are not its to remove
-    unrelated = [archive / "notes.txt", archive / "run-x.mcap.bak", archive / ".keep"]
+    # (`stickslip measure --archive` into this folder among them: never a leftover)
+    unrelated = [archive / "notes.txt", archive / "run-x.mcap.bak", archive / ".keep",
+                 archive / "run-measured-rig.mcap", archive / "run-measured-rig.json"]  # fmt: skip
     for path in unrelated:
         path.write_text("someone else's")
     (archive / "subdir.tmp").mkdir()
