@@ -165,7 +165,16 @@ def _common(p: argparse.ArgumentParser) -> None:
 def parse_range(
     field: str, text: str, to_si: Callable[[float], float], unit: str
 ) -> tuple[float, ...]:
-    """``START:STOP:STEP`` (or one value) in display units -> SI values."""
+    """``START:STOP:STEP``, one value, or a comma list ``A,B,C`` in display units -> SI
+    values (the grid syntax of ``optimise`` and ``submit optimise`` alike)."""
+    if "," in text:
+        try:
+            listed = [float(x) for x in text.split(",") if x.strip()]
+        except ValueError:
+            raise CliError(f"{field} = {text!r} is not a comma list of numbers in {unit}") from None
+        if not listed or not all(math.isfinite(v) for v in listed):
+            raise ParameterError(field, text, "finite numbers", unit)
+        return tuple(round(to_si(v), 6) for v in listed)
     parts = text.split(":")
     try:
         nums = [float(x) for x in parts]

@@ -145,6 +145,10 @@ def _print(data: Any) -> None:
 
 
 def _number(text: Any, grid: bool) -> Any:
+    if grid and ":" in str(text):  # START:STOP:STEP, as `stickslip optimise` takes a grid
+        from .optimise_cmd import parse_range
+
+        return list(parse_range("grid", str(text), float, "the option's unit"))
     try:
         values = [float(x) for x in str(text).split(",")]
     except ValueError:
@@ -339,15 +343,31 @@ def register(subparsers: Any) -> None:
         "--torque",
         "--torque-nm",
         dest="torque_nm",
-        help="torque [N m] (optimise: comma-separated grid)",
+        help="torque [N m] (optimise: a grid, A,B,C or START:STOP:STEP)",
     )
-    p.add_argument("--torque-knm", help="torque [kN m] (optimise: comma-separated grid)")
     p.add_argument(
-        "--speed", "--speed-rad-s", dest="speed_rad_s", help="set speed [rad/s] (optimise: grid)"
+        "--torque-knm", help="torque [kN m] (optimise: a grid, A,B,C or START:STOP:STEP)"
     )
-    p.add_argument("--speed-rpm", dest="speed_rpm", help="set speed [r/min] (optimise: grid)")
-    p.add_argument("--wob", "--wob-n", dest="wob_n", help="weight on bit [N] (optimise: grid)")
-    p.add_argument("--wob-kn", help="weight on bit [kN] (optimise: comma-separated grid)")
+    p.add_argument(
+        "--speed",
+        "--speed-rad-s",
+        dest="speed_rad_s",
+        help="set speed [rad/s] (optimise: a grid, A,B,C or START:STOP:STEP)",
+    )
+    p.add_argument(
+        "--speed-rpm",
+        dest="speed_rpm",
+        help="set speed [r/min] (optimise: a grid, A,B,C or START:STOP:STEP)",
+    )
+    p.add_argument(
+        "--wob",
+        "--wob-n",
+        dest="wob_n",
+        help="weight on bit [N] (optimise: a grid, A,B,C or START:STOP:STEP)",
+    )
+    p.add_argument(
+        "--wob-kn", help="weight on bit [kN] (optimise: a grid, A,B,C or START:STOP:STEP)"
+    )
     p.add_argument("--duration", dest="duration_s", type=float, help="simulated time [s]")
     p.add_argument("--sample-hz", dest="sample_hz", type=float, help="archive sample rate [Hz]")
     p.add_argument("--drive-json", help='simulate: the drive, {"kind": "motor_line", ...} (SI)')
