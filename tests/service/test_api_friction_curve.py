@@ -87,7 +87,9 @@ def test_the_cli_takes_a_friction_curve_for_any_formation() -> None:
 
 def test_the_cli_names_a_bad_curve_field() -> None:
     bad = stickslip("simulate", "--friction-curve", json.dumps({**GAUSS, "shape_exponent": 0.5}))
-    assert bad.returncode == 2 and "friction_curve.generalised_stribeck.shape_exponent:" in bad.stderr
+    assert (
+        bad.returncode == 2 and "friction_curve.generalised_stribeck.shape_exponent:" in bad.stderr
+    )
     kind = stickslip("simulate", "--friction-curve", json.dumps({"kind": "coulomb"}))
     assert kind.returncode == 2 and "friction_curve.kind: 'coulomb' is not a kind" in kind.stderr
     model = stickslip("simulate", "--model-json", "{}", "--friction-curve", json.dumps(GAUSS))
