@@ -27,6 +27,7 @@ from .query import known_query
 from .replay import Replay
 from .routes import (
     calibrations,
+    estimates,
     formations,
     health,
     jobs,
@@ -119,8 +120,8 @@ def create_app(
                   dependencies=[Depends(known_query)])  # fmt: skip
     app.state.stickslip = state
     errors.install(app)
-    routers = (simulations, optimisations, calibrations, models, jobs, runs, formations,
-               measurements)  # fmt: skip
+    routers = (simulations, optimisations, calibrations, estimates, models, jobs, runs,
+               formations, measurements)  # fmt: skip
     for module in (*routers, health):
         app.include_router(module.router)
     for router in (maps_router, series_router, dashboard_router):  # what people look at

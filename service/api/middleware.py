@@ -21,7 +21,7 @@ UPLOAD_TYPES = {"application/octet-stream": None, "text/csv": "csv", "text/plain
                 "application/csv": "csv", "application/vnd.apache.parquet": "parquet",
                 "application/x-parquet": "parquet", "application/x-matlab-data": "mat",
                 "application/x-mat": "mat", "application/mcap": "mcap",
-                "application/x-mcap": "mcap"}  # fmt: skip
+                "application/x-mcap": "mcap", "application/x-las": "las"}  # fmt: skip
 MUTATING = {"POST", "PUT", "PATCH", "DELETE"}
 # never refused for being busy: health probes must answer under load (a 503 from them would
 # read as "not ready"), and an event stream is one long request that mostly sleeps

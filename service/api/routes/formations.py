@@ -11,6 +11,7 @@ from simcore import presets
 from simcore.spec.case import MAX_WOB_N
 from simcore.spec.drive import MAX_DRIVE_TORQUE_NM
 from simcore.spec.presets import case_study_of
+from simcore.studies.selection import STRATEGIES, StrategyName
 
 from ... import store
 from ...recommend import AmbiguousString, NoneQualifies, count_points, recommend
@@ -73,7 +74,7 @@ async def get_recommendation(
     request: Request,
     db: DbDep,
     cache: CacheDep,
-    strategy: Annotated[Literal["max_rop", "min_change"], Query()] = "min_change",
+    strategy: Annotated[StrategyName, Query()] = "min_change",
     string: Annotated[
         str | None,
         Query(
@@ -121,7 +122,7 @@ async def get_recommendations(name: str, db: DbDep, cache: CacheDep) -> Recommen
     """Both strategies' recommendations at once, each with the reason when there is none
     (200 either way: the dashboard's formations table asks this, not two 404-prone routes)."""
     rows = []
-    for strategy in ("min_change", "max_rop"):
+    for strategy in ("min_change", "max_rop", *sorted(set(STRATEGIES) - {"min_change", "max_rop"})):
         args = dict(strategy=strategy, string=None, drive_kind=None, current_control=None,
                     current_wob_n=None, target_rop_m_per_h=None, robust_only=True)  # fmt: skip
         try:
