@@ -50,7 +50,7 @@ def test_calibrate_a_csv_in_two_processes_and_simulate_the_fitted_model(tmp_path
     assert sim.returncode == 0, sim.stderr
     run = json.loads(sim.stdout)
     measured = cal["comparison"]["measured"]
-    assert run["figures"]["bit"]["period_s"] == pytest.approx(measured["period_s"], rel=0.05)
+    assert run["period_s"] == pytest.approx(measured["period_s"], rel=0.05)  # the run's own figures
     assert run["drive"]["ki_nm_per_rad"] == cal["fitted"]["ki"]["value"]
 
 
