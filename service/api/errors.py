@@ -16,6 +16,7 @@ from simcore import ParameterError
 from .. import store
 from ..jobs.capacity import Refused
 from ..jobs.cost import OverBudget
+from ..measured.limits import UploadTooLarge
 from ..schemas.common import FieldError
 from ..schemas.inputs import dotted, message, tag_loc
 from ..storage import storage_cause
@@ -101,6 +102,10 @@ async def on_over_budget(request: Request, exc: OverBudget) -> JSONResponse:
     return invalid([{"loc": loc, "msg": str(exc), "type": "over_budget"}])
 
 
+async def on_upload_too_large(request: Request, exc: UploadTooLarge) -> JSONResponse:
+    return JSONResponse({"detail": str(exc), "limit": exc.limit}, status_code=exc.status)
+
+
 async def on_refused(request: Request, exc: Refused) -> JSONResponse:
     headers = {"Retry-After": str(exc.retry_after_s)} if exc.retry_after_s else None
     return JSONResponse({"detail": exc.detail}, status_code=exc.status, headers=headers)
@@ -130,11 +135,21 @@ async def on_storage_error(request: Request, exc: Exception) -> JSONResponse:
     return storage_unavailable(cause)
 
 
+async def on_unexpected(request: Request, exc: Exception) -> JSONResponse:
+    """Any other exception: a JSON 500 (Starlette's own is text/plain), the traceback to the
+    log only: no input gets a traceback, a path or a repr back."""
+    log.error("unexpected error on %s %s", request.method, request.url.path, exc_info=exc)
+    return JSONResponse({"detail": "internal error; the server log has the details"},
+                        status_code=500)  # fmt: skip
+
+
 def install(app: FastAPI) -> None:
+    app.add_exception_handler(Exception, on_unexpected)
     app.add_exception_handler(duckdb.Error, on_storage_error)
     app.add_exception_handler(OSError, on_storage_error)
     app.add_exception_handler(OverBudget, on_over_budget)  # type: ignore[arg-type]
     app.add_exception_handler(Refused, on_refused)  # type: ignore[arg-type]
+    app.add_exception_handler(UploadTooLarge, on_upload_too_large)  # type: ignore[arg-type]
     app.add_exception_handler(RequestValidationError, on_validation_error)  # type: ignore[arg-type]
     app.add_exception_handler(ParameterError, on_parameter_error)  # type: ignore[arg-type]
     app.add_exception_handler(store.IdempotencyConflict, on_idempotency_conflict)  # type: ignore[arg-type]

@@ -12,6 +12,7 @@ import json
 import math
 import sys
 from dataclasses import replace
+from typing import Any
 
 from simcore import OutputOptions, SimulationCase, SolverOptions, simulate
 from simcore.errors import ParameterError
@@ -61,15 +62,29 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--stick-threshold-rpm",
         type=float,
-        default=STICK_THRESHOLD_RPM,
+        default=None,
         metavar="RPM",
-        help="the stick fraction counts the bit as stuck below this speed, as a measured "
-        f"run's (default {STICK_THRESHOLD_RPM:g} r/min; applied to the sampled series)",
+        help="the stick fraction counts the bit as stuck below this fixed speed, as a "
+        "measured run's (default: 3 x the sampled speed's noise floor, at least "
+        f"{STICK_THRESHOLD_RPM:g} r/min, which a simulated speed gets; applied to the sampled "
+        "series)",
     )
     p.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance")
     p.add_argument("--atol", type=float, default=1e-9, help="absolute tolerance")
     p.add_argument("--method", choices=("kernel", "reference"), default=None, help="integrator")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    hind = p.add_argument_group("hindcast: replay a record's measured inputs")
+    hind.add_argument("--inputs", metavar="FILE", help="a measurement (.csv, .parquet, .mat, "
+                      ".mcap) whose WOB, and with --drive-kind imposed_speed its top speed, "
+                      "drive the run; its bit speed is compared with the run's")  # fmt: skip
+    hind.add_argument("--map", action="append", default=[], metavar="SIGNAL=COLUMN:UNIT",
+                      help="the inputs' column map, as for `stickslip measure`")  # fmt: skip
+    hind.add_argument("--window", metavar="A:B", help="replay A <= t <= B [s] of the record")
+    hind.add_argument("--warmup", type=float, default=3.0, metavar="S",
+                      help="simulated time before the replayed part, inputs held [s]")  # fmt: skip
+    hind.add_argument("--archive", metavar="DIR", help="write the replayed window and the run "
+                      "as MCAP archives in DIR, on one clock (the run's warm-up before the "
+                      "record's start): open both in Lichtblick/Foxglove to overlay them")  # fmt: skip
     p.set_defaults(func=run)
 
 
@@ -176,13 +191,21 @@ def warn(command: str, lines: list[str]) -> None:
 
 def run(args: argparse.Namespace) -> int:
     case = case_from_args(args)
+    if args.inputs:
+        return run_hindcast(args, case)
+    if args.map or args.window:
+        raise ParameterError("map" if args.map else "window", args.map or args.window,
+                             "given with --inputs FILE (a hindcast)")  # fmt: skip
     warnings = case_warnings(case)
     warn("simulate", warnings)
     result = simulate(
         case,
         solver=SolverOptions(rtol=args.rtol, atol=args.atol),
         output=OutputOptions(
-            sample_hz=args.sample_hz, stick_threshold_rad_s=rpm_to_rad_s(args.stick_threshold_rpm)
+            sample_hz=args.sample_hz,
+            stick_threshold_rad_s=None
+            if args.stick_threshold_rpm is None
+            else rpm_to_rad_s(args.stick_threshold_rpm),
         ),
         method=args.method,
     )
@@ -201,6 +224,82 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(format_summary(result))
     return 0 if result.status.ok else 1
+
+
+def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
+    """The model driven by the record's measured inputs; the verdict on the first line."""
+    from dataclasses import replace as _replace
+
+    from service.measured import default_map, parse_map, read_measured
+    from simcore.studies.calibrate_hindcast import hindcast_case, replayed
+    from simcore.studies.calibrate_quality import assess
+
+    from .measure_cmd import parse_window
+
+    entries = args.map or default_map(args.inputs)
+    if not entries:
+        raise ParameterError("map", "", "a column map for --inputs (--map signal=column:unit)")
+    read = read_measured(args.inputs, parse_map(entries), drop_empty=not args.map)
+    series = read.window(*parse_window(args.window))
+    case = hindcast_case(template, series, warmup_s=args.warmup)
+    threshold = rpm_to_rad_s(args.stick_threshold_rpm)
+    result = simulate(
+        case,
+        solver=SolverOptions(rtol=args.rtol, atol=args.atol),
+        output=OutputOptions(sample_hz=args.sample_hz, stick_threshold_rad_s=threshold,
+                             settled_fraction=series.duration_s / case.duration_s),
+        method=args.method,
+    )  # fmt: skip
+    sim = None
+    if result.status.ok and result.series is not None:
+        from simcore.results.figures import measured_from_result
+
+        window = measured_from_result(result).window(args.warmup, None)
+        sim = _replace(window, t_s=window.t_s - args.warmup + float(series.t_s[0]))
+    quality = assess(series, sim, threshold, waveform=True)
+    archives = _hindcast_archives(args, series, result, threshold) if args.archive else None
+    if args.json:
+        out = result.to_dict()
+        if archives is not None:
+            out["archive"] = archives
+        out["hindcast"] = {"replayed": list(replayed(series, template)),
+                           "window_s": [float(series.t_s[0]), float(series.t_s[-1])],
+                           **quality.to_dict()}  # fmt: skip
+        print(json.dumps(out, allow_nan=False, default=_finite))
+    else:
+        lines = [quality.verdict, f"replayed {', '.join(replayed(series, template))} of "
+                 f"{series.source or args.inputs} {series.t_s[0]:g} .. {series.t_s[-1]:g} s"]  # fmt: skip
+        lines.append(
+            f"{'':24s}{'measured':>12s}{'spread':>12s}{'simulated':>12s}{'error/spread':>14s}"
+        )
+        for f in quality.figures:
+            lines.append(f"{f.name:24s}{_fmt(f.measured, ''):>12s}{_fmt(f.spread, ''):>12s}"
+                         f"{_fmt(f.simulated, ''):>12s}{_fmt(f.error_in_spread, ''):>14s}")  # fmt: skip
+        print("\n".join([*lines, format_summary(result)]))
+    return 0 if result.status.ok else 1
+
+
+def _hindcast_archives(
+    args: argparse.Namespace, series: Any, result: SimulationResult, threshold: float
+) -> dict[str, str]:
+    """The measured window and the run, side by side in one directory, the run's epoch its
+    warm-up before the record's so that their clocks agree."""
+    import re
+    import time
+    from pathlib import Path
+
+    from service.archive import save_run_archive
+    from service.measured.archive import measured_run, save_measured_archive
+    from simcore.results.figures import measured_figures
+
+    name = re.sub(r"[^A-Za-z0-9_-]", "_", Path(args.inputs).stem)[:100]
+    epoch_ns = time.time_ns() // 1_000_000_000 * 1_000_000_000
+    figures = measured_figures(series, stick_threshold_rad_s=threshold)
+    measured = save_measured_archive(measured_run(series, figures), args.archive,
+                                     run_id=f"measured-{name}", epoch_ns=epoch_ns)  # fmt: skip
+    run = save_run_archive(result, args.archive, run_id=f"hindcast-{name}",
+                           epoch_ns=epoch_ns - int(round(args.warmup * 1e9)))  # fmt: skip
+    return {"measured": str(measured), "hindcast": str(run)}
 
 
 def _finite(obj: object) -> object:
@@ -240,9 +339,11 @@ def format_summary(r: SimulationResult) -> str:
         f"settled window       {s.settled_window_s[0]:.4g} .. {s.settled_window_s[1]:.4g} s",
         f"bit speed mean/max   {_fmt(_rpm(s.bit_speed_mean_rad_s), 'r/min')} / {_fmt(_rpm(s.bit_speed_max_rad_s), 'r/min')}",
         f"SSI                  {_fmt(s.ssi, '')}",
-        f"stick fraction       {_fmt(s.stick_fraction, '')} (stuck below {_fmt(_rpm(s.stick_threshold_rad_s), 'r/min')})",
+        f"stick fraction       {_fmt(s.stick_fraction, '')} (stuck below {_fmt(_rpm(s.stick_threshold_rad_s), 'r/min')}, {s.stick_threshold_rule or 'exact stick only'})",
         f"period               {_fmt(s.period_s, 's')}",
-        f"oscillation period   {_fmt(s.oscillation_period_s, 's')}",
+        f"oscillation period   {_fmt(s.oscillation_period_s, 's')}"
+        f" ({'-' if s.cycles is None else s.cycles} cycles,"
+        f" {'-' if s.cycles_stuck is None else s.cycles_stuck} stuck)",
         f"drive-bit lag        {_fmt(s.drive_bit_lag_rad, 'rad')}",
         f"ROP mean/peak        {_fmt(s.rop_mean_m_per_h, 'm/h')} / {_fmt(s.rop_peak_m_per_h, 'm/h')}",
         f"events               {len(r.events)} ({sum(e.kind == 'slip' for e in r.events)} slips)",

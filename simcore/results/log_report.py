@@ -37,7 +37,6 @@ from .figures import MeasuredFigures, measured_figures
 from .log import MeasuredLog, Quality
 from .measured import MeasuredSeries
 from .severity import DEFAULT_WINDOW_S, speed_ssi, torque_index
-from .threshold import STICK_THRESHOLD_RAD_S
 
 
 @dataclass(frozen=True)
@@ -120,10 +119,12 @@ def log_report(
     log: MeasuredLog,
     *,
     rules: ActivityRules | None = None,
-    stick_threshold_rad_s: float = STICK_THRESHOLD_RAD_S,
+    stick_threshold_rad_s: float | None = None,
     severity_window_s: float = DEFAULT_WINDOW_S,
 ) -> LogReport:
-    """The report of ``log`` (module docstring)."""
+    """The report of ``log`` (module docstring). ``stick_threshold_rad_s``: a fixed
+    threshold; None derives each stretch's from its bit speed's noise floor
+    (:func:`simcore.results.threshold.stick_threshold`)."""
     rules = rules or ActivityRules()
     basis = basis_of(log)
     kind = sample_kinds(log, rules)
@@ -179,7 +180,7 @@ def longest_piece(log: MeasuredLog) -> MeasuredSeries | None:
     return max(pieces, key=lambda p: p.duration_s) if pieces else None
 
 
-def _figures_of(log: MeasuredLog | None, threshold: float) -> MeasuredFigures | None:
+def _figures_of(log: MeasuredLog | None, threshold: float | None) -> MeasuredFigures | None:
     if log is None:
         return None
     piece = longest_piece(log)

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import tempfile
-from pathlib import Path
 from typing import Annotated, Any
 
 from fastapi import APIRouter, Query, Request
@@ -17,10 +15,10 @@ from simcore.units import kn_to_n, n_to_kn, rad_s_to_rpm, rpm_to_rad_s
 
 from ...cli.measure_cmd import parse_window
 from ...measured import DEFAULT_NULLS, parse_map
-from ...measured.measure import measure_log, measurement_dict
-from ...schemas.errors import INVALID, TOO_LARGE, UNAUTHORIZED
+from ...measured.upload import MeasureOptions
+from ...schemas.errors import FULL, INVALID, TOO_LARGE, UNAUTHORIZED
 from ...schemas.measurements import Format, MeasurementOut
-from ..deps import Authorized
+from ..deps import Authorized, StateDep
 from ..middleware import UPLOAD_TYPES
 
 router = APIRouter(prefix="/v1/measurements", tags=["measurements"], dependencies=[Authorized])
@@ -37,7 +35,7 @@ BODY = {
 
 
 RESPONSES: dict[int | str, dict[str, Any]] = {
-    code: doc for part in (UNAUTHORIZED, TOO_LARGE, INVALID) for code, doc in part.items()
+    code: doc for part in (UNAUTHORIZED, TOO_LARGE, INVALID, FULL) for code, doc in part.items()
 }
 
 
@@ -49,13 +47,22 @@ RESPONSES: dict[int | str, dict[str, Any]] = {
 )
 async def measurement_figures(
     request: Request,
+    state: StateDep,
     map: Annotated[  # noqa: A002
         list[str],
         Query(description="signal=column:unit, repeatable (as `stickslip measure --map`)"),
     ],
     sample_hz: Annotated[float | None, Query(gt=0, le=1e7)] = None,
     window: Annotated[str | None, Query(description="A:B [s], either end may be empty")] = None,
-    stick_threshold_rpm: Annotated[float, Query(ge=0, le=1000)] = STICK_THRESHOLD_RPM,
+    stick_threshold_rpm: Annotated[
+        float | None,
+        Query(
+            ge=0,
+            le=1000,
+            description="a fixed stick threshold [r/min]; default: 3 x the bit speed's noise"
+            f" floor, at least {STICK_THRESHOLD_RPM:g} r/min",
+        ),
+    ] = None,
     header: Annotated[bool | None, Query(description="CSV: a header row (default: detect)")] = None,
     null: Annotated[
         list[float] | None,
@@ -77,7 +84,9 @@ async def measurement_figures(
     """The figures of the uploaded log (by the definitions of a simulated run), what reading
     it found (``quality``), the rig's activities with figures per drilling interval.
 
-    Nothing is stored: the file is read from a temporary copy and the figures returned.
+    Nothing is stored: the file is read from a temporary copy, in a process capped in memory
+    and time, and the figures returned. A file that decodes to more than the upload limits
+    (rows, columns, values, decoded bytes, memory, time) is answered 413 naming the limit.
     """
     kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
     file_format = format or UPLOAD_TYPES.get(kind)
@@ -85,7 +94,7 @@ async def measurement_figures(
         raise RequestValidationError([{"loc": ("query", "format"), "type": "missing",
                                        "msg": "required with Content-Type " + (kind or "none")
                                        + " (csv, las, parquet, mat or mcap)"}])  # fmt: skip
-    columns = parse_map(map, sample_hz=sample_hz)
+    parse_map(map, sample_hz=sample_hz)  # a bad map is a 422 before the body is read
     span = parse_window(window)
     rules = ActivityRules(
         rotating_rad_s=rpm_to_rad_s(rotating_rpm),
@@ -93,21 +102,12 @@ async def measurement_figures(
         min_duration_s=min_activity_s,
     )
     body = await request.body()
-
-    def measured() -> dict[str, object]:  # file I/O and numpy: off the event loop
-        with tempfile.TemporaryDirectory(prefix="stickslip-upload-") as tmp:
-            path = Path(tmp) / f"upload.{file_format}"
-            path.write_bytes(body)
-            report, figures = measure_log(
-                path,
-                columns,
-                header=header,
-                window=span,
-                nulls=DEFAULT_NULLS if null is None else tuple(null),
-                rules=rules,
-                stick_threshold_rad_s=rpm_to_rad_s(stick_threshold_rpm),
-                severity_window_s=severity_window_s,
-            )
-        return measurement_dict(report, figures)
-
-    return MeasurementOut.model_validate(await run_in_threadpool(measured))
+    # read in a process capped in memory and time; a file that decodes to more than the
+    # upload limits is a 413 naming the limit
+    measured = await run_in_threadpool(
+        state.uploads.read, body, f"upload.{file_format}", map=tuple(map), sample_hz=sample_hz,
+        header=header, window=span, nulls=DEFAULT_NULLS if null is None else tuple(null),
+        measure=MeasureOptions(rules=rules, stick_threshold_rad_s=None if stick_threshold_rpm is None else rpm_to_rad_s(stick_threshold_rpm),
+                               severity_window_s=severity_window_s),
+    )  # fmt: skip
+    return MeasurementOut.model_validate(measured)
