@@ -37,7 +37,7 @@ from pydantic import (
 
 from simcore.errors import ParameterError
 
-from .common import CurveIn, CustomFormation, Strict, StringIn, core
+from .common import NAME_HELP, NAME_PATTERN, CurveIn, CustomFormation, Strict, StringIn, core
 from .drives import DriveIn, WobSchedule
 
 
@@ -182,6 +182,11 @@ def message(error: Any, root: Any) -> str:
         return f"{ctx.get('tag')!r} is not a kind here; one of {ctx.get('expected_tags')}"
     if kind == "union_tag_not_found":
         return f"required field kind, missing; one of {ctx.get('expected_tags')}"
+    if (
+        kind == "string_pattern_mismatch"
+        and (error.get("ctx") or {}).get("pattern") == NAME_PATTERN
+    ):
+        return f"must be a name: {NAME_HELP}"
     text = str(error.get("msg", ""))
     if kind == "missing":
         return "required field, missing"
