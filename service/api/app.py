@@ -6,7 +6,7 @@ import gc
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
-from fastapi import FastAPI
+from fastapi import Depends, FastAPI
 
 from simcore.solvers.dispatch import default_method
 from simcore.solvers.kernel import refresh_cache
@@ -24,6 +24,7 @@ from ..streams.registry import StreamRegistry
 from . import errors
 from .cache import ReadCache
 from .middleware import ConcurrencyLimit, CorsByRoute, GuardMiddleware
+from .query import known_query
 from .replay import Replay
 from .routes import (
     calibrations,
@@ -132,7 +133,8 @@ def create_app(
             if start_runner:
                 state.close()
 
-    app = FastAPI(title="stickslip", version="1", description=DESCRIPTION, lifespan=lifespan)
+    app = FastAPI(title="stickslip", version="1", description=DESCRIPTION, lifespan=lifespan,
+                  dependencies=[Depends(known_query)])  # fmt: skip
     app.state.stickslip = state
     # live streams are this process's own (service/streams), counted against their own limit
     streams = StreamRegistry(

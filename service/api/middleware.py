@@ -19,10 +19,16 @@ from starlette.middleware.cors import CORSMiddleware
 
 from .deps import token_ok
 
-# Routes whose body is a file (a measurement), sent as application/octet-stream.
+# Routes whose body is a file (a measurement), sent as bytes or by its own type.
 BINARY_UPLOADS = frozenset({"/v1/measurements/figures"})
 # a live stream's samples come as NDJSON or CSV (service/streams/body.py)
 SAMPLE_KINDS = frozenset({"application/x-ndjson", "text/csv"})
+# a measurement's natural content types, and the format each says (octet-stream: none)
+UPLOAD_TYPES = {"application/octet-stream": None, "text/csv": "csv", "text/plain": "csv",
+                "application/csv": "csv", "application/vnd.apache.parquet": "parquet",
+                "application/x-parquet": "parquet", "application/x-matlab-data": "mat",
+                "application/x-mat": "mat", "application/mcap": "mcap",
+                "application/x-mcap": "mcap", "application/x-las": "las"}  # fmt: skip
 MUTATING = {"POST", "PUT", "PATCH", "DELETE"}
 # never refused for being busy: health probes must answer under load (a 503 from them would
 # read as "not ready"), and an event stream is one long request that mostly sleeps
@@ -263,8 +269,12 @@ class GuardMiddleware:
             return
         length = headers.get("content-length")
         kind = headers.get("content-type", "").split(";")[0].strip().lower()
-        upload = scope.get("path") in BINARY_UPLOADS and kind == "application/octet-stream"
+        upload = scope.get("path") in BINARY_UPLOADS
         json_body = kind == "application/json" or kind.endswith("+json")
+        if upload and kind and kind not in UPLOAD_TYPES:
+            types = ", ".join(UPLOAD_TYPES)
+            await _reply(send, 415, f"a measurement is sent as one of {types}, not {kind!r}")
+            return
         path = str(scope.get("path", ""))
         samples = path.startswith("/v1/streams/") and path.endswith("/samples")
         upload = upload or (samples and kind in SAMPLE_KINDS)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -34,7 +35,6 @@ from simcore import (
 )
 from simcore.results.plain import json_safe
 from simcore.spec.drive import DRIVE_LAWS, grid_drive
-from simcore.spec.model_plain import case_from_model
 from simcore.spec.presets import case_study, case_study_of, default_string_for
 from simcore.studies.paper_compare import compare_with_paper
 from simcore.studies.selection import STRATEGIES
@@ -42,6 +42,7 @@ from simcore.units import kn_to_n, knm_to_nm, n_to_kn, nm_to_knm, rad_s_to_rpm, 
 
 from . import CliError
 from .paper_output import format_comparison
+from .simulate_cmd import model_from_json
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -117,7 +118,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--current",
         metavar="X,WOB",
-        help="current point: torque [kN m] (or speed [rad/s]), WOB [kN]",
+        help="current point: the grid's control in the grid's unit (kN m after --torque, N m"
+        " after --torque-nm, rad/s after --speed, r/min after --speed-rpm), WOB [kN]",
     )
     p.add_argument("--max-torque", type=float, metavar="KN_M", help="maximum surface torque [kN m]")
     p.add_argument("--min-wob", type=float, metavar="KN", help="minimum WOB [kN]")
@@ -126,10 +128,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--margin",
         type=float,
-        help="safety margin every strategy keeps above the boundary [kN m or rad/s]"
+        help="safety margin every strategy keeps above the boundary, in the grid's unit"
         " (default: one grid step; none for --strategy paper, as in the paper)",
     )
-    p.add_argument("--tolerance", type=float, help="boundary bisection tolerance [kN m or rad/s]")
+    p.add_argument(
+        "--tolerance", type=float, help="boundary bisection tolerance, in the grid's unit"
+    )
     p.add_argument("--plot", type=Path, metavar="FILE", help="also draw the map (.svg or .png)")
     p.set_defaults(func=run_optimise)
 
@@ -170,7 +174,16 @@ def _common(p: argparse.ArgumentParser) -> None:
 def parse_range(
     field: str, text: str, to_si: Callable[[float], float], unit: str
 ) -> tuple[float, ...]:
-    """``START:STOP:STEP`` (or one value) in display units -> SI values."""
+    """``START:STOP:STEP``, one value, or a comma list ``A,B,C`` in display units -> SI
+    values (the grid syntax of ``optimise`` and ``submit optimise`` alike)."""
+    if "," in text:
+        try:
+            listed = [float(x) for x in text.split(",") if x.strip()]
+        except ValueError:
+            raise CliError(f"{field} = {text!r} is not a comma list of numbers in {unit}") from None
+        if not listed or not all(math.isfinite(v) for v in listed):
+            raise ParameterError(field, text, "finite numbers", unit)
+        return tuple(round(to_si(v), 6) for v in listed)
     parts = text.split(":")
     try:
         nums = [float(x) for x in parts]
@@ -209,13 +222,7 @@ def _template(args: argparse.Namespace) -> tuple[SimulationCase | None, DrillStr
         for name in ("formation", "preset"):
             if getattr(args, name) is not None:
                 raise ParameterError(name, getattr(args, name), "not given with --model-json")
-        try:
-            data = json.loads(args.model_json)
-        except json.JSONDecodeError as exc:
-            raise ParameterError(
-                "model_json", args.model_json[:60], f"valid JSON ({exc.msg})"
-            ) from None
-        model = case_from_model(data, args.duration)
+        model = model_from_json(args.model_json, args.duration)
         return model, model.string, model.formation
     if args.formation is None:
         raise CliError("--formation or --model-json is required")
@@ -226,6 +233,17 @@ def _template(args: argparse.Namespace) -> tuple[SimulationCase | None, DrillStr
 # the options behind the fields simcore.spec.drive.grid_drive names in its errors
 GRID_DRIVE_FLAGS = {"speed_rad_s": "--speed", "drive_kind": "--drive",
                     "stall_torque_nm": "--stall-torque-knm"}  # fmt: skip
+
+
+def grid_unit_of(args: argparse.Namespace) -> tuple[Callable[[float], float], str]:
+    """The grid option's unit (to SI, name): what --current, --margin, --tolerance take."""
+    if args.speed_rpm is not None:
+        return rpm_to_rad_s, "r/min"
+    if args.speed is not None:
+        return float, "rad/s"
+    if args.torque_nm is not None:
+        return float, "N m"
+    return knm_to_nm, "kN m"
 
 
 def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
@@ -252,23 +270,21 @@ def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
         wobs = paper.grid.wobs_n
     else:
         raise CliError(f"--wob is required for {what} (no paper grid)")
-    # control values on the command line: rad/s, or kN m
-    to_si: Callable[[float], float] = float if speeds is not None else knm_to_nm
+    # --current, --margin and --tolerance are in the grid's own unit (r/min after --speed-rpm)
+    to_si, grid_unit = grid_unit_of(args)
     current = None
     if args.current:
         bits = args.current.split(",")
         try:
             x, w = (float(b) for b in bits)
         except ValueError:
-            raise CliError(
-                f"--current = {args.current!r} is not X,WOB (kN m or rad/s, kN)"
-            ) from None
+            raise CliError(f"--current = {args.current!r} is not X,WOB ({grid_unit}, kN)") from None
         current = (to_si(x), kn_to_n(w))
     for name, v, unit in (
         ("--max-torque", args.max_torque, "kN m"),
         ("--max-bit-speed", args.max_bit_speed, "rad/s"),
-        ("--margin", args.margin, "kN m or rad/s"),
-        ("--tolerance", args.tolerance, "kN m or rad/s"),
+        ("--margin", args.margin, grid_unit),
+        ("--tolerance", args.tolerance, grid_unit),
     ):
         _positive(name, v, unit, zero_ok=name == "--margin")
     limits = Limits(
@@ -378,6 +394,24 @@ def format_boundary(r: OptimisationResult) -> str:
     return "\n".join(lines)
 
 
+_SI_VALUE = re.compile(r"(-?\d+(?:\.\d+)?(?:e[+-]?\d+)?) (rad/s|N m)\b")
+
+
+def _driller_units(text: str) -> str:
+    """simcore's note (SI) in the text's units: rad/s as r/min, N m as kN m."""
+
+    def convert(m: re.Match[str]) -> str:
+        v = float(m.group(1))
+        return _x(v, m.group(2) == "N m")
+
+    return _SI_VALUE.sub(convert, text)
+
+
+def _rop(v: float | None) -> str:
+    """An ROP in m/h, or why there is none (a formation without an ROP model)."""
+    return "n/a (no ROP model)" if v is None else f"{v:.3f} m/h"
+
+
 def _pct(v: float | None) -> str:
     return "n/a" if v is None else f"{v:+.1f} %"
 
@@ -401,15 +435,15 @@ def format_recommendation(r: OptimisationResult) -> str:
     return "\n".join(
         [
             f"recommendation ({rec.strategy}): {_x(c.value, torque)}, WOB {n_to_kn(c.wob_n):g} kN -> "
-            f"ROP {c.rop_mean_m_per_h:.3f} m/h ({'robust' if c.robust else 'not robust'})",
+            f"ROP {_rop(c.rop_mean_m_per_h)} ({'robust' if c.robust else 'not robust'})",
             f"  current {_x(cur.value, torque)}, WOB {n_to_kn(cur.wob_n):g} kN ({cur_text}): "
-            f"ROP mean {cur.rop_mean_m_per_h or 0:.3f} m/h, peak {cur.rop_peak_m_per_h or 0:.3f} m/h",
+            f"ROP mean {_rop(cur.rop_mean_m_per_h)}, peak {_rop(cur.rop_peak_m_per_h)}",
             f"  gain {_pct(rec.rop_gain_vs_mean_pct)} vs current mean ROP (the product's measure), "
             f"{_pct(rec.rop_gain_vs_peak_pct)} vs current peak ROP (the paper's); "
             f"{rec.distance_grid_steps:.2f} grid steps from the current point; {bound}",
             f"  safety margin {_x(rec.safety_margin, torque)} above the boundary"
             " (change it with --margin)",
-            f"  {rec.note}",
+            f"  {_driller_units(rec.note)}",
         ]
     )
 

@@ -21,7 +21,6 @@ from simcore.results.result import SimulationResult
 from simcore.results.threshold import STICK_THRESHOLD_RPM
 from simcore.spec.friction_curve import curve_from_dict
 from simcore.spec.model_plain import case_from_model
-from simcore.spec.plain import formation_from_dict, string_from_dict
 from simcore.spec.presets import (
     BASE_DURATION_S,
     BASE_WOB_N,
@@ -31,6 +30,9 @@ from simcore.spec.presets import (
 )
 from simcore.units import kn_to_n, n_to_kn, rad_s_to_rpm, rpm_to_rad_s
 
+from ..advice import case_warnings
+from ..convert import formation_of, string_of
+from ..schemas.inputs import CURVE, FORMATION, MODEL, STRING, read_json
 from .drive_args import (
     DRIVE_OPTIONS,
     add_drive_arguments,
@@ -98,7 +100,7 @@ def add_case_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--string-json",
         metavar="JSON",
-        help="a custom string: {'lumped': {...}} or {'geometry': {...}}",
+        help='a custom string, as the API\'s: {"kind": "lumped", ...} or {"kind": "geometry", ...}',
     )
     p.add_argument("--formation", help="formation preset (wang2023_base, soft, medium_hard, hard)")
     p.add_argument(
@@ -128,24 +130,25 @@ def add_case_arguments(p: argparse.ArgumentParser) -> None:
     wob.add_argument("--wob-kn", type=float, metavar="KN", help="weight on bit [kN]")
 
 
-def _json_arg(field: str, text: str) -> Any:
-    try:
-        return json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise ParameterError(field, text[:60], f"valid JSON ({exc.msg})") from None
-
-
 CASE_OPTIONS = ("preset", "string_json", "formation", "formation_json", "friction_curve",
                 "wob_kn", *DRIVE_OPTIONS)  # fmt: skip
 
 
+def model_from_json(text: str, duration_s: float) -> SimulationCase:
+    """``--model-json``: the API's model object (:class:`service.schemas.inputs.ModelIn`)."""
+    model = read_json(MODEL, "model", "--model-json", text)
+    return case_from_model(model.plain(), duration_s)
+
+
 def case_from_args(args: argparse.Namespace) -> SimulationCase:
+    """The case the options describe; the JSON options read through the API's schemas
+    (:mod:`service.schemas.inputs`), so both refuse the same keys the same way."""
     if args.model_json:
         given = [n for n in CASE_OPTIONS if getattr(args, n) is not None]
         if given or args.wob is not None:
             name = given[0] if given else "wob"
             raise ParameterError(name, getattr(args, name), "not given with --model-json")
-        return case_from_model(_json_arg("model_json", args.model_json), args.duration)
+        return model_from_json(args.model_json, args.duration)
     if args.formation and args.formation_json:
         raise ParameterError(
             "formation", args.formation, "given once (--formation or --formation-json)"
@@ -153,14 +156,17 @@ def case_from_args(args: argparse.Namespace) -> SimulationCase:
     if args.preset and args.string_json:
         raise ParameterError("preset", args.preset, "given once (--preset or --string-json)")
     if args.formation_json:
-        formation = formation_from_dict(_json_arg("formation_json", args.formation_json))
+        formation_spec = read_json(FORMATION, "formation", "--formation-json", args.formation_json)
+        formation = formation_of(formation_spec)
     else:
         formation = formation_preset(args.formation or "wang2023_base")
     if args.friction_curve:
-        curve = curve_from_dict(_json_arg("friction_curve", args.friction_curve), "friction_curve")
+        curve_spec = read_json(CURVE, "friction_curve", "--friction-curve", args.friction_curve)
+        curve = curve_from_dict(curve_spec.model_dump(), "friction_curve")
         formation = replace(formation, curve=curve)
     if args.string_json:
-        string = string_from_dict(_json_arg("string_json", args.string_json))
+        spec = read_json(STRING, "string", "--string-json", args.string_json)
+        string = string_of(spec, formation.name)
     else:
         string = string_preset(args.preset or default_string_for(args.formation))
     drive = drive_from_args(args)
@@ -178,6 +184,11 @@ def case_from_args(args: argparse.Namespace) -> SimulationCase:
     )
 
 
+def warn(command: str, lines: list[str]) -> None:
+    for line in lines:
+        print(f"stickslip {command}: warning: {line}", file=sys.stderr)
+
+
 def run(args: argparse.Namespace) -> int:
     case = case_from_args(args)
     if args.inputs:
@@ -185,6 +196,8 @@ def run(args: argparse.Namespace) -> int:
     if args.map or args.window:
         raise ParameterError("map" if args.map else "window", args.map or args.window,
                              "given with --inputs FILE (a hindcast)")  # fmt: skip
+    warnings = case_warnings(case)
+    warn("simulate", warnings)
     result = simulate(
         case,
         solver=SolverOptions(rtol=args.rtol, atol=args.atol),
@@ -199,7 +212,12 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         out = result.to_dict()
         figures = figures_of_result(result)  # as `stickslip measure` reports a measurement
+        # one place per figure: the run's own (top level, from the integrator's events) is
+        # the answer; the sampled series' bit figures would be a second, different one
         out["figures"] = None if figures is None else figures.to_dict()
+        if isinstance(out["figures"], dict):
+            out["figures"].pop("bit", None)
+        out["warnings"] = warnings
         if not result.status.ok:  # the verdict of a run that did not finish means nothing
             out["regime"], out["settled"] = None, False
         print(json.dumps(out, allow_nan=False, default=_finite))
@@ -308,6 +326,11 @@ def format_summary(r: SimulationResult) -> str:
         f"drive {drive_text(c.drive)}, WOB {n_to_kn(c.wob_n):g} kN{'' if c.wob_schedule is None else ' (scheduled)'}, {c.duration_s:g} s from {c.initial_state.label}",
         f"status {r.status.value}: {r.message}",
         f"regime               {s.regime}"
+        + (
+            ""
+            if s.settled
+            else " (not settled: the run ended before the regime showed; run longer)"
+        )
         if r.status.ok
         else "regime               none: the run failed; the numbers below cover only the"
         " part it integrated",
@@ -316,7 +339,7 @@ def format_summary(r: SimulationResult) -> str:
         f"settled window       {s.settled_window_s[0]:.4g} .. {s.settled_window_s[1]:.4g} s",
         f"bit speed mean/max   {_fmt(_rpm(s.bit_speed_mean_rad_s), 'r/min')} / {_fmt(_rpm(s.bit_speed_max_rad_s), 'r/min')}",
         f"SSI                  {_fmt(s.ssi, '')}",
-        f"stick fraction       {_fmt(s.stick_fraction, '')} (stuck below {_fmt(s.stick_threshold_rad_s, 'rad/s')}, {s.stick_threshold_rule or 'exact stick only'})",
+        f"stick fraction       {_fmt(s.stick_fraction, '')} (stuck below {_fmt(_rpm(s.stick_threshold_rad_s), 'r/min')}, {s.stick_threshold_rule or 'exact stick only'})",
         f"period               {_fmt(s.period_s, 's')}",
         f"oscillation period   {_fmt(s.oscillation_period_s, 's')}"
         f" ({'-' if s.cycles is None else s.cycles} cycles,"

@@ -22,7 +22,7 @@ from ..physics.model import (
 from ..spec.case import SLIP, SimulationCase
 from ..spec.codes import EVENT_SLIP
 from ..spec.options import OutputOptions, SolverOptions
-from .metrics import classify, cycles_stuck, period_s, ssi, window_start, window_stats
+from .metrics import agreeing, classify, cycles_stuck, period_s, ssi, window_start, window_stats
 from .raw import RawRun
 from .result import (
     EnergyBalance,
@@ -103,6 +103,9 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
     else:
         period = None
     length = t_end - t_w
+    stick_fraction = stats["stick_fraction"] + (extra / length if length > 0 else 0.0)
+    verdict = agreeing(verdict, breakaways=len(slips), stick_fraction=stick_fraction)
+    regime = verdict.regime
     return Summary(
         regime=regime,
         first_slip_s=float(slips[0]) if len(slips) else None,
@@ -110,7 +113,7 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
         bit_speed_mean_rad_s=stats["mean"],
         bit_speed_max_rad_s=stats["max"],
         ssi=ssi(stats["max"], stats["min"], stats["mean"]),
-        stick_fraction=stats["stick_fraction"] + (extra / length if length > 0 else 0.0),
+        stick_fraction=stick_fraction,
         period_s=period if regime == "stick_slip" else None,
         drive_bit_lag_rad=float(raw.final_y[0] - raw.final_y[n - 1]),
         rop_mean_m_per_h=stats["rop_mean_m_per_h"] if has_rop else None,

@@ -32,7 +32,7 @@ import numpy as np
 
 from ..spec.codes import EVENT_SLIP, EVENT_STICK
 from .measured import SIGNALS, MeasuredSeries
-from .metrics import classify, cycles_stuck, ssi, window_start, window_stats
+from .metrics import agreeing, classify, cycles_stuck, ssi, window_start, window_stats
 from .oscillation import Oscillation, oscillation_of
 from .raw import split_times
 from .result import SEGMENT_DTYPE, SimulationResult, Summary
@@ -234,6 +234,7 @@ def bit_summary(
     stats = window_stats(rows, t_w, duration)
     slips = event_t[event_kind == EVENT_SLIP]
     inside = t >= t_w - 1e-12
+    verdict = agreeing(verdict, breakaways=len(slips), stick_fraction=stats["stick_fraction"])
     osc = speed_oscillation(t[inside], w[inside], threshold)
     period = None if osc is None else osc.period_s
     return Summary(

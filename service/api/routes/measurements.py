@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Annotated, Any
 
 from fastapi import APIRouter, Query, Request
+from fastapi.exceptions import RequestValidationError
 from starlette.concurrency import run_in_threadpool
 
 from simcore.results.activities import ActivityRules
@@ -18,6 +19,7 @@ from ...measured.upload import MeasureOptions
 from ...schemas.errors import FULL, INVALID, TOO_LARGE, UNAUTHORIZED
 from ...schemas.measurements import Format, MeasurementOut
 from ..deps import Authorized, StateDep
+from ..middleware import UPLOAD_TYPES
 
 router = APIRouter(prefix="/v1/measurements", tags=["measurements"], dependencies=[Authorized])
 
@@ -25,7 +27,9 @@ BODY = {
     "requestBody": {
         "required": True,
         "description": "the measurement file's bytes (CSV, LAS, Parquet, MATLAB .mat or MCAP)",
-        "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}},
+        "content": {
+            kind: {"schema": {"type": "string", "format": "binary"}} for kind in UPLOAD_TYPES
+        },
     }
 }
 
@@ -44,7 +48,6 @@ RESPONSES: dict[int | str, dict[str, Any]] = {
 async def measurement_figures(
     request: Request,
     state: StateDep,
-    format: Annotated[Format, Query(description="the file's type")],  # noqa: A002
     map: Annotated[  # noqa: A002
         list[str],
         Query(description="signal=column:unit, repeatable (as `stickslip measure --map`)"),
@@ -73,6 +76,10 @@ async def measurement_figures(
         float, Query(ge=0, le=10_000, description="without depths: on bottom above this WOB")
     ] = n_to_kn(ActivityRules().on_bottom_wob_n),
     min_activity_s: Annotated[float, Query(ge=0, le=86400)] = ActivityRules().min_duration_s,
+    format: Annotated[  # noqa: A002
+        Format | None,
+        Query(description="the file's type (default: the one its Content-Type says)"),
+    ] = None,
 ) -> MeasurementOut:
     """The figures of the uploaded log (by the definitions of a simulated run), what reading
     it found (``quality``), the rig's activities with figures per drilling interval.
@@ -81,6 +88,12 @@ async def measurement_figures(
     and time, and the figures returned. A file that decodes to more than the upload limits
     (rows, columns, values, decoded bytes, memory, time) is answered 413 naming the limit.
     """
+    kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
+    file_format = format or UPLOAD_TYPES.get(kind)
+    if file_format is None:
+        raise RequestValidationError([{"loc": ("query", "format"), "type": "missing",
+                                       "msg": "required with Content-Type " + (kind or "none")
+                                       + " (csv, las, parquet, mat or mcap)"}])  # fmt: skip
     parse_map(map, sample_hz=sample_hz)  # a bad map is a 422 before the body is read
     span = parse_window(window)
     rules = ActivityRules(
@@ -92,7 +105,7 @@ async def measurement_figures(
     # read in a process capped in memory and time; a file that decodes to more than the
     # upload limits is a 413 naming the limit
     measured = await run_in_threadpool(
-        state.uploads.read, body, f"upload.{format}", map=tuple(map), sample_hz=sample_hz,
+        state.uploads.read, body, f"upload.{file_format}", map=tuple(map), sample_hz=sample_hz,
         header=header, window=span, nulls=DEFAULT_NULLS if null is None else tuple(null),
         measure=MeasureOptions(rules=rules, stick_threshold_rad_s=None if stick_threshold_rpm is None else rpm_to_rad_s(stick_threshold_rpm),
                                severity_window_s=severity_window_s),
