@@ -119,7 +119,7 @@ async def get_recommendation(
 
 @router.get("/{name}/recommendations", response_model=RecommendationsOut, responses=NOT_FOUND)
 async def get_recommendations(name: str, db: DbDep, cache: CacheDep) -> RecommendationsOut:
-    """Both strategies' recommendations at once, each with the reason when there is none
+    """Every strategy's recommendation at once, each with the reason when there is none
     (200 either way: the dashboard's formations table asks this, not two 404-prone routes)."""
     rows = []
     for strategy in ("min_change", "max_rop", *sorted(set(STRATEGIES) - {"min_change", "max_rop"})):
