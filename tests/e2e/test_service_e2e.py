@@ -56,11 +56,11 @@ def test_submit_poll_fetch_recommend(server: Server) -> None:
         assert (rec["torque_nm"], rec["wob_n"]) == (mine["torque_nm"], mine["wob_n"])
 
     # the client commands talk to the same server
-    out = subprocess.run([STICKSLIP, "recommend", "--formation", "soft", "--url", server.url],
-                         capture_output=True, text=True, check=True)  # fmt: skip
+    out = subprocess.run([STICKSLIP, "recommend", "--formation", "soft", "--url", server.url,
+                          "--json"], capture_output=True, text=True, check=True)  # fmt: skip
     assert json.loads(out.stdout)["torque_nm"] == rec["torque_nm"]
     out = subprocess.run([STICKSLIP, "submit", "simulate", "--torque", "9400", "--duration", "50",
-                          "--sample-hz", "0", "--wait", "--url", server.url],
+                          "--sample-hz", "0", "--wait", "--url", server.url, "--json"],
                          capture_output=True, text=True, check=True)  # fmt: skip
     assert json.loads(out.stdout)["status"] == "succeeded"
 
