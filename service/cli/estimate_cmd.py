@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from service.measured import default_map, parse_map, read_measured
+from service.schemas.inputs import MODEL, read
 from simcore.errors import ParameterError
 from simcore.estimate import Estimate, EstimateOptions, estimate
 from simcore.estimate.options import METHOD_NAMES
@@ -86,7 +87,8 @@ def _model_json(text: str) -> Any:
         raise ParameterError("model_json", text[:60], f"valid JSON ({exc.msg})") from None
     if isinstance(data, dict) and "model" in data and "string" not in data:
         data = data["model"]  # a calibration's whole output
-    return data
+    # through the API's model schema, as every JSON option of the CLI (unknown keys named)
+    return read(MODEL, "model", data).plain()
 
 
 def model_string(args: argparse.Namespace) -> DrillString:

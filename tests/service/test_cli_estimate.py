@@ -31,7 +31,8 @@ def rig_csv(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, str]:
     rows = np.column_stack([m.t_s, m.top_speed_rad_s * 60 / (2 * np.pi), m.surface_torque_nm,
                             m.bit_speed_rad_s * 60 / (2 * np.pi)])  # fmt: skip
     np.savetxt(path, rows, delimiter=",", header="t,rpm,tq,bit_rpm", comments="")
-    return path, json.dumps(model_to_dict(case))
+    # the name as the API's name rule has it (the drive cases call it "two-inertia rig")
+    return path, json.dumps(model_to_dict(case)).replace("two-inertia rig", "two-inertia-rig")
 
 
 MAP = "time=t:s,top_speed=rpm:rpm,surface_torque=tq:N m,bit_speed=bit_rpm:rpm"
