@@ -26,7 +26,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from ..errors import ParameterError
-from .measured import MAP_SIGNALS, SIGNALS, MeasuredSeries
+from .measured import MAP_SIGNALS, SIGNALS, MeasuredSeries, window_mask
 
 GAP_FACTOR = 1.5  # a step above 1.5 nominal steps: at least one sample is not there
 
@@ -99,19 +99,7 @@ class MeasuredLog:
         Raises:
             ParameterError: fewer than 2 samples in the window.
         """
-        lo = -np.inf if start_s is None else float(start_s)
-        hi = np.inf if end_s is None else float(end_s)
-        if not lo < hi:
-            raise ParameterError("window", f"{start_s}:{end_s}", "start < end", "s")
-        keep = (self.t_s >= lo) & (self.t_s <= hi)
-        if int(np.count_nonzero(keep)) < 2:
-            raise ParameterError(
-                "window",
-                f"{start_s}:{end_s}",
-                f"at least 2 samples inside the record [{float(self.t_s[0]):g}, "
-                f"{float(self.t_s[-1]):g}]",
-                "s",
-            )
+        keep = window_mask(self.t_s, start_s, end_s)
         gap = self.gap_after[keep].copy()
         gap[-1] = False
         return MeasuredLog(

@@ -113,24 +113,35 @@ class MeasuredSeries:
         Raises:
             ParameterError: the window is empty or holds fewer than 2 samples.
         """
-        lo = -np.inf if start_s is None else float(start_s)
-        hi = np.inf if end_s is None else float(end_s)
-        if not lo < hi:
-            raise ParameterError("window", f"{start_s}:{end_s}", "start < end", "s")
-        keep = (self.t_s >= lo) & (self.t_s <= hi)
-        if int(np.count_nonzero(keep)) < 2:
-            raise ParameterError(
-                "window",
-                f"{start_s}:{end_s}",
-                f"at least 2 samples inside the record [{self.t_s[0]:g}, {self.t_s[-1]:g}]",
-                "s",
-            )
+        keep = window_mask(self.t_s, start_s, end_s)
         changes: dict[str, object] = {"t_s": self.t_s[keep]}
         for f in fields(self):
             arr = getattr(self, f.name)
             if f.name != "t_s" and isinstance(arr, np.ndarray):
                 changes[f.name] = arr[keep]
         return replace(self, **changes)  # type: ignore[arg-type]
+
+
+def window_mask(t_s: np.ndarray, start_s: float | None, end_s: float | None) -> np.ndarray:
+    """Which samples of ``t_s`` lie in ``start_s <= t <= end_s`` (either end open when None):
+    the one rule of a window, for a series and a log alike.
+
+    Raises:
+        ParameterError: ``start_s >= end_s``, or fewer than 2 samples inside.
+    """
+    lo = -np.inf if start_s is None else float(start_s)
+    hi = np.inf if end_s is None else float(end_s)
+    if not lo < hi:
+        raise ParameterError("window", f"{start_s}:{end_s}", "start < end", "s")
+    keep = (t_s >= lo) & (t_s <= hi)
+    if int(np.count_nonzero(keep)) < 2:
+        raise ParameterError(
+            "window",
+            f"{start_s}:{end_s}",
+            f"at least 2 samples inside the record [{float(t_s[0]):g}, {float(t_s[-1]):g}]",
+            "s",
+        )
+    return keep
 
 
 def _frozen(values: np.ndarray) -> np.ndarray:
