@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import difflib
 
-from fastapi import Request
 from fastapi.dependencies.models import Dependant
 from fastapi.exceptions import RequestValidationError
+from fastapi.requests import HTTPConnection
 from fastapi.routing import APIRoute
 
 _KNOWN: dict[int, frozenset[str]] = {}  # by id(route): routes live as long as the app
@@ -31,8 +31,10 @@ def _known(route: APIRoute) -> frozenset[str]:
     return _KNOWN[id(route)]
 
 
-async def known_query(request: Request) -> None:
-    """Refuse a query parameter the route does not take (422, ``loc: ["query", name]``)."""
+async def known_query(request: HTTPConnection) -> None:
+    """Refuse a query parameter the route does not take (422, ``loc: ["query", name]``).
+    An ``HTTPConnection``, not a ``Request``: the app-wide dependency runs for WebSocket
+    routes too, which take no ``Request`` (their parameters are not checked here)."""
     route = request.scope.get("route")
     if not isinstance(route, APIRoute) or not request.query_params:
         return

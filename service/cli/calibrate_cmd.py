@@ -164,9 +164,9 @@ def format_calibration(cal: Calibration) -> str:
     if cal.quality is not None and cal.quality.figures:
         lines.append(f"{'':24s}{'measured':>12s}{'spread':>12s}{'simulated':>12s}{'error/spread':>14s}"
                      f"   ({cal.quality.cycles} cycles)")  # fmt: skip
-        for f in cal.quality.figures:
-            lines.append(f"{f.name:24s}{_fmt(f.measured):>12s}{_fmt(f.spread):>12s}"
-                         f"{_fmt(f.simulated):>12s}{_fmt(f.error_in_spread):>14s}")  # fmt: skip
+        for fig in cal.quality.figures:
+            lines.append(f"{fig.name:24s}{_fmt(fig.measured):>12s}{_fmt(fig.spread):>12s}"
+                         f"{_fmt(fig.simulated):>12s}{_fmt(fig.error_in_spread):>14s}")  # fmt: skip
     pairs = sorted({(a, b, r) for a, row in cal.correlation.items() for b, r in row.items()
                     if a < b and abs(r) >= 0.9}, key=lambda p: -abs(p[2]))  # fmt: skip
     for a, b, r in pairs:

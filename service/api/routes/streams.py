@@ -24,7 +24,7 @@ from simcore.spec.model_plain import model_from_dict
 from simcore.units import RAD_S_PER_RPM, unit_named
 
 from ...models import stored_model
-from ...recommend import AmbiguousString, recommend
+from ...recommend import AmbiguousString, NoneQualifies, recommend
 from ...schemas.errors import MUTATING, NOT_FOUND
 from ...streams.body import BatchTooLarge, parse_batch
 from ...streams.registry import StreamRegistry, TooManyStreams
@@ -101,12 +101,18 @@ async def open_stream(state: StateDep, request: Request, body: StreamOpen) -> di
     formation = body.formation
     if formation is not None:
         try:
-            stream.recommendation = await anyio.to_thread.run_sync(
+            advice = await anyio.to_thread.run_sync(
                 lambda: recommend(state.db, formation, strategy=body.strategy, string=body.string)
             )
         except AmbiguousString as exc:
             raise HTTPException(status.HTTP_409_CONFLICT, str(exc)) from None
-        if stream.recommendation is None:
+        # stored cells that none qualify say why (NoneQualifies); no stored result says nothing
+        stream.recommendation = advice if isinstance(advice, dict) else None
+        if isinstance(advice, NoneQualifies):
+            advice_note = (
+                f"no stored cell of formation {body.formation!r} qualifies: {advice.reason}"
+            )
+        elif advice is None:
             advice_note = (f"no stored result in formation {body.formation!r} qualifies: run an"
                            " optimisation of it to get advice")  # fmt: skip
         stream.advise()
