@@ -14,6 +14,9 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.requests import HTTPConnection
 from fastapi.routing import APIRoute
 
+# routes whose query belongs to the page they serve, not to the API: the shipped viewer reads
+# its own (?ds=remote-file&ds.url=...&layoutUrl=...) in the browser
+OWN_QUERY_PREFIXES = ("/viewer",)
 _KNOWN: dict[int, frozenset[str]] = {}  # by id(route): routes live as long as the app
 
 
@@ -37,6 +40,8 @@ async def known_query(request: HTTPConnection) -> None:
     routes too, which take no ``Request`` (their parameters are not checked here)."""
     route = request.scope.get("route")
     if not isinstance(route, APIRoute) or not request.query_params:
+        return
+    if route.path.startswith(OWN_QUERY_PREFIXES):
         return
     known = _known(route)
     errors = []

@@ -75,7 +75,7 @@ def test_formation_names_follow_the_one_pattern(service, name: str) -> None:
                                   "stribeck_gamma_s_per_rad": 0.9}}  # fmt: skip
     r = service.client.post("/v1/simulations", json=body)
     assert r.status_code == 422, r.text
-    assert "formation" in r.text and "should match pattern" in r.text
+    assert "formation" in r.text and "must be a name" in r.text
 
 
 def test_a_models_string_name_follows_it_too(service) -> None:

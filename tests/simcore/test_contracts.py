@@ -54,8 +54,12 @@ def test_a_failed_run_prints_no_regime() -> None:
     text = format_summary(failed)
     assert "regime               none: the run failed" in text
     assert failed.summary.regime not in text.split("regime", 1)[1].splitlines()[0]
-    ok = format_summary(simulate(base_case(duration_s=2.0), output=NO_SERIES))
-    assert "regime               stick_slip" in ok
+    # a run that succeeded prints its regime (2 s of the base case: the bit never breaks
+    # away, so stuck by the one regime rule, metrics.agreeing)
+    done = simulate(base_case(duration_s=2.0), output=NO_SERIES)
+    ok = format_summary(done)
+    assert done.summary.regime == "stuck"
+    assert "regime               stuck" in ok and "the run failed" not in ok
 
 
 def test_steady_finds_the_undamped_steady_rotation() -> None:
