@@ -22,16 +22,17 @@ from typing import Any
 import numpy as np
 
 from service.measured import default_map, parse_map, read_measured
+from service.schemas.estimates import estimate_options
 from service.schemas.inputs import MODEL, read
 from simcore.errors import ParameterError
-from simcore.estimate import Estimate, EstimateOptions, estimate
+from simcore.estimate import Estimate, estimate
 from simcore.estimate.options import METHOD_NAMES
 from simcore.results.figures import MeasuredFigures
 from simcore.results.measured import MeasuredSeries
 from simcore.results.threshold import STICK_THRESHOLD_RPM
 from simcore.spec.drillstring import DrillString
 from simcore.spec.model_plain import model_from_dict
-from simcore.units import RAD_S_PER_RPM, rpm_to_rad_s
+from simcore.units import RAD_S_PER_RPM
 
 from .measure_cmd import parse_window
 
@@ -143,16 +144,14 @@ def run(args: argparse.Namespace) -> int:
     columns = parse_map(entries, sample_hz=args.sample_hz)
     read = read_measured(args.file, columns, header=args.header, drop_empty=not args.map)
     series = with_motor_line(read.window(*parse_window(args.window)), args.motor_line)
-    options = EstimateOptions(
+    options = estimate_options(
         method=args.method,
         sensor_time_constant_s=args.sensor_tau,
-        speed_noise_rad_s=None
-        if args.speed_noise_rpm is None
-        else rpm_to_rad_s(args.speed_noise_rpm),
+        speed_noise_rpm=args.speed_noise_rpm,
         torque_noise_nm=args.torque_noise_nm,
         cutoff_hz=args.cutoff_hz,
         band_sigma=args.band_sigma,
-        stick_threshold_rad_s=rpm_to_rad_s(args.stick_threshold_rpm),
+        stick_threshold_rpm=args.stick_threshold_rpm,
     )
     est = estimate(string, series, options=options)
     out = est.to_dict()

@@ -13,12 +13,11 @@ from typing import Any
 
 from simcore.estimate import EstimateOptions, estimate
 from simcore.spec.model_plain import model_from_dict
-from simcore.units import rpm_to_rad_s
 
 from ..cli.estimate_cmd import with_motor_line
 from ..cli.measure_cmd import parse_window
 from ..measured import default_map, parse_map, read_measured
-from ..schemas.estimates import EstimateRequest
+from ..schemas.estimates import EstimateRequest, estimate_options
 from .model import JobSpec, TaskOutcome
 from .phases import SIMULATED
 from .rows import clean
@@ -37,16 +36,14 @@ def read_window(req: EstimateRequest) -> Any:
 
 
 def options_of(req: EstimateRequest) -> EstimateOptions:
-    return EstimateOptions(
+    return estimate_options(
         method=req.method,
         sensor_time_constant_s=req.sensor_time_constant_s,
-        speed_noise_rad_s=None
-        if req.speed_noise_rpm is None
-        else rpm_to_rad_s(req.speed_noise_rpm),
+        speed_noise_rpm=req.speed_noise_rpm,
         torque_noise_nm=req.torque_noise_nm,
         cutoff_hz=req.cutoff_hz,
         band_sigma=req.band_sigma,
-        stick_threshold_rad_s=rpm_to_rad_s(req.stick_threshold_rpm),
+        stick_threshold_rpm=req.stick_threshold_rpm,
     )
 
 

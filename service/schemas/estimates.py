@@ -8,6 +8,9 @@ from typing import Any, Literal
 
 from pydantic import Field, model_validator
 
+from simcore.estimate import EstimateOptions
+from simcore.units import rpm_to_rad_s
+
 from .calibrations import MeasurementIn
 from .common import CustomFormation, FieldError, Strict
 
@@ -53,3 +56,26 @@ class EstimateRequest(Strict):
         if not isinstance(f, dict):
             raise FieldError("model.formation", "model.formation must be an object")
         return CustomFormation.model_validate(f)
+
+
+def estimate_options(
+    *,
+    method: str,
+    sensor_time_constant_s: float,
+    speed_noise_rpm: float | None,
+    torque_noise_nm: float | None,
+    cutoff_hz: float | None,
+    band_sigma: float,
+    stick_threshold_rpm: float,
+) -> EstimateOptions:
+    """simcore's estimate options from the edge's units (r/min): the CLI's options and the
+    job's request convert here, once."""
+    return EstimateOptions(
+        method=method,
+        sensor_time_constant_s=sensor_time_constant_s,
+        speed_noise_rad_s=None if speed_noise_rpm is None else rpm_to_rad_s(speed_noise_rpm),
+        torque_noise_nm=torque_noise_nm,
+        cutoff_hz=cutoff_hz,
+        band_sigma=band_sigma,
+        stick_threshold_rad_s=rpm_to_rad_s(stick_threshold_rpm),
+    )
