@@ -19,6 +19,8 @@ from typing import Any
 
 import numpy as np
 
+from simcore.results.plain import json_safe
+
 from .fixed import fill_fixed
 
 
@@ -141,22 +143,6 @@ def drop_nulls(message: bytes) -> bytes:
     return _NULL_FIELD.sub(b"", message) if b":null" in message else message
 
 
-def clean(value: Any) -> Any:
-    """A copy of ``value`` with non-finite floats replaced by ``None``."""
-    if isinstance(value, float | np.floating):
-        f = float(value)
-        return f if math.isfinite(f) else None
-    if isinstance(value, bool | np.bool_):
-        return bool(value)
-    if isinstance(value, np.integer):
-        return int(value)
-    if isinstance(value, dict):
-        return {str(k): clean(v) for k, v in value.items()}
-    if isinstance(value, list | tuple | np.ndarray):
-        return [clean(v) for v in value]
-    return value
-
-
 def dumps(value: Any) -> str:
     """Compact JSON that never contains NaN or Infinity."""
-    return json.dumps(clean(value), separators=(",", ":"), allow_nan=False)
+    return json.dumps(json_safe(value), separators=(",", ":"), allow_nan=False)

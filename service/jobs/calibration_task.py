@@ -21,6 +21,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any, cast
 
+from simcore.results.plain import json_safe
 from simcore.results.result import SimulationResult
 from simcore.spec.model_plain import case_from_model, model_to_dict
 from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
@@ -34,7 +35,6 @@ from .chunks import chunk_should_stop, keep_run
 from .model import JobCancelled, JobSpec, RunOutcome, TaskOutcome
 from .outcomes import outcome_of_run
 from .phases import ARCHIVED, SIMULATED, Phase, share
-from .rows import clean
 from .upload_pool import read_measurement
 
 if TYPE_CHECKING:
@@ -94,7 +94,7 @@ def _outcome(
     job: JobSpec, req: CalibrationRequest, series: Any, cal: Calibration, runs: list[RunOutcome],
     **extra: object,
 ) -> TaskOutcome:  # fmt: skip
-    body = clean(cal.to_dict())
+    body = json_safe(cal.to_dict())
     named = replace(cal.case, formation=replace(cal.case.formation, name=req.name))
     body["model"] = model_to_dict(named)
     body["name"] = req.name

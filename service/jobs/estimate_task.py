@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from simcore.estimate import EstimateOptions, estimate
+from simcore.results.plain import json_safe
 from simcore.spec.model_plain import model_from_dict
 
 from ..cli.estimate_cmd import with_motor_line
@@ -20,7 +21,6 @@ from ..measured import default_map, parse_map, read_measured
 from ..schemas.estimates import EstimateRequest, estimate_options
 from .model import JobSpec, TaskOutcome
 from .phases import SIMULATED
-from .rows import clean
 
 
 def read_window(req: EstimateRequest) -> Any:
@@ -57,4 +57,6 @@ def run_estimate(job: JobSpec, channel: Any) -> TaskOutcome:
     est = estimate(string, read_window(req), options=options_of(req))
     if channel is not None:
         channel.report(SIMULATED)
-    return TaskOutcome(job.job_id, ok=True, result=clean(est.to_dict(series=req.series)), runs=[])
+    return TaskOutcome(
+        job.job_id, ok=True, result=json_safe(est.to_dict(series=req.series)), runs=[]
+    )

@@ -53,6 +53,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from simcore import OutputOptions, ParameterError, SimulationCase, SolverOptions, run_request
+from simcore.results.plain import json_safe
 from simcore.solvers.batch import CellOutcome
 
 from ..storage import storage_cause
@@ -71,7 +72,6 @@ from .limits import DeadlineExceeded
 from .model import JobCancelled, JobKind, JobSpec, RunOutcome, TaskOutcome, run_id_for
 from .phases import ARCHIVED, Phase, share
 from .placing import archive_error, placed_row
-from .rows import clean
 
 log = logging.getLogger("stickslip.jobs")
 MAX_CHUNK_ATTEMPTS = 3
@@ -343,7 +343,7 @@ def run_fanned_optimisation(job: JobSpec, cells: ChunkMap) -> TaskOutcome:
         cell_row(job, i, c, run_id_for(job.job_id, i) if i in archived else None, request)
         for i, c in enumerate(result.cells)
     ]
-    body = clean(result.to_dict())
+    body = json_safe(result.to_dict())
     body["run_ids"] = [r.run_id for r in runs]
     body["execution"] = cells.control.execution()
     return TaskOutcome(job.job_id, ok=True, result=body, runs=runs, cells=rows)

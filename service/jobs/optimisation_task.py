@@ -15,6 +15,7 @@ from simcore import (
     run_request,
 )
 from simcore import OptimisationRequest as CoreRequest
+from simcore.results.plain import json_safe
 from simcore.spec.drive import grid_drive
 from simcore.spec.model_plain import case_from_model
 from simcore.spec.presets import case_study_of
@@ -25,7 +26,6 @@ from .limits import StopWatch
 from .model import JobSpec, TaskOutcome, run_id_for
 from .outcomes import outcome_of_run
 from .phases import ARCHIVED, SIMULATED, Phase, share
-from .rows import clean
 
 
 def build_request(req: OptimisationRequest) -> CoreRequest:
@@ -80,7 +80,7 @@ def build_request(req: OptimisationRequest) -> CoreRequest:
 def cell_row(
     job: JobSpec, index: int, cell: SweepCell, run_id: str | None, request: CoreRequest
 ) -> dict[str, Any]:
-    d = clean(cell.to_dict())
+    d = json_safe(cell.to_dict())
     torque = cell.control == "torque"
     return {
         "job_id": job.job_id,
@@ -138,6 +138,6 @@ def run_optimisation(job: JobSpec, channel: Any, watch: StopWatch) -> TaskOutcom
         cell_row(job, i, c, run_id_for(job.job_id, i) if i < len(runs) else None, request)
         for i, c in enumerate(result.cells)
     ]
-    body = clean(result.to_dict())
+    body = json_safe(result.to_dict())
     body["run_ids"] = [r.run_id for r in runs]
     return TaskOutcome(job.job_id, ok=True, result=body, runs=runs, cells=cells)

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import simcore
 from simcore import SimulationResult
+from simcore.results.plain import finite_or_none, json_safe
 from simcore.results.result import SUMMARY_FIELDS
 
 # One column per summary field; the settled window (a pair) is stored as two columns.
@@ -21,21 +21,6 @@ SUMMARY_COLUMNS: tuple[str, ...] = tuple(
 )
 
 
-def finite(v: Any) -> Any:
-    return None if isinstance(v, float) and not math.isfinite(v) else v
-
-
-def clean(value: Any) -> Any:
-    """JSON-safe copy: NaN and Infinity become None, tuples become lists."""
-    if isinstance(value, dict):
-        return {str(k): clean(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [clean(v) for v in value]
-    if hasattr(value, "item") and not isinstance(value, str | bytes):
-        value = value.item()  # numpy scalars
-    return finite(value)
-
-
 def run_row(
     result: SimulationResult, *, run_id: str, job_id: str, cell_index: int, sample_hz: float
 ) -> dict[str, Any]:
@@ -43,7 +28,7 @@ def run_row(
     summary = result.summary.to_dict()
     drive = case.drive
     is_torque = drive.control_unit == "N m"  # else a speed: a set or no-load speed
-    body = clean(result.to_dict())
+    body = json_safe(result.to_dict())
     body["run_id"] = run_id
     row: dict[str, Any] = {
         "id": run_id,
@@ -51,9 +36,9 @@ def run_row(
         "cell_index": cell_index,
         "status": result.status.value,
         "message": result.message,
-        **{k: clean(summary[k]) for k in SUMMARY_FIELDS if k != "settled_window_s"},
-        "settled_window_start_s": finite(float(result.summary.settled_window_s[0])),
-        "settled_window_end_s": finite(float(result.summary.settled_window_s[1])),
+        **{k: json_safe(summary[k]) for k in SUMMARY_FIELDS if k != "settled_window_s"},
+        "settled_window_start_s": finite_or_none(float(result.summary.settled_window_s[0])),
+        "settled_window_end_s": finite_or_none(float(result.summary.settled_window_s[1])),
         "drive_kind": drive.kind,
         "torque_nm": drive.control_value if is_torque else None,
         "speed_rad_s": None if is_torque else drive.control_value,
@@ -62,10 +47,10 @@ def run_row(
         "sample_hz": sample_hz,
         "initial_state": case.initial_state.label,
         "formation": case.formation.name,
-        "formation_spec": clean(case.formation.to_dict()),
+        "formation_spec": json_safe(case.formation.to_dict()),
         "string_name": case.string.name,
-        "string_spec": clean(case.string.to_dict()),
-        "drive": clean(drive.to_dict()),
+        "string_spec": json_safe(case.string.to_dict()),
+        "drive": json_safe(drive.to_dict()),
         "model_version": simcore.MODEL_VERSION,
         "archive_path": None,
         "archive_bytes": None,

@@ -12,6 +12,7 @@ from __future__ import annotations
 import traceback
 
 from simcore import OutputOptions, ParameterError, simulate
+from simcore.results.plain import json_safe
 
 from ..convert import case_of
 from ..schemas.simulations import SimulationRequest
@@ -20,7 +21,6 @@ from .model import JobCancelled, JobKind, JobSpec, TaskOutcome
 from .optimisation_task import run_optimisation
 from .outcomes import Channel, outcome_of_run
 from .phases import ARCHIVED, SIMULATED, Phase, share
-from .rows import clean
 
 __all__ = ["Channel", "JobCancelled", "run_job"]
 
@@ -89,6 +89,6 @@ def _simulation(job: JobSpec, channel: Channel | None, watch: StopWatch) -> Task
         progress=archived,
     )  # fmt: skip
     watch.check()
-    body = clean(result.to_dict())
+    body = json_safe(result.to_dict())
     body["run_id"] = run.run_id
     return TaskOutcome(job.job_id, ok=True, result=body, runs=[run])

@@ -1,7 +1,8 @@
 """Plain values of results: the one NaN-to-null rule, and deep freezing of mappings.
 
 JSON has no NaN or Infinity, so every JSON shape (the CLI's ``--json``, the service's rows
-and responses, archive metadata) turns a non-finite float into null here, and only here.
+and responses, archive messages and metadata) turns a non-finite float into null here, and
+only here: :func:`json_safe` is the one JSON-safe copy in the project.
 Results hold plain data (provenance, a sweep's drive) frozen: a mapping becomes a read-only
 ``MappingProxyType`` and a list a tuple, all the way down; :func:`json_safe` thaws them.
 """
@@ -28,7 +29,9 @@ def json_safe(value: Any) -> Any:
     numpy scalars -> Python numbers, non-finite floats -> None."""
     if isinstance(value, Mapping):
         return {str(k): json_safe(v) for k, v in value.items()}
-    if isinstance(value, list | tuple | np.ndarray):
+    if isinstance(value, np.ndarray):
+        value = value.tolist()  # Python scalars; a 0-d array becomes its one value
+    if isinstance(value, list | tuple):
         return [json_safe(v) for v in value]
     if isinstance(value, bool | np.bool_):
         return bool(value)
