@@ -28,22 +28,22 @@ from .query import known_query
 from .replay import Replay
 from .routes import (
     calibrations,
+    dashboard,
     estimates,
     formations,
     health,
     jobs,
+    maps,
     measurements,
     models,
     optimisations,
     run_views,
     runs,
+    series,
     simulations,
+    viewer,
 )
-from .routes.dashboard import router as dashboard_router
-from .routes.maps import router as maps_router
-from .routes.series import router as series_router
-from .routes.streams import router as streams_router
-from .routes.viewer import router as viewer_router
+from .routes import streams as stream_routes
 from .state import AppState
 
 DESCRIPTION = """Drill-string stick-slip simulations and parameter optimisations as jobs.
@@ -52,6 +52,15 @@ Submit with `POST /v1/simulations` or `POST /v1/optimisations` (202 with a job i
 `GET /v1/jobs/{id}` (or its Server-Sent Events), then read the runs, their MCAP archives and
 the per-formation recommendations. Units are in every field name (`torque_nm`, `wob_n`).
 """
+
+
+# Every router, in the order they are matched: the resources, then what people look at.
+ROUTERS = tuple(
+    module.router
+    for module in (simulations, optimisations, calibrations, estimates, models, jobs, runs,
+                   run_views, formations, measurements, health, stream_routes,
+                   maps, series, dashboard, viewer)
+)  # fmt: skip
 
 
 class SchemaOutOfDate(RuntimeError):
@@ -142,13 +151,7 @@ def create_app(
     )
     app.state.streams = streams
     errors.install(app)
-    routers = (simulations, optimisations, calibrations, estimates, models, jobs, runs,
-               run_views, formations, measurements)  # fmt: skip
-    for module in (*routers, health):
-        app.include_router(module.router)
-    app.include_router(streams_router)
-    # what people look at
-    for router in (maps_router, series_router, dashboard_router, viewer_router):
+    for router in ROUTERS:
         app.include_router(router)
     # innermost: a kept answer skips routing and serialisation, not the token or the limit
     app.add_middleware(Replay, cache=state.cache)
