@@ -1,7 +1,7 @@
 """Cost of a calibration on 4 s of 1 kHz data, serial against parallel, and how
 well a model calibrated on one window predicts another operating point.
 
-The measurement is the synthetic lab rig of the tests (``tests/simcore/rig_data.py``: noise
+The measurement is the synthetic lab rig of the tests (``simcore/studies/lab_rig.py``: noise
 1 % of range, a 40 Hz sensor filter), surface signals only, so the friction goes through the search (differential evolution
 then least squares; ``ki`` comes from the drive's law, no simulation): the case where the
 simulations are the cost. Parallel is a process pool's ``map`` handed to simcore. Times are
@@ -17,7 +17,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 from simcore.studies.calibrate import CalibrationOptions, calibrate, figures_dict
 from simcore.studies.calibrate_params import apply
-from tests.simcore.rig_data import TRUE, measure, rig_case
+from simcore.studies.lab_rig import TRUE, measure, rig_case
 
 WINDOW = (6.0, 10.0)
 FIT = ["mu_s", "mu_c", "ki"]  # the friction by search, ki by the drive's law

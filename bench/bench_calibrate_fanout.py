@@ -38,7 +38,7 @@ import numpy as np
 
 from bench.bench_calibrate import FIT, GUESS, OPTIONS, WINDOW
 from bench.bench_fanout import on_each_executor
-from tests.simcore.rig_data import measure, rig_case
+from simcore.studies.lab_rig import measure, rig_case
 
 REPEATS = 3
 PORT = 8920

@@ -1,6 +1,6 @@
 """How well a calibration recovers known parameters: docs/validation.md, 'Calibration on synthetic data'.
 
-The synthetic lab rig of the tests (``tests/simcore/rig_data.py``: two inertias, PI drive
+The synthetic lab rig of the tests (``simcore/studies/lab_rig.py``: two inertias, PI drive
 at 1.5 rad/s, WOB 500 N; noise 1 % of range, a 40 Hz sensor filter), window 6-10 s, the
 tests' search budget (population 6 per parameter, 8 generations, 10 local steps). Per
 case: each fitted value's error, its curvature std, and the error in those stds; the
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from simcore.studies.calibrate import CalibrationOptions, calibrate, figures_dict
 from simcore.studies.calibrate_params import apply
-from tests.simcore.rig_data import TRUE, measure, rig_case
+from simcore.studies.lab_rig import TRUE, measure, rig_case
 
 WINDOW = (6.0, 10.0)
 GUESS = {"mu_s": 0.65, "mu_c": 0.6, "stiffness": 8.0, "drive_inertia": 0.6,

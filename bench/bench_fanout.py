@@ -93,8 +93,8 @@ def overhead_ms(executor: object) -> tuple[float, float]:
 @contextmanager
 def cluster(n_workers: int, port: int = PORT) -> Iterator[str]:
     """A real scheduler and ``n_workers`` single-thread worker processes on loopback, as the
-    tests start them (``tests/service/cluster.py``) and docker-compose.yml does."""
-    from tests.service.cluster import real_cluster
+    tests start them (``bench/cluster.py``) and docker-compose.yml does."""
+    from .cluster import real_cluster
 
     with real_cluster(port, tuple(f"w{i + 1}" for i in range(n_workers))) as address:
         yield address

@@ -1,4 +1,4 @@
-"""A real Dask cluster for the fan-out tests: ``dask scheduler`` and single-thread ``dask
+"""A real Dask cluster for the fan-out tests and benchmarks (test tooling, not shipped): ``dask scheduler`` and single-thread ``dask
 worker`` processes on loopback, started as ``docker-compose.yml`` starts them (each worker
 with its nanny, which starts it again when it dies)."""
 

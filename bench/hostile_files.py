@@ -1,5 +1,5 @@
-"""Small files that decode to a lot: the probes of issue 27, written without holding what
-they decode to (the tests and ``bench/probe_hostile.py`` share them).
+"""Small files that decode to a lot, written without holding what they decode to: the
+upload tests and ``bench/probe_hostile.py`` share them (test tooling, not shipped).
 
 * :func:`parquet_rows`: DuckDB's ``COPY (SELECT (i%7)::DOUBLE x FROM range(n))`` with zstd,
   one row group: 784 B for 10^7 rows.

@@ -22,8 +22,8 @@ from pathlib import Path
 
 import httpx
 
+from bench import hostile_files as hostile
 from bench.service_process import ServiceProcess, _children, free_port
-from tests.service.measured import hostile
 
 URL = "/v1/measurements/figures"
 

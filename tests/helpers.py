@@ -1,8 +1,25 @@
-"""Cases shared by the tests."""
+"""What the simcore and validation tests share: the paper's cases and closed forms, the
+calibration's starting guess. Test modules import from here, never from each other."""
 
 from __future__ import annotations
 
+import numpy as np
+
 from simcore import ConstantTorqueDrive, SimulationCase, presets
+from simcore.studies.calibrate_params import apply
+from simcore.studies.lab_rig import rig_case
+
+# formation: (K_R, M kN, C_2, h, mu_c, mu_s), Table 2 of Wang et al. (2023), written out here
+# rather than read from simcore; lambda = 0.68, C_p = C_h = 1
+TABLE2 = {
+    "soft": (0.0038, 10.0, 3.26, 0.70, 0.15, 0.4),
+    "medium_hard": (0.0020, 20.0, 3.82, 0.75, 0.35, 0.6),
+    "hard": (0.0008, 30.0, 4.68, 0.80, 0.45, 0.7),
+}
+LAMBDA = 0.68
+# a start away from the lab rig's true values (simcore.studies.lab_rig.TRUE)
+GUESS = {"mu_s": 0.65, "mu_c": 0.6, "stiffness": 8.0, "drive_inertia": 0.6, "bit_inertia": 0.12,
+         "ki": 1.5}  # fmt: skip
 
 
 def base_case(
@@ -16,3 +33,14 @@ def base_case(
         wob_n=wob_n,
         duration_s=duration_s,
     )
+
+
+def eq6(name: str, wob_kn: float, n_rpm: np.ndarray | float) -> np.ndarray:
+    """The paper's ROP (eq. 6) [m/h] by hand, W in kN and n in r/min (tests/validation/test_rop_eq6.py)."""
+    k_r, m_kn, c2, h, _, _ = TABLE2[name]
+    return k_r * max(wob_kn - m_kn, 0.0) * np.maximum(n_rpm, 0.0) ** LAMBDA / (1.0 + c2 * h)
+
+
+def start_from_guess(fit: list[str]) -> SimulationCase:
+    """The lab rig with the parameters ``fit`` moved to :data:`GUESS`."""
+    return apply(rig_case(), {n: GUESS[n] for n in fit})

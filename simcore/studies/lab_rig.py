@@ -3,8 +3,8 @@
 The rig is simulated from rest under a PI speed drive, and what its sensors would log is
 corrupted the way real sensors corrupt it: white noise of a given fraction of each signal's
 range, then a causal second-order Butterworth low-pass (the sensor's anti-alias filter)
-run over the whole record, then the window cut. Shared by the calibration tests and
-``bench/bench_calibrate.py``.
+run over the whole record, then the window cut. The calibration's tests, its benchmarks
+and its validation (docs/validation.md) fit this rig, whose true values are :data:`TRUE`.
 """
 
 from __future__ import annotations
@@ -14,19 +14,17 @@ from dataclasses import replace
 import numpy as np
 from scipy.signal import butter, lfilter
 
-from simcore import (
-    Bit,
-    DrillString,
-    Formation,
-    OutputOptions,
-    SimulationCase,
-    SpeedControlledDrive,
-    simulate,
-)
-from simcore.results.figures import measured_from_result
-from simcore.results.measured import MeasuredSeries
+from ..results.figures import measured_from_result
+from ..results.measured import MeasuredSeries
+from ..solvers.dispatch import simulate
+from ..spec.case import SimulationCase
+from ..spec.drillstring import Bit, DrillString
+from ..spec.drive import SpeedControlledDrive
+from ..spec.formation import Formation
+from ..spec.options import OutputOptions
 
 SENSOR_CUTOFF_HZ = 40.0
+# the rig's parameters, named as simcore.studies.calibrate_params.FITTABLE names them
 TRUE = {
     "mu_s": 0.8,
     "mu_c": 0.5,
@@ -37,7 +35,10 @@ TRUE = {
 }
 
 
-def rig_case(speed_rad_s: float = 1.5, wob_n: float = 500.0, duration_s: float = 10.0):
+def rig_case(
+    speed_rad_s: float = 1.5, wob_n: float = 500.0, duration_s: float = 10.0
+) -> SimulationCase:
+    """The rig under its PI speed drive at ``speed_rad_s`` and ``wob_n``, from rest."""
     string = DrillString.from_lumped(
         drive_inertia_kg_m2=0.5,
         bit_inertia_kg_m2=0.1,

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.service.test_cli_measure import FIELD_MAP, field_log
+from tests.service.helpers import FIELD_MAP, field_log
 
 from .conftest import Server
 from .test_dashboard_browser import chromium

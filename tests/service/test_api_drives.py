@@ -8,21 +8,8 @@ import pytest
 from service.schemas.drives import ConstantTorqueIn, ImposedSpeedIn, MotorLineIn, SpeedPiIn
 from simcore.spec.bounds import BOUNDS
 from simcore.spec.drive import DRIVES
-from tests.service.test_api_input import field_of
-from tests.service.test_jobs import job, submit
+from tests.service.helpers import RIG, RIG_ROCK, field_of, job, submit
 
-RIG = {
-    "kind": "lumped",
-    "name": "rig",
-    "drive_inertia_kg_m2": 0.5,
-    "bit_inertia_kg_m2": 0.1,
-    "stiffness_nm_per_rad": [10.0],
-    "damping_nms_per_rad": [0.0],
-    "drive_damping_nms_per_rad": 0.0,
-    "bit_radius_m": 0.02,
-    "bit_damping_nms_per_rad": 0.5,
-}
-RIG_ROCK = {"name": "rig", "mu_c": 0.5, "mu_s": 0.8, "stribeck_gamma_s_per_rad": 0.9}
 BASE = {"string": RIG, "formation": RIG_ROCK, "wob_n": 500.0, "duration_s": 4.0, "sample_hz": 10}
 
 DRIVE_BODIES = {

@@ -8,9 +8,7 @@ import json
 import pytest
 
 from simcore.spec.bounds import BOUNDS
-from tests.service.test_api_input import field_of
-from tests.service.test_cli_simulate import stickslip
-from tests.service.test_cli_simulate_rig import rig
+from tests.service.helpers import field_of, rig, stickslip
 
 GAUSS = {"kind": "generalised_stribeck", "stribeck_speed_rad_s": 2.0, "shape_exponent": 2.0,
          "viscous_s_per_rad": 0.01}  # fmt: skip

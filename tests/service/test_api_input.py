@@ -5,15 +5,7 @@ from __future__ import annotations
 import pytest
 
 from simcore.spec.bounds import BOUNDS
-
-BASE = {"torque_nm": 10000, "wob_n": 97347, "duration_s": 100}
-
-
-def field_of(r) -> str:
-    assert r.status_code == 422, r.text
-    body = r.json()
-    assert body["message"]
-    return ".".join(str(p) for p in body["detail"][0]["loc"])
+from tests.service.helpers import BASE, field_of
 
 
 def test_the_issue_example_and_an_empty_body_are_complete_requests(service) -> None:

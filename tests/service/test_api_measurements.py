@@ -85,7 +85,7 @@ def test_bad_uploads_are_422_naming_the_problem(service, params, content, loc, t
 
 def test_upload_las_gives_quality_and_activities(service, tmp_path) -> None:
     """A LAS file written by lasio: units from its ~Curve section, its NULL honoured."""
-    from tests.service.measured.test_field_logs import write_las
+    from tests.service.helpers import write_las
 
     path = tmp_path / "well.las"
     write_las(path)

@@ -16,8 +16,7 @@ from simcore import OutputOptions, simulate
 from simcore.results.figures import measured_from_result
 from simcore.spec.drive import with_control
 from simcore.spec.model_plain import case_from_model
-from tests.service.test_calibrations import TEMPLATE, request
-from tests.service.test_jobs import job, submit
+from tests.service.helpers import CALIBRATION_TEMPLATE, calibration_request, job, submit
 
 NAME = "lab-rig-calibrated"
 GRID = {"speed_rad_s": [1.0, 1.5, 2.0, 2.5, 3.0], "wob_n": [500.0, 600.0], "duration_s": 20.0,
@@ -25,7 +24,7 @@ GRID = {"speed_rad_s": [1.0, 1.5, 2.0, 2.5, 3.0], "wob_n": [500.0, 600.0], "dura
 
 
 def calibrated(service) -> dict:
-    jid = submit(service, "/v1/calibrations", request())
+    jid = submit(service, "/v1/calibrations", calibration_request())
     service.drain(timeout_s=300)
     j = job(service, jid)
     assert j["status"] == "succeeded", j["error"]
@@ -84,17 +83,19 @@ def test_submit_sends_a_model_by_name_or_as_json() -> None:
 
     assert body("--model", NAME, "--speed", "1,2", "--wob", "500") == {
         "model": NAME, "speed_rad_s": [1.0, 2.0], "wob_n": [500.0]}  # fmt: skip
-    assert body("--model", json.dumps(TEMPLATE))["model"] == TEMPLATE
+    assert body("--model", json.dumps(CALIBRATION_TEMPLATE))["model"] == CALIBRATION_TEMPLATE
 
 
 def test_the_cli_refuses_a_model_with_a_formation_or_a_speed_grid_on_a_torque_drive(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
-    model = json.dumps(TEMPLATE)
+    model = json.dumps(CALIBRATION_TEMPLATE)
     grid = ["--speed", "1:2:1", "--wob-n", "500"]
     assert main(["optimise", "--model-json", model, "--formation", "soft", *grid]) == 2
     assert "formation" in capsys.readouterr().err
-    torque = json.dumps({**TEMPLATE, "drive": {"kind": "constant_torque", "torque_nm": 7.0}})
+    torque = json.dumps(
+        {**CALIBRATION_TEMPLATE, "drive": {"kind": "constant_torque", "torque_nm": 7.0}}
+    )
     assert main(["optimise", "--model-json", torque, *grid]) == 2
     assert "--speed" in capsys.readouterr().err
 
@@ -103,13 +104,22 @@ def test_the_cli_refuses_a_model_with_a_formation_or_a_speed_grid_on_a_torque_dr
     ("body", "field"),
     [
         ({"model": "no-such-model", **GRID}, "model"),
-        ({"model": TEMPLATE, "formation": "soft", **GRID}, "formation"),
-        ({"model": TEMPLATE, "kp_nms_per_rad": 1.0, **GRID}, "kp_nms_per_rad"),
+        ({"model": CALIBRATION_TEMPLATE, "formation": "soft", **GRID}, "formation"),
+        ({"model": CALIBRATION_TEMPLATE, "kp_nms_per_rad": 1.0, **GRID}, "kp_nms_per_rad"),
         (
-            {"model": {**TEMPLATE, "drive": {"kind": "constant_torque", "torque_nm": 7.0}}, **GRID},
+            {
+                "model": {
+                    **CALIBRATION_TEMPLATE,
+                    "drive": {"kind": "constant_torque", "torque_nm": 7.0},
+                },
+                **GRID,
+            },
             "speed_rad_s",
         ),  # fmt: skip
-        ({"model": TEMPLATE, "speed_rad_s": [1.5]}, "wob_n"),  # no paper grid for a model
+        (
+            {"model": CALIBRATION_TEMPLATE, "speed_rad_s": [1.5]},
+            "wob_n",
+        ),  # no paper grid for a model
     ],
 )
 def test_bad_model_optimisations_are_422_naming_the_field(service, body, field) -> None:

@@ -3,57 +3,26 @@ archived), its fitted model simulated by POST /v1/simulations as returned."""
 
 from __future__ import annotations
 
-import base64
-import io
 import json
 
-import numpy as np
 import pytest
 
 from service.jobs.model import JobSpec, run_id_for
 from service.jobs.tasks import run_job
 from service.schemas.calibrations import CalibrationRequest
-from tests.service.test_jobs import FlagAfter, job, submit
-from tests.simcore.rig_data import TRUE, measure, rig_case
-
-MAP = ["time=t:s", "top_speed=top:rad/s", "surface_torque=tq:N.m", "bit_speed=bit:rad/s",
-       "bit_torque=tob:N.m"]  # fmt: skip
-TEMPLATE = {
-    "string": {"lumped": {"drive_inertia_kg_m2": 0.5, "bit_inertia_kg_m2": 0.1,
-                          "stiffness_nm_per_rad": [8.0], "damping_nms_per_rad": [0.05],
-                          "drive_damping_nms_per_rad": 0.1, "bit_radius_m": 0.02,
-                          "bit_damping_nms_per_rad": 0.5}},
-    "formation": {"name": "rig", "mu_c": 0.6, "mu_s": 0.65, "stribeck_gamma_s_per_rad": 0.9},
-    "drive": {"kind": "speed_pi", "speed_rad_s": 1.5, "kp_nms_per_rad": 0.8,
-              "ki_nm_per_rad": 1.5, "torque_limit_nm": 12.0},
-    "wob_n": 500.0,
-}  # fmt: skip
-
-
-def csv_bytes() -> bytes:
-    m = measure(rig_case(), (5.0, 10.0))
-    out = io.StringIO()
-    table = np.column_stack([m.t_s, m.top_speed_rad_s, m.surface_torque_nm, m.bit_speed_rad_s,
-                             m.bit_torque_nm])  # fmt: skip
-    np.savetxt(out, table, delimiter=",", header="t,top,tq,bit,tob", comments="", fmt="%.6g")
-    return out.getvalue().encode()
-
-
-def request(**over: object) -> dict:
-    body = {
-        "name": "lab-rig-calibrated",
-        "measurement": {"format": "csv", "map": MAP,
-                        "data_base64": base64.b64encode(csv_bytes()).decode()},
-        "window": "6:10",
-        "model": TEMPLATE,
-        "fit": ["mu_s", "mu_c", "stiffness", "ki"],
-        "popsize": 5, "maxiter": 6, "local_nfev": 8,
-    }  # fmt: skip
-    return {**body, **over}
+from simcore.studies.lab_rig import TRUE
+from tests.service.helpers import (
+    CALIBRATION_MAP,
+    CALIBRATION_TEMPLATE,
+    FlagAfter,
+    calibration_request,
+    job,
+    submit,
+)
 
 
 def test_a_calibration_job_and_a_simulation_of_its_model(service) -> None:
-    jid = submit(service, "/v1/calibrations", request())
+    jid = submit(service, "/v1/calibrations", calibration_request())
     service.drain(timeout_s=300)
     j = job(service, jid)
     assert j["status"] == "succeeded", j["error"]
@@ -84,16 +53,16 @@ def test_a_calibration_job_and_a_simulation_of_its_model(service) -> None:
         # a JSON list, refused for its values (lo >= hi), not for being a list
         ({"bounds": {"mu_s": [0.9, 0.1]}}, "bounds.mu_s", "lo < hi"),
         ({"bounds": {"mu_s": [0.1, 0.5, 0.9]}}, "bounds.mu_s", "at most 2"),
-        ({"model": {**TEMPLATE, "wob_n": -1.0}}, "wob_n", "wob_n"),
-        ({"model": {**TEMPLATE, "string": {"lumped": {**TEMPLATE["string"]["lumped"],  # type: ignore[dict-item]
+        ({"model": {**CALIBRATION_TEMPLATE, "wob_n": -1.0}}, "wob_n", "wob_n"),
+        ({"model": {**CALIBRATION_TEMPLATE, "string": {"lumped": {**CALIBRATION_TEMPLATE["string"]["lumped"],  # type: ignore[dict-item]
                                                       "name": "$\\undefinedmacro{$"}}}},
          "model.string.lumped.name", "letters, digits"),
-        ({"model": {**TEMPLATE, "formation": {**TEMPLATE["formation"], "name": ".."}}},  # type: ignore[dict-item]
+        ({"model": {**CALIBRATION_TEMPLATE, "formation": {**CALIBRATION_TEMPLATE["formation"], "name": ".."}}},  # type: ignore[dict-item]
          "name", "letters, digits"),
     ],
 )  # fmt: skip
 def test_bad_calibration_requests_are_422_naming_the_field(service, over, field, why) -> None:
-    r = service.client.post("/v1/calibrations", json=request(**over))
+    r = service.client.post("/v1/calibrations", json=calibration_request(**over))
     assert r.status_code == 422, r.text
     text = json.dumps(r.json())
     assert field in text and why in text, text
@@ -102,7 +71,7 @@ def test_bad_calibration_requests_are_422_naming_the_field(service, over, field,
 
 def test_bounds_given_as_json_lists_are_taken(service) -> None:
     """The API's bounds are usable: strict mode once refused every JSON list for a tuple."""
-    body = request(fit=["mu_s"], bounds={"mu_s": [0.5, 0.8]})
+    body = calibration_request(fit=["mu_s"], bounds={"mu_s": [0.5, 0.8]})
     r = service.client.post("/v1/calibrations", json=body)
     assert r.status_code == 202, r.text
     req = CalibrationRequest.model_validate(body)
@@ -110,8 +79,8 @@ def test_bounds_given_as_json_lists_are_taken(service) -> None:
 
 
 def test_a_calibration_task_stops_at_the_next_generation_once_cancelled() -> None:
-    body = request(fit=["mu_s"])  # surface signals only: mu_s goes to the search
-    body["measurement"] = {**body["measurement"], "map": MAP[:3]}
+    body = calibration_request(fit=["mu_s"])  # surface signals only: mu_s goes to the search
+    body["measurement"] = {**body["measurement"], "map": CALIBRATION_MAP[:3]}
     spec = JobSpec(job_id="c" * 32, kind="calibration", spec=body, epoch_ns=0)
     channel = FlagAfter(2)
     outcome = run_job(spec, channel)
@@ -122,10 +91,10 @@ def test_a_calibration_task_stops_at_the_next_generation_once_cancelled() -> Non
 @pytest.mark.parametrize(
     ("model", "field"),
     [
-        ({**TEMPLATE, "wob_n": "500"}, "model.wob_n"),
-        ({**TEMPLATE, "drive": {"kind": "rocket"}}, "model.drive.kind"),
-        ({k: v for k, v in TEMPLATE.items() if k != "drive"}, "model"),
-        ({**TEMPLATE, "string": {"lumped": {**TEMPLATE["string"]["lumped"],  # type: ignore[dict-item]
+        ({**CALIBRATION_TEMPLATE, "wob_n": "500"}, "model.wob_n"),
+        ({**CALIBRATION_TEMPLATE, "drive": {"kind": "rocket"}}, "model.drive.kind"),
+        ({k: v for k, v in CALIBRATION_TEMPLATE.items() if k != "drive"}, "model"),
+        ({**CALIBRATION_TEMPLATE, "string": {"lumped": {**CALIBRATION_TEMPLATE["string"]["lumped"],  # type: ignore[dict-item]
                                             "bit_inertia_kg_m2": "heavy"}}}, "inertia"),
     ],
 )  # fmt: skip
@@ -136,12 +105,16 @@ def test_a_bad_model_for_a_simulation_is_422_naming_the_field(service, model, fi
 
 
 def test_a_model_and_a_drive_field_together_are_refused(service) -> None:
-    r = service.client.post("/v1/simulations", json={"model": TEMPLATE, "torque_nm": 5000})
+    r = service.client.post(
+        "/v1/simulations", json={"model": CALIBRATION_TEMPLATE, "torque_nm": 5000}
+    )
     assert r.status_code == 422 and "torque_nm" in r.text
 
 
 def test_a_calibration_job_with_windows_states_their_std(service) -> None:
-    jid = submit(service, "/v1/calibrations", request(window="5:10", bootstrap_windows=2))
+    jid = submit(
+        service, "/v1/calibrations", calibration_request(window="5:10", bootstrap_windows=2)
+    )
     service.drain(timeout_s=300)
     j = job(service, jid)
     assert j["status"] == "succeeded", j["error"]
@@ -150,15 +123,20 @@ def test_a_calibration_job_with_windows_states_their_std(service) -> None:
     assert [round(a, 3) for a, _ in windows["windows_s"]] == [5.0, 7.5]
     for name, row in j["result"]["fitted"].items():
         assert row["window_std"] == windows["std"][name] and row["window_std"] > 0, name
-    r = service.client.post("/v1/calibrations", json=request(bootstrap_windows=1))
+    r = service.client.post("/v1/calibrations", json=calibration_request(bootstrap_windows=1))
     assert r.status_code == 422 and "bootstrap_windows" in r.text
 
 
 def test_a_surface_only_calibration_job_recovers_friction_and_ki_within_5_percent(service) -> None:
     # what is not fitted is the rig's (the template's stiffness guess would be model error)
-    lumped = {**TEMPLATE["string"]["lumped"], "stiffness_nm_per_rad": [10.0]}  # type: ignore[dict-item]
-    body = request(fit=["mu_s", "mu_c", "ki"], model={**TEMPLATE, "string": {"lumped": lumped}})
-    body["measurement"] = {**body["measurement"], "map": MAP[:3]}  # time, top speed, torque
+    lumped = {**CALIBRATION_TEMPLATE["string"]["lumped"], "stiffness_nm_per_rad": [10.0]}  # type: ignore[dict-item]
+    body = calibration_request(
+        fit=["mu_s", "mu_c", "ki"], model={**CALIBRATION_TEMPLATE, "string": {"lumped": lumped}}
+    )
+    body["measurement"] = {
+        **body["measurement"],
+        "map": CALIBRATION_MAP[:3],
+    }  # time, top speed, torque
     jid = submit(service, "/v1/calibrations", body)
     service.drain(timeout_s=300)
     j = job(service, jid)

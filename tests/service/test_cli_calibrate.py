@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 from service.cli import main
+from simcore.studies.lab_rig import TRUE, measure, rig_case
 from simcore.units import rad_s_to_rpm
-from tests.service.test_cli_simulate import stickslip
-from tests.simcore.rig_data import TRUE, measure, rig_case
+from tests.service.helpers import stickslip
 
 MAP = "time=time:s,top_speed=top_rpm:rpm,surface_torque=tq:N.m,bit_speed=bit_rpm:rpm,bit_torque=tob:N.m"
 GUESS = json.dumps({"kind": "lumped",

@@ -8,7 +8,7 @@ import json
 from mcap.reader import make_reader
 
 from tests.real_data import UFRJ_MAP, ufrj_rig_csv
-from tests.service.test_cli_simulate import stickslip
+from tests.service.helpers import stickslip
 
 MODEL = {
     "string": {"lumped": {"drive_inertia_kg_m2": 0.03, "bit_inertia_kg_m2": 0.00428,

@@ -5,22 +5,15 @@ from __future__ import annotations
 import json
 import math
 import re
-import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 import scipy.io
 
+from tests.service.helpers import FIELD_MAP, field_log, stickslip
+
 PERIOD, STUCK, PEAK_RPM = 2.0, 0.5, 90.0
-
-
-def stickslip(*args: str) -> subprocess.CompletedProcess[str]:
-    exe = shutil.which("stickslip", path=str(Path(sys.executable).parent))
-    cmd = [exe] if exe else [sys.executable, "-m", "service.cli"]
-    return subprocess.run([*cmd, *args], capture_output=True, text=True, timeout=120, check=False)
 
 
 @pytest.fixture
@@ -95,31 +88,6 @@ def test_measure_the_real_ufrj_record_reads_every_row() -> None:
     assert q["missing"] == {"bit_speed": 0, "top_speed": 0, "bit_torque": 0, "wob": 0}
     assert q["repeated_timestamps"] == 0 and q["out_of_order"] == 0 and q["gaps"] == 0
     assert q["sample_hz"] == pytest.approx(1000.0, rel=1e-6)
-
-
-def field_log(path: Path) -> Path:
-    """2 h at 1 Hz, no header: r/min, ft lbf, klbf, psi; three stands drilled with their
-    connections; -999.25 rows, two repeated times, one row out of order."""
-    lines = []
-    for i in range(7200):
-        on = (i % 2400) < 2000
-        rpm = 130 + 20 * math.sin(2 * math.pi * i / 5) if on else 0.0
-        tq = 14_000 + 4_000 * math.sin(2 * math.pi * i / 5) if on else 100.0
-        spp = 3100.0 if on or (i % 2400) > 2300 else 20.0
-        row = f"{i:.1f},{rpm:.2f},{tq:.1f},{255 if on else 90:.1f},{spp:.0f}"
-        if 3000 <= i < 3020:
-            row = f"{i:.1f},-999.25,-999.25,-999.25,{spp:.0f}"
-        lines.append(row)
-        if i in (100, 5000):
-            lines.append(row)
-    lines[10], lines[11] = lines[11], lines[10]
-    path.write_text("\n".join(lines) + "\n")
-    return path
-
-
-FIELD_MAP = (
-    "time=#1,top_speed=#2:rpm,surface_torque=#3:ft lbf,hook_load=#4:klbf,standpipe_pressure=#5:psi"
-)
 
 
 def test_measure_a_field_log_per_activity(tmp_path: Path) -> None:

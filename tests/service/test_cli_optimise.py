@@ -4,20 +4,12 @@ from __future__ import annotations
 
 import json
 import math
-import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
 from service.cli import main
-
-
-def stickslip(*args: str) -> subprocess.CompletedProcess[str]:
-    exe = shutil.which("stickslip", path=str(Path(sys.executable).parent))
-    cmd = [exe] if exe else [sys.executable, "-m", "service.cli"]
-    return subprocess.run([*cmd, *args], capture_output=True, text=True, timeout=600, check=False)
+from tests.service.helpers import stickslip
 
 
 def _strict_json(text: str) -> object:

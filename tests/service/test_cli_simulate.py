@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import json
-import shutil
-import subprocess
-import sys
 
 import pytest
+
+from tests.service.helpers import stickslip
 
 SUMMARY_FIELDS = {
     "regime",
@@ -22,12 +21,6 @@ SUMMARY_FIELDS = {
     "rop_mean_m_per_h",
     "rop_peak_m_per_h",
 }
-
-
-def stickslip(*args: str) -> subprocess.CompletedProcess[str]:
-    exe = shutil.which("stickslip", path=str(__import__("pathlib").Path(sys.executable).parent))
-    cmd = [exe] if exe else [sys.executable, "-m", "service.cli"]
-    return subprocess.run([*cmd, *args], capture_output=True, text=True, timeout=300, check=False)
 
 
 def test_base_case_json_has_the_summary_fields_events_and_solver() -> None:

@@ -13,8 +13,7 @@ from simcore.errors import ParameterError
 from simcore.spec.drive import ImposedSpeedDrive, MotorLineDrive, SpeedControlledDrive
 from simcore.spec.schedule import Schedule
 from simcore.units import RAD_S_PER_RPM, kn_to_n
-from tests.service.test_cli_simulate import stickslip
-from tests.service.test_cli_simulate_rig import rig
+from tests.service.helpers import rig, stickslip
 
 
 def case(*opts: str):

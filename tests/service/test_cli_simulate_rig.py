@@ -4,25 +4,7 @@ from __future__ import annotations
 
 import json
 
-from tests.service.test_cli_simulate import stickslip
-
-RIG = json.dumps(
-    {
-        "kind": "lumped",
-        "drive_inertia_kg_m2": 0.5,
-        "bit_inertia_kg_m2": 0.1,
-        "stiffness_nm_per_rad": [10.0],
-        "damping_nms_per_rad": [0.0],
-        "drive_damping_nms_per_rad": 0.0,
-        "bit_radius_m": 0.02,
-        "bit_damping_nms_per_rad": 0.5,
-    }
-)
-FRICTION = json.dumps({"name": "rig", "mu_c": 0.5, "mu_s": 0.8, "stribeck_gamma_s_per_rad": 0.9})
-
-
-def rig(*extra: str) -> list[str]:
-    return ["simulate", "--string-json", RIG, "--formation-json", FRICTION, "--wob", "500", *extra]
+from tests.service.helpers import rig, stickslip
 
 
 def test_a_two_inertia_rig_with_lab_scale_gains() -> None:

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.service.test_jobs import BASE
+from tests.service.helpers import BASE
 
 EVIL = "https://evil.example"
 PREFLIGHT = {"Access-Control-Request-Method": "POST",

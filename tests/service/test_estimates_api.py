@@ -15,7 +15,7 @@ from simcore import OutputOptions, SimulationCase, simulate
 from simcore.results.figures import measured_from_result
 from simcore.spec.drive import MotorLineDrive
 from simcore.spec.model_plain import model_to_dict
-from tests.service.test_jobs import job, submit
+from tests.service.helpers import job, submit
 
 sys.path.append(str(Path(__file__).resolve().parents[1] / "simcore"))
 from drive_cases import STRIBECK, WOB, rig  # noqa: E402
@@ -65,14 +65,14 @@ def test_a_calibrated_model_by_name_in_the_api_and_the_cli(make_service, tmp_pat
     import json
 
     from service.cli import main
-    from tests.service.test_calibrations import csv_bytes, request
+    from tests.service.helpers import calibration_csv, calibration_request
 
     svc = make_service()
     # a short search: any succeeded calibration stores a model under its name
-    cal = submit(svc, "/v1/calibrations", request(popsize=3, maxiter=1, local_nfev=2))
+    cal = submit(svc, "/v1/calibrations", calibration_request(popsize=3, maxiter=1, local_nfev=2))
     svc.drain(timeout_s=300)
     assert job(svc, cal)["status"] == "succeeded", job(svc, cal)["error"]
-    measurement = request()["measurement"]
+    measurement = calibration_request()["measurement"]
     jid = submit(svc, "/v1/estimates", {"measurement": measurement, "model": "lab-rig-calibrated"})
     svc.drain(timeout_s=120)
     j = job(svc, jid)
@@ -83,7 +83,7 @@ def test_a_calibrated_model_by_name_in_the_api_and_the_cli(make_service, tmp_pat
     data_dir = svc.state.settings.data_dir
     svc.close()  # DuckDB: one process's connections share one configuration
     path = tmp_path / "rig.csv"
-    path.write_bytes(csv_bytes())
+    path.write_bytes(calibration_csv())
     code = main(["estimate", str(path), "--model", "lab-rig-calibrated", "--data-dir",
                  str(data_dir), "--map", ",".join(measurement["map"]), "--json"])  # fmt: skip
     assert code == 0

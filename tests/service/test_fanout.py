@@ -10,64 +10,24 @@ from __future__ import annotations
 
 import os
 import signal
-import time
 from collections.abc import Iterator
 
 import pytest
 
+from bench import cluster
 from service.jobs.chunks import chunk_bounds
 from service.jobs.executors import LocalExecutor
-from service.jobs.model import run_id_for
-from tests.service import cluster
+from tests.service.helpers import (
+    FANNED_OPT,
+    cancelled_cleanly,
+    control_of,
+    job,
+    run_until,
+    stored_once,
+    submit,
+)
 
-# 8 x 4 = 32 cells kept in full (archives built on the workers), plus their robustness
-# restarts and the bisection of 4 rows: a few seconds on two workers
-FANNED_OPT = {"formation": "soft", "torque_nm": [3000, 3300, 3600, 3900, 4200, 4500, 4800, 5100],
-              "wob_n": [93000, 79000, 65000, 58000], "duration_s": 150,
-              "sample_hz": 10}  # fmt: skip
-N_CELLS = 32
 SCHEDULER_PORT = 8791
-
-
-def submit(svc, path: str, body: dict) -> str:
-    r = svc.client.post(path, json=body)
-    assert r.status_code == 202, r.text
-    return r.json()["id"]
-
-
-def job(svc, job_id: str) -> dict:
-    r = svc.client.get(f"/v1/jobs/{job_id}")
-    assert r.status_code == 200
-    return r.json()
-
-
-def stored_once(svc, jid: str) -> None:
-    cells = svc.state.db.rows(
-        "SELECT cell_index, count(*) AS n FROM optimisation_cells WHERE job_id = ?"
-        " GROUP BY cell_index ORDER BY cell_index",
-        [jid],
-    )
-    assert [c["cell_index"] for c in cells] == list(range(N_CELLS))
-    assert all(c["n"] == 1 for c in cells)
-    runs = svc.state.db.rows(
-        "SELECT id, count(*) AS n FROM runs WHERE job_id = ? GROUP BY id", [jid]
-    )
-    assert sorted(r["id"] for r in runs) == sorted(run_id_for(jid, i) for i in range(N_CELLS))
-    assert all(r["n"] == 1 for r in runs)
-    files = {p.name for p in svc.settings.archive_dir.iterdir()}
-    assert files == {f"run-{r['id']}.mcap" for r in runs}  # none missing, no orphan left
-
-
-def run_until(svc, jid: str, condition, timeout_s: float = 60.0) -> None:
-    deadline = time.monotonic() + timeout_s
-    while not condition():
-        assert time.monotonic() < deadline, "the condition never came"
-        svc.state.runner.step()
-        time.sleep(0.005)
-
-
-def control_of(svc, jid: str):
-    return svc.state.executor._jobs.get(jid)  # the coordinator's live view of the job
 
 
 def test_chunks_cover_every_cell_once_and_scale_with_the_workers() -> None:
@@ -138,22 +98,3 @@ def test_cancel_reaches_every_chunk_and_leaves_no_archive(service) -> None:
     )
     assert 0 < seen[-1] < 1 and seen == sorted(seen)  # cells done over cells planned
     cancelled_cleanly(service, jid, within_s=5.0, quick_s=5.0)
-
-
-def cancelled_cleanly(service, jid: str, *, within_s: float, quick_s: float) -> None:  # type: ignore[no-untyped-def]
-    """Cancel a running fanned-out job: it ends within ``within_s`` cancelled, with no run
-    and no archive (written chunks removed), and the pool's processes are free again at
-    once (a quick job after it runs within ``quick_s``, not stuck behind chunks)."""
-    cancelled_at = time.monotonic()
-    assert service.client.delete(f"/v1/jobs/{jid}").json()["status"] == "cancelled"
-    service.drain()  # the coordinator returned: no chunk of the job is left to wait for
-    assert time.monotonic() - cancelled_at < within_s
-    j = job(service, jid)
-    assert j["status"] == "cancelled" and j["run_ids"] == []
-    assert service.state.db.rows("SELECT id FROM runs WHERE job_id = ?", [jid]) == []
-    archive = service.settings.archive_dir
-    assert not archive.exists() or list(archive.iterdir()) == []
-    quick = submit(service, "/v1/simulations", {"duration_s": 20, "sample_hz": 0})
-    started = time.monotonic()
-    service.drain()
-    assert job(service, quick)["status"] == "succeeded" and time.monotonic() - started < quick_s

@@ -18,6 +18,7 @@ from collections.abc import Iterator
 import pytest
 from mcap.reader import make_reader
 
+from bench import cluster
 from service import store
 from service.jobs.calibration_task import read_window
 from service.jobs.fanout import FanOut
@@ -26,16 +27,18 @@ from service.schemas.calibrations import CalibrationRequest
 from simcore.spec.model_plain import case_from_model
 from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
 from simcore.units import rpm_to_rad_s
-from tests.service import cluster
-from tests.service.test_calibrations import MAP, TEMPLATE, request
-from tests.service.test_fanout import (
+from tests.service.helpers import (
+    CALIBRATION_MAP,
+    CALIBRATION_TEMPLATE,
     FANNED_OPT,
+    calibration_request,
     cancelled_cleanly,
     control_of,
+    job,
     run_until,
     stored_once,
+    submit,
 )
-from tests.service.test_jobs import job, submit
 
 PORTS = iter(range(8901, 8949))  # this suite's schedulers: one port each, none reused
 
@@ -43,10 +46,10 @@ PORTS = iter(range(8901, 8949))  # this suite's schedulers: one port each, none 
 def surface_only(**over: object) -> dict:
     """The lab rig from its surface signals: the friction by the search, ki by the drive's
     law (the template's stiffness is the rig's: only what is fitted is unknown)."""
-    lumped = {**TEMPLATE["string"]["lumped"], "stiffness_nm_per_rad": [10.0]}  # type: ignore[dict-item]
-    body = request(fit=["mu_s", "mu_c", "ki"], model={**TEMPLATE, "string": {"lumped": lumped}},
+    lumped = {**CALIBRATION_TEMPLATE["string"]["lumped"], "stiffness_nm_per_rad": [10.0]}  # type: ignore[dict-item]
+    body = calibration_request(fit=["mu_s", "mu_c", "ki"], model={**CALIBRATION_TEMPLATE, "string": {"lumped": lumped}},
                    **over)  # fmt: skip
-    body["measurement"] = {**body["measurement"], "map": MAP[:3]}
+    body["measurement"] = {**body["measurement"], "map": CALIBRATION_MAP[:3]}
     return body
 
 

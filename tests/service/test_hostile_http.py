@@ -13,8 +13,7 @@ import pytest
 from service.api.file_response import parse_byte_ranges
 from service.api.middleware import ConcurrencyLimit
 from simcore.errors import ParameterError
-from tests.service.test_field_string_input import BODY, GEOMETRY
-from tests.service.test_jobs import BASE, job, submit
+from tests.service.helpers import BASE, FIELD_BODY, GEOMETRY, job, submit
 
 
 def test_event_streams_count_against_a_limit_of_their_own() -> None:
@@ -63,7 +62,7 @@ def test_an_element_length_of_5e_324_is_a_422_naming_its_bound(make_service) -> 
     sections = [{**GEOMETRY["sections"][0], "element_length_m": 5e-324}]  # type: ignore[index]
     r = svc.client.post(
         "/v1/simulations",
-        json={**BODY, "string": {"kind": "geometry", **GEOMETRY, "sections": sections}},
+        json={**FIELD_BODY, "string": {"kind": "geometry", **GEOMETRY, "sections": sections}},
     )
     assert r.status_code == 422 and r.headers["content-type"] == "application/json", r.text
     assert "element_length_m" in r.text and "5000 elements" in r.text

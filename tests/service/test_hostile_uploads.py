@@ -14,10 +14,10 @@ from pathlib import Path
 import psutil
 import pytest
 
+from bench import hostile_files as hostile
 from service.jobs.upload_pool import FOLDER_PREFIX, read_in_process
 from service.measured.limits import UploadLimits, UploadTooLarge
-from tests.service.measured import hostile
-from tests.service.test_calibrations import request as calibration_request
+from tests.service.helpers import calibration_request
 
 URL = "/v1/measurements/figures"
 OCTETS = {"content-type": "application/octet-stream"}

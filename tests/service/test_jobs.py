@@ -13,22 +13,10 @@ from mcap.reader import make_reader
 
 from service import store
 from service.jobs.model import run_id_for
+from tests.service.helpers import BASE, FlagAfter, job, submit
 
-BASE = {"torque_nm": 10000, "wob_n": 97347, "duration_s": 100}
 SMALL_OPT = {"formation": "soft", "torque_nm": [3000, 4500], "wob_n": [93000, 58000], "duration_s": 150,
              "sample_hz": 10}  # fmt: skip
-
-
-def submit(svc, path: str, body: dict) -> str:
-    r = svc.client.post(path, json=body)
-    assert r.status_code == 202, r.text
-    return r.json()["id"]
-
-
-def job(svc, job_id: str) -> dict:
-    r = svc.client.get(f"/v1/jobs/{job_id}")
-    assert r.status_code == 200
-    return r.json()
 
 
 def test_simulation_job(make_service, executor_spec) -> None:
@@ -332,20 +320,6 @@ def test_progress_moves_through_archiving_and_storing(service) -> None:
     storing = {p for phase, p in seen if phase == "storing"}
     assert len(archiving) >= 3 and min(archiving) >= 0.5 and max(archiving) <= 0.9, seen
     assert storing and min(storing) >= 0.9 and max(storing) < 1.0, seen
-
-
-class FlagAfter:
-    """A channel whose cancel flag goes up after ``n`` progress reports."""
-
-    def __init__(self, n: int) -> None:
-        self.n = n
-        self.reports: list[float] = []
-
-    def report(self, fraction: float, phase: object = None) -> None:
-        self.reports.append(fraction)
-
-    def cancelled(self) -> bool:
-        return len(self.reports) >= self.n
 
 
 def test_an_optimisation_task_stops_at_the_next_cell_once_cancelled() -> None:

@@ -9,9 +9,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.service.test_api_drives import RIG, RIG_ROCK
-from tests.service.test_api_input import field_of
-from tests.service.test_jobs import job, submit
+from tests.service.helpers import RIG, RIG_ROCK, field_of, job, submit
 
 OPT = {"string": RIG, "formation": RIG_ROCK, "wob_n": [400.0, 500.0], "duration_s": 20.0,
        "sample_hz": 0}  # fmt: skip

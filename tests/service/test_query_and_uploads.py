@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from simcore.studies.lab_rig import measure, rig_case
 from simcore.units import rad_s_to_rpm
-from tests.simcore.rig_data import measure, rig_case
 
 
 def test_an_unknown_query_parameter_is_422_naming_it(service) -> None:

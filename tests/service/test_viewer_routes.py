@@ -24,8 +24,7 @@ from service.archive.layout import panel_topics
 from service.archive.messages import Resolution
 from service.config import Settings
 from service.viewer import BUILD_DIR, VIEWER_DIR
-from tests.service.test_calibrations import request as calibration_request
-from tests.service.test_jobs import job, submit
+from tests.service.helpers import calibration_request, job, submit
 
 RESOLUTION = Resolution()  # the archives' default
 # what a file of each type starts with (its format's own magic number)

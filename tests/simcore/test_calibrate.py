@@ -24,16 +24,13 @@ from simcore.studies.calibrate_params import (
     default_bounds,
     resolve_bounds,
 )
-from tests.simcore.rig_data import TRUE, measure, rig_case
+from simcore.studies.lab_rig import TRUE, measure, rig_case
+from tests.helpers import start_from_guess
 
 WINDOW = (6.0, 10.0)  # 4 s of the settled cycle (about 6.6 periods)
-GUESS = {"mu_s": 0.65, "mu_c": 0.6, "stiffness": 8.0, "drive_inertia": 0.6, "bit_inertia": 0.12,
-         "ki": 1.5}  # fmt: skip
+
+
 QUICK = CalibrationOptions(popsize=6, maxiter=8, local_nfev=10)
-
-
-def start_from_guess(fit: list[str]):
-    return apply(rig_case(), {n: GUESS[n] for n in fit})
 
 
 def assert_recovered(cal, fit: list[str]) -> None:

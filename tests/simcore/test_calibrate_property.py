@@ -23,7 +23,7 @@ from simcore.spec.drive import ImposedSpeedDrive, MotorLineDrive
 from simcore.spec.friction_curve import GeneralisedStribeckCurve
 from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
 from simcore.studies.calibrate_params import FITTABLE, apply
-from tests.simcore.rig_data import measure, rig_case
+from simcore.studies.lab_rig import measure, rig_case
 
 TINY = CalibrationOptions(popsize=1, maxiter=1, local_nfev=1, warmup_s=0.5)
 SIGNALS = ("top_speed_rad_s", "surface_torque_nm", "bit_speed_rad_s", "bit_torque_nm")

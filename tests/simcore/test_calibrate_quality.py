@@ -16,7 +16,7 @@ from simcore.spec.drive import ImposedSpeedDrive
 from simcore.spec.options import OutputOptions
 from simcore.studies.calibrate_hindcast import hindcast_case
 from simcore.studies.calibrate_quality import assess
-from tests.simcore.rig_data import measure, rig_case
+from simcore.studies.lab_rig import measure, rig_case
 
 THRESHOLD = 0.05
 

@@ -13,8 +13,8 @@ import pytest
 from simcore import ParameterError
 from simcore.studies.calibrate import CalibrationOptions, calibrate
 from simcore.studies.calibrate_windows import split_windows
-from tests.simcore.rig_data import TRUE, measure, rig_case
-from tests.simcore.test_calibrate import start_from_guess
+from simcore.studies.lab_rig import TRUE, measure, rig_case
+from tests.helpers import start_from_guess
 
 LONG = (6.0, 12.0)  # 6 s: three windows of 2 s, about 3.3 periods each
 RECORD = (6.0, 22.0)  # 16 s: eight windows of 2 s

@@ -18,7 +18,7 @@ from simcore import (
     simulate,
     sweep,
 )
-from tests.validation.test_rop_eq6 import eq6
+from tests.helpers import eq6
 
 
 def soft_template(duration_s: float, drive=None) -> SimulationCase:

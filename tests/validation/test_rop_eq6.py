@@ -33,24 +33,17 @@ from simcore import (
     presets,
     simulate,
 )
+from tests.helpers import TABLE2, eq6
 
 WOB_N = 93_000.0
 OMEGA_RAD_S = 2.0 * math.pi  # 60 r/min
-# formation: (K_R, M kN, C_2, h, mu_c, mu_s), Table 2; lambda = 0.68, C_p = C_h = 1
-TABLE2 = {
-    "soft": (0.0038, 10.0, 3.26, 0.70, 0.15, 0.4),
-    "medium_hard": (0.0020, 20.0, 3.82, 0.75, 0.35, 0.6),
-    "hard": (0.0008, 30.0, 4.68, 0.80, 0.45, 0.7),
-}
+
+
 HAND_M_PER_H = {"soft": 1.5554855, "medium_hard": 0.6114292, "hard": 0.1719605}
-LAMBDA = 0.68
+
+
 BIT_RADIUS_M = 0.10795  # the case-study preset's 8 1/2-inch bit
 GAMMA = 0.9
-
-
-def eq6(name: str, wob_kn: float, n_rpm: np.ndarray | float) -> np.ndarray:
-    k_r, m_kn, c2, h, _, _ = TABLE2[name]
-    return k_r * max(wob_kn - m_kn, 0.0) * np.maximum(n_rpm, 0.0) ** LAMBDA / (1.0 + c2 * h)
 
 
 @pytest.mark.parametrize("name", sorted(TABLE2))

@@ -43,8 +43,8 @@ from service.archive.layout import panel_topics
 from service.measured.archive import measured_run, save_measured_archive, save_measured_layout
 from simcore.results.figures import measured_figures
 from simcore.results.measured import MeasuredSeries
-from tests.service.test_calibrations import request as calibration_request
-from tests.simcore.rig_data import measure, rig_case
+from simcore.studies.lab_rig import measure, rig_case
+from tests.service.helpers import calibration_request
 
 from .conftest import JS_DIR
 
@@ -105,7 +105,7 @@ CASES: dict[str, tuple[str, dict[str, Any]]] = {
         "/v1/optimisations",
         {"formation": "soft", "torque_nm": [3000], "wob_n": [93000], "duration_s": 60},
     ),  # fmt: skip
-    # the lab rig's synthetic record (tests/simcore/rig_data.py), its friction fitted by the
+    # the lab rig's synthetic record (simcore/studies/lab_rig.py), its friction fitted by the
     # linear stage alone (no search: a second of work); a 1 s warm-up, so the measured
     # window (4 s) spans most of the plots' 5 s
     "calibration": ("/v1/calibrations", rig_calibration(sample_hz=50.0)),

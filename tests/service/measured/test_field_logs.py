@@ -8,7 +8,6 @@ import math
 from pathlib import Path
 
 import duckdb
-import lasio
 import numpy as np
 import pytest
 import scipy.io
@@ -16,6 +15,7 @@ import scipy.io
 from service.measured import parse_map, read_log, read_measured
 from simcore.errors import ParameterError
 from simcore.results.log_report import log_report
+from tests.service.helpers import write_las
 
 RPM = 2 * math.pi / 60
 FT_LBF = 0.3048 * 0.45359237 * 9.80665
@@ -126,33 +126,6 @@ def test_a_gap_is_kept_and_no_figure_reaches_across_it(tmp_path: Path) -> None:
     assert report.figures.bit.period_s == pytest.approx(2.0, rel=1e-3)
     kinds = [(a.activity.kind, a.activity.start_s, a.activity.end_s) for a in report.activities]
     assert ("no_data", 20.0, 25.5) in kinds
-
-
-def write_las(path: Path, *, null: float = -999.25, rpm_unit: str = "RPM") -> dict[str, np.ndarray]:
-    n = 600
-    t = np.arange(n, dtype=float)
-    rpm = 100 + 20 * np.sin(2 * np.pi * t / 8)
-    tq = 9.5 + 2 * np.sin(2 * np.pi * t / 8)
-    hook = np.full(n, 230.0)
-    bit = 8000 + t * 0.01
-    hole = bit + np.where(t < 300, 0.0, 30.0)
-    spp = np.where(t < 500, 2800.0, 0.0)
-    flow = np.where(t < 500, 650.0, 0.0)
-    rpm_logged = rpm.copy()
-    rpm_logged[100:110] = null
-    las = lasio.LASFile()
-    las.well.NULL.value = null
-    las.well.WELL.value = "TEST-1"
-    las.append_curve("TIME", t, unit="s", descr="elapsed time")
-    for mnem, x, unit in (
-        ("RPM", rpm_logged, rpm_unit), ("TQ", tq, "KFT.LBF"), ("HKLD", hook, "KLB"),
-        ("BDEP", bit, "F"), ("HDEP", hole, "F"), ("SPP", spp, "PSI"), ("FLWI", flow, "GPM"),
-    ):  # fmt: skip
-        las.append_curve(mnem, x, unit=unit)
-    with path.open("w") as f:
-        las.write(f, version=2.0)
-    return {"t": t, "rpm": rpm, "tq": tq, "hook": hook, "bit": bit, "hole": hole, "spp": spp,
-            "flow": flow}  # fmt: skip
 
 
 LAS_MAP = [

@@ -25,11 +25,11 @@ import scipy.io
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from bench import hostile_files as hostile
 from service.jobs.upload_pool import FOLDER_PREFIX, UploadPool
 from service.measured.limits import UploadLimits, UploadTooLarge
 from service.measured.upload import MeasureOptions
 from simcore.errors import ParameterError
-from tests.service.measured import hostile
 
 LIMITS = UploadLimits(max_rows=20_000, max_columns=50, max_values=200_000,
                       max_decoded_bytes=8 * 2**20, memory_mb=256, timeout_s=10.0)  # fmt: skip
