@@ -3,9 +3,14 @@ calibration's starting guess. Test modules import from here, never from each oth
 
 from __future__ import annotations
 
+import os
+import shutil
+
 import numpy as np
+import pytest
 
 from simcore import ConstantTorqueDrive, SimulationCase, presets
+from simcore.results.measured import MeasuredSeries
 from simcore.studies.calibrate_params import apply
 from simcore.studies.lab_rig import rig_case
 
@@ -44,3 +49,40 @@ def eq6(name: str, wob_kn: float, n_rpm: np.ndarray | float) -> np.ndarray:
 def start_from_guess(fit: list[str]) -> SimulationCase:
     """The lab rig with the parameters ``fit`` moved to :data:`GUESS`."""
     return apply(rig_case(), {n: GUESS[n] for n in fit})
+
+
+def chromium() -> str:
+    """The chromium the browser tests drive (``$CHROMIUM`` or on the path); fails without."""
+    path = (
+        os.environ.get("CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
+    )
+    if not path:
+        pytest.fail(
+            "no chromium: install Debian's package (apt-get install chromium) or set CHROMIUM"
+        )
+    return path
+
+
+def sensed(truth: MeasuredSeries, tau_s: float, speed_noise: float, torque_noise: float,
+           seed: int = 0) -> MeasuredSeries:  # fmt: skip
+    """What surface sensors report: a first-order filter (exact for a piecewise-linear
+    input's samples, ZOH) and white noise; nothing downhole."""
+    rng = np.random.default_rng(seed)
+    t = truth.t_s
+    dt = float(t[1] - t[0])
+    a = np.exp(-dt / tau_s)
+
+    def lag(x: np.ndarray) -> np.ndarray:
+        y = np.empty_like(x)
+        y[0] = x[0]
+        for i in range(1, len(x)):
+            y[i] = a * y[i - 1] + (1 - a) * x[i - 1]
+        return y
+
+    return MeasuredSeries(
+        t_s=t,
+        top_speed_rad_s=lag(np.asarray(truth.top_speed_rad_s)) + rng.normal(0, speed_noise, len(t)),
+        surface_torque_nm=lag(np.asarray(truth.surface_torque_nm))
+        + rng.normal(0, torque_noise, len(t)),
+        source="sensed",
+    )

@@ -22,8 +22,9 @@ import duckdb
 import httpx
 import pytest
 
+from tests.helpers import chromium
+
 from .conftest import Server
-from .test_dashboard_browser import chromium
 
 pytestmark = [pytest.mark.e2e, pytest.mark.slow]
 

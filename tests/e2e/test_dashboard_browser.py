@@ -17,6 +17,8 @@ from pathlib import Path
 import httpx
 import pytest
 
+from tests.helpers import chromium
+
 from .conftest import Server
 
 pytestmark = [pytest.mark.e2e, pytest.mark.slow]
@@ -25,17 +27,6 @@ TESTS = Path(__file__).resolve().parents[1]
 SCRIPT = TESTS / "js" / "dashboard_check.mjs"
 ARTIFACTS = TESTS / "artifacts" / "dashboard"
 TOKEN = "browser-token"
-
-
-def chromium() -> str:
-    path = (
-        os.environ.get("CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
-    )
-    if not path:
-        pytest.fail(
-            "no chromium: install Debian's package (apt-get install chromium) or set CHROMIUM"
-        )
-    return path
 
 
 def test_dashboard_in_headless_chromium(tmp_path: Path) -> None:

@@ -13,10 +13,10 @@ from pathlib import Path
 
 import pytest
 
+from tests.helpers import chromium
 from tests.service.helpers import FIELD_MAP, field_log
 
 from .conftest import Server
-from .test_dashboard_browser import chromium
 
 pytestmark = [pytest.mark.e2e, pytest.mark.slow]
 

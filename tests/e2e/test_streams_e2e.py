@@ -5,7 +5,6 @@ closed properly at the next start."""
 from __future__ import annotations
 
 import json
-import sys
 import threading
 from pathlib import Path
 
@@ -17,11 +16,9 @@ from simcore.results.figures import measured_from_result
 from simcore.spec.drive import MotorLineDrive
 from simcore.spec.model_plain import model_to_dict
 from simcore.units import RAD_S_PER_RPM
+from tests.simcore.drive_cases import STRIBECK, WOB, rig
 
 from .conftest import Server
-
-sys.path.append(str(Path(__file__).resolve().parents[1] / "simcore"))
-from drive_cases import STRIBECK, WOB, rig  # noqa: E402
 
 HZ = 100.0
 CASE = SimulationCase(rig(), STRIBECK, MotorLineDrive(10.0, 3.0), WOB, 25.0)

@@ -20,11 +20,20 @@ import lasio
 import numpy as np
 
 from service.jobs.model import run_id_for
+from simcore import SimulationCase
+from simcore.spec.drive import MotorLineDrive
 from simcore.studies.lab_rig import measure, rig_case
+from tests.simcore.drive_cases import STRIBECK, WOB
+from tests.simcore.drive_cases import rig as two_inertia_rig
 
 # --- the HTTP API -------------------------------------------------------------------------
 
 BASE = {"torque_nm": 10000, "wob_n": 97347, "duration_s": 100}
+SMALL_OPT = {"formation": "soft", "torque_nm": [3000, 4500], "wob_n": [93000, 58000],
+             "duration_s": 150, "sample_hz": 10}  # fmt: skip
+# the recommendation tests' grid in the soft formation (2 WOBs x 3 torques)
+RECOMMEND_GRID = {"torque_nm": [3600.0, 3900.0, 4200.0], "wob_n": [93000.0, 86000.0],
+                  "duration_s": 100.0}  # fmt: skip
 
 
 def submit(svc, path: str, body: dict) -> str:
@@ -136,6 +145,11 @@ def calibration_request(**over: object) -> dict:
     }  # fmt: skip
     return {**body, **over}
 
+
+# --- a live stream's rig: the drive cases' two-inertia rig on a DC motor's line -------------
+
+STREAM_HZ = 100.0
+STREAM_CASE = SimulationCase(two_inertia_rig(), STRIBECK, MotorLineDrive(10.0, 3.0), WOB, 30.0)
 
 # --- a many-section field string ----------------------------------------------------------
 

@@ -11,8 +11,7 @@ import httpx
 
 from service import store
 from service.api.middleware import ConcurrencyLimit
-
-from .test_jobs import BASE, job, submit
+from tests.service.helpers import BASE, job, submit
 
 
 def test_a_full_queue_is_a_503_with_retry_after(make_service) -> None:

@@ -5,7 +5,6 @@ back by the official reader."""
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -17,9 +16,7 @@ from simcore import OutputOptions, SimulationCase, simulate
 from simcore.results.figures import measured_from_result
 from simcore.spec.drive import MotorLineDrive
 from simcore.spec.model_plain import model_to_dict
-
-sys.path.append(str(Path(__file__).resolve().parents[1] / "simcore"))
-from drive_cases import STRIBECK, WOB, rig  # noqa: E402
+from tests.simcore.drive_cases import STRIBECK, WOB, rig
 
 
 @pytest.fixture(scope="module")

@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import base64
 import io
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,9 +14,7 @@ from simcore.results.figures import measured_from_result
 from simcore.spec.drive import MotorLineDrive
 from simcore.spec.model_plain import model_to_dict
 from tests.service.helpers import job, submit
-
-sys.path.append(str(Path(__file__).resolve().parents[1] / "simcore"))
-from drive_cases import STRIBECK, WOB, rig  # noqa: E402
+from tests.simcore.drive_cases import STRIBECK, WOB, rig
 
 CASE = SimulationCase(rig(), STRIBECK, MotorLineDrive(10.0, 3.0), WOB, 30.0)
 MAP = ["time=t:s", "top_speed=top:rad/s", "surface_torque=tq:N.m", "bit_speed=bit:rad/s"]

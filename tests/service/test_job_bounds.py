@@ -30,8 +30,7 @@ from simcore.solvers.dispatch import resolve_method
 from simcore.spec.damping import StiffnessProportional
 from simcore.spec.geometry import from_sections
 from simcore.spec.presets import string_preset, wang2023_base
-
-from .test_jobs import BASE, job, submit
+from tests.service.helpers import BASE, job, submit
 
 
 def geometry(n: int) -> dict:

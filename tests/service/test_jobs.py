@@ -13,10 +13,7 @@ from mcap.reader import make_reader
 
 from service import store
 from service.jobs.model import run_id_for
-from tests.service.helpers import BASE, FlagAfter, job, submit
-
-SMALL_OPT = {"formation": "soft", "torque_nm": [3000, 4500], "wob_n": [93000, 58000], "duration_s": 150,
-             "sample_hz": 10}  # fmt: skip
+from tests.service.helpers import BASE, SMALL_OPT, FlagAfter, job, submit
 
 
 def test_simulation_job(make_service, executor_spec) -> None:

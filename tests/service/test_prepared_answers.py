@@ -21,9 +21,9 @@ from service.api.cache import ReadCache
 from service.config import Settings
 from service.db import Database
 from service.jobs.model import run_id_for
+from tests.service.helpers import SMALL_OPT, submit
 
 from .conftest import migrated
-from .test_jobs import SMALL_OPT, submit
 
 
 def counting(db: Database, calls: list[str]):

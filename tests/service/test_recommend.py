@@ -14,12 +14,10 @@ import json
 import pytest
 
 from service.cli import main
-
-from .test_jobs import job, submit
+from tests.service.helpers import RECOMMEND_GRID, job, submit
 
 pytestmark = pytest.mark.slow
 
-GRID = {"torque_nm": [3600.0, 3900.0, 4200.0], "wob_n": [93000.0, 86000.0], "duration_s": 100.0}
 CLI_GRID = ["--torque", "3.6:4.2:0.3", "--wob", "93:86:7", "--duration", "100"]
 
 
@@ -33,7 +31,9 @@ def stored(tmp_path_factory, local_pool):
     svc = Service(Settings(data_dir=data, workers=2), local_pool)
     jobs = {
         s: submit(
-            svc, "/v1/optimisations", {"formation": "soft", **GRID, "strategy": s, "sample_hz": 0}
+            svc,
+            "/v1/optimisations",
+            {"formation": "soft", **RECOMMEND_GRID, "strategy": s, "sample_hz": 0},
         )  # fmt: skip
         for s in ("min_change", "max_rop", "paper")
     }
@@ -92,7 +92,7 @@ def test_recommendations_are_per_string_by_content(stored) -> None:
               "pipe_inertia_kg_m2": [2782.25], "collar_inertia_kg_m2": [750.0],
               "bit_inertia_kg_m2": 471.97, "stiffness_nm_per_rad": [698.06, 1080.0, 907.48],
               "damping_nms_per_rad": [139.61, 190.0, 181.49], "bit_radius_m": 0.12}  # fmt: skip
-    body = {"formation": "soft", **GRID, "string": lumped, "sample_hz": 0}
+    body = {"formation": "soft", **RECOMMEND_GRID, "string": lumped, "sample_hz": 0}
     other = job(svc, submit(svc, "/v1/optimisations", body))
     svc.drain(timeout_s=300)
     other = job(svc, other["id"])

@@ -10,8 +10,7 @@ import threading
 from service.api.cache import ReadCache
 from service.db import Database
 from service.jobs.model import run_id_for
-
-from .test_jobs import BASE, SMALL_OPT, submit
+from tests.service.helpers import BASE, SMALL_OPT, submit
 
 
 def replay_of(svc):

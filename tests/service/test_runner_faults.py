@@ -7,8 +7,7 @@ from __future__ import annotations
 from typing import Any
 
 from service.jobs.model import run_id_for
-
-from .test_jobs import BASE, job, submit
+from tests.service.helpers import BASE, job, submit
 
 
 class Corrupting:

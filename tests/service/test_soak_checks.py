@@ -7,8 +7,7 @@ import duckdb
 
 from bench.soak_checks import check_store
 from service.jobs.model import run_id_for
-
-from .test_jobs import job
+from tests.service.helpers import job
 
 SIM = {"duration_s": 20, "sample_hz": 10}
 OPT = {"formation": "soft", "torque_nm": [4200, 6000], "wob_n": [58000, 65000], "duration_s": 20,

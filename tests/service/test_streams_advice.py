@@ -7,10 +7,7 @@ from __future__ import annotations
 import pytest
 
 from simcore.spec.model_plain import model_to_dict
-
-from .test_jobs import submit
-from .test_recommend import GRID
-from .test_streams_api import CASE, HZ
+from tests.service.helpers import RECOMMEND_GRID, STREAM_CASE, STREAM_HZ, submit
 
 pytestmark = pytest.mark.slow
 
@@ -24,7 +21,7 @@ def stored(tmp_path_factory, local_pool):
 
     svc = Service(Settings(data_dir=migrated(tmp_path_factory.mktemp("adv") / "data"),
                            workers=2), local_pool)  # fmt: skip
-    submit(svc, "/v1/optimisations", {"formation": "soft", **GRID, "strategy": "min_change",
+    submit(svc, "/v1/optimisations", {"formation": "soft", **RECOMMEND_GRID, "strategy": "min_change",
                                       "sample_hz": 0})  # fmt: skip
     svc.drain(timeout_s=300)
     yield svc
@@ -35,7 +32,7 @@ def test_the_advice_is_the_stored_recommendation(stored) -> None:
     svc = stored
     rec = svc.client.get("/v1/formations/soft/recommendation",
                          params={"strategy": "min_change"}).json()  # fmt: skip
-    body = {"model": model_to_dict(CASE), "sample_hz": HZ, "archive": False,
+    body = {"model": model_to_dict(STREAM_CASE), "sample_hz": STREAM_HZ, "archive": False,
             "formation": "soft", "wob_kn": 90.0}  # fmt: skip
     r = svc.client.post("/v1/streams", json=body)
     assert r.status_code == 201, r.text

@@ -9,36 +9,30 @@ sample sent.
 from __future__ import annotations
 
 import json
-import sys
 import warnings
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from simcore import OutputOptions, SimulationCase, simulate
+from simcore import OutputOptions, simulate
 from simcore.estimate import EstimateOptions
 from simcore.estimate.online import open_filter, step
 from simcore.results.figures import measured_from_result
 from simcore.results.measured import MeasuredSeries
-from simcore.spec.drive import MotorLineDrive
 from simcore.spec.model_plain import model_to_dict
 from simcore.units import RAD_S_PER_RPM
-
-sys.path.append(str(Path(__file__).resolve().parents[1] / "simcore"))
-from drive_cases import STRIBECK, WOB, rig  # noqa: E402
+from tests.service.helpers import STREAM_CASE, STREAM_HZ
 
 with warnings.catch_warnings():  # starlette asks for httpx2 instead of httpx: not a failure
     warnings.simplefilter("ignore")
     from starlette.testclient import TestClient
 
-HZ = 100.0
-CASE = SimulationCase(rig(), STRIBECK, MotorLineDrive(10.0, 3.0), WOB, 30.0)
-
 
 @pytest.fixture(scope="module")
 def surface() -> MeasuredSeries:
-    return measured_from_result(simulate(CASE, output=OutputOptions(sample_hz=HZ))).window(15, 30)
+    return measured_from_result(
+        simulate(STREAM_CASE, output=OutputOptions(sample_hz=STREAM_HZ))
+    ).window(15, 30)
 
 
 def ndjson(s: MeasuredSeries, a: int, b: int) -> str:
@@ -55,7 +49,7 @@ def csv(s: MeasuredSeries, a: int, b: int) -> str:
 
 
 def open_body(**over: object) -> dict:
-    return {"model": model_to_dict(CASE), "sample_hz": HZ, "archive": False, **over}
+    return {"model": model_to_dict(STREAM_CASE), "sample_hz": STREAM_HZ, "archive": False, **over}
 
 
 def test_batches_in_ndjson_and_csv_are_counted_and_estimated(service, surface) -> None:
@@ -109,7 +103,7 @@ def test_limits_name_themselves(make_service, surface) -> None:
     c.delete(f"/v1/streams/{sid}")
     r = c.post("/v1/streams", json={**open_body(), "units": {"top_speed": "kN"}})
     assert r.status_code == 422 and "units.top_speed" in r.text
-    long = {**model_to_dict(CASE), "string": {"preset": "field_5in_8half"}}
+    long = {**model_to_dict(STREAM_CASE), "string": {"preset": "field_5in_8half"}}
     r = c.post("/v1/streams", json=open_body(model=long))
     assert r.status_code in (422,) and "at most 12 elements" in r.text, r.text
 
@@ -137,7 +131,9 @@ def test_a_websocket_carries_batches_in_and_events_out(service, surface) -> None
     s = surface
     first = MeasuredSeries(t_s=s.t_s[:40], top_speed_rad_s=s.top_speed_rad_s[:40],
                            surface_torque_nm=s.surface_torque_nm[:40])  # fmt: skip
-    filt, state = open_filter(CASE.string, HZ, first, EstimateOptions(method="kalman"))
+    filt, state = open_filter(
+        STREAM_CASE.string, STREAM_HZ, first, EstimateOptions(method="kalman")
+    )
     _, out = step(filt, state, s.t_s[:1500], s.top_speed_rad_s[:1500], s.surface_torque_nm[:1500])
     np.testing.assert_allclose(t, out.t_s, atol=1e-9)
     np.testing.assert_allclose(w, out.values["bit_speed"], rtol=1e-9, atol=1e-9)

@@ -12,8 +12,7 @@ from mcap.reader import make_reader
 
 from service.jobs.model import JobSpec, run_id_for
 from service.jobs.tasks import run_job
-
-from .test_jobs import BASE, job, submit
+from tests.service.helpers import BASE, job, submit
 
 SIM = {**BASE, "duration_s": 20, "sample_hz": 10}
 

@@ -9,9 +9,6 @@ same recursion run on the whole record at once.
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -24,10 +21,8 @@ from simcore.results.measured import MeasuredSeries
 from simcore.results.threshold import stuck_intervals
 from simcore.spec.drive import MotorLineDrive
 from simcore.spec.field_string import field_5in_8half
-
-sys.path.append(str(Path(__file__).parent))
-from drive_cases import STRIBECK, WOB, rig  # noqa: E402
-from test_estimate_synthetic import sensed  # noqa: E402
+from tests.helpers import sensed
+from tests.simcore.drive_cases import STRIBECK, WOB, rig
 
 HZ = 100.0
 TAU_S = 0.02

@@ -9,9 +9,6 @@ least 0.9. The figures on both sides are ``measure``'s.
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -22,34 +19,8 @@ from simcore.results.measured import MeasuredSeries
 from simcore.spec.drive import MotorLineDrive
 from simcore.spec.field_string import field_5in_8half
 from simcore.spec.presets import wang2023, wang2023_base
-
-sys.path.append(str(Path(__file__).parent))
-from drive_cases import STRIBECK, WOB, rig  # noqa: E402
-
-
-def sensed(truth: MeasuredSeries, tau_s: float, speed_noise: float, torque_noise: float,
-           seed: int = 0) -> MeasuredSeries:  # fmt: skip
-    """What surface sensors report: a first-order filter (exact for a piecewise-linear
-    input's samples, ZOH) and white noise; nothing downhole."""
-    rng = np.random.default_rng(seed)
-    t = truth.t_s
-    dt = float(t[1] - t[0])
-    a = np.exp(-dt / tau_s)
-
-    def lag(x: np.ndarray) -> np.ndarray:
-        y = np.empty_like(x)
-        y[0] = x[0]
-        for i in range(1, len(x)):
-            y[i] = a * y[i - 1] + (1 - a) * x[i - 1]
-        return y
-
-    return MeasuredSeries(
-        t_s=t,
-        top_speed_rad_s=lag(np.asarray(truth.top_speed_rad_s)) + rng.normal(0, speed_noise, len(t)),
-        surface_torque_nm=lag(np.asarray(truth.surface_torque_nm))
-        + rng.normal(0, torque_noise, len(t)),
-        source="sensed",
-    )
+from tests.helpers import sensed
+from tests.simcore.drive_cases import STRIBECK, WOB, rig
 
 
 def check(case: SimulationCase, window: tuple[float, float], sample_hz: float, tau_s: float,
