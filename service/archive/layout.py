@@ -16,7 +16,8 @@ import json
 from importlib import resources
 from typing import Any, Protocol
 
-from .channels import TOPIC_EVENTS, TOPIC_SCENE, TOPIC_STRING, WELL_FRAME
+from .channels import EVENTS, SCENE, STRING
+from .messages import WELL_FRAME
 
 LAYOUT_FILE = "stickslip.json"
 # Each viewer reads its own key for a panel's title ("title" is ignored by both).
@@ -91,7 +92,7 @@ def _three_d(depth_scale: float) -> dict[str, Any]:
                 "near": 0.001 * depth_scale,
                 "far": 100 * depth_scale,
             },
-            "topics": {TOPIC_SCENE: {"visible": True}},
+            "topics": {SCENE.topic: {"visible": True}},
             "transforms": {},
             "layers": {},
             "publish": {"type": "point"},
@@ -132,17 +133,17 @@ def suggested_layout(string: StringGeometry, *, rop: bool = True) -> dict[str, A
     # not (one line per element of a long string would push the curves out of the panel).
     bit, last_link = len(names) - 1, len(names) - 2
     speed_paths = [
-        _path(f"{TOPIC_STRING}.speed_rad_s[0]", _PALETTE[0], "drive speed [rad/s]"),
-        _path(f"{TOPIC_STRING}.speed_rad_s[{bit}]", _PALETTE[1], "bit speed [rad/s]"),
+        _path(STRING.path("speed_rad_s[0]"), _PALETTE[0], "drive speed [rad/s]"),
+        _path(STRING.path(f"speed_rad_s[{bit}]"), _PALETTE[1], "bit speed [rad/s]"),
     ]
     # While the bit is stuck the rock's torque equals the torque into the bit: it is drawn
     # wider, under it (the viewer draws the first series on top), so both stay visible.
     torque_paths = [
-        _path(f"{TOPIC_STRING}.link_torque_nm[{last_link}]", _PALETTE[0],
+        _path(STRING.path(f"link_torque_nm[{last_link}]"), _PALETTE[0],
               "torque into the bit [N m]"),
-        _path(f"{TOPIC_STRING}.contact.resisting_torque_nm", _PALETTE[1],
+        _path(STRING.path("contact.resisting_torque_nm"), _PALETTE[1],
               "rock's torque on it [N m]", line_size=3),
-        _path(f"{TOPIC_STRING}.contact.static_limit_nm", _PALETTE[4], "static limit [N m]"),
+        _path(STRING.path("contact.static_limit_nm"), _PALETTE[4], "static limit [N m]"),
     ]  # fmt: skip
     return _assemble(
         ("Drive and bit speed", speed_paths),
@@ -208,10 +209,10 @@ def measured_layout(
 # the string just above the bit, as a downhole sub (and simcore's measured_from_result) sees
 # it, so it is paired with the torque into the bit.
 OVERLAID = {
-    "drive_speed": (lambda n: f"{TOPIC_STRING}.speed_rad_s[0]", "drive speed", "rad/s"),
-    "bit_speed": (lambda n: f"{TOPIC_STRING}.speed_rad_s[{n - 1}]", "bit speed", "rad/s"),
-    "surface_torque": (lambda n: f"{TOPIC_STRING}.motor_torque_nm", "surface torque", "N m"),
-    "bit_torque": (lambda n: f"{TOPIC_STRING}.link_torque_nm[{n - 2}]", "torque on bit", "N m"),
+    "drive_speed": (lambda n: STRING.path("speed_rad_s[0]"), "drive speed", "rad/s"),
+    "bit_speed": (lambda n: STRING.path(f"speed_rad_s[{n - 1}]"), "bit speed", "rad/s"),
+    "surface_torque": (lambda n: STRING.path("motor_torque_nm"), "surface torque", "N m"),
+    "bit_torque": (lambda n: STRING.path(f"link_torque_nm[{n - 2}]"), "torque on bit", "N m"),
 }
 # (simulated, measured) colours of a plot's first and second pair: four hues at least 50
 # degrees apart, so each series is told from the others (and found in a screenshot)
@@ -281,7 +282,7 @@ def _assemble(
         "3D!string": _three_d(depth_scale),
         "RosOut!events": _titled(
             "Slip and stick events",
-            {"topicToRender": TOPIC_EVENTS, "searchTerms": [], "minLogLevel": 1},
+            {"topicToRender": EVENTS.topic, "searchTerms": [], "minLogLevel": 1},
         ),
     }
     # Left: the two plots every run has, half each. Right: the 3D view over the event log,
@@ -291,7 +292,7 @@ def _assemble(
     if rop:
         config_by_id["Plot!rop"] = _plot(
             "Rate of penetration",
-            [_path(f"{TOPIC_STRING}.rop_m_per_h", _PALETTE[3], "ROP [m/h]")],
+            [_path(STRING.path("rop_m_per_h"), _PALETTE[3], "ROP [m/h]")],
             "m/h",
         )
         below_3d = _split("Plot!rop", "RosOut!events", "column", 65)

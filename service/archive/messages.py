@@ -17,12 +17,12 @@ from simcore import MODEL_VERSION, SimulationResult
 from simcore.physics.model import ChainModel
 
 from . import encode
-from .channels import WELL_FRAME, element_frame
 
 # 3: one wide /string message per sample (every element, the drive's torque, the bit-rock
 #    contact and the ROP) instead of one channel per element; values at a fixed resolution
 #    per unit; /tf at 5 Hz. 2: no nulls (absent fields), resisting torque, /rop only with a model.
 ARCHIVE_FORMAT = "stickslip-archive/3"
+WELL_FRAME = "well"  # the 3D view's root frame; every element's frame is its child
 LOG_INFO = 2
 LOG_WARNING = 3
 # Colours of the drawn string: drive, pipe, collar, bit (RGBA, 0..1).
@@ -98,6 +98,11 @@ class ArchiveOptions:
             raise ValueError(f"chunk_size_bytes must be >= 1024, got {self.chunk_size_bytes!r}")
         if not 1 <= int(self.zstd_level) <= 22:
             raise ValueError(f"zstd_level must be in [1, 22], got {self.zstd_level!r}")
+
+
+def element_frame(name: str) -> str:
+    """Frame id of an element in the 3D view (a child of :data:`WELL_FRAME`)."""
+    return name
 
 
 def to_ns(epoch_ns: int, t_s: np.ndarray | float) -> np.ndarray:

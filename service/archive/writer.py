@@ -22,10 +22,10 @@ from simcore import SimulationResult
 
 from ..jobs.model import JobCancelled
 from . import messages
-from .channels import EVENTS_CHANNEL, SCENE_CHANNEL, TF_CHANNEL, ExtraChannel, string_channel
+from .channels import CHANNELS, Encoded, ExtraChannel, RunView
 from .container import ChannelRecord, Messages, SchemaRecord, write_mcap
 from .messages import ArchiveOptions
-from .schemas import FOXGLOVE_SCHEMAS, schema_bytes, string_state
+from .schemas import schema_bytes
 
 PROFILE = ""  # no ROS profile: plain JSON channels
 LIBRARY = "stickslip-archive"
@@ -183,86 +183,31 @@ def _write(
 ) -> None:
     series = result.series
     assert series is not None
-    string = result.case.string
     times = messages.to_ns(epoch_ns, series.t_s)
     if np.any(np.diff(times) <= 0):
         raise ValueError("result.series.t_s is not strictly increasing at ns resolution")
-
-    keyed = messages.keyed_fields(result)
+    run = RunView(result, epoch_ns, times, options, messages.keyed_fields(result), check)
     extra: tuple[ExtraChannel, ...] = tuple(getattr(result, "extra_channels", ()))
-    specs = [
-        string_channel(string.element_names(), string.element_depths_m(), keyed),
-        TF_CHANNEL,
-        EVENTS_CHANNEL,
-        SCENE_CHANNEL,
-        *(e.spec for e in extra),
-    ]
-    bodies = {
-        "stickslip.StringState": string_state(
-            options.resolution, rop=messages.has_rop(result), keyed=keyed
-        ),
-        **FOXGLOVE_SCHEMAS,
-        **{e.spec.schema: e.schema for e in extra},
-    }
+    table = [*CHANNELS, *(e.channel() for e in extra)]
     schemas = [
-        SchemaRecord(i, spec.schema, "jsonschema", schema_bytes(bodies[spec.schema]))
-        for i, spec in enumerate(specs, start=1)
+        SchemaRecord(i, c.schema_name, "jsonschema", schema_bytes(c.schema(run)))
+        for i, c in enumerate(table, start=1)
     ]
     channels = [
-        ChannelRecord(i, i, spec.topic, "json", dict(spec.metadata))
-        for i, spec in enumerate(specs, start=1)
+        ChannelRecord(i, i, c.topic, "json", c.metadata(run)) for i, c in enumerate(table, start=1)
     ]
-    ids = {spec.topic: i for i, spec in enumerate(specs, start=1)}
-
-    # /string at every sample time; /tf at every ``tf_step``-th sample.
-    sampled = messages.string_messages(result, options.resolution, between=check, keyed=keyed)
-    check()
-    progress(ENCODED * 0.8)  # /string is most of the encoding
-    n_t = len(times)
-    tf_index = np.arange(0, n_t, _tf_step(result, options))
-    tf_times = times[tf_index]
-    tf = messages.tf_messages(result, tf_index, tf_times, options.tf_digits)
-    check()
-    events = messages.event_messages(result, epoch_ns)
-    scene_times = _scene_times(times, options.scene_period_s)
-
-    # Ties keep this order: the scene, then events, then /string, then /tf, then extras.
-    extra_times = [messages.to_ns(epoch_ns, np.asarray(e.t_s, dtype=np.float64)) for e in extra]
-    log = np.concatenate(
-        [
-            np.asarray(scene_times, dtype=np.int64),
-            np.asarray([t for t, _ in events], dtype=np.int64),
-            times,
-            tf_times,
-            *extra_times,
-        ]
-    )
-    channel = np.concatenate(
-        [
-            np.full(len(scene_times), ids[SCENE_CHANNEL.topic]),
-            np.full(len(events), ids[EVENTS_CHANNEL.topic]),
-            np.full(n_t, ids[specs[0].topic]),
-            np.full(len(tf_times), ids[TF_CHANNEL.topic]),
-            *(np.full(len(e.data), ids[e.spec.topic]) for e in extra),
-        ]
-    )
-    sequence = np.concatenate(
-        [
-            np.arange(len(scene_times)),
-            np.arange(len(events)),
-            np.arange(n_t),
-            np.arange(len(tf_times)),
-            *(np.arange(len(e.data)) for e in extra),
-        ]
-    )
-    data: list[bytes] = messages.scene_messages(result, scene_times)
-    data += [d for _, d in events]
-    data += sampled
-    data += tf
-    for e in extra:
-        data += list(e.data)
-    check()
-    order = np.argsort(log, kind="stable")
+    encoded: list[tuple[int, int, Encoded]] = []  # (tie rank, channel id, messages)
+    for i, c in enumerate(table, start=1):
+        encoded.append((c.tie_rank, i, c.encode(run)))
+        check()
+        if i == 1:
+            progress(ENCODED * 0.8)  # /string is most of the encoding
+    encoded.sort(key=lambda e: e[0])  # stable: a rank's channels keep the table's order
+    log = np.concatenate([np.asarray(e.log_ns, dtype=np.int64) for _, _, e in encoded])
+    channel = np.concatenate([np.full(len(e.data), i) for _, i, e in encoded])
+    sequence = np.concatenate([np.arange(len(e.data)) for _, _, e in encoded])
+    data = [d for _, _, e in encoded for d in e.data]
+    order = np.argsort(log, kind="stable")  # ties in rank order
     ordered = Messages(
         channel_id=channel[order],
         sequence=sequence[order],
@@ -296,18 +241,3 @@ def _write(
         between_chunks=between_chunks,
     )
     progress(1.0)
-
-
-def _tf_step(result: SimulationResult, options: ArchiveOptions) -> int:
-    """Every how many samples /tf is published (``tf_hz`` None or above the sample rate: 1)."""
-    hz = result.output_options.sample_hz
-    if options.tf_hz is None or options.tf_hz >= hz:
-        return 1
-    return max(1, int(round(hz / options.tf_hz)))
-
-
-def _scene_times(times: np.ndarray, period_s: float) -> list[int]:
-    """Times to (re-)publish the drawn string: the first sample, then every ``period_s``."""
-    first, last = int(times[0]), int(times[-1])
-    step = int(round(period_s * 1e9))
-    return list(range(first, last + 1, step))
