@@ -1,21 +1,24 @@
 """The drive as JSON (``"drive": {"kind": ..., ...}``) and schedules, for POST /v1/simulations.
 
-One model per drive of :data:`simcore.spec.drive.DRIVE_LAWS`, told apart by ``kind``; every
-bound comes from simcore's table (:data:`simcore.spec.bounds.BOUNDS`), so the schema and
-the core agree. A schedule is ``{"times_s": [...], "values": [...]}`` in the scheduled
-field's SI unit; its values carry that field's bound here, and the rules across points
+One model per drive of :data:`simcore.spec.drive.DRIVE_LAWS`, built from its row
+(:mod:`service.schemas.table_models`) and told apart by ``kind``; every bound comes from
+simcore's table (:data:`simcore.spec.bounds.BOUNDS`), so the schema and the core agree,
+and a new drive law is a new request model with nothing written here. A schedule is
+``{"times_s": [...], "values": [...]}`` in the scheduled field's SI unit; its values carry that field's bound here, and the rules across points
 (times non-decreasing, at most two at one time) are simcore's, a 422 naming the point.
 """
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Union
 
-from pydantic import Field, create_model
+from pydantic import BaseModel, Field, create_model
 
 from simcore.spec.bounds import MAX_DURATION_S
+from simcore.spec.drive import DRIVE_LAWS
 
 from .common import Strict, core
+from .table_models import camel, row_model
 
 MAX_SCHEDULE_POINTS = 1000
 
@@ -34,59 +37,49 @@ def schedule_model(name: str, field: str, unit: str) -> Any:
     )
 
 
-TorqueSchedule = schedule_model("TorqueSchedule", "drive.torque_nm", "N m")
-SpeedSchedule = schedule_model("SpeedSchedule", "drive.speed_rad_s", "rad/s")
-NoLoadSpeedSchedule = schedule_model("NoLoadSpeedSchedule", "drive.no_load_speed_rad_s", "rad/s")
 WobSchedule = schedule_model("WobSchedule", "wob_n", "N")
 
 
-class ConstantTorqueIn(Strict):
-    """A constant motor torque (the paper's drive)."""
+# the service's wording of each drive field (a field without one: its unit)
+DESCRIPTIONS = {
+    "torque_nm": "motor torque T_m [N m]",
+    "speed_rad_s": "set speed [rad/s]",
+    "kp_nms_per_rad": "proportional gain k_p [N m s/rad]",
+    "ki_nm_per_rad": "integral gain k_i [N m/rad]",
+    "torque_limit_nm": "largest motor torque [N m]",
+    "torque_lower_limit_nm": "smallest motor torque [N m] (default 0; negative: the drive brakes)",
+}
+# a gain simcore leaves unbounded above is capped here: beyond it a step costs too much
+MAX_GAIN = 1e8
 
-    kind: Literal["constant_torque"]
-    torque_nm: float = Field(**core("drive.torque_nm"), description="motor torque T_m [N m]")
-    schedule: TorqueSchedule | None = None  # type: ignore[valid-type]
+
+def _schedule_of(law: Any) -> Any:
+    """The schedule of the law's control (one model per control: the speed loop and the
+    imposed speed share ``SpeedSchedule``)."""
+    name = f"{camel(law.control)}Schedule"
+    if name not in _SCHEDULES:
+        _SCHEDULES[name] = schedule_model(name, f"drive.{law.control_field}", law.control_unit)
+    return _SCHEDULES[name]
 
 
-class SpeedPiIn(Strict):
-    """A PI speed loop with two-sided torque limits (simcore's defaults where not given)."""
+_SCHEDULES: dict[str, Any] = {}
 
-    kind: Literal["speed_pi"]
-    speed_rad_s: float = Field(**core("drive.speed_rad_s"), description="set speed [rad/s]")
-    kp_nms_per_rad: float | None = Field(None, **core("drive.kp_nms_per_rad", le=1e8))
-    ki_nm_per_rad: float | None = Field(None, **core("drive.ki_nm_per_rad", le=1e8))
-    torque_limit_nm: float | None = Field(
-        None, **core("drive.torque_limit_nm"), description="largest motor torque [N m]"
+# one request model per drive law of simcore's table, in its order
+DRIVE_MODELS: dict[str, type[BaseModel]] = {
+    law.kind: row_model(
+        law,
+        prefix="drive",
+        descriptions=DESCRIPTIONS,
+        cap=MAX_GAIN,
+        extra={"schedule": (_schedule_of(law) | None, None)},
     )
-    torque_lower_limit_nm: float | None = Field(
-        None,
-        **core("drive.torque_lower_limit_nm"),
-        description="smallest motor torque [N m] (default 0; negative: the drive brakes)",
-    )
-    schedule: SpeedSchedule | None = None  # type: ignore[valid-type]
+    for law in DRIVE_LAWS
+}
 
-
-class ImposedSpeedIn(Strict):
-    """A kinematic drive: the drive element turns at the set speed; the motor torque is the
-    reaction."""
-
-    kind: Literal["imposed_speed"]
-    speed_rad_s: float = Field(**core("drive.speed_rad_s"), description="imposed speed [rad/s]")
-    schedule: SpeedSchedule | None = None  # type: ignore[valid-type]
-
-
-class MotorLineIn(Strict):
-    """A motor's torque-speed line T = T_stall (1 - w / w_nl) (a DC motor at fixed voltage)."""
-
-    kind: Literal["motor_line"]
-    stall_torque_nm: float = Field(**core("drive.stall_torque_nm"), description="[N m]")
-    no_load_speed_rad_s: float = Field(**core("drive.no_load_speed_rad_s"), description="[rad/s]")
-    schedule: NoLoadSpeedSchedule | None = None  # type: ignore[valid-type]
-
-
-DriveIn = Annotated[
-    ConstantTorqueIn | SpeedPiIn | ImposedSpeedIn | MotorLineIn, Field(discriminator="kind")
-]
+if TYPE_CHECKING:
+    DriveIn = BaseModel
+else:
+    DriveIn = Annotated[Union[tuple(DRIVE_MODELS.values())], Field(discriminator="kind")]  # noqa: UP007
 
 
 def drive_plain(drive: Any) -> dict[str, Any]:
@@ -94,4 +87,4 @@ def drive_plain(drive: Any) -> dict[str, Any]:
     return dict(drive.model_dump(exclude_none=True))
 
 
-__all__ = ["DriveIn", "WobSchedule", "drive_plain", "schedule_model"]
+__all__ = ["DRIVE_MODELS", "DriveIn", "WobSchedule", "drive_plain", "schedule_model"]

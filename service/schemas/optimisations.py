@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from dataclasses import MISSING, fields
+from typing import TYPE_CHECKING, Annotated, Literal
 
 from pydantic import Discriminator, Field, Tag, model_validator
 
 from simcore.spec.bounds import MAX_DRIVE_SPEED_RAD_S
 from simcore.spec.bounds import MAX_DURATION_S as SIMCORE_MAX_DURATION_S
+from simcore.spec.drive import CONTROLS, DRIVE_LAWS, DRIVES
 from simcore.spec.presets import case_study
 from simcore.studies.selection import StrategyName
 
@@ -26,7 +28,27 @@ CASE_STUDY = tuple(study.name for study in case_study())  # the paper's grids, f
 # what a model says, so not given with one (the gains: the model's drive carries them)
 MODEL_PARTS = frozenset({"formation", "string", "kp_nms_per_rad", "ki_nm_per_rad",
                          "torque_limit_nm", "drive_kind", "stall_torque_nm"})  # fmt: skip
-SPEED_DRIVES = ("speed_pi", "imposed_speed", "motor_line")  # what a speed grid may drive
+# the drives a torque grid or a speed grid may drive, from simcore's table
+TORQUE_DRIVES = tuple(d.kind for d in DRIVE_LAWS if d.control == "torque")
+SPEED_DRIVES = tuple(d.kind for d in DRIVE_LAWS if d.control != "torque")
+# what the request may set of a cell's drive besides its control (the grid gives that)
+GAINS = ("kp_nms_per_rad", "ki_nm_per_rad", "torque_limit_nm")
+DRIVE_SETTINGS = (*GAINS, "stall_torque_nm")
+if TYPE_CHECKING:
+    DriveKind = str
+else:
+    DriveKind = Literal[tuple(DRIVES)]
+
+
+def _settings(kind: str) -> dict[str, bool]:
+    """The settings a ``kind`` drive has, each True where it is required (no default)."""
+    own = {f.name: f.default is MISSING for f in fields(DRIVES[kind])}
+    return {name: own[name] for name in DRIVE_SETTINGS if name in own}
+
+
+def _kinds_with(setting: str) -> str:
+    return " or ".join(k for k in DRIVES if setting in _settings(k))
+
 
 # a model object or a stored model's name, told apart so a bad model names its own field
 ModelOrName = Annotated[
@@ -69,14 +91,12 @@ class OptimisationRequest(SpeedGains):
     torque_nm: list[Torque] | None = Field(
         None, min_length=1, max_length=100, description="torque grid [N m]"
     )
-    drive_kind: Literal["constant_torque", "speed_pi", "imposed_speed", "motor_line"] | None = (
-        Field(
-            None,
-            description="the drive of every cell, its control set by the grid: constant_torque"
-            " (the torque_nm grid's default); speed_pi (the speed_rad_s grid's default, with"
-            " the gains below), imposed_speed, or motor_line (the grid is its no-load speed,"
-            " with stall_torque_nm)",
-        )
+    drive_kind: DriveKind | None = Field(
+        None,
+        description="the drive of every cell, its control set by the grid: constant_torque"
+        " (the torque_nm grid's default); speed_pi (the speed_rad_s grid's default, with"
+        " the gains below), imposed_speed, or motor_line (the grid is its no-load speed,"
+        " with stall_torque_nm)",
     )
     stall_torque_nm: float | None = Field(
         None, **core("drive.stall_torque_nm"), description="a motor_line drive's stall torque [N m]"
@@ -115,6 +135,10 @@ class OptimisationRequest(SpeedGains):
     )
     method: Literal["kernel", "reference"] | None = None
 
+    def _kind(self) -> str:
+        """The cells' drive: the one named, else the grid's default law (simcore's CONTROLS)."""
+        return self.drive_kind or CONTROLS["torque" if self.speed_rad_s is None else "speed"].kind
+
     @model_validator(mode="after")
     def _grid(self) -> OptimisationRequest:
         if self.torque_nm is not None and self.speed_rad_s is not None:
@@ -131,15 +155,10 @@ class OptimisationRequest(SpeedGains):
                 "wob_n and one of torque_nm, speed_rad_s are required for this formation",
             )
         if self.speed_rad_s is None:
-            for gain in (
-                "kp_nms_per_rad",
-                "ki_nm_per_rad",
-                "torque_limit_nm",
-                "current_speed_rad_s",
-            ):
+            for gain in (*GAINS, "current_speed_rad_s"):
                 if getattr(self, gain) is not None:
                     raise FieldError(gain, f"{gain} applies only to a speed grid (speed_rad_s)")
-            if self.drive_kind not in (None, "constant_torque"):
+            if self.drive_kind not in (None, *TORQUE_DRIVES):
                 raise FieldError(
                     "drive_kind", f"{self.drive_kind} needs a speed grid (speed_rad_s)"
                 )
@@ -148,20 +167,21 @@ class OptimisationRequest(SpeedGains):
                 raise FieldError(
                     "current_torque_nm", "current_torque_nm applies only to a torque grid"
                 )
-            if self.drive_kind == "constant_torque":
+            if self.drive_kind in TORQUE_DRIVES:
                 raise FieldError(
                     "drive_kind", f"a speed grid drives one of {', '.join(SPEED_DRIVES)}"
                 )
-            if self.drive_kind not in (None, "speed_pi"):
-                for gain in ("kp_nms_per_rad", "ki_nm_per_rad", "torque_limit_nm"):
-                    if getattr(self, gain) is not None:
-                        raise FieldError(gain, f"{gain} applies only to a speed_pi drive")
-        if (self.stall_torque_nm is None) == (self.drive_kind == "motor_line"):
+            for gain in GAINS:
+                if getattr(self, gain) is not None and gain not in _settings(self._kind()):
+                    raise FieldError(gain, f"{gain} applies only to a {_kinds_with(gain)} drive")
+        stall = _settings(self._kind()).get("stall_torque_nm", False)  # required
+        if (self.stall_torque_nm is None) == stall:
             raise FieldError(
                 "stall_torque_nm",
-                "stall_torque_nm is required by a motor_line drive"
+                f"stall_torque_nm is required by a {self._kind()} drive"
                 if self.stall_torque_nm is None
-                else "stall_torque_nm applies only to a motor_line drive (drive_kind)",
+                else f"stall_torque_nm applies only to a {_kinds_with('stall_torque_nm')} drive"
+                " (drive_kind)",
             )
         n_values = len(self.torque_nm or self.speed_rad_s or [0] * 6)
         n_wobs = len(self.wob_n or [0] * 6)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from service.schemas.drives import ConstantTorqueIn, ImposedSpeedIn, MotorLineIn, SpeedPiIn
+from service.schemas.drives import DRIVE_MODELS
 from simcore.spec.bounds import BOUNDS
 from simcore.spec.drive import DRIVES
 from tests.service.helpers import RIG, RIG_ROCK, field_of, job, submit
@@ -25,15 +25,21 @@ DRIVE_BODIES = {
 
 
 def test_every_drive_kind_has_a_request_schema() -> None:
-    kinds = {m.model_fields["kind"].annotation.__args__[0]
-             for m in (ConstantTorqueIn, SpeedPiIn, ImposedSpeedIn, MotorLineIn)}  # fmt: skip
+    kinds = {m.model_fields["kind"].annotation.__args__[0] for m in DRIVE_MODELS.values()}
     assert kinds == set(DRIVES) == set(DRIVE_BODIES)
+    assert [m.__name__ for m in DRIVE_MODELS.values()] == [
+        "ConstantTorqueIn", "SpeedPiIn", "ImposedSpeedIn", "MotorLineIn"
+    ]  # fmt: skip
 
 
 def test_the_schema_bounds_are_simcores() -> None:
-    lower = SpeedPiIn.model_json_schema()["properties"]["torque_lower_limit_nm"]["anyOf"][0]
+    schema = DRIVE_MODELS["speed_pi"].model_json_schema()["properties"]
+    lower = schema["torque_lower_limit_nm"]["anyOf"][0]
     bound = BOUNDS["drive.torque_lower_limit_nm"]
     assert (lower["minimum"], lower["maximum"]) == (bound.lo, bound.hi)
+    assert "kp_nms_per_rad" in schema and "speed_rad_s" in schema and "schedule" in schema
+    stall = DRIVE_MODELS["motor_line"].model_json_schema()
+    assert set(stall["required"]) == {"kind", "stall_torque_nm", "no_load_speed_rad_s"}
 
 
 def test_each_drive_runs_and_comes_back_described(service) -> None:
