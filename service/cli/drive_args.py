@@ -13,12 +13,13 @@ comma-separated, times in seconds, values in the unit of ``--set-point-unit`` /
 from __future__ import annotations
 
 import argparse
-from dataclasses import replace
+from collections.abc import Callable
+from dataclasses import MISSING, fields, replace
 from typing import Any
 
 from simcore import ConstantTorqueDrive, SpeedControlledDrive
 from simcore.errors import ParameterError
-from simcore.spec.drive import DRIVES, Drive, ImposedSpeedDrive, MotorLineDrive
+from simcore.spec.drive import CONTROLS, DRIVES, Drive, ImposedSpeedDrive, MotorLineDrive
 from simcore.spec.presets import BASE_TORQUE_NM
 from simcore.spec.schedule import DESCRIBED_POINTS, Schedule
 from simcore.units import knm_to_nm, nm_to_knm, rad_s_to_rpm, rpm_to_rad_s, unit_named
@@ -111,6 +112,26 @@ def _unit_factor(option: str, given: str | None, default: str, quantity: str) ->
     return unit_named(given or default, quantity, option).to_si
 
 
+# The options that give a drive field, by field: the option (in SI), and the option in
+# drillers' units with that unit, the default unit of a set-point schedule it gave.
+FIELD_OPTIONS: dict[str, tuple[str, str | None, str, str]] = {
+    "torque_nm": ("torque", "torque_knm", "kN m", "N m"),
+    "speed_rad_s": ("speed", "speed_rpm", "rpm", "rad/s"),
+    "stall_torque_nm": ("stall_torque", "stall_torque_knm", "kN m", "N m"),
+    "no_load_speed_rad_s": ("no_load_speed", "no_load_speed_rpm", "rpm", "rad/s"),
+}
+MOTOR_OPTIONS = ("stall_torque", "stall_torque_knm", "no_load_speed", "no_load_speed_rpm")
+
+
+def _settings(kind: str) -> dict[str, bool]:
+    """The fields of a ``kind`` drive besides its schedule, each True where required."""
+    return {f.name: f.default is MISSING for f in fields(DRIVES[kind]) if f.name != "schedule"}
+
+
+def _kinds_with(name: str) -> str:
+    return " or ".join(k for k in DRIVES if name in _settings(k))
+
+
 def drive_from_args(args: argparse.Namespace) -> Drive:
     """The drive the options describe (ParameterError naming the option when they clash)."""
     gains: dict[str, Any] = {k: v for k in PI_GAINS if (v := getattr(args, k)) is not None}
@@ -128,41 +149,45 @@ def drive_from_args(args: argparse.Namespace) -> Drive:
         if args.no_load_speed_rpm is not None
         else args.no_load_speed
     )
-    motor = _given(args, "stall_torque", "stall_torque_knm", "no_load_speed", "no_load_speed_rpm")
+    motor = _given(args, *MOTOR_OPTIONS)
+    # without --drive: the law the motor options set, else the grid default of the control
     kind = args.drive or (
-        "motor_line" if motor else "speed_pi" if speed is not None else "constant_torque"
+        _kinds_with("stall_torque_nm").split(" or ")[0]
+        if motor
+        else CONTROLS["speed" if speed is not None else "torque"].kind
     )
-    if kind != "speed_pi" and gains:
-        name = next(iter(gains))
+    own = _settings(kind)
+    control = DRIVES[kind].control_field
+    stray = [name for name in gains if name not in own]
+    if stray:
         raise ParameterError(
-            name, gains[name], "a setting of a speed_pi drive (--speed or --speed-rpm)"
-        )
-    if kind != "motor_line" and motor:
-        raise ParameterError(motor[0], getattr(args, motor[0]), "a setting of a motor_line drive")
-    if kind in ("speed_pi", "imposed_speed") and speed is None:
+            stray[0], gains[stray[0]], f"a setting of a {_kinds_with(stray[0])} drive"
+            " (--speed or --speed-rpm)",
+        )  # fmt: skip
+    if motor and "stall_torque_nm" not in own:
+        raise ParameterError(
+            motor[0], getattr(args, motor[0]), f"a setting of a {_kinds_with('stall_torque_nm')} drive"
+        )  # fmt: skip
+    if control == "speed_rad_s" and speed is None:
         raise ParameterError("speed", None, f"given for a {kind} drive (--speed or --speed-rpm)")
-    if kind in ("constant_torque", "motor_line") and speed is not None:
+    if control != "speed_rad_s" and speed is not None:
         raise ParameterError("speed", speed, f"not given for a {kind} drive", "rad/s")
-    if kind != "constant_torque" and torque is not None:
+    if control != "torque_nm" and torque is not None:
         raise ParameterError("torque", torque, f"not given for a {kind} drive", "N m")
-    unit = args.set_point_unit
-    if kind == "speed_pi":
-        drive: Drive = SpeedControlledDrive(speed_rad_s=speed, **gains)
-        default_unit = "rpm" if args.speed_rpm is not None else "rad/s"
-    elif kind == "imposed_speed":
-        drive = ImposedSpeedDrive(speed)
-        default_unit = "rpm" if args.speed_rpm is not None else "rad/s"
-    elif kind == "motor_line":
-        if stall is None or no_load is None:
-            missing = "stall_torque" if stall is None else "no_load_speed"
+    values = {"torque_nm": BASE_TORQUE_NM if torque is None else torque, "speed_rad_s": speed,
+              "stall_torque_nm": stall, "no_load_speed_rad_s": no_load, **gains}  # fmt: skip
+    params = {name: values[name] for name in own if values.get(name) is not None}
+    for name, required in own.items():
+        if required and name not in params:
             raise ParameterError(
-                missing, None, "given for a motor_line drive (both ends of the line)"
+                FIELD_OPTIONS[name][0],
+                None,
+                f"given for a {kind} drive (--{FIELD_OPTIONS[name][0].replace('_', '-')})",
             )
-        drive = MotorLineDrive(stall, no_load)
-        default_unit = "rpm" if args.no_load_speed_rpm is not None else "rad/s"
-    else:
-        drive = ConstantTorqueDrive(torque if torque is not None else BASE_TORQUE_NM)
-        default_unit = "kN m" if args.torque_knm is not None else "N m"
+    drive: Drive = DRIVES[kind](**params)
+    _, drillers, drillers_unit, si_unit = FIELD_OPTIONS[control]
+    default_unit = drillers_unit if drillers and getattr(args, drillers) is not None else si_unit
+    unit = args.set_point_unit
     if args.set_point_schedule is None:
         if unit is not None:
             raise ParameterError("set_point_unit", unit, "given with --set-point-schedule")
@@ -184,22 +209,29 @@ def wob_schedule_from_args(args: argparse.Namespace) -> Schedule | None:
     return _points("wob_schedule", args.wob_schedule, factor, "wob_n")
 
 
+def _pi_text(d: SpeedControlledDrive) -> str:
+    limits = f"limit {nm_to_knm(d.torque_limit_nm):.4g} kN m"
+    if d.torque_lower_limit_nm != 0.0:
+        limits = f"limits {nm_to_knm(d.torque_lower_limit_nm):.4g}..{nm_to_knm(d.torque_limit_nm):.4g} kN m"
+    return f"speed control {rad_s_to_rpm(d.speed_rad_s):.4g} r/min (PI, {limits})"
+
+
+# each drive in drillers' units; a law without an entry is described as simcore does (SI)
+DRIVE_TEXTS: dict[str, Callable[[Any], str]] = {
+    ConstantTorqueDrive.kind: lambda d: f"constant torque {nm_to_knm(d.torque_nm):.4g} kN m",
+    SpeedControlledDrive.kind: _pi_text,
+    ImposedSpeedDrive.kind: lambda d: f"imposed speed {rad_s_to_rpm(d.speed_rad_s):.4g} r/min",
+    MotorLineDrive.kind: lambda d: (
+        f"motor line (stall {nm_to_knm(d.stall_torque_nm):.4g} kN m, "
+        f"no load {rad_s_to_rpm(d.no_load_speed_rad_s):.4g} r/min)"
+    ),
+}
+
+
 def drive_text(d: Drive) -> str:
     """The drive in drillers' units, for the summary."""
-    if isinstance(d, ConstantTorqueDrive):
-        text = f"constant torque {nm_to_knm(d.torque_nm):.4g} kN m"
-    elif isinstance(d, SpeedControlledDrive):
-        limits = f"limit {nm_to_knm(d.torque_limit_nm):.4g} kN m"
-        if d.torque_lower_limit_nm != 0.0:
-            limits = f"limits {nm_to_knm(d.torque_lower_limit_nm):.4g}..{nm_to_knm(d.torque_limit_nm):.4g} kN m"
-        text = f"speed control {rad_s_to_rpm(d.speed_rad_s):.4g} r/min (PI, {limits})"
-    elif isinstance(d, ImposedSpeedDrive):
-        text = f"imposed speed {rad_s_to_rpm(d.speed_rad_s):.4g} r/min"
-    else:
-        text = (
-            f"motor line (stall {nm_to_knm(d.stall_torque_nm):.4g} kN m, "
-            f"no load {rad_s_to_rpm(d.no_load_speed_rad_s):.4g} r/min)"
-        )
+    own = DRIVE_TEXTS.get(d.kind)
+    text = own(d) if own else replace(d, schedule=None).describe()
     if d.schedule is not None:
         torque = d.control_unit == "N m"
         unit, to_unit = ("kN m", nm_to_knm) if torque else ("r/min", rad_s_to_rpm)

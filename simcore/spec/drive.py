@@ -17,10 +17,21 @@ variable (the field a grid sweeps or a schedule drives, with unit and bound) and
 law. The numerical core sees a drive only through :meth:`encode` (its code and
 :data:`N_DRIVE_NUMBERS` numbers, the first always the control value, the one a set-point
 :class:`~simcore.spec.schedule.Schedule` replaces in time), so the kernel and the reference
-read the same description. Adding a drive means one class here, one row in
-:data:`DRIVE_LAWS` and its branch in the kernel's two compiled drive functions,
-``simcore.solvers.kernel.dopri.drive_law`` and ``simcore.solvers.kernel.sdirk.drive_implicit``
-(compiled code cannot call through a table).
+read the same description.
+
+Adding a drive takes, in simcore: its class here and its row in :data:`DRIVE_LAWS`; a bound
+per field in :data:`simcore.spec.bounds.BOUNDS` (``drive.<field>``); its branch in the
+kernel's two compiled drive functions, ``simcore.solvers.kernel.dopri.drive_law`` and
+``simcore.solvers.kernel.sdirk.drive_implicit`` (compiled code cannot call through a
+table); its steady rotations in :func:`simcore.physics.steady.steady_rotations`; a line in
+``simcore.solvers.choice`` if it damps the drive element (as a motor line does); its export
+in ``simcore/__init__.py``; a row in ``simcore.studies.calibrate_params.FITTABLE`` for a
+setting a calibration may fit. The service reads the table: its request model
+(``service.schemas.drives``), the optimisation's drive kinds and settings
+(``service.schemas.optimisations``) and the CLI's ``--drive`` choices are built from it;
+``service/cli/drive_args.py`` takes an option for a field no drive had before
+(``FIELD_OPTIONS``) and, for the summary in drillers' units, an entry in ``DRIVE_TEXTS``
+(else simcore's :meth:`describe`).
 
 See docs/model.md section 3.
 """

@@ -36,7 +36,13 @@ in JSON), ``code`` (the number the compiled kernel branches on), citation and
 shape exponent, ``mu_v``). The kernel's one compiled copy of the formulas is
 :func:`simcore.solvers.kernel.friction_curve.friction_curve`; :func:`curve_coefficient`
 and :func:`curve_slope` here are the same formulas for the scipy reference path and the
-steady-state analysis. Adding a curve means a class here, its row, and its branch there.
+steady-state analysis. Adding a curve takes its class here and its row in :data:`CURVES`,
+its branch there, a bound per field in :data:`simcore.spec.bounds.BOUNDS`
+(``formation.curve.<field>``), its export in ``simcore/__init__.py``, its parameters'
+linear fit in ``simcore.studies.calibrate_linear`` and their rows in
+``simcore.studies.calibrate_params.FITTABLE`` if a calibration may fit them; in the service
+its request model in ``service.schemas.common`` (``CurveIn``; a test checks the two tables
+agree) and the ``--formation-json`` help of ``service/cli/simulate_cmd.py``.
 
 Each curve's velocity weakening ``-mu'(w)`` (without the viscous term) is unimodal: it
 peaks at :meth:`weakening_peak_rad_s` and falls on either side. The steady analysis relies

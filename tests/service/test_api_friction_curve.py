@@ -4,15 +4,39 @@ and listed; bad curves are a 422 (or a CLI error) naming the field."""
 from __future__ import annotations
 
 import json
+import typing
+from dataclasses import MISSING, fields
 
 import pytest
 
+from service.schemas.common import CurveIn
 from simcore.spec.bounds import BOUNDS
+from simcore.spec.friction_curve import FRICTION_CURVES
 from tests.service.helpers import field_of, rig, stickslip
 
 GAUSS = {"kind": "generalised_stribeck", "stribeck_speed_rad_s": 2.0, "shape_exponent": 2.0,
          "viscous_s_per_rad": 0.01}  # fmt: skip
 FLAT = {"name": "flat_rock", "mu_c": 0.5, "mu_s": 0.8, "curve": GAUSS}
+
+
+def test_the_request_models_are_simcores_curves() -> None:
+    """One request model per row of FRICTION_CURVES, with its fields, defaults and bounds:
+    a curve added to simcore without its model here fails."""
+    models = {m.model_fields["kind"].annotation.__args__[0]: m
+              for m in typing.get_args(typing.get_args(CurveIn)[0])}  # fmt: skip
+    assert set(models) == set(FRICTION_CURVES)
+    for kind, cls in FRICTION_CURVES.items():
+        own = {f.name: f.default for f in fields(cls)}
+        got = {n: f for n, f in models[kind].model_fields.items() if n != "kind"}
+        assert set(got) == set(own), kind
+        for name, default in own.items():
+            assert got[name].is_required() == (default is MISSING), (kind, name)
+            if default is not MISSING:
+                assert got[name].default == default, (kind, name)
+        props = models[kind].model_json_schema()["properties"]
+        for name in own:
+            bound = BOUNDS[f"formation.curve.{name}"]
+            assert props[name].get("maximum") == bound.hi, (kind, name)
 
 
 def test_a_formation_with_its_curve_runs_and_is_listed_with_it(service) -> None:

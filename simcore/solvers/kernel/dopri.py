@@ -140,7 +140,7 @@ def drive_law(fp, t, y, n):
     the drive's code. The one place in the explicit kernel that mirrors
     :data:`simcore.spec.drive.DRIVE_LAWS` (compiled code cannot call through a table):
     a new drive adds its class and row there and its branch here and in
-    ``sdirk.drive_implicit``, nothing else. The formulas are each class's ``torque`` law
+    ``sdirk.drive_implicit`` (the rest: spec/drive.py). The formulas: each ``torque`` law
     (docs/model.md section 3); ``fp[F_DRIVE_P0:]`` holds the five numbers of its
     ``encode()`` (the first, the set point, moved by its schedule), ``y[2 n]`` its state if
     it has one. A kinematic drive has no torque law (:func:`rhs` prescribes its speed)."""
