@@ -17,7 +17,6 @@ boundary of an optimisation.
 
 from __future__ import annotations
 
-from dataclasses import replace
 from typing import Any
 
 from simcore import (
@@ -33,7 +32,7 @@ from simcore import (
     select,
 )
 from simcore.spec.presets import default_string_for, string_preset
-from simcore.studies.selection import StrategyName
+from simcore.studies.selection import StrategyName, default_safety_margin
 
 from .db import Database, loads
 from .jobs.optimisation_task import build_request
@@ -175,8 +174,13 @@ def recommend(
             target_rop_m_per_h if target_rop_m_per_h is not None else request.target_rop_m_per_h
         ),
         limits=request.limits,
-        # the job's own margin if it set one, else the asked strategy's default (none for paper)
-        safety_margin=replace(request, strategy=strategy).margin,
+        # the job's own margin if it set one, else the asked strategy's default (none for
+        # paper) on the stored grid, by simcore's one rule as `optimise` keeps it
+        safety_margin=(
+            request.safety_margin
+            if request.safety_margin is not None
+            else default_safety_margin(values, strategy)
+        ),
         boundary=boundary,
         robust_only=robust_only,
     )

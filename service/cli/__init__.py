@@ -73,8 +73,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    from .spellings import respell
+
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(respell(sys.argv[1:] if argv is None else argv))
     refresh_cache()  # the CLI is an edge of the program: an edited kernel drops numba's cache
     if args.command in SIMULATING and not kernel_cached():
         print("stickslip: compiling the simulation kernel on first use (about 30 s, once per"

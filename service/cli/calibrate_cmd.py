@@ -27,12 +27,15 @@ from simcore.units import rpm_to_rad_s
 
 from .measure_cmd import parse_window
 from .simulate_cmd import add_case_arguments, case_from_args
+from .spellings import UNITS_HELP
 
 MAX_WORKERS = 64
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("calibrate", help="fit the model's parameters to a measured run")
+    p = sub.add_parser(
+        "calibrate", help="fit the model's parameters to a measured run", epilog=UNITS_HELP
+    )
     p.add_argument("file", help="the measurement: .csv, .parquet, .mat or .mcap")
     p.add_argument("--map", action="append", default=[], metavar="SIGNAL=COLUMN:UNIT",
                    help="as for `stickslip measure`")  # fmt: skip

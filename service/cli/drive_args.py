@@ -1,9 +1,9 @@
 """The drive and schedule options of ``stickslip simulate`` (and ``calibrate``).
 
 A drive is chosen by ``--drive`` or by the option that gives its control value: a torque
-(``--torque``, ``--torque-knm``) is a constant torque, a speed (``--speed``, ``--speed-rpm``)
-a PI speed loop, unless ``--drive imposed_speed`` makes it a kinematic drive; a motor line
-takes ``--stall-torque[-knm]`` and ``--no-load-speed[-rpm]``. Schedules are ``T:V`` points,
+(``--torque-nm``, ``--torque-knm``) is a constant torque, a speed (``--speed-rad-s``,
+``--speed-rpm``) a PI speed loop, unless ``--drive imposed_speed`` makes it a kinematic drive;
+a motor line takes ``--stall-torque-nm|-knm`` and ``--no-load-speed-rad-s|-rpm``. Schedules are ``T:V`` points,
 comma-separated, times in seconds, values in the unit of ``--set-point-unit`` /
 ``--wob-unit`` (any unit :mod:`simcore.units` knows: ``rpm``, ``kN m``, ``ft lbf``,
 ``klbf``...), by default the unit of the option that gave the drive's value (r/min after
@@ -38,22 +38,22 @@ def add_drive_arguments(p: argparse.ArgumentParser) -> None:
         help="drive law (default: constant_torque with a torque, speed_pi with a speed)",
     )
     value = p.add_mutually_exclusive_group()
-    value.add_argument("--torque", "--torque-nm", dest="torque", type=float, metavar="N_M",
+    value.add_argument("--torque-nm", dest="torque", type=float, metavar="N_M",
                        help=f"constant drive torque [N m] (default {BASE_TORQUE_NM:g})")  # fmt: skip
     value.add_argument(
         "--torque-knm", type=float, metavar="KN_M", help="constant drive torque [kN m]"
     )
-    value.add_argument("--speed", "--speed-rad-s", dest="speed", type=float, metavar="RAD_S",
+    value.add_argument("--speed-rad-s", dest="speed", type=float, metavar="RAD_S",
                        help="speed set point of a PI or imposed-speed drive [rad/s]")  # fmt: skip
     value.add_argument("--speed-rpm", type=float, metavar="RPM",
                        help="speed set point of a PI or imposed-speed drive [r/min]")  # fmt: skip
     stall = p.add_mutually_exclusive_group()
-    stall.add_argument("--stall-torque", "--stall-torque-nm", dest="stall_torque", type=float,
+    stall.add_argument("--stall-torque-nm", dest="stall_torque", type=float,
                        metavar="N_M", help="motor line: torque at zero speed [N m]")  # fmt: skip
     stall.add_argument("--stall-torque-knm", type=float, metavar="KN_M",
                        help="motor line: torque at zero speed [kN m]")  # fmt: skip
     no_load = p.add_mutually_exclusive_group()
-    no_load.add_argument("--no-load-speed", "--no-load-speed-rad-s", dest="no_load_speed",
+    no_load.add_argument("--no-load-speed-rad-s", dest="no_load_speed",
                          type=float, metavar="RAD_S", help="motor line: speed at zero torque [rad/s]")  # fmt: skip
     no_load.add_argument("--no-load-speed-rpm", type=float, metavar="RPM",
                          help="motor line: speed at zero torque [r/min]")  # fmt: skip
@@ -62,12 +62,12 @@ def add_drive_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--ki", dest="ki_nm_per_rad", type=float, metavar="N_M_PER_RAD",
                    help="speed drive: integral gain [N m/rad] (default 4000)")  # fmt: skip
     upper = p.add_mutually_exclusive_group()
-    upper.add_argument("--torque-limit", dest="torque_limit_nm", type=float, metavar="N_M",
+    upper.add_argument("--torque-limit-nm", dest="torque_limit_nm", type=float, metavar="N_M",
                        help="speed drive: largest motor torque [N m] (default 30000)")  # fmt: skip
     upper.add_argument("--torque-limit-knm", type=float, metavar="KN_M",
                        help="speed drive: largest motor torque [kN m]")  # fmt: skip
     lower = p.add_mutually_exclusive_group()
-    lower.add_argument("--torque-lower-limit", dest="torque_lower_limit_nm", type=float,
+    lower.add_argument("--torque-lower-limit-nm", dest="torque_lower_limit_nm", type=float,
                        metavar="N_M", help="speed drive: smallest motor torque [N m] (default 0; "
                        "negative lets the drive brake)")  # fmt: skip
     lower.add_argument("--torque-lower-limit-knm", type=float, metavar="KN_M",
@@ -79,7 +79,10 @@ def add_drive_arguments(p: argparse.ArgumentParser) -> None:
                    help="unit of the set-point schedule's values (default: the unit of the "
                    "drive's option, e.g. rpm after --speed-rpm)")  # fmt: skip
     p.add_argument(
-        "--wob-schedule", metavar="T:V,...", help="steps and ramps of the WOB: points time[s]:value"
+        "--wob-schedule",
+        metavar="T:V,...|JSON",
+        help="steps and ramps of the WOB: points time[s]:value, or the API's wob_schedule"
+        ' {"times_s": [...], "values": [N]}',
     )
     p.add_argument(
         "--wob-unit",
@@ -135,12 +138,14 @@ def drive_from_args(args: argparse.Namespace) -> Drive:
     if kind != "speed_pi" and gains:
         name = next(iter(gains))
         raise ParameterError(
-            name, gains[name], "a setting of a speed_pi drive (--speed or --speed-rpm)"
+            name, gains[name], "a setting of a speed_pi drive (--speed-rad-s or --speed-rpm)"
         )
     if kind != "motor_line" and motor:
         raise ParameterError(motor[0], getattr(args, motor[0]), "a setting of a motor_line drive")
     if kind in ("speed_pi", "imposed_speed") and speed is None:
-        raise ParameterError("speed", None, f"given for a {kind} drive (--speed or --speed-rpm)")
+        raise ParameterError(
+            "speed", None, f"given for a {kind} drive (--speed-rad-s or --speed-rpm)"
+        )
     if kind in ("constant_torque", "motor_line") and speed is not None:
         raise ParameterError("speed", speed, f"not given for a {kind} drive", "rad/s")
     if kind != "constant_torque" and torque is not None:
@@ -179,9 +184,24 @@ def wob_schedule_from_args(args: argparse.Namespace) -> Schedule | None:
         if args.wob_unit is not None:
             raise ParameterError("wob_unit", args.wob_unit, "given with --wob-schedule")
         return None
-    default = "kN" if getattr(args, "wob_kn", None) is not None else "N"
-    factor = _unit_factor("wob_unit", args.wob_unit, default, "force")
-    return _points("wob_schedule", args.wob_schedule, factor, "wob_n")
+    return wob_schedule_of(args.wob_schedule, args.wob_unit, getattr(args, "wob_kn", None))
+
+
+def wob_schedule_of(text: str, unit: str | None, wob_kn: float | None) -> Schedule:
+    """``--wob-schedule``: ``T:V`` points in ``unit`` (default kN after ``--wob-kn``, else N)
+    or the API's JSON object (SI), read through its schema; one reading for every command."""
+    if text.lstrip().startswith("{"):
+        from pydantic import TypeAdapter
+
+        from ..schemas.drives import WobSchedule
+        from ..schemas.inputs import read_json
+
+        if unit is not None:
+            raise ParameterError("wob_unit", unit, "given with T:V points (the JSON is in N)")
+        spec = read_json(TypeAdapter(WobSchedule), "wob_schedule", "--wob-schedule", text)
+        return Schedule(tuple(spec.times_s), tuple(spec.values), "wob_n")
+    factor = _unit_factor("wob_unit", unit, "kN" if wob_kn is not None else "N", "force")
+    return _points("wob_schedule", text, factor, "wob_n")
 
 
 def drive_text(d: Drive) -> str:
@@ -216,4 +236,4 @@ def drive_text(d: Drive) -> str:
 
 
 __all__ = ["DRIVE_OPTIONS", "PI_GAINS", "add_drive_arguments", "drive_from_args", "drive_text",
-           "wob_schedule_from_args"]  # fmt: skip
+           "wob_schedule_from_args", "wob_schedule_of"]  # fmt: skip

@@ -20,6 +20,7 @@ from pathlib import Path
 
 from service.measured import DEFAULT_NULLS, default_map, parse_map
 from service.measured.archive import measured_log_run, save_measured_archive, save_measured_layout
+from service.measured.columns import ColumnMap
 from service.measured.measure import measure_log, measurement_dict
 from simcore.errors import ParameterError
 from simcore.results.activities import ActivityRules
@@ -128,6 +129,47 @@ def parse_window(text: str | None) -> tuple[float | None, float | None]:
     return lo, hi
 
 
+# a run archive's times are rounded to whole nanoseconds: its own window is widened by much
+# less than a sample so that the samples on its edges stay in
+_EDGE_S = 1e-6
+
+
+def archive_window(
+    path: str, columns: ColumnMap
+) -> tuple[tuple[float, float], float | None] | None:
+    """A run archive's own figures window, on the time base the MCAP reader gives the mapped
+    topics (seconds since their first message), and its fixed stick threshold [rad/s] or
+    None: the settled window its figures were taken over (``summary.settled_window_s`` of
+    the ``stickslip.run`` metadata), so a measure of the archive agrees with the run's
+    stored figures. None for any other file."""
+    if Path(path).suffix.lower() != ".mcap":
+        return None
+    from mcap.reader import make_reader
+
+    from service.archive import METADATA_NAME
+    from service.measured.mcap_source import split_ref
+
+    try:
+        with open(path, "rb") as f:
+            reader = make_reader(f)
+            meta = next((m for m in reader.iter_metadata() if m.name == METADATA_NAME), None)
+            if meta is None:
+                return None
+            window = json.loads(meta.metadata["summary"])["settled_window_s"]
+            epoch_ns = int(meta.metadata["epoch_ns"])
+            options = json.loads(meta.metadata.get("output_options", "{}"))
+            topics = sorted({split_ref(c.column)[0] for c in columns.signals})
+            first = next(reader.iter_messages(topics=topics), None)
+    except (OSError, ValueError, KeyError, TypeError, StopIteration):
+        return None  # not one of our run archives: read as any MCAP file, whole
+    if first is None or window is None or None in window:
+        return None
+    offset_s = (first[2].log_time - epoch_ns) / 1e9
+    lo, hi = float(window[0]) - offset_s - _EDGE_S, float(window[1]) - offset_s + _EDGE_S
+    threshold = options.get("stick_threshold_rad_s") if isinstance(options, dict) else None
+    return (lo, hi), None if threshold is None else float(threshold)
+
+
 def run(args: argparse.Namespace) -> int:
     fixed = args.stick_threshold_rpm
     if fixed is not None and (fixed < 0 or not math.isfinite(fixed)):
@@ -138,6 +180,12 @@ def run(args: argparse.Namespace) -> int:
             "map", "", "a column map (--map signal=column:unit) for this file type"
         )
     columns = parse_map(entries, sample_hz=args.sample_hz)
+    window = parse_window(args.window)
+    threshold = None if fixed is None else rpm_to_rad_s(fixed)
+    own = archive_window(args.file, columns) if args.window is None else None
+    if own is not None:  # a run archive: its figures' window and threshold, unless told
+        window = own[0]
+        threshold = own[1] if fixed is None else threshold
     rules = ActivityRules(
         rotating_rad_s=rpm_to_rad_s(args.rotating_rpm),
         on_bottom_wob_n=kn_to_n(args.on_bottom_wob_kn),
@@ -147,14 +195,16 @@ def run(args: argparse.Namespace) -> int:
         args.file,
         columns,
         header=args.header,
-        window=parse_window(args.window),
+        window=window,
         nulls=DEFAULT_NULLS if args.null is None else tuple(args.null),
         drop_empty=not args.map,
         rules=rules,
-        stick_threshold_rad_s=None if fixed is None else rpm_to_rad_s(fixed),
+        stick_threshold_rad_s=threshold,
         severity_window_s=args.severity_window_s,
     )
     out = measurement_dict(report, figures)
+    if own is not None:
+        out["window_source"] = "the run archive's settled window (its stored figures')"
     if args.archive:
         run_id = "measured-" + re.sub(r"[^A-Za-z0-9_-]", "_", Path(args.file).stem)[:100]
         epoch_ns = time.time_ns() // 1_000_000_000 * 1_000_000_000
@@ -167,7 +217,12 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(format_quality(report))
         span = (float(report.log.t_s[0]), float(report.log.t_s[-1]))
-        if figures.window_s != span:
+        if own is not None:
+            print(
+                f"figures over         {figures.window_s[0]:.6g} .. {figures.window_s[1]:.6g} s "
+                "(the run archive's settled window, as its stored figures; --window for another)"
+            )
+        elif figures.window_s != span:
             print(
                 f"figures over         {figures.window_s[0]:.6g} .. {figures.window_s[1]:.6g} s "
                 "(the longest stretch without a gap or a missing value)"

@@ -1,8 +1,9 @@
 """``stickslip optimise`` and ``stickslip case-study``: grids, boundary and recommendations.
 
-Grid values are given in kN m (``--torque``/``--torque-knm``) or N m (``--torque-nm``),
-rad/s (``--speed``/``--speed-rad-s``) or r/min (``--speed-rpm``), kN (``--wob``/``--wob-kn``)
-or N (``--wob-n``), converted once to SI here through :mod:`simcore.units`. A range's STEP
+Grid values are given in kN m (``--torque-knm``) or N m (``--torque-nm``), rad/s
+(``--speed-rad-s``) or r/min (``--speed-rpm``), kN (``--wob-kn``) or N (``--wob-n``), the
+same options in every command (:mod:`service.cli.spellings`), converted once to SI here
+through :mod:`simcore.units`. A range's STEP
 carries its direction (``93:58:-7``). Text output is in drillers' units (kN m, kN, r/min);
 the JSON output is SI throughout.
 """
@@ -35,37 +36,46 @@ from simcore import (
 )
 from simcore.results.plain import json_safe
 from simcore.spec.drive import DRIVE_LAWS, grid_drive
-from simcore.spec.presets import case_study, case_study_of, default_string_for
+from simcore.spec.presets import case_study, case_study_of
 from simcore.studies.paper_compare import compare_with_paper
 from simcore.studies.selection import STRATEGIES
 from simcore.units import kn_to_n, knm_to_nm, n_to_kn, nm_to_knm, rad_s_to_rpm, rpm_to_rad_s
 
+from ..convert import formation_of
+from ..schemas.inputs import FORMATION, read_json
 from . import CliError
 from .paper_output import format_comparison
-from .simulate_cmd import model_from_json
+from .simulate_cmd import is_json, model_from_json, string_from
+from .spellings import UNITS_HELP
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
-        "optimise", help="sweep torque (or speed) x WOB for a formation and recommend a point"
+        "optimise",
+        help="sweep torque (or speed) x WOB for a formation and recommend a point",
+        epilog=UNITS_HELP,
     )
     p.add_argument(
         "--formation",
-        help="formation preset (soft, medium_hard, hard, wang2023_base); or --model-json",
+        metavar="NAME|JSON",
+        help="formation: a preset (soft, medium_hard, hard, wang2023_base) or the API's object;"
+        " or --model-json",
     )
     p.add_argument(
         "--model-json",
         metavar="JSON",
         help="a whole model {string, formation, drive, wob_n}, as `stickslip calibrate` prints "
-        "it (instead of --formation and --preset; give the grid): a speed grid keeps the "
+        "it (instead of --formation and --string; give the grid): a speed grid keeps the "
         "model's PI gains",
     )
     p.add_argument(
-        "--preset", help="string preset (default: wang2023_case_study for a case-study formation)"
+        "--string",
+        metavar="NAME|JSON",
+        help="the string: a preset (default: wang2023_case_study for a case-study formation) or"
+        ' the API\'s object {"kind": "lumped", ...}',
     )
     ctl = p.add_mutually_exclusive_group()
     ctl.add_argument(
-        "--torque",
         "--torque-knm",
         dest="torque",
         metavar="START:STOP:STEP",
@@ -73,7 +83,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     ctl.add_argument("--torque-nm", metavar="START:STOP:STEP", help="constant-torque grid [N m]")
     ctl.add_argument(
-        "--speed",
         "--speed-rad-s",
         dest="speed",
         metavar="START:STOP:STEP",
@@ -87,8 +96,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         dest="drive_kind",
         choices=[d.kind for d in DRIVE_LAWS],
         help="the drive of every cell, its control set by the grid (default: constant_torque"
-        " for --torque, speed_pi for --speed; imposed_speed and motor_line take --speed, which"
-        " is a motor line's no-load speed)",
+        " for a torque grid, speed_pi for a speed grid; imposed_speed and motor_line take a"
+        " speed grid, which is a motor line's no-load speed)",
     )
     p.add_argument(
         "--stall-torque-knm",
@@ -98,7 +107,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     wob = p.add_mutually_exclusive_group()
     wob.add_argument(
-        "--wob",
         "--wob-kn",
         dest="wob",
         metavar="START:STOP:STEP",
@@ -118,18 +126,25 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--current",
         metavar="X,WOB",
-        help="current point: the grid's control in the grid's unit (kN m after --torque, N m"
-        " after --torque-nm, rad/s after --speed, r/min after --speed-rpm), WOB [kN]",
+        help="current point: the grid's control in the grid's unit (kN m after --torque-knm,"
+        " N m after --torque-nm, rad/s after --speed-rad-s, r/min after --speed-rpm), WOB [kN]",
     )
-    p.add_argument("--max-torque", type=float, metavar="KN_M", help="maximum surface torque [kN m]")
-    p.add_argument("--min-wob", type=float, metavar="KN", help="minimum WOB [kN]")
-    p.add_argument("--max-wob", type=float, metavar="KN", help="maximum WOB [kN]")
-    p.add_argument("--max-bit-speed", type=float, metavar="RAD_S", help="maximum bit speed [rad/s]")
+    p.add_argument("--max-torque-knm", dest="max_torque", type=float, metavar="KN_M",
+                   help="maximum surface torque [kN m]")  # fmt: skip
+    p.add_argument(
+        "--min-wob-kn", dest="min_wob", type=float, metavar="KN", help="minimum WOB [kN]"
+    )
+    p.add_argument(
+        "--max-wob-kn", dest="max_wob", type=float, metavar="KN", help="maximum WOB [kN]"
+    )
+    p.add_argument("--max-bit-speed-rad-s", dest="max_bit_speed", type=float, metavar="RAD_S",
+                   help="maximum bit speed [rad/s]")  # fmt: skip
     p.add_argument(
         "--margin",
         type=float,
-        help="safety margin every strategy keeps above the boundary, in the grid's unit"
-        " (default: one grid step; none for --strategy paper, as in the paper)",
+        help="safety margin every strategy keeps above the boundary, in the grid's unit (kN m"
+        " after --torque-knm, r/min after --speed-rpm; default: 5 %% of the grid's largest"
+        " value; none for --strategy paper, as in the paper)",
     )
     p.add_argument(
         "--tolerance", type=float, help="boundary bisection tolerance, in the grid's unit"
@@ -142,7 +157,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     _common(c)
     c.add_argument(
-        "--preset",
+        "--string",
         default="wang2023_case_study",
         choices=("wang2023_case_study", "wang2023_case_study_light"),
         help="the string: Table 1's (default) or the light link damping that reproduces the "
@@ -219,19 +234,22 @@ def _positive(field: str, value: float | None, unit: str, *, zero_ok: bool = Fal
 def _template(args: argparse.Namespace) -> tuple[SimulationCase | None, DrillString, Formation]:
     """The model given (``--model-json``), or None, and the string and formation to use."""
     if args.model_json:
-        for name in ("formation", "preset"):
+        for name in ("formation", "string"):
             if getattr(args, name) is not None:
                 raise ParameterError(name, getattr(args, name), "not given with --model-json")
         model = model_from_json(args.model_json, args.duration)
         return model, model.string, model.formation
     if args.formation is None:
         raise CliError("--formation or --model-json is required")
+    if is_json(args.formation):
+        formation = formation_of(read_json(FORMATION, "formation", "--formation", args.formation))
+        return None, string_from(args.string, formation.name, None), formation
     formation = formation_preset(args.formation)
-    return None, string_preset(args.preset or default_string_for(args.formation)), formation
+    return None, string_from(args.string, formation.name, args.formation), formation
 
 
 # the options behind the fields simcore.spec.drive.grid_drive names in its errors
-GRID_DRIVE_FLAGS = {"speed_rad_s": "--speed", "drive_kind": "--drive",
+GRID_DRIVE_FLAGS = {"speed_rad_s": "--speed-rad-s", "drive_kind": "--drive",
                     "stall_torque_nm": "--stall-torque-knm"}  # fmt: skip
 
 
@@ -249,27 +267,30 @@ def grid_unit_of(args: argparse.Namespace) -> tuple[Callable[[float], float], st
 def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
     model, string, formation = _template(args)
     paper = None if model is not None else case_study_of(formation.name)
-    what = f"formation {args.formation!r}" if model is None else "a model"
+    what = f"formation {formation.name!r}" if model is None else "a model"
     if args.speed is not None:
-        torques, speeds = None, parse_range("--speed", args.speed, float, "rad/s")
+        torques, speeds = None, parse_range("--speed-rad-s", args.speed, float, "rad/s")
     elif args.speed_rpm is not None:
         torques, speeds = None, parse_range("--speed-rpm", args.speed_rpm, rpm_to_rad_s, "r/min")
     elif args.torque is not None:
-        torques, speeds = parse_range("--torque", args.torque, knm_to_nm, "kN m"), None
+        torques, speeds = parse_range("--torque-knm", args.torque, knm_to_nm, "kN m"), None
     elif args.torque_nm is not None:
         torques, speeds = parse_range("--torque-nm", args.torque_nm, float, "N m"), None
     elif paper is not None:
         torques, speeds = paper.grid.values, None
     else:
-        raise CliError(f"--torque or --speed is required for {what} (no paper grid)")
+        raise CliError(
+            f"a grid (--torque-knm, --torque-nm, --speed-rpm or --speed-rad-s) is required for"
+            f" {what} (no paper grid)"
+        )
     if args.wob is not None:
-        wobs = parse_range("--wob", args.wob, kn_to_n, "kN")
+        wobs = parse_range("--wob-kn", args.wob, kn_to_n, "kN")
     elif args.wob_n is not None:
         wobs = parse_range("--wob-n", args.wob_n, float, "N")
     elif paper is not None:
         wobs = paper.grid.wobs_n
     else:
-        raise CliError(f"--wob is required for {what} (no paper grid)")
+        raise CliError(f"--wob-kn or --wob-n is required for {what} (no paper grid)")
     # --current, --margin and --tolerance are in the grid's own unit (r/min after --speed-rpm)
     to_si, grid_unit = grid_unit_of(args)
     current = None
@@ -281,8 +302,8 @@ def request_from_args(args: argparse.Namespace) -> OptimisationRequest:
             raise CliError(f"--current = {args.current!r} is not X,WOB ({grid_unit}, kN)") from None
         current = (to_si(x), kn_to_n(w))
     for name, v, unit in (
-        ("--max-torque", args.max_torque, "kN m"),
-        ("--max-bit-speed", args.max_bit_speed, "rad/s"),
+        ("--max-torque-knm", args.max_torque, "kN m"),
+        ("--max-bit-speed-rad-s", args.max_bit_speed, "rad/s"),
         ("--margin", args.margin, grid_unit),
         ("--tolerance", args.tolerance, grid_unit),
     ):
@@ -419,7 +440,7 @@ def _pct(v: float | None) -> str:
 def format_recommendation(r: OptimisationResult) -> str:
     rec = r.recommendation
     if rec is None:
-        return f"no recommendation: {r.reason}"
+        return f"no recommendation: {_driller_units(r.reason)}"
     torque = rec.cell.control == "torque"
     c, cur = rec.cell, rec.current
     cur_text = "stick-slip" if cur.regime == "stick_slip" else cur.regime
@@ -495,7 +516,7 @@ def run_optimise(args: argparse.Namespace) -> int:
 
 def run_case_study(args: argparse.Namespace) -> int:
     _positive("--workers", args.workers, "")
-    studies = case_study(string_preset(args.preset))
+    studies = case_study(string_preset(args.string))
     requests = [
         OptimisationRequest(
             template=study.template,

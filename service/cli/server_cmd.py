@@ -15,6 +15,8 @@ import duckdb
 from simcore.studies.selection import STRATEGIES
 from simcore.units import kn_to_n, knm_to_nm, rpm_to_rad_s
 
+from .spellings import UNITS_HELP
+
 
 def _settings(args: argparse.Namespace, **extra: Any) -> Any:
     from ..config import Settings
@@ -182,20 +184,40 @@ def _simulation_body(args: argparse.Namespace, grid: bool = False) -> dict[str, 
         if getattr(args, key) is not None:
             body[key] = getattr(args, key)
     if args.string:
-        body["string"] = args.string
-    # the drive object and the WOB schedule of POST /v1/simulations, passed as they are
-    for option, key in (("drive_json", "drive"), ("wob_schedule_json", "wob_schedule")):
-        if getattr(args, option, None) is not None:
-            if grid:
+        body["string"] = _object_or_name("--string", args.string)
+    if args.formation:
+        body["formation"] = _object_or_name("--formation", args.formation)
+    if grid:
+        for option in ("drive_json", "wob_schedule"):
+            if getattr(args, option, None) is not None:
                 from . import CliError
 
                 raise CliError(f"--{option.replace('_', '-')}: simulate only")
-            body[key] = json.loads(getattr(args, option))
-    if args.formation:
-        body["formation"] = (
-            json.loads(args.formation) if args.formation.startswith("{") else args.formation
-        )
+        return body
+    if args.drive_json is not None:  # the drive object of POST /v1/simulations, as it is
+        body["drive"] = _object_or_name("--drive-json", args.drive_json)
+    if args.wob_schedule is not None:  # read as `simulate` reads it, sent in SI
+        from .drive_args import wob_schedule_of
+
+        sch = wob_schedule_of(args.wob_schedule, args.wob_unit, args.wob_kn)
+        body["wob_schedule"] = {"times_s": list(sch.times_s), "values": list(sch.values)}
+    elif args.wob_unit is not None:
+        from simcore.errors import ParameterError
+
+        raise ParameterError("wob_unit", args.wob_unit, "given with --wob-schedule")
     return body
+
+
+def _object_or_name(option: str, text: str) -> Any:
+    """A ``NAME|JSON`` option: the API's object when it is one, else the name."""
+    if not text.lstrip().startswith("{"):
+        return text
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        from . import CliError
+
+        raise CliError(f"{option}: not valid JSON ({exc.msg} at character {exc.pos})") from None
 
 
 def _optimisation_body(args: argparse.Namespace) -> dict[str, Any]:
@@ -208,7 +230,7 @@ def _optimisation_body(args: argparse.Namespace) -> dict[str, Any]:
     if args.target_rop is not None:
         body["target_rop_m_per_h"] = args.target_rop
     if args.model:  # a calibrated model: its stored name, or the model object itself
-        body["model"] = json.loads(args.model) if args.model.startswith("{") else args.model
+        body["model"] = _object_or_name("--model", args.model)
     return body
 
 
@@ -229,7 +251,7 @@ def _calibration_body(args: argparse.Namespace) -> dict[str, Any]:
     suffix = path.suffix.lower().lstrip(".")
     if suffix not in ("csv", "parquet", "mat", "mcap"):
         raise CliError(f"--file {args.file}: a .csv, .parquet, .mat or .mcap file")
-    model = json.loads(args.model) if args.model.startswith("{") else args.model
+    model = _object_or_name("--model", args.model)
     body: dict[str, Any] = {
         "name": args.name,
         "measurement": {
@@ -335,13 +357,16 @@ def register(subparsers: Any) -> None:
     p.set_defaults(func=cmd_migrate)
 
     p = subparsers.add_parser(
-        "submit", help="submit a simulation or optimisation to a running service"
+        "submit",
+        help="submit a simulation, optimisation or calibration to a running service",
+        epilog=UNITS_HELP,
     )
     p.add_argument("kind", choices=tuple(SUBMIT_PATHS))
-    p.add_argument("--string", help="string preset")
-    p.add_argument("--formation", help="formation preset, or a custom one as JSON")
+    p.add_argument("--string", metavar="NAME|JSON", help="the string: a preset or the API's object")
     p.add_argument(
-        "--torque",
+        "--formation", metavar="NAME|JSON", help="the formation: a preset or the API's object"
+    )
+    p.add_argument(
         "--torque-nm",
         dest="torque_nm",
         help="torque [N m] (optimise: a grid, A,B,C or START:STOP:STEP)",
@@ -350,7 +375,6 @@ def register(subparsers: Any) -> None:
         "--torque-knm", help="torque [kN m] (optimise: a grid, A,B,C or START:STOP:STEP)"
     )
     p.add_argument(
-        "--speed",
         "--speed-rad-s",
         dest="speed_rad_s",
         help="set speed [rad/s] (optimise: a grid, A,B,C or START:STOP:STEP)",
@@ -361,7 +385,6 @@ def register(subparsers: Any) -> None:
         help="set speed [r/min] (optimise: a grid, A,B,C or START:STOP:STEP)",
     )
     p.add_argument(
-        "--wob",
         "--wob-n",
         dest="wob_n",
         help="weight on bit [N] (optimise: a grid, A,B,C or START:STOP:STEP)",
@@ -372,7 +395,17 @@ def register(subparsers: Any) -> None:
     p.add_argument("--duration", dest="duration_s", type=float, help="simulated time [s]")
     p.add_argument("--sample-hz", dest="sample_hz", type=float, help="archive sample rate [Hz]")
     p.add_argument("--drive-json", help='simulate: the drive, {"kind": "motor_line", ...} (SI)')
-    p.add_argument("--wob-schedule-json", help='simulate: {"times_s": [...], "values": [N]}')
+    p.add_argument(
+        "--wob-schedule",
+        metavar="T:V,...|JSON",
+        help="simulate: steps and ramps of the WOB, points time[s]:value in --wob-unit, or the"
+        ' API\'s {"times_s": [...], "values": [N]}',
+    )
+    p.add_argument(
+        "--wob-unit",
+        metavar="UNIT",
+        help="unit of the WOB schedule's points (default kN after --wob-kn, else N)",
+    )
     p.add_argument("--strategy", choices=sorted(STRATEGIES), help="optimise: selection rule")
     p.add_argument("--target-rop", type=float, help="optimise: ROP target [m/h]")
     p.add_argument(

@@ -1,8 +1,9 @@
 """``stickslip simulate``: one run of the model, printed as a summary or as JSON.
 
-Inputs in SI (``--torque``/``--torque-nm``, ``--wob``/``--wob-n``, ``--speed``/``--speed-rad-s``)
-or drillers' units (``--torque-knm``, ``--wob-kn``, ``--speed-rpm``), converted through
-:mod:`simcore.units`; the summary speaks kN and r/min, ``--json`` is SI.
+Inputs in SI (``--torque-nm``, ``--wob-n``, ``--speed-rad-s``) or drillers' units
+(``--torque-knm``, ``--wob-kn``, ``--speed-rpm``), the same options in every command
+(:mod:`service.cli.spellings`), converted through :mod:`simcore.units`; the summary speaks kN
+and r/min, ``--json`` is SI.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from simcore.errors import ParameterError
 from simcore.results.figures import figures_of_result
 from simcore.results.result import SimulationResult
 from simcore.results.threshold import STICK_THRESHOLD_RPM
+from simcore.spec.drillstring import DrillString
 from simcore.spec.friction_curve import curve_from_dict
 from simcore.spec.model_plain import case_from_model
 from simcore.spec.presets import (
@@ -40,10 +42,13 @@ from .drive_args import (
     drive_text,
     wob_schedule_from_args,
 )
+from .spellings import UNITS_HELP
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("simulate", help="simulate one run (defaults: the paper's base case)")
+    p = sub.add_parser(
+        "simulate", help="simulate one run (defaults: the paper's base case)", epilog=UNITS_HELP
+    )
     add_case_arguments(p)
     p.add_argument(
         "--duration",
@@ -96,18 +101,17 @@ def add_case_arguments(p: argparse.ArgumentParser) -> None:
         help="a whole model {string, formation, drive, wob_n}, as `stickslip calibrate` prints "
         "it (instead of the options below)",
     )
-    p.add_argument("--preset", help="string preset (wang2023, wang2023_case_study)")
     p.add_argument(
-        "--string-json",
-        metavar="JSON",
-        help='a custom string, as the API\'s: {"kind": "lumped", ...} or {"kind": "geometry", ...}',
+        "--string",
+        metavar="NAME|JSON",
+        help="the string, as the API's string: a preset (wang2023, wang2023_case_study) or "
+        '{"kind": "lumped", ...} or {"kind": "geometry", ...}',
     )
-    p.add_argument("--formation", help="formation preset (wang2023_base, soft, medium_hard, hard)")
     p.add_argument(
-        "--formation-json",
-        metavar="JSON",
-        help="a custom formation: friction and ROP coefficients, optionally with its friction "
-        "curve {'curve': {'kind': ...}}",
+        "--formation",
+        metavar="NAME|JSON",
+        help="the formation, as the API's: a preset (wang2023_base, soft, medium_hard, hard) or "
+        '{"name": ..., "mu_c": ..., "mu_s": ..., "curve": {"kind": ...}, "rop": {...}}',
     )
     p.add_argument(
         "--friction-curve",
@@ -119,7 +123,6 @@ def add_case_arguments(p: argparse.ArgumentParser) -> None:
     add_drive_arguments(p)
     wob = p.add_mutually_exclusive_group()
     wob.add_argument(
-        "--wob",
         "--wob-n",
         dest="wob",
         type=float,
@@ -130,8 +133,20 @@ def add_case_arguments(p: argparse.ArgumentParser) -> None:
     wob.add_argument("--wob-kn", type=float, metavar="KN", help="weight on bit [kN]")
 
 
-CASE_OPTIONS = ("preset", "string_json", "formation", "formation_json", "friction_curve",
-                "wob_kn", *DRIVE_OPTIONS)  # fmt: skip
+CASE_OPTIONS = ("string", "formation", "friction_curve", "wob_kn", *DRIVE_OPTIONS)
+
+
+def is_json(text: str | None) -> bool:
+    """A ``NAME|JSON`` option's value is the API's object when it is one."""
+    return text is not None and text.lstrip().startswith("{")
+
+
+def string_from(text: str | None, formation: str, preset_formation: str | None) -> DrillString:
+    """``--string NAME|JSON``: a preset (default: the formation's own string) or the API's
+    object, read through its schema."""
+    if is_json(text):
+        return string_of(read_json(STRING, "string", "--string", text or ""), formation)
+    return string_preset(text or default_string_for(preset_formation))
 
 
 def model_from_json(text: str, duration_s: float) -> SimulationCase:
@@ -149,14 +164,9 @@ def case_from_args(args: argparse.Namespace) -> SimulationCase:
             name = given[0] if given else "wob"
             raise ParameterError(name, getattr(args, name), "not given with --model-json")
         return model_from_json(args.model_json, args.duration)
-    if args.formation and args.formation_json:
-        raise ParameterError(
-            "formation", args.formation, "given once (--formation or --formation-json)"
-        )
-    if args.preset and args.string_json:
-        raise ParameterError("preset", args.preset, "given once (--preset or --string-json)")
-    if args.formation_json:
-        formation_spec = read_json(FORMATION, "formation", "--formation-json", args.formation_json)
+    formation_name = args.formation if not is_json(args.formation) else None
+    if is_json(args.formation):
+        formation_spec = read_json(FORMATION, "formation", "--formation", args.formation)
         formation = formation_of(formation_spec)
     else:
         formation = formation_preset(args.formation or "wang2023_base")
@@ -164,11 +174,7 @@ def case_from_args(args: argparse.Namespace) -> SimulationCase:
         curve_spec = read_json(CURVE, "friction_curve", "--friction-curve", args.friction_curve)
         curve = curve_from_dict(curve_spec.model_dump(), "friction_curve")
         formation = replace(formation, curve=curve)
-    if args.string_json:
-        spec = read_json(STRING, "string", "--string-json", args.string_json)
-        string = string_of(spec, formation.name)
-    else:
-        string = string_preset(args.preset or default_string_for(args.formation))
+    string = string_from(args.string, formation.name, formation_name)
     drive = drive_from_args(args)
     if args.wob_kn is not None:
         wob_n = kn_to_n(args.wob_kn)

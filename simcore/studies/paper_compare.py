@@ -2,8 +2,8 @@
 
 Wang et al. (2023), Section 4, choose an operating point by a rule of their own (the
 ``paper`` strategy of :mod:`simcore.studies.selection`) and report its gain against the
-unoptimised run's ROP peak. The product's default (``min_change`` with a safety margin of one
-grid step, robust points only) may choose another point. :func:`compare_with_paper` applies
+unoptimised run's ROP peak. The product's default (``min_change`` with the default safety margin,
+5 % of the largest torque swept, robust points only) may choose another point. :func:`compare_with_paper` applies
 both to the same sweep, robustness checks and boundary, sets them beside what the paper
 published (:data:`simcore.spec.presets.PAPER_OPTIMA`) and says, in words, why they differ.
 docs/validation.md ("The paper's case study") records the figures and what the model does not
@@ -120,7 +120,7 @@ def _differences(
             out.append(
                 f"{at(paper_rec)} is only {dist * scale:.3g} {shown} above the {result.boundary.criterion}"
                 f" boundary at its WOB, inside the product's safety margin of {margin * scale:g}"
-                f" {shown} (one grid step): a point that close slips back into stick-slip when"
+                f" {shown}: a point that close slips back into stick-slip when"
                 " the formation or the set point drifts"
             )
         if mine.wob_n != paper_rec.wob_n:

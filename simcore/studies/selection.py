@@ -6,8 +6,8 @@ boundary and the user's settings (no simulation happens here). Common to all: a 
 stick-slip, not stuck: a transient of stick-slip that died out is fine, as in the paper),
 it is robust (:mod:`simcore.studies.robustness`) when ``robust_only`` is set (the default), its
 time-mean ROP reaches the target, it lies within the user's :class:`Limits`, and it keeps
-``safety_margin`` (control units, default :func:`default_safety_margin`: one grid step) above
-the bisected boundary of its WOB row. The margin applies to every strategy: a point that sits
+``safety_margin`` (control units, default :func:`default_safety_margin`: 5 % of the grid's
+largest control value) above the bisected boundary of its WOB row. The margin applies to every strategy: a point that sits
 on the boundary (distance 0) is one a driller cannot hold, since the boundary moves with the
 formation and the set point drifts.
 
@@ -28,10 +28,13 @@ formation and the set point drifts.
     the paper's tables mark free of stick-slip: smooth *and* robust, a bistable cell (smooth
     from rest, stick-slip after a stall or a kick) counting as stick-slip as the tables mark
     it, whose time-mean ROP meets the target (default: none). The paper keeps no margin above
-    the boundary, so this rule's default margin is 0 (:data:`STRATEGY_MARGIN_GRID_STEPS`);
+    the boundary, so this rule's default margin is 0 (:data:`STRATEGY_MARGIN_FRACTION`);
     a margin given explicitly still applies. ``min_change`` differs from it in two ways: it
-    may change the WOB too (the nearest cell in grid steps), and it keeps one grid step above
-    the boundary by default.
+    may change the WOB too (the nearest cell in grid steps), and it keeps the default margin
+    above the boundary.
+
+When no cell qualifies only because of the margin, the reason says so ("every smooth cell
+... is within the 500 N m safety margin of the boundary; try a finer grid ...").
 
 The ROP gain of the choice is reported two ways: against the current point's time-mean ROP
 (the product's measure: what the driller gains on average) and against its peak ROP (the
@@ -109,15 +112,22 @@ class Limits:
         return dict(self.__dict__)
 
 
-DEFAULT_MARGIN_GRID_STEPS = 1.0  # one grid step: the resolution the sweep itself has
+# The default margin is physical, not the grid's resolution: a top drive holds its torque or
+# speed set point to a few per cent, and the boundary moves by as much with the formation, so
+# 5 % of the largest set point swept (500 N m on a 9-10 kN m grid, 6 r/min up to 120 r/min).
+# One grid step, the former default, left a grid of two control values nothing to recommend:
+# the first smooth cell above a bisected boundary is always less than one step above it.
+DEFAULT_MARGIN_FRACTION = 0.05
 # A strategy's own default margin where it is not the product's: the paper's rule keeps none.
-STRATEGY_MARGIN_GRID_STEPS: dict[str, float] = {"paper": 0.0}
+STRATEGY_MARGIN_FRACTION: dict[str, float] = {"paper": 0.0}
 
 
 def default_safety_margin(values: tuple[float, ...], strategy: str = "min_change") -> float:
-    """The margin above the boundary ``strategy`` keeps unless told otherwise [control units]."""
-    steps = STRATEGY_MARGIN_GRID_STEPS.get(strategy, DEFAULT_MARGIN_GRID_STEPS)
-    return steps * median_step(values)
+    """The margin above the boundary ``strategy`` keeps unless told otherwise [control units]:
+    :data:`DEFAULT_MARGIN_FRACTION` of the largest control value of the grid (none for
+    ``paper``), the same for every grid resolution."""
+    fraction = STRATEGY_MARGIN_FRACTION.get(strategy, DEFAULT_MARGIN_FRACTION)
+    return fraction * max((abs(v) for v in values), default=0.0)
 
 
 @dataclass(frozen=True)
@@ -260,6 +270,23 @@ def margin_violation(ctx: SelectionContext, cell: SweepCell) -> str | None:
     return None
 
 
+def none_reason(
+    ctx: SelectionContext, cells: list[SweepCell], target: float | None, fallback: str
+) -> str:
+    """Why no cell qualifies: the margin, when it alone rules out cells that pass the rest."""
+    unmargined = replace(ctx, safety_margin=0.0)
+    near = [c for c in cells if eligibility(unmargined, c, target) is None]
+    if not near or ctx.safety_margin <= 0.0:
+        return fallback
+    unit = CONTROL_UNITS[ctx.sweep.control]
+    what = "smooth and robust" if ctx.robust_only else "smooth"
+    return (
+        f"no eligible cell: every {what} cell within the limits ({len(near)}) is within the"
+        f" {ctx.safety_margin:g} {unit} safety margin of the boundary; try a finer grid near the"
+        " boundary or a smaller safety margin (safety_margin, --margin)"
+    )
+
+
 def margin_text(ctx: SelectionContext) -> str:
     return (
         f"keeping a safety margin of {ctx.safety_margin:g} {CONTROL_UNITS[ctx.sweep.control]}"
@@ -324,10 +351,11 @@ def min_change(ctx: SelectionContext) -> Selection:
         )
     cells = [c for c in ctx.sweep.cells if eligibility(ctx, c, target) is None]
     if not cells:
+        why = f"no eligible cell: none is smooth{' and robust' if ctx.robust_only else ''} with {target_text} within the limits {margin_text(ctx)}"
         return Selection(
             "min_change",
             None,
-            f"no eligible cell: none is smooth{' and robust' if ctx.robust_only else ''} with {target_text} within the limits {margin_text(ctx)}",
+            none_reason(ctx, list(ctx.sweep.cells), target, why),
             0,
             len(ctx.sweep.cells),
         )
@@ -360,7 +388,12 @@ def max_rop(ctx: SelectionContext) -> Selection:
         return Selection(
             "max_rop",
             None,
-            f"no eligible cell within the limits {margin_text(ctx)}",
+            none_reason(
+                ctx,
+                list(ctx.sweep.cells),
+                target,
+                f"no eligible cell within the limits {margin_text(ctx)}",
+            ),
             0,
             len(ctx.sweep.cells),
         )
@@ -388,10 +421,11 @@ def paper(ctx: SelectionContext) -> Selection:
     unit = CONTROL_UNITS[ctx.sweep.control]
     where = f"the current WOB ({cur.wob_n / 1e3:g} kN) kept, the {ctx.sweep.control} raised from {cur.value:g} {unit}"
     if not free:
+        why = f"no eligible cell: none of the {len(raised)} cells with {where} is smooth and robust with {target_text} within the limits {margin_text(ctx)}"
         return Selection(
             "paper",
             None,
-            f"no eligible cell: none of the {len(raised)} cells with {where} is smooth and robust with {target_text} within the limits {margin_text(ctx)}",
+            none_reason(strict, raised, target, why),
             0,
             len(ctx.sweep.cells),
         )

@@ -59,7 +59,7 @@ def test_submit_poll_fetch_recommend(server: Server) -> None:
     out = subprocess.run([STICKSLIP, "recommend", "--formation", "soft", "--url", server.url,
                           "--json"], capture_output=True, text=True, check=True)  # fmt: skip
     assert json.loads(out.stdout)["torque_nm"] == rec["torque_nm"]
-    out = subprocess.run([STICKSLIP, "submit", "simulate", "--torque", "9400", "--duration", "50",
+    out = subprocess.run([STICKSLIP, "submit", "simulate", "--torque-nm", "9400", "--duration", "50",
                           "--sample-hz", "0", "--wait", "--url", server.url, "--json"],
                          capture_output=True, text=True, check=True)  # fmt: skip
     assert json.loads(out.stdout)["status"] == "succeeded"

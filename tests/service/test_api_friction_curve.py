@@ -72,7 +72,7 @@ def test_curve_and_the_gamma_shorthand_together_are_refused(service) -> None:
 def test_the_cli_takes_a_friction_curve_for_any_formation() -> None:
     """The rig breaks away at the same time under either curve (the stuck phase and
     ``T_s = mu_s R_b W`` do not depend on the curve), and slips differently after."""
-    args = ("--speed", "3", "--kp", "0.8", "--ki", "0.4", "--torque-limit", "12",
+    args = ("--speed-rad-s", "3", "--kp", "0.8", "--ki", "0.4", "--torque-limit-nm", "12",
             "--duration", "20", "--json")  # fmt: skip
     plain = stickslip(*rig(*args))
     flat = stickslip(*rig("--friction-curve", json.dumps(GAUSS), *args))
@@ -80,8 +80,8 @@ def test_the_cli_takes_a_friction_curve_for_any_formation() -> None:
     a, b = json.loads(plain.stdout), json.loads(flat.stdout)
     assert b["first_slip_s"] == pytest.approx(a["first_slip_s"], rel=1e-9)
     assert b["events"] != a["events"]
-    text = stickslip(*rig("--friction-curve", json.dumps(GAUSS), "--speed", "3", "--kp", "0.8",
-                          "--ki", "0.4", "--torque-limit", "12", "--duration", "5"))  # fmt: skip
+    text = stickslip(*rig("--friction-curve", json.dumps(GAUSS), "--speed-rad-s", "3", "--kp", "0.8",
+                          "--ki", "0.4", "--torque-limit-nm", "12", "--duration", "5"))  # fmt: skip
     assert "generalised Stribeck, v_s 2 rad/s, delta 2, viscous 0.01 s/rad" in text.stdout
 
 

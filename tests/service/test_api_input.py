@@ -259,8 +259,8 @@ def test_the_safety_margin_field_reaches_simcores_selection(service) -> None:
     from service.schemas.optimisations import OptimisationRequest
 
     body = {"formation": "soft", "torque_nm": [3000, 3600, 4200], "wob_n": [93000]}
-    # default: one grid step (simcore.studies.selection.default_safety_margin)
-    assert build_request(OptimisationRequest(**body)).margin == 600.0
+    # default: 5 % of the largest torque (simcore.studies.selection.default_safety_margin)
+    assert build_request(OptimisationRequest(**body)).margin == pytest.approx(210.0)
     assert build_request(OptimisationRequest(**body, safety_margin=150.0)).margin == 150.0
     assert build_request(OptimisationRequest(**body, safety_margin=0)).margin == 0.0
     r = service.client.post("/v1/optimisations", json={**body, "safety_margin": -1})

@@ -67,7 +67,7 @@ def test_a_calibrated_model_is_optimised_by_name_and_inline_and_recommended_for(
     assert np.asarray(run.bit_speed_rad_s)[run.t_s > 10.0].min() > 0.1
 
     # the CLI on the same model and grid chooses the same point
-    code = main(["optimise", "--model-json", json.dumps(stored["model"]), "--speed", "1:3:0.5",
+    code = main(["optimise", "--model-json", json.dumps(stored["model"]), "--speed-rad-s", "1:3:0.5",
                  "--wob-n", "500:600:100", "--duration", "20", "--current", "1.5,0.5",
                  "--workers", "1", "--json"])  # fmt: skip
     assert code == 0
@@ -82,7 +82,7 @@ def test_submit_sends_a_model_by_name_or_as_json() -> None:
     def body(*opts: str) -> dict:
         return _optimisation_body(build_parser().parse_args(["submit", "optimise", *opts]))
 
-    assert body("--model", NAME, "--speed", "1,2", "--wob", "500") == {
+    assert body("--model", NAME, "--speed-rad-s", "1,2", "--wob-n", "500") == {
         "model": NAME, "speed_rad_s": [1.0, 2.0], "wob_n": [500.0]}  # fmt: skip
     assert body("--model", json.dumps(TEMPLATE))["model"] == TEMPLATE
 
@@ -91,7 +91,7 @@ def test_the_cli_refuses_a_model_with_a_formation_or_a_speed_grid_on_a_torque_dr
     capsys: pytest.CaptureFixture[str],
 ) -> None:
     model = json.dumps(TEMPLATE)
-    grid = ["--speed", "1:2:1", "--wob-n", "500"]
+    grid = ["--speed-rad-s", "1:2:1", "--wob-n", "500"]
     assert main(["optimise", "--model-json", model, "--formation", "soft", *grid]) == 2
     assert "formation" in capsys.readouterr().err
     torque = json.dumps({**TEMPLATE, "drive": {"kind": "constant_torque", "torque_nm": 7.0}})

@@ -19,9 +19,9 @@ GUESS = json.dumps({"kind": "lumped",
     "drive_inertia_kg_m2": 0.5, "bit_inertia_kg_m2": 0.1, "stiffness_nm_per_rad": [8.0],
     "damping_nms_per_rad": [0.05], "drive_damping_nms_per_rad": 0.1, "bit_radius_m": 0.02,
     "bit_damping_nms_per_rad": 0.5})  # fmt: skip
-TEMPLATE = ["--string-json", GUESS, "--formation-json", '{"name": "rig", "mu_c": 0.6, "mu_s": 0.65}',
-            "--speed", "1.5", "--kp", "0.8", "--ki", "1.5", "--torque-limit", "12",
-            "--wob", "500"]  # fmt: skip
+TEMPLATE = ["--string", GUESS, "--formation", '{"name": "rig", "mu_c": 0.6, "mu_s": 0.65}',
+            "--speed-rad-s", "1.5", "--kp", "0.8", "--ki", "1.5", "--torque-limit-nm", "12",
+            "--wob-n", "500"]  # fmt: skip
 
 
 def write_csv(path: Path) -> Path:
@@ -60,7 +60,7 @@ def test_calibrate_a_csv_in_two_processes_and_simulate_the_fitted_model(tmp_path
         (["--fit", "mu_q"], "fit"),
         (["--fit", "mu_s", "--bounds", "mu_s=0.9"], "bounds"),
         (["--fit", "mu_s", "--workers", "0"], "workers"),
-        (["--fit", "mu_s", "--model-json", "{}", "--wob", "3"], "wob"),
+        (["--fit", "mu_s", "--model-json", "{}", "--wob-n", "3"], "wob"),
     ],
 )
 def test_bad_options_are_refused_naming_the_field(

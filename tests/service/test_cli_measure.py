@@ -189,3 +189,32 @@ def test_measure_archive_of_a_log_carries_activity_and_severity(tmp_path: Path) 
     layout = json.loads(Path(data["layout"]).read_text())
     paths = json.dumps(layout["configById"])
     assert "/rig.torque_index" in paths and "/rig.activity" in paths
+
+
+def test_measure_of_a_stored_runs_archive_agrees_with_its_stored_figures(
+    service, tmp_path: Path
+) -> None:
+    # 13 kN m at 97 kN from rest: stuck, one slip at ~5 s, then smooth; the run's figures are
+    # those of its settled window (20..40 s), not of the whole record with its start-up
+    body = {"torque_nm": 13000, "wob_n": 97000, "duration_s": 40, "sample_hz": 50}
+    jid = service.client.post("/v1/simulations", json=body).json()["id"]
+    service.drain()
+    (run_id,) = service.client.get(f"/v1/jobs/{jid}").json()["run_ids"]
+    stored = service.client.get(f"/v1/runs/{run_id}").json()
+    path = tmp_path / f"run-{run_id}.mcap"
+    path.write_bytes(service.client.get(f"/v1/runs/{run_id}/mcap").content)
+    got = stickslip("measure", str(path), "--json")
+    assert got.returncode == 0, got.stderr
+    out = json.loads(got.stdout)
+    assert out["window_s"] == pytest.approx(stored["settled_window_s"], abs=0.03)
+    bit = out["bit"]
+    assert bit["regime"] == stored["regime"] == "smooth"
+    assert bit["stick_fraction"] == pytest.approx(stored["stick_fraction"], abs=1e-9)
+    assert bit["ssi"] == pytest.approx(stored["ssi"], rel=0.02)
+    assert bit["bit_speed_mean_rad_s"] == pytest.approx(stored["bit_speed_mean_rad_s"], rel=1e-3)
+    assert out["stick_threshold_rad_s"] == pytest.approx(stored["stick_threshold_rad_s"])
+    # the whole record (--window 0:) is another answer: the start-up's stuck bit is in it
+    whole = json.loads(stickslip("measure", str(path), "--json", "--window", "0:").stdout)
+    assert whole["bit"]["ssi"] > 2 * stored["ssi"]
+    text = stickslip("measure", str(path)).stdout
+    assert "the run archive's settled window" in text

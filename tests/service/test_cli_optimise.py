@@ -33,9 +33,9 @@ def test_optimise_json_is_si_and_has_the_shape(capsys: pytest.CaptureFixture[str
             "optimise",
             "--formation",
             "soft",
-            "--torque",
+            "--torque-knm",
             "3.0:4.2:0.6",
-            "--wob",
+            "--wob-kn",
             "93:79:14",
             "--duration",
             "100",
@@ -73,15 +73,15 @@ def test_optimise_table_like_the_papers(capsys: pytest.CaptureFixture[str]) -> N
             "optimise",
             "--formation",
             "soft",
-            "--torque",
+            "--torque-knm",
             "3.0:4.2:0.6",
-            "--wob",
+            "--wob-kn",
             "93:79:14",
             "--duration",
             "100",
             "--strategy",
             "max_rop",
-            "--max-torque",
+            "--max-torque-knm",
             "4",
             "--margin",
             "0.1",
@@ -102,14 +102,14 @@ def test_optimise_table_like_the_papers(capsys: pytest.CaptureFixture[str]) -> N
 @pytest.mark.parametrize(
     ("args", "needle"),
     [
-        (["--torque", "3:4:0"], "--torque.step"),
-        (["--torque", "3:x:1"], "--torque"),
-        (["--wob", "79:93:-7"], "--wob.step = -7.0 is out of range: must be > 0 kN"),
+        (["--torque-knm", "3:4:0"], "--torque.step"),
+        (["--torque-knm", "3:x:1"], "--torque-knm"),
+        (["--wob-kn", "79:93:-7"], "--wob.step = -7.0 is out of range: must be > 0 kN"),
         (["--wob-kn", "93:79:0"], "--wob.step = 0.0 kN is out of range: must be != 0 kN"),
         (["--torque-nm", "3000:3600:-300"], "--torque-nm.step"),
         (["--speed-rpm", "40:60:-5"], "--speed-rpm.step = -5.0 is out of range: must be > 0 r/min"),
         (["--target-rop", "-1"], "target_rop_m_per_h"),
-        (["--max-torque", "0"], "--max-torque"),
+        (["--max-torque-knm", "0"], "--max-torque-knm"),
         (["--current", "3"], "--current"),
     ],
 )
@@ -133,9 +133,9 @@ def test_unknown_formation_exits_2_and_max_rop_says_why_it_has_no_answer(
                 "optimise",
                 "--formation",
                 "soft",
-                "--torque",
+                "--torque-knm",
                 "3:3.6:0.6",
-                "--wob",
+                "--wob-kn",
                 "93",
                 "--duration",
                 "30",
@@ -217,7 +217,15 @@ def test_the_readmes_descending_example_runs_and_keeps_the_margin(
 def test_a_user_margin_moves_the_choice_away_from_the_bisected_boundary(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
-    base = ["optimise", "--formation", "soft", "--torque", "3.0:4.5:0.3", "--wob", "93:79:-7"]
+    base = [
+        "optimise",
+        "--formation",
+        "soft",
+        "--torque-knm",
+        "3.0:4.5:0.3",
+        "--wob-kn",
+        "93:79:-7",
+    ]
     base += ["--duration", "60", "--json"]
     for margin_knm in (0.0, 0.6):
         assert main([*base, "--margin", str(margin_knm)]) == 0
@@ -240,15 +248,15 @@ def test_unit_options_agree_with_si_ones_exactly(capsys: pytest.CaptureFixture[s
 
     knm = request("--torque-knm", "4.5:3.0:-0.3", "--wob-kn", "93:58:-7")
     nm = request("--torque-nm", "4500:3000:-300", "--wob-n", "93000:58000:-7000")
-    old = request("--torque", "4.5:3.0:-0.3", "--wob", "93:58:-7")
-    unsigned = request("--torque", "4.5:3.0:0.3", "--wob", "93:58:7")  # a step as a size
+    old = request("--torque-knm", "4.5:3.0:-0.3", "--wob-kn", "93:58:-7")
+    unsigned = request("--torque-knm", "4.5:3.0:0.3", "--wob-kn", "93:58:7")  # a step as a size
     assert knm.grid == nm.grid == old.grid == unsigned.grid
     assert knm.grid.values == (4500.0, 4200.0, 3900.0, 3600.0, 3300.0, 3000.0)
-    rpm = request("--speed-rpm", "60:90:15", "--wob", "93")
+    rpm = request("--speed-rpm", "60:90:15", "--wob-kn", "93")
     rad = request(
         "--speed-rad-s",
         f"{2 * 3.141592653589793:.12f}:{3 * 3.141592653589793:.12f}:{0.5 * 3.141592653589793:.12f}",
-        "--wob",
+        "--wob-kn",
         "93",
     )
     assert rpm.grid.values == rad.grid.values
@@ -263,10 +271,10 @@ def test_simulate_unit_options_agree_with_si_ones_exactly() -> None:
         return case_from_args(build_parser().parse_args(["simulate", "--formation", "soft", *opts]))
 
     assert case("--torque-knm", "4.2", "--wob-kn", "93") == case(
-        "--torque", "4200", "--wob", "93000"
+        "--torque-knm", "4200", "--wob-kn", "93000"
     )
     assert case("--torque-nm", "4200", "--wob-n", "93000") == case(
-        "--torque", "4200", "--wob", "93000"
+        "--torque-knm", "4200", "--wob-kn", "93000"
     )
     assert (
         case("--speed-rpm", "90").drive == case("--speed-rad-s", str(3 * 3.141592653589793)).drive
@@ -295,7 +303,7 @@ def test_optimise_runs_the_cells_under_the_drive_asked_for(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
     rc = main(["optimise", "--formation", "soft", "--drive", "motor_line", "--stall-torque-knm",
-               "30", "--speed", "10:14:4", "--wob", "93:79:14", "--duration", "150", "--json"])  # fmt: skip
+               "30", "--speed-rad-s", "10:14:4", "--wob-kn", "93:79:14", "--duration", "150", "--json"])  # fmt: skip
     out = json.loads(capsys.readouterr().out)
     assert rc == 0 and out["control"] == "speed"
     drive = out["provenance"]["drive"]
@@ -307,13 +315,13 @@ def test_optimise_runs_the_cells_under_the_drive_asked_for(
 
 @pytest.mark.parametrize(
     ("args", "field"),
-    [(["--drive", "motor_line", "--speed", "8:10:2"], "stall_torque_nm"),
-     (["--drive", "imposed_speed", "--torque", "3:4:1"], "drive_kind")],
+    [(["--drive", "motor_line", "--speed-rad-s", "8:10:2"], "stall_torque_nm"),
+     (["--drive", "imposed_speed", "--torque-knm", "3:4:1"], "drive_kind")],
 )  # fmt: skip
 def test_optimise_a_drive_the_grid_cannot_set_exits_2_naming_it(
     args: list[str], field: str, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    rc = main(["optimise", "--formation", "soft", *args, "--wob", "93:79:14"])
+    rc = main(["optimise", "--formation", "soft", *args, "--wob-kn", "93:79:14"])
     assert rc == 2 and field in capsys.readouterr().err
 
 

@@ -11,7 +11,7 @@ from service.cli import main
 from service.plots import REGIME_COLOURS
 from tests.service.plots.map_svg import MapSvg
 
-ARGS = ["optimise", "--formation", "soft", "--torque", "3.0:4.5:0.75", "--wob", "93:72:21",
+ARGS = ["optimise", "--formation", "soft", "--torque-knm", "3.0:4.5:0.75", "--wob-kn", "93:72:21",
         "--duration", "60", "--json"]  # fmt: skip
 
 

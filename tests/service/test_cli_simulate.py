@@ -53,9 +53,9 @@ def test_formation_runs_on_the_case_study_string_with_rop() -> None:
         "simulate",
         "--formation",
         "soft",
-        "--torque",
+        "--torque-nm",
         "4500",
-        "--wob",
+        "--wob-n",
         "58000",
         "--duration",
         "300",
@@ -69,7 +69,7 @@ def test_formation_runs_on_the_case_study_string_with_rop() -> None:
 
 
 def test_readable_summary() -> None:
-    out = stickslip("simulate", "--torque", "11000")
+    out = stickslip("simulate", "--torque-nm", "11000")
     assert out.returncode == 0, out.stderr
     assert "regime               smooth" in out.stdout
     assert "constant torque 11 kN m" in out.stdout
@@ -80,18 +80,18 @@ def test_readable_summary() -> None:
     [
         (["--duration", "0"], "duration_s = 0.0 s is out of range: must be in (0, 86400] s"),
         (["--duration", "90000"], "duration_s"),
-        (["--preset", "nope"], "preset = 'nope'"),
-        (["--formation-json", '{"name": "x", "mu_c": 0.6, "mu_s": 0.5}'], "formation.mu_s = 0.5"),
+        (["--string", "nope"], "preset = 'nope'"),
+        (["--formation", '{"name": "x", "mu_c": 0.6, "mu_s": 0.5}'], "formation.mu_s = 0.5"),
         (
             [
-                "--string-json",
+                "--string",
                 '{"kind": "lumped", "drive_inertia_kg_m2": -1, "pipe_inertia_kg_m2": [1], '
                 '"collar_inertia_kg_m2": [1], "bit_inertia_kg_m2": 1, "stiffness_nm_per_rad": [1, 1, 1], '
                 '"damping_nms_per_rad": [0, 0, 0], "drive_damping_nms_per_rad": 0}',
             ],
             "string.lumped.drive_inertia_kg_m2: Input should be greater than 0 [kg m^2]",
         ),
-        (["--wob", "-3"], "wob_n"),
+        (["--wob-n", "-3"], "wob_n"),
         (["--sample-hz", "1e6"], "sample_hz"),
     ],
 )

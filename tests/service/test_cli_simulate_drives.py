@@ -35,8 +35,10 @@ def test_motor_line_and_pi_limits_in_kn_m_equal_the_si_options() -> None:
     assert case("--stall-torque-knm", "0.02", "--no-load-speed-rpm", "60").drive == (
         MotorLineDrive(20.0, 60 * RAD_S_PER_RPM)
     )
-    si = case("--speed", "3", "--torque-limit", "12", "--torque-lower-limit", "-4")
-    kn = case("--speed", "3", "--torque-limit-knm", "0.012", "--torque-lower-limit-knm", "-0.004")
+    si = case("--speed-rad-s", "3", "--torque-limit-nm", "12", "--torque-lower-limit-nm", "-4")
+    kn = case(
+        "--speed-rad-s", "3", "--torque-limit-knm", "0.012", "--torque-lower-limit-knm", "-0.004"
+    )
     assert (
         si.drive
         == kn.drive
@@ -57,16 +59,16 @@ def test_a_wob_schedule_takes_the_unit_of_the_wob_option_or_its_own() -> None:
 @pytest.mark.parametrize(
     ("opts", "field"),
     [
-        (("--torque", "5", "--kp", "1"), "kp_nms_per_rad"),
+        (("--torque-nm", "5", "--kp", "1"), "kp_nms_per_rad"),
         (("--drive", "imposed_speed"), "speed"),
-        (("--drive", "motor_line", "--stall-torque", "20"), "no_load_speed"),
-        (("--speed", "3", "--stall-torque", "20"), "speed"),  # a motor line has no set speed
-        (("--speed", "3", "--set-point-schedule", "5:1:2"), "set_point_schedule[0]"),
-        (("--speed", "3", "--set-point-schedule", "5:3,1:4"), "drive.schedule.times_s[1]"),
-        (("--speed", "3", "--set-point-schedule", "5:3", "--set-point-unit", "kN"),
+        (("--drive", "motor_line", "--stall-torque-nm", "20"), "no_load_speed"),
+        (("--speed-rad-s", "3", "--stall-torque-nm", "20"), "speed"),  # a motor line has no set speed
+        (("--speed-rad-s", "3", "--set-point-schedule", "5:1:2"), "set_point_schedule[0]"),
+        (("--speed-rad-s", "3", "--set-point-schedule", "5:3,1:4"), "drive.schedule.times_s[1]"),
+        (("--speed-rad-s", "3", "--set-point-schedule", "5:3", "--set-point-unit", "kN"),
          "set_point_unit.unit"),
         (("--wob-unit", "kN"), "wob_unit"),
-        (("--speed", "3", "--torque-limit", "5", "--torque-lower-limit", "6"),
+        (("--speed-rad-s", "3", "--torque-limit-nm", "5", "--torque-lower-limit-nm", "6"),
          "drive.torque_lower_limit_nm"),
     ],
 )  # fmt: skip
@@ -77,13 +79,15 @@ def test_a_bad_option_is_an_error_naming_it(opts, field) -> None:
 
 
 def test_the_cli_runs_a_scheduled_imposed_speed_and_prints_its_drive() -> None:
-    out = stickslip(*rig("--drive", "imposed_speed", "--speed", "5", "--set-point-schedule",
+    out = stickslip(*rig("--drive", "imposed_speed", "--speed-rad-s", "5", "--set-point-schedule",
                          "2:5,2:6", "--wob-schedule", "3:500,3:600", "--duration", "4", "--json"))  # fmt: skip
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)
     assert data["drive"] == {"kind": "imposed_speed", "speed_rad_s": 5.0,
                              "schedule": {"times_s": [2.0, 2.0], "values": [5.0, 6.0]}}  # fmt: skip
     assert data["wob_schedule"] == {"times_s": [3.0, 3.0], "values": [500.0, 600.0]}
-    text = stickslip(*rig("--stall-torque", "20", "--no-load-speed-rpm", "60", "--duration", "2"))
+    text = stickslip(
+        *rig("--stall-torque-nm", "20", "--no-load-speed-rpm", "60", "--duration", "2")
+    )
     assert text.returncode == 0, text.stderr
     assert "motor line (stall 0.02 kN m, no load 60 r/min)" in text.stdout

@@ -22,19 +22,19 @@ FRICTION = json.dumps({"name": "rig", "mu_c": 0.5, "mu_s": 0.8, "stribeck_gamma_
 
 
 def rig(*extra: str) -> list[str]:
-    return ["simulate", "--string-json", RIG, "--formation-json", FRICTION, "--wob", "500", *extra]
+    return ["simulate", "--string", RIG, "--formation", FRICTION, "--wob-n", "500", *extra]
 
 
 def test_a_two_inertia_rig_with_lab_scale_gains() -> None:
     out = stickslip(
         *rig(
-            "--speed",
+            "--speed-rad-s",
             "3",
             "--kp",
             "0.8",
             "--ki",
             "0.4",
-            "--torque-limit",
+            "--torque-limit-nm",
             "12",
             "--duration",
             "40",
@@ -52,13 +52,13 @@ def test_a_two_inertia_rig_with_lab_scale_gains() -> None:
 def test_a_torque_limit_below_the_static_limit_holds_the_rig() -> None:
     out = stickslip(
         *rig(
-            "--speed",
+            "--speed-rad-s",
             "3",
             "--kp",
             "0.8",
             "--ki",
             "0.4",
-            "--torque-limit",
+            "--torque-limit-nm",
             "3",
             "--duration",
             "20",
@@ -71,4 +71,8 @@ def test_a_torque_limit_below_the_static_limit_holds_the_rig() -> None:
 
 def test_gains_without_a_speed_drive_are_refused() -> None:
     out = stickslip("simulate", "--kp", "3")
-    assert out.returncode == 2 and "kp_nms_per_rad = 3.0" in out.stderr and "--speed" in out.stderr
+    assert (
+        out.returncode == 2
+        and "kp_nms_per_rad = 3.0" in out.stderr
+        and "--speed-rad-s" in out.stderr
+    )

@@ -61,8 +61,8 @@ def test_api_refuses_a_bad_section_naming_it(service) -> None:
 
 def test_cli_takes_the_same_string_json() -> None:
     out = stickslip(
-        "simulate", "--json", "--speed-rpm", "60", "--wob", "80000", "--duration", "10",
-        "--string-json", json.dumps({"kind": "geometry", **GEOMETRY}),
+        "simulate", "--json", "--speed-rpm", "60", "--wob-n", "80000", "--duration", "10",
+        "--string", json.dumps({"kind": "geometry", **GEOMETRY}),
     )  # fmt: skip
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)

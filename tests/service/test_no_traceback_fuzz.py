@@ -26,6 +26,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from service.cli import build_parser, main
+from service.cli.spellings import RENAMED
 
 CLOSED_URL = "http://127.0.0.1:9"  # discard port: nothing listens
 COMMANDS = ("simulate", "optimise", "submit", "recommend")
@@ -39,7 +40,21 @@ SHORT = {
     "--file": st.just("/nonexistent/record.csv"),
     "--archive": st.just("/nonexistent-dir/archive"),
     "--poll": st.just("0.01"),
-    "--formation": st.sampled_from(["soft", "wang2023_base", "hard", "granite", '{"name": 1}']),
+    "--formation": st.one_of(
+        st.sampled_from(["soft", "wang2023_base", "hard", "granite", '{"name": 1}']),
+        st.deferred(lambda: JSONS),
+        st.deferred(lambda: JUNK_JSON),
+    ),
+    "--string": st.one_of(
+        st.sampled_from(["wang2023", "wang2023_case_study", "nope"]),
+        st.deferred(lambda: JSONS),
+        st.deferred(lambda: JUNK_JSON),
+    ),
+    "--wob-schedule": st.one_of(
+        st.sampled_from(["0:90,10:80", "5:1:2", "x", "0:1e30", "150:90"]),
+        st.just('{"times_s": [0, 1], "values": [9e4, 8e4]}'),
+        st.deferred(lambda: JUNK_JSON),
+    ),
 }
 GRIDS = st.sampled_from(["9:10:1", "9", "10:9:-1", "1:2:0", "a:b:c", "3:1:1", "5,6", "-1:1:1",
                          "nan:1:1", "1e9:1e9:1"])  # fmt: skip
@@ -100,7 +115,7 @@ def value_for(action: argparse.Action) -> st.SearchStrategy[list[str]]:
         return SHORT[flag].map(lambda v: [flag, v])
     if action.choices:
         return st.sampled_from([*map(str, action.choices), "nope"]).map(lambda v: [flag, v])
-    if "json" in flag or flag in ("--model", "--formation-json", "--friction-curve"):
+    if "json" in flag or flag in ("--model", "--friction-curve"):
         return st.one_of(JSONS, JUNK_JSON).map(lambda v: [flag, v])
     return st.one_of(NUMBERS, JSONS).map(lambda v: [flag, v])
 
@@ -113,15 +128,19 @@ def command_lines(draw: st.DrawFn) -> list[str]:
     argv = [command]
     if command == "submit":
         argv.append(draw(st.sampled_from(["simulate", "optimise", "calibrate"])))
+    old = {new: o for o, new in RENAMED.get(command, {}).items()}
     for action in chosen:
         grid = command == "optimise" and action.dest in ("torque", "torque_nm", "speed",
                                                            "speed_rpm", "wob", "wob_n")  # fmt: skip
-        argv += [action.option_strings[0], draw(GRIDS)] if grid else draw(value_for(action))
+        words = [action.option_strings[0], draw(GRIDS)] if grid else draw(value_for(action))
+        if words[0] in old and draw(st.booleans()):  # the old spelling, still accepted
+            words = [old[words[0]], *words[1:]]
+        argv += words
     defaults = {"simulate": ["--duration", "0.3"], "optimise": ["--duration", "0.3",
-                "--workers", "1", "--formation", "soft", "--torque", "9:10:1", "--wob", "93"],
+                "--workers", "1", "--formation", "soft", "--torque-knm", "9:10:1", "--wob-kn", "93"],
                 "submit": ["--url", CLOSED_URL], "recommend": ["--url", CLOSED_URL,
                 "--formation", "soft"]}  # fmt: skip
-    given_flags = {a for a in argv if a.startswith("--")}
+    given_flags = {RENAMED.get(command, {}).get(a, a) for a in argv if a.startswith("--")}
     extra = defaults[command]
     for i in range(0, len(extra), 2):
         if extra[i] not in given_flags and not (

@@ -15,15 +15,21 @@ Python API drives hypothesis directly here.)
 
 from __future__ import annotations
 
+import os
+
 import pytest
 import schemathesis
 from hypothesis import HealthCheck, given, settings
+from hypothesis import seed as hypothesis_seed
 from hypothesis import strategies as st
 from hypothesis.errors import Unsatisfiable
 from schemathesis import GenerationMode
 
 pytestmark = pytest.mark.slow
-EXAMPLES = 30
+# STICKSLIP_FUZZ_EXAMPLES and STICKSLIP_FUZZ_SEED widen a run by hand (a seed drops the
+# derandomised examples: another draw each seed); the suite's run stays 30, derandomised
+EXAMPLES = int(os.environ.get("STICKSLIP_FUZZ_EXAMPLES", "30"))
+SEED_ENV = os.environ.get("STICKSLIP_FUZZ_SEED")
 TOKEN = "schemathesis-token"
 
 
@@ -77,7 +83,8 @@ def seeded(op, mode: GenerationMode, run_id: str):
 def exercise(op, mode: GenerationMode, seen: dict[str, set[int]], run_id: str) -> None:
     @given(case=seeded(op, mode, run_id))
     @settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list(HealthCheck),
-              derandomize=True, database=None)  # fmt: skip
+              derandomize=SEED_ENV is None, database=None)  # fmt: skip
+    @hypothesis_seed(None if SEED_ENV is None else int(SEED_ENV))
     def check(case) -> None:
         response = case.call_and_validate(
             headers={"Authorization": f"Bearer {TOKEN}"},

@@ -20,7 +20,7 @@ from .test_jobs import job, submit
 pytestmark = pytest.mark.slow
 
 GRID = {"torque_nm": [3600.0, 3900.0, 4200.0], "wob_n": [93000.0, 86000.0], "duration_s": 100.0}
-CLI_GRID = ["--torque", "3.6:4.2:0.3", "--wob", "93:86:7", "--duration", "100"]
+CLI_GRID = ["--torque-knm", "3.6:4.2:0.3", "--wob-kn", "93:86:7", "--duration", "100"]
 
 
 @pytest.fixture(scope="module")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import pytest
 
@@ -232,8 +233,8 @@ def test_optimise_keeps_full_results_and_provenance_and_simulates_an_off_grid_cu
         current=(3100.0, 93e3),
         output=OutputOptions(sample_hz=5.0),
         workers=1,
-        # the boundary lies ~180 N m below 4200 N m: the default margin (one 600 N m step)
-        # would leave no answer on this two-point grid
+        # the boundary lies ~180 N m below 4200 N m: the default margin (5 % of 4200 N m,
+        # 210 N m) would leave no answer on this two-point grid
         safety_margin=100.0,
     )
     assert r.request.margin == 100.0
@@ -257,17 +258,46 @@ def test_every_strategy_keeps_the_margin_above_the_bisected_boundary() -> None:
     on_edge = select("min_change", ctx(g, boundary=b, safety_margin=0.0)).recommendation
     assert on_edge is not None and on_edge.boundary_distance == 0.0
     margin = default_safety_margin(T)
-    assert margin == 300.0  # one grid step
+    assert margin == pytest.approx(0.05 * 3900.0)  # 5 % of the grid's largest torque
     for name in ("min_change", "max_rop"):
         rec = select(name, ctx(g, boundary=b, safety_margin=margin)).recommendation
         assert rec is not None, name
         assert rec.cell.value - edge[rec.cell.wob_n] >= margin
-        assert rec.safety_margin == margin and "safety margin of 300 N m" in rec.note
+        assert rec.safety_margin == margin and f"safety margin of {margin:g} N m" in rec.note
     rec = select("min_change", ctx(g, boundary=b, safety_margin=margin)).recommendation
     assert rec.cell.key == (3600.0, 93e3)
     # a margin no cell can keep leaves no answer, and says why
     sel = select("min_change", ctx(g, boundary=b, safety_margin=700.0))
-    assert sel.recommendation is None and "safety margin of 700 N m" in sel.reason
+    assert sel.recommendation is None and "700 N m safety margin" in sel.reason
+
+
+def test_the_default_margin_is_physical_so_a_two_value_grid_can_recommend() -> None:
+    # two torques, 300 N m apart, the boundary bisected between them: the first smooth cell
+    # is always less than one grid step above it, so a margin of one step never answered
+    values, wobs = (3600.0, 3900.0), (93e3,)
+    cells = (cell(3600.0, 93e3, "stick_slip", rop=0.3), cell(3900.0, 93e3, rop=1.2))
+    template = SimulationCase(
+        presets.wang2023_case_study(), presets.soft(), ConstantTorqueDrive(3600.0), 93e3, 300.0
+    )
+    g = SweepResult(template=template, grid=Grid(values, wobs), cells=cells,
+                    solver=SolverOptions(), output=OutputOptions(sample_hz=0.0))  # fmt: skip
+    margin = default_safety_margin(values)
+    assert margin == pytest.approx(195.0)  # 5 % of 3900 N m, whatever the grid's spacing
+    assert default_safety_margin((3600.0, 3700.0, 3800.0, 3900.0)) == margin
+    for name in ("min_change", "max_rop", "paper"):
+        # the boundary at 3650 N m: 250 N m below the smooth cell, more than the margin
+        c = ctx(g, current=cells[0], boundary=_boundary({93e3: 3650.0}), safety_margin=margin)
+        rec = select(name, c).recommendation
+        assert rec is not None and rec.cell.key == (3900.0, 93e3), name
+        # at 3800 N m it is 100 N m below: nothing qualifies, and the reason is the margin
+        c = replace(c, boundary=_boundary({93e3: 3800.0}))
+        sel = select(name, c)
+        assert sel.recommendation is None
+        assert "every smooth and robust cell within the limits (1) is within the 195 N m" \
+            " safety margin of the boundary; try a finer grid" in sel.reason, sel.reason  # fmt: skip
+    # a reason that is not the margin is left as it was
+    sel = select("min_change", replace(c, safety_margin=0.0, target_rop_m_per_h=5.0))
+    assert "ROP >= 5 m/h" in sel.reason and "finer grid" not in sel.reason
 
 
 # -- the paper's rule (Wang et al. 2023, Section 4) ----------------------------------------
@@ -306,7 +336,7 @@ def test_paper_says_why_when_no_cell_of_the_row_is_free() -> None:
 
 def test_paper_keeps_no_margin_by_default_but_an_explicit_one_applies() -> None:
     assert default_safety_margin(T, "paper") == 0.0
-    assert default_safety_margin(T, "min_change") == pytest.approx(300.0)
+    assert default_safety_margin(T, "min_change") == pytest.approx(195.0)
     g = grid({(3300.0, 93e3): cell(3300.0, 93e3), (3900.0, 93e3): cell(3900.0, 93e3)})
     b = _boundary({w: 3250.0 for w in W})
     on_edge = select("paper", ctx(g, boundary=b)).recommendation
