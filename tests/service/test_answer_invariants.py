@@ -90,3 +90,64 @@ def test_a_wob_schedule_after_the_run_is_warned() -> None:
         duration_s=100.0,
     )
     assert case_warnings(case) == []  # the paper's base case is as meant
+
+
+# -- one language: every spelling of a value gives the same case, in every command ----------
+
+
+def _parsed(*argv: str):
+    from service.cli import build_parser
+    from service.cli.spellings import respell
+
+    return build_parser().parse_args(respell(list(argv)))
+
+
+def _case(*args: str) -> SimulationCase:
+    from service.cli.simulate_cmd import case_from_args
+
+    return case_from_args(_parsed("simulate", *args))
+
+
+VALUES = st.floats(0.5, 50.0).map(lambda v: round(v, 3))
+
+
+@settings(max_examples=25, deadline=None)
+@given(torque_knm=VALUES, wob_kn=st.floats(10.0, 150.0).map(lambda v: round(v, 2)),
+       rpm=st.floats(20.0, 200.0).map(lambda v: round(v, 2)))  # fmt: skip
+def test_every_spelling_of_a_value_is_the_same_case(torque_knm, wob_kn, rpm) -> None:
+    from simcore.units import rpm_to_rad_s
+
+    si = _case("--torque-nm", repr(torque_knm * 1e3), "--wob-n", repr(wob_kn * 1e3))
+    driller = _case("--torque-knm", repr(torque_knm), "--wob-kn", repr(wob_kn))
+    old = _case("--torque", repr(torque_knm * 1e3), "--wob", repr(wob_kn * 1e3))  # simulate's N m
+    assert si.drive == driller.drive == old.drive and si.wob_n == driller.wob_n == old.wob_n
+    a = _case("--speed-rpm", repr(rpm))
+    b = _case("--speed-rad-s", repr(rpm_to_rad_s(rpm)))
+    assert a.drive.speed_rad_s == pytest.approx(b.drive.speed_rad_s, rel=1e-15)
+    # a WOB schedule as points in kN and as the API's object in N: one schedule
+    points = _case("--wob-schedule", f"0:{wob_kn!r},5:{wob_kn / 2!r}", "--wob-unit", "kN")
+    obj = json.dumps({"times_s": [0, 5], "values": [wob_kn * 1e3, wob_kn * 1e3 / 2]})
+    assert points.wob_schedule == _case("--wob-schedule", obj).wob_schedule
+
+
+def test_string_and_formation_take_a_name_or_the_apis_object_and_the_old_options_agree() -> None:
+    formation = json.dumps({"name": "fz", "mu_c": 0.5, "mu_s": 0.6})
+    new = _case("--string", "wang2023", "--formation", formation)
+    old = _case("--preset", "wang2023", "--formation-json", formation)
+    assert new.string == old.string and new.formation == old.formation
+    assert new.formation.name == "fz"
+
+
+def test_submit_and_optimise_read_one_grid_the_same_way() -> None:
+    from service.cli.optimise_cmd import request_from_args
+    from service.cli.server_cmd import _body
+
+    grid = ["--torque-knm", "9:10:0.5", "--wob-kn", "97,90"]
+    request = request_from_args(_parsed("optimise", "--formation", "soft", *grid))
+    body = _body(_parsed("submit", "optimise", "--formation", "soft", *grid))
+    assert tuple(body["torque_nm"]) == request.grid.values == (9000.0, 9500.0, 10000.0)
+    assert tuple(body["wob_n"]) == request.grid.wobs_n == (97000.0, 90000.0)
+    # a simulation's WOB schedule reaches the API in SI, read as `simulate` reads it
+    sim = _body(_parsed("submit", "simulate", "--wob-kn", "97", "--wob-schedule", "0:97,10:90"))
+    assert sim["wob_n"] == 97000.0
+    assert sim["wob_schedule"] == {"times_s": [0.0, 10.0], "values": [97000.0, 90000.0]}

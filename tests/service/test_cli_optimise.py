@@ -102,10 +102,11 @@ def test_optimise_table_like_the_papers(capsys: pytest.CaptureFixture[str]) -> N
 @pytest.mark.parametrize(
     ("args", "needle"),
     [
-        (["--torque-knm", "3:4:0"], "--torque.step"),
+        (["--torque-knm", "3:4:0"], "--torque-knm.step"),
         (["--torque-knm", "3:x:1"], "--torque-knm"),
-        (["--wob-kn", "79:93:-7"], "--wob.step = -7.0 is out of range: must be > 0 kN"),
-        (["--wob-kn", "93:79:0"], "--wob.step = 0.0 kN is out of range: must be != 0 kN"),
+        (["--wob-kn", "79:93:-7"], "--wob-kn.step = -7.0 is out of range: must be > 0 kN"),
+        (["--wob-kn", "93:79:0"], "--wob-kn.step = 0.0 kN is out of range: must be != 0 kN"),
+        (["--torque", "3:4:0"], "--torque-knm.step"),  # the old spelling, read as before
         (["--torque-nm", "3000:3600:-300"], "--torque-nm.step"),
         (["--speed-rpm", "40:60:-5"], "--speed-rpm.step = -5.0 is out of range: must be > 0 r/min"),
         (["--target-rop", "-1"], "target_rop_m_per_h"),
@@ -141,14 +142,16 @@ def test_unknown_formation_exits_2_and_max_rop_says_why_it_has_no_answer(
                 "30",
                 "--strategy",
                 "max_rop",
+                "--margin",
+                "0.6",
             ]
         )
         == 0
     )
-    assert (
-        "no recommendation: no eligible cell within the limits keeping a safety margin of 600 N m"
-        in capsys.readouterr().out
-    )
+    # the reason in the text's unit (kN m, as --margin was read)
+    out = capsys.readouterr().out
+    assert "no recommendation: no eligible cell" in out and "0.6 kN m" in out, out
+    assert " N m" not in out.split("no recommendation:")[1]
 
 
 def test_case_study_json_through_the_console_script(tmp_path: Path) -> None:
@@ -205,13 +208,13 @@ def test_the_readmes_descending_example_runs_and_keeps_the_margin(
     assert {c["torque_nm"] for c in d["cells"]} == {3000.0, 3300.0, 3600.0, 3900.0, 4200.0, 4500.0}
     rec = d["recommendation"]
     assert rec is not None
-    # default margin: one grid step (300 N m), said in the output, kept against the
-    # bisected boundary value of the chosen row
-    assert rec["safety_margin"] == pytest.approx(300.0)
-    assert "safety margin of 300 N m" in rec["note"]
+    # default margin: 5 % of the largest torque (225 N m), said in the output, kept against
+    # the bisected boundary value of the chosen row
+    assert rec["safety_margin"] == pytest.approx(225.0)
+    assert "safety margin of 225 N m" in rec["note"]
     row = next(b for b in d["boundary"] if b["wob_n"] == rec["wob_n"])
     edge = row["torque_nm"] if row["status"] == "bisected" else row["upper_torque_nm"]
-    assert rec["torque_nm"] - edge >= 300.0
+    assert rec["torque_nm"] - edge >= 225.0
 
 
 def test_a_user_margin_moves_the_choice_away_from_the_bisected_boundary(
