@@ -115,7 +115,7 @@ class Limits:
 # The default margin is physical, not the grid's resolution: a top drive holds its torque or
 # speed set point to a few per cent, and the boundary moves by as much with the formation, so
 # 5 % of the largest set point swept (500 N m on a 9-10 kN m grid, 6 r/min up to 120 r/min).
-# One grid step, the former default, left a grid of two control values nothing to recommend:
+# A margin of one grid step would leave a grid of two control values nothing to recommend:
 # the first smooth cell above a bisected boundary is always less than one step above it.
 DEFAULT_MARGIN_FRACTION = 0.05
 # A strategy's own default margin where it is not the product's: the paper's rule keeps none.

@@ -269,16 +269,15 @@ def test_unit_options_agree_with_si_ones_exactly(capsys: pytest.CaptureFixture[s
 def test_simulate_unit_options_agree_with_si_ones_exactly() -> None:
     from service.cli import build_parser
     from service.cli.simulate_cmd import case_from_args
+    from service.cli.spellings import respell
 
     def case(*opts: str):
-        return case_from_args(build_parser().parse_args(["simulate", "--formation", "soft", *opts]))
+        argv = respell(["simulate", "--formation", "soft", *opts])
+        return case_from_args(build_parser().parse_args(argv))
 
-    assert case("--torque-knm", "4.2", "--wob-kn", "93") == case(
-        "--torque-knm", "4200", "--wob-kn", "93000"
-    )
-    assert case("--torque-nm", "4200", "--wob-n", "93000") == case(
-        "--torque-knm", "4200", "--wob-kn", "93000"
-    )
+    old = case("--torque", "4200", "--wob", "93000")  # simulate's old spelling: N m, N
+    assert case("--torque-knm", "4.2", "--wob-kn", "93") == old
+    assert case("--torque-nm", "4200", "--wob-n", "93000") == old
     assert (
         case("--speed-rpm", "90").drive == case("--speed-rad-s", str(3 * 3.141592653589793)).drive
     )
@@ -351,3 +350,22 @@ def test_case_study_sets_the_papers_choice_beside_the_products(capsys) -> None:
         )
         assert rule["safety_margin"] == 0.0 and rule["strategy"] == "paper"
         assert paper["differences"]
+
+
+def test_margin_on_an_rpm_grid_is_read_in_rpm_and_said_in_rpm() -> None:
+    from service.cli import build_parser
+    from service.cli.optimise_cmd import _driller_units, request_from_args
+    from simcore.studies.selection import default_safety_margin
+    from simcore.units import rpm_to_rad_s
+
+    def request(*opts: str):
+        argv = ["optimise", "--formation", "soft", "--speed-rpm", "60:120:30", "--wob-kn", "93"]
+        return request_from_args(build_parser().parse_args([*argv, *opts]))
+
+    assert request("--margin", "5").margin == pytest.approx(rpm_to_rad_s(5.0))
+    # the default: 5 % of 120 r/min, whatever the grid's step
+    assert request().margin == pytest.approx(default_safety_margin(request().values))
+    assert request().margin == pytest.approx(rpm_to_rad_s(6.0))
+    # simcore's reasons (SI) in the text's units: no "rad/s" beside "r/min"
+    reason = f"within the {rpm_to_rad_s(6.0):g} rad/s safety margin of the boundary"
+    assert _driller_units(reason) == "within the 6 r/min safety margin of the boundary"
