@@ -194,4 +194,7 @@ def couette_wall_damping(
     check_nonnegative("viscosity_pa_s", viscosity_pa_s, "Pa s")
     if not r2 > r1 > 0.0:
         raise ParameterError("hole_diameter_m", hole_diameter_m, f"> {outer_diameter_m:g}", "m")
-    return 4.0 * math.pi * viscosity_pa_s * r1 * r1 * r2 * r2 / (r2 * r2 - r1 * r1)
+    gap = r2 * r2 - r1 * r1
+    if not gap > 0.0:  # radii so small their squares underflow (1e-200 m)
+        raise ParameterError("outer_diameter_m", outer_diameter_m, "> 1e-100", "m")
+    return 4.0 * math.pi * viscosity_pa_s * r1 * r1 * r2 * r2 / gap

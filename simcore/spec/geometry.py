@@ -82,6 +82,15 @@ class Section:
                 f"{p}.n_elements", self.n_elements, f"an integer in [1, {MAX_ELEMENTS}]"
             )
         check_range(f"{p}.extra_inertia_kg_m2", self.extra_inertia_kg_m2, 0.0, 1e8, "kg m^2")
+        # Each bound alone holds, yet pi (D^4 - d^4) / 32 of a hair-thin tube underflows to 0
+        # (D = 1e-100 m): a section without stiffness would divide by zero in from_sections
+        half = self.stiffness_of(0.5 * self.element_length_m)
+        if not (math.isfinite(half) and half > 0.0):
+            raise ParameterError(
+                f"{p}.outer_diameter_m", self.outer_diameter_m,
+                "a tube with a torsional stiffness G I_p / l > 0 (I_p = pi (D^4 - d^4) / 32 is"
+                f" {self.polar_moment_m4:g} m^4 here)",
+            )  # fmt: skip
         if self.wall_damping_nms_per_rad_per_m is not None:
             check_range(
                 f"{p}.wall_damping_nms_per_rad_per_m",

@@ -243,3 +243,20 @@ def test_every_body_is_accepted_or_refused_naming_the_field(service, data) -> No
     if r.status_code == 422:
         message = r.json()["message"]
         assert ": " in message and "np.float64" not in message, message
+
+
+# A section's bounds each hold, yet pi (D^4 - d^4) / 32 of a hair-thin tube underflows to 0:
+# the string's element had no stiffness and its construction divided by zero (the
+# ZeroDivisionError a negative-mode schemathesis run once drew, reproduced here by hand).
+THIN = {"kind": "geometry", "drive_inertia_kg_m2": 930.0, "bit_inertia_kg_m2": 0.5,
+        "bit": {"radius_m": 0.108, "damping_nms_per_rad": 50.0}, "drive_damping_nms_per_rad": 425.0,
+        "sections": [{"label": "dp", "length_m": 3000.0, "outer_diameter_m": 1e-100,
+                      "inner_diameter_m": 0.0, "n_elements": 3}]}  # fmt: skip
+
+
+def test_a_section_too_thin_to_have_a_stiffness_is_refused_by_name(service) -> None:
+    code, _, err = run(["simulate", "--duration", "0.3", "--string", json.dumps(THIN)])
+    assert code == 2 and "dp.outer_diameter_m = 1e-100 is invalid" in err, err
+    r = service.client.post("/v1/simulations", json={"string": THIN, "duration_s": 1})
+    assert r.status_code == 422, r.text
+    assert "outer_diameter_m" in r.text and "torsional stiffness" in r.text
