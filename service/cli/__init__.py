@@ -73,10 +73,14 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from .spellings import respell
+    from .spellings import SpellingClash, respell
 
     parser = build_parser()
-    args = parser.parse_args(respell(sys.argv[1:] if argv is None else argv))
+    try:
+        spelled = respell(sys.argv[1:] if argv is None else argv)
+    except SpellingClash as exc:
+        parser.error(str(exc))  # argparse's own way: usage, one line, exit 2
+    args = parser.parse_args(spelled)
     refresh_cache()  # the CLI is an edge of the program: an edited kernel drops numba's cache
     if args.command in SIMULATING and not kernel_cached():
         print("stickslip: compiling the simulation kernel on first use (about 30 s, once per"

@@ -63,6 +63,10 @@ RENAMED: dict[str, dict[str, str]] = {
 UNITS = {"-knm": "kN m", "-nm": "N m", "-kn": "kN", "-n": "N", "-rad-s": "rad/s", "-rpm": "r/min"}
 
 
+class SpellingClash(Exception):
+    """An old and a new spelling (or two old ones) of one option, both given."""
+
+
 def _unit(new: str) -> str:
     for suffix, unit in sorted(UNITS.items(), key=lambda kv: -len(kv[0])):
         if new.endswith(suffix):
@@ -79,11 +83,17 @@ def respell(argv: Sequence[str]) -> list[str]:
     if not table:
         return args
     out: list[str] = []
+    given: dict[str, str] = {}  # new spelling -> the option that gave it
     for i, a in enumerate(args):
         if a == "--":  # what follows is not an option
             return out + args[i:]
         name, eq, value = a.partition("=")
         new = table.get(name) if a.startswith("--") else None
+        target = new or name
+        if a.startswith("--") and (new is not None or name in table.values()):
+            if target in given and given[target] != name:
+                raise SpellingClash(f"{given[target]} and {name} both give {target}: give it once")
+            given[target] = name
         if new is None:
             out.append(a)
             continue

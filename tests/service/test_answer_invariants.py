@@ -151,3 +151,24 @@ def test_submit_and_optimise_read_one_grid_the_same_way() -> None:
     sim = _body(_parsed("submit", "simulate", "--wob-kn", "97", "--wob-schedule", "0:97,10:90"))
     assert sim["wob_n"] == 97000.0
     assert sim["wob_schedule"] == {"times_s": [0.0, 10.0], "values": [97000.0, 90000.0]}
+
+
+def test_an_old_spelling_warns_naming_the_new_one_and_two_spellings_of_one_option_clash() -> None:
+    from service.cli.spellings import RENAMED, SpellingClash, respell
+
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        assert respell(["optimise", "--torque=9:10:1", "--wob", "97"]) == [
+            "optimise", "--torque-knm=9:10:1", "--wob-kn", "97"]  # fmt: skip
+    assert "--torque is deprecated; write --torque-knm (read in kN m)" in err.getvalue()
+    assert "--wob is deprecated; write --wob-kn (read in kN)" in err.getvalue()
+    # every new spelling is an option of its command, so an old one never leads nowhere
+    from service.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if a.__class__.__name__ == "_SubParsersAction")
+    for command, table in RENAMED.items():
+        flags = {f for a in sub.choices[command]._actions for f in a.option_strings}
+        assert set(table.values()) <= flags, command
+        assert not set(table) & flags, command  # and the old ones are not options any more
+    with pytest.raises(SpellingClash, match="--preset and --string both give --string"):
+        respell(["simulate", "--preset", "wang2023", "--string", "wang2023"])

@@ -68,7 +68,7 @@ FORMATION = {"name": "fz", "mu_c": 0.5, "mu_s": 0.6}
 DRIVE = {"kind": "constant_torque", "torque_nm": 5.0}
 SCALARS = st.one_of(
     st.none(), st.booleans(), st.integers(-10, 10**7), st.text(max_size=8),
-    st.sampled_from([-1.0, 0.0, 1e30, 0.5]),
+    st.sampled_from([-1.0, 0.0, 1e30, 0.5, 1e-100, 5e-324]),  # valid but underflowing, too
 )  # fmt: skip
 
 
@@ -93,8 +93,16 @@ MODEL = st.fixed_dictionaries(
         "wob_n": st.sampled_from([500.0, -1.0, "500"]),
     }  # fmt: skip
 )
+SECTION = {"label": "dp", "length_m": 3000.0, "outer_diameter_m": 0.127,
+           "inner_diameter_m": 0.1086, "n_elements": 3}  # fmt: skip
+GEOMETRY = st.builds(
+    lambda section: {"kind": "geometry", "drive_inertia_kg_m2": 930.0, "bit_inertia_kg_m2": 0.5,
+                     "bit": {"radius_m": 0.108, "damping_nms_per_rad": 50.0},
+                     "drive_damping_nms_per_rad": 425.0, "sections": [section]},
+    near(SECTION),
+)  # fmt: skip
 JSONS = st.one_of(
-    near(LUMPED), near(FORMATION), near(DRIVE), MODEL,
+    near(LUMPED), near(FORMATION), near(DRIVE), MODEL, GEOMETRY,
     st.just({"lumped": {"drive_inertia_kg_m2": 1}}), st.just([1, 2]),
     st.just({"kind": "stribeck", "gama_s_per_rad": 1.0}),
 ).map(json.dumps)  # fmt: skip
