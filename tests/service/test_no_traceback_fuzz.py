@@ -186,7 +186,7 @@ def test_every_command_line_ends_in_a_status_and_a_message_not_a_traceback(argv)
 
 def test_the_issue_crashes_are_one_line_messages() -> None:
     cases = [
-        ["simulate", "--duration", "0.3", "--string-json",
+        ["simulate", "--duration", "0.3", "--string",
          json.dumps({**LUMPED, "grade": "S135"})],
         ["submit", "simulate", "--url", CLOSED_URL],
         ["recommend", "--formation", "soft", "--url", CLOSED_URL],
