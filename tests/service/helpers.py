@@ -102,8 +102,8 @@ RIG_ROCK = {"name": "rig", "mu_c": 0.5, "mu_s": 0.8, "stribeck_gamma_s_per_rad":
 def rig(*extra: str) -> list[str]:
     """``stickslip simulate`` arguments of the rig at 500 N WOB, then ``extra``."""
     string = json.dumps({k: v for k, v in RIG.items() if k != "name"})
-    return ["simulate", "--string-json", string, "--formation-json", json.dumps(RIG_ROCK),
-            "--wob", "500", *extra]  # fmt: skip
+    return ["simulate", "--string", string, "--formation", json.dumps(RIG_ROCK),
+            "--wob-n", "500", *extra]  # fmt: skip
 
 
 # --- a calibration of the rig from its synthetic record -----------------------------------

@@ -25,9 +25,9 @@ def test_optimise_json_is_si_and_has_the_shape(capsys: pytest.CaptureFixture[str
             "optimise",
             "--formation",
             "soft",
-            "--torque",
+            "--torque-knm",
             "3.0:4.2:0.6",
-            "--wob",
+            "--wob-kn",
             "93:79:14",
             "--duration",
             "100",
@@ -65,15 +65,15 @@ def test_optimise_table_like_the_papers(capsys: pytest.CaptureFixture[str]) -> N
             "optimise",
             "--formation",
             "soft",
-            "--torque",
+            "--torque-knm",
             "3.0:4.2:0.6",
-            "--wob",
+            "--wob-kn",
             "93:79:14",
             "--duration",
             "100",
             "--strategy",
             "max_rop",
-            "--max-torque",
+            "--max-torque-knm",
             "4",
             "--margin",
             "0.1",
@@ -94,14 +94,15 @@ def test_optimise_table_like_the_papers(capsys: pytest.CaptureFixture[str]) -> N
 @pytest.mark.parametrize(
     ("args", "needle"),
     [
-        (["--torque", "3:4:0"], "--torque.step"),
-        (["--torque", "3:x:1"], "--torque"),
-        (["--wob", "79:93:-7"], "--wob.step = -7.0 is out of range: must be > 0 kN"),
-        (["--wob-kn", "93:79:0"], "--wob.step = 0.0 kN is out of range: must be != 0 kN"),
+        (["--torque-knm", "3:4:0"], "--torque-knm.step"),
+        (["--torque-knm", "3:x:1"], "--torque-knm"),
+        (["--wob-kn", "79:93:-7"], "--wob-kn.step = -7.0 is out of range: must be > 0 kN"),
+        (["--wob-kn", "93:79:0"], "--wob-kn.step = 0.0 kN is out of range: must be != 0 kN"),
+        (["--torque", "3:4:0"], "--torque-knm.step"),  # the old spelling, read as before
         (["--torque-nm", "3000:3600:-300"], "--torque-nm.step"),
         (["--speed-rpm", "40:60:-5"], "--speed-rpm.step = -5.0 is out of range: must be > 0 r/min"),
         (["--target-rop", "-1"], "target_rop_m_per_h"),
-        (["--max-torque", "0"], "--max-torque"),
+        (["--max-torque-knm", "0"], "--max-torque-knm"),
         (["--current", "3"], "--current"),
     ],
 )
@@ -125,22 +126,24 @@ def test_unknown_formation_exits_2_and_max_rop_says_why_it_has_no_answer(
                 "optimise",
                 "--formation",
                 "soft",
-                "--torque",
+                "--torque-knm",
                 "3:3.6:0.6",
-                "--wob",
+                "--wob-kn",
                 "93",
                 "--duration",
                 "30",
                 "--strategy",
                 "max_rop",
+                "--margin",
+                "0.6",
             ]
         )
         == 0
     )
-    assert (
-        "no recommendation: no eligible cell within the limits keeping a safety margin of 600 N m"
-        in capsys.readouterr().out
-    )
+    # the reason in the text's unit (kN m, as --margin was read)
+    out = capsys.readouterr().out
+    assert "no recommendation: no eligible cell" in out and "0.6 kN m" in out, out
+    assert " N m" not in out.split("no recommendation:")[1]
 
 
 def test_case_study_json_through_the_console_script(tmp_path: Path) -> None:
@@ -197,19 +200,27 @@ def test_the_readmes_descending_example_runs_and_keeps_the_margin(
     assert {c["torque_nm"] for c in d["cells"]} == {3000.0, 3300.0, 3600.0, 3900.0, 4200.0, 4500.0}
     rec = d["recommendation"]
     assert rec is not None
-    # default margin: one grid step (300 N m), said in the output, kept against the
-    # bisected boundary value of the chosen row
-    assert rec["safety_margin"] == pytest.approx(300.0)
-    assert "safety margin of 300 N m" in rec["note"]
+    # default margin: 5 % of the largest torque (225 N m), said in the output, kept against
+    # the bisected boundary value of the chosen row
+    assert rec["safety_margin"] == pytest.approx(225.0)
+    assert "safety margin of 225 N m" in rec["note"]
     row = next(b for b in d["boundary"] if b["wob_n"] == rec["wob_n"])
     edge = row["torque_nm"] if row["status"] == "bisected" else row["upper_torque_nm"]
-    assert rec["torque_nm"] - edge >= 300.0
+    assert rec["torque_nm"] - edge >= 225.0
 
 
 def test_a_user_margin_moves_the_choice_away_from_the_bisected_boundary(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
-    base = ["optimise", "--formation", "soft", "--torque", "3.0:4.5:0.3", "--wob", "93:79:-7"]
+    base = [
+        "optimise",
+        "--formation",
+        "soft",
+        "--torque-knm",
+        "3.0:4.5:0.3",
+        "--wob-kn",
+        "93:79:-7",
+    ]
     base += ["--duration", "60", "--json"]
     for margin_knm in (0.0, 0.6):
         assert main([*base, "--margin", str(margin_knm)]) == 0
@@ -232,15 +243,15 @@ def test_unit_options_agree_with_si_ones_exactly(capsys: pytest.CaptureFixture[s
 
     knm = request("--torque-knm", "4.5:3.0:-0.3", "--wob-kn", "93:58:-7")
     nm = request("--torque-nm", "4500:3000:-300", "--wob-n", "93000:58000:-7000")
-    old = request("--torque", "4.5:3.0:-0.3", "--wob", "93:58:-7")
-    unsigned = request("--torque", "4.5:3.0:0.3", "--wob", "93:58:7")  # a step as a size
+    old = request("--torque-knm", "4.5:3.0:-0.3", "--wob-kn", "93:58:-7")
+    unsigned = request("--torque-knm", "4.5:3.0:0.3", "--wob-kn", "93:58:7")  # a step as a size
     assert knm.grid == nm.grid == old.grid == unsigned.grid
     assert knm.grid.values == (4500.0, 4200.0, 3900.0, 3600.0, 3300.0, 3000.0)
-    rpm = request("--speed-rpm", "60:90:15", "--wob", "93")
+    rpm = request("--speed-rpm", "60:90:15", "--wob-kn", "93")
     rad = request(
         "--speed-rad-s",
         f"{2 * 3.141592653589793:.12f}:{3 * 3.141592653589793:.12f}:{0.5 * 3.141592653589793:.12f}",
-        "--wob",
+        "--wob-kn",
         "93",
     )
     assert rpm.grid.values == rad.grid.values
@@ -250,16 +261,15 @@ def test_unit_options_agree_with_si_ones_exactly(capsys: pytest.CaptureFixture[s
 def test_simulate_unit_options_agree_with_si_ones_exactly() -> None:
     from service.cli import build_parser
     from service.cli.simulate_cmd import case_from_args
+    from service.cli.spellings import respell
 
     def case(*opts: str):
-        return case_from_args(build_parser().parse_args(["simulate", "--formation", "soft", *opts]))
+        argv = respell(["simulate", "--formation", "soft", *opts])
+        return case_from_args(build_parser().parse_args(argv))
 
-    assert case("--torque-knm", "4.2", "--wob-kn", "93") == case(
-        "--torque", "4200", "--wob", "93000"
-    )
-    assert case("--torque-nm", "4200", "--wob-n", "93000") == case(
-        "--torque", "4200", "--wob", "93000"
-    )
+    old = case("--torque", "4200", "--wob", "93000")  # simulate's old spelling: N m, N
+    assert case("--torque-knm", "4.2", "--wob-kn", "93") == old
+    assert case("--torque-nm", "4200", "--wob-n", "93000") == old
     assert (
         case("--speed-rpm", "90").drive == case("--speed-rad-s", str(3 * 3.141592653589793)).drive
     )
@@ -287,7 +297,7 @@ def test_optimise_runs_the_cells_under_the_drive_asked_for(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
     rc = main(["optimise", "--formation", "soft", "--drive", "motor_line", "--stall-torque-knm",
-               "30", "--speed", "10:14:4", "--wob", "93:79:14", "--duration", "150", "--json"])  # fmt: skip
+               "30", "--speed-rad-s", "10:14:4", "--wob-kn", "93:79:14", "--duration", "150", "--json"])  # fmt: skip
     out = json.loads(capsys.readouterr().out)
     assert rc == 0 and out["control"] == "speed"
     drive = out["provenance"]["drive"]
@@ -299,13 +309,13 @@ def test_optimise_runs_the_cells_under_the_drive_asked_for(
 
 @pytest.mark.parametrize(
     ("args", "field"),
-    [(["--drive", "motor_line", "--speed", "8:10:2"], "stall_torque_nm"),
-     (["--drive", "imposed_speed", "--torque", "3:4:1"], "drive_kind")],
+    [(["--drive", "motor_line", "--speed-rad-s", "8:10:2"], "stall_torque_nm"),
+     (["--drive", "imposed_speed", "--torque-knm", "3:4:1"], "drive_kind")],
 )  # fmt: skip
 def test_optimise_a_drive_the_grid_cannot_set_exits_2_naming_it(
     args: list[str], field: str, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    rc = main(["optimise", "--formation", "soft", *args, "--wob", "93:79:14"])
+    rc = main(["optimise", "--formation", "soft", *args, "--wob-kn", "93:79:14"])
     assert rc == 2 and field in capsys.readouterr().err
 
 
@@ -332,3 +342,22 @@ def test_case_study_sets_the_papers_choice_beside_the_products(capsys) -> None:
         )
         assert rule["safety_margin"] == 0.0 and rule["strategy"] == "paper"
         assert paper["differences"]
+
+
+def test_margin_on_an_rpm_grid_is_read_in_rpm_and_said_in_rpm() -> None:
+    from service.cli import build_parser
+    from service.cli.optimise_cmd import _driller_units, request_from_args
+    from simcore.studies.selection import default_safety_margin
+    from simcore.units import rpm_to_rad_s
+
+    def request(*opts: str):
+        argv = ["optimise", "--formation", "soft", "--speed-rpm", "60:120:30", "--wob-kn", "93"]
+        return request_from_args(build_parser().parse_args([*argv, *opts]))
+
+    assert request("--margin", "5").margin == pytest.approx(rpm_to_rad_s(5.0))
+    # the default: 5 % of 120 r/min, whatever the grid's step
+    assert request().margin == pytest.approx(default_safety_margin(request().values))
+    assert request().margin == pytest.approx(rpm_to_rad_s(6.0))
+    # simcore's reasons (SI) in the text's units: no "rad/s" beside "r/min"
+    reason = f"within the {rpm_to_rad_s(6.0):g} rad/s safety margin of the boundary"
+    assert _driller_units(reason) == "within the 6 r/min safety margin of the boundary"

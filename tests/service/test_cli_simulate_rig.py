@@ -10,13 +10,13 @@ from tests.service.helpers import rig, stickslip
 def test_a_two_inertia_rig_with_lab_scale_gains() -> None:
     out = stickslip(
         *rig(
-            "--speed",
+            "--speed-rad-s",
             "3",
             "--kp",
             "0.8",
             "--ki",
             "0.4",
-            "--torque-limit",
+            "--torque-limit-nm",
             "12",
             "--duration",
             "40",
@@ -34,13 +34,13 @@ def test_a_two_inertia_rig_with_lab_scale_gains() -> None:
 def test_a_torque_limit_below_the_static_limit_holds_the_rig() -> None:
     out = stickslip(
         *rig(
-            "--speed",
+            "--speed-rad-s",
             "3",
             "--kp",
             "0.8",
             "--ki",
             "0.4",
-            "--torque-limit",
+            "--torque-limit-nm",
             "3",
             "--duration",
             "20",
@@ -53,4 +53,8 @@ def test_a_torque_limit_below_the_static_limit_holds_the_rig() -> None:
 
 def test_gains_without_a_speed_drive_are_refused() -> None:
     out = stickslip("simulate", "--kp", "3")
-    assert out.returncode == 2 and "kp_nms_per_rad = 3.0" in out.stderr and "--speed" in out.stderr
+    assert (
+        out.returncode == 2
+        and "kp_nms_per_rad = 3.0" in out.stderr
+        and "--speed-rad-s" in out.stderr
+    )

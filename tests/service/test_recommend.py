@@ -18,7 +18,7 @@ from tests.service.helpers import RECOMMEND_GRID, job, submit
 
 pytestmark = pytest.mark.slow
 
-CLI_GRID = ["--torque", "3.6:4.2:0.3", "--wob", "93:86:7", "--duration", "100"]
+CLI_GRID = ["--torque-knm", "3.6:4.2:0.3", "--wob-kn", "93:86:7", "--duration", "100"]
 
 
 @pytest.fixture(scope="module")
