@@ -31,6 +31,7 @@ from .routes import (
     estimates,
     formations,
     health,
+    hindcasts,
     jobs,
     measurements,
     models,
@@ -142,8 +143,8 @@ def create_app(
     )
     app.state.streams = streams
     errors.install(app)
-    routers = (simulations, optimisations, calibrations, estimates, models, jobs, runs,
-               run_views, formations, measurements)  # fmt: skip
+    routers = (simulations, hindcasts, optimisations, calibrations, estimates, models, jobs,
+               runs, run_views, formations, measurements)  # fmt: skip
     for module in (*routers, health):
         app.include_router(module.router)
     app.include_router(streams_router)

@@ -20,7 +20,7 @@ from starlette.middleware.cors import CORSMiddleware
 from .deps import token_ok
 
 # Routes whose body is a file (a measurement), sent as bytes or by its own type.
-BINARY_UPLOADS = frozenset({"/v1/measurements/figures"})
+BINARY_UPLOADS = frozenset({"/v1/measurements/figures", "/v1/simulations/hindcast"})
 # a live stream's samples come as NDJSON or CSV (service/streams/body.py)
 SAMPLE_KINDS = frozenset({"application/x-ndjson", "text/csv"})
 # a measurement's natural content types, and the format each says (octet-stream: none)

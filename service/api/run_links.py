@@ -9,7 +9,6 @@ from pathlib import Path
 from ..archive.writer import archive_filename
 
 MEASURED_DIR = "measured"  # under the data folder: derived files, made again when missing
-MEASURED_KINDS = frozenset({"calibration"})  # the jobs whose runs were fitted to a measurement
 
 
 def viewer_path(run_id: str) -> str:

@@ -227,12 +227,10 @@ def run(args: argparse.Namespace) -> int:
 
 
 def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
-    """The model driven by the record's measured inputs; the verdict on the first line."""
-    from dataclasses import replace as _replace
-
+    """The model driven by the record's measured inputs; the verdict on the first line
+    (:func:`service.hindcast.run_hindcast`, as the API's hindcast job)."""
+    from service.hindcast import run_hindcast as hindcast
     from service.measured import default_map, parse_map, read_measured
-    from simcore.studies.calibrate_hindcast import hindcast_case, replayed
-    from simcore.studies.calibrate_quality import assess
 
     from .measure_cmd import parse_window
 
@@ -241,33 +239,22 @@ def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
         raise ParameterError("map", "", "a column map for --inputs (--map signal=column:unit)")
     read = read_measured(args.inputs, parse_map(entries), drop_empty=not args.map)
     series = read.window(*parse_window(args.window))
-    case = hindcast_case(template, series, warmup_s=args.warmup)
-    threshold = rpm_to_rad_s(args.stick_threshold_rpm)
-    result = simulate(
-        case,
-        solver=SolverOptions(rtol=args.rtol, atol=args.atol),
-        output=OutputOptions(sample_hz=args.sample_hz, stick_threshold_rad_s=threshold,
-                             settled_fraction=series.duration_s / case.duration_s),
-        method=args.method,
-    )  # fmt: skip
-    sim = None
-    if result.status.ok and result.series is not None:
-        from simcore.results.figures import measured_from_result
-
-        window = measured_from_result(result).window(args.warmup, None)
-        sim = _replace(window, t_s=window.t_s - args.warmup + float(series.t_s[0]))
-    quality = assess(series, sim, threshold, waveform=True)
-    archives = _hindcast_archives(args, series, result, threshold) if args.archive else None
+    threshold = None if args.stick_threshold_rpm is None else rpm_to_rad_s(args.stick_threshold_rpm)
+    h = hindcast(template, series, warmup_s=args.warmup, sample_hz=args.sample_hz,
+                 stick_threshold_rad_s=threshold,
+                 solver=SolverOptions(rtol=args.rtol, atol=args.atol), method=args.method)  # fmt: skip
+    result, quality = h.result, h.quality
+    archives = (
+        _hindcast_archives(args, series, result, h.stick_threshold_rad_s) if args.archive else None
+    )
     if args.json:
         out = result.to_dict()
         if archives is not None:
             out["archive"] = archives
-        out["hindcast"] = {"replayed": list(replayed(series, template)),
-                           "window_s": [float(series.t_s[0]), float(series.t_s[-1])],
-                           **quality.to_dict()}  # fmt: skip
+        out["hindcast"] = h.to_dict()
         print(json.dumps(out, allow_nan=False, default=_finite))
     else:
-        lines = [quality.verdict, f"replayed {', '.join(replayed(series, template))} of "
+        lines = [quality.verdict, f"replayed {', '.join(h.replayed)} of "
                  f"{series.source or args.inputs} {series.t_s[0]:g} .. {series.t_s[-1]:g} s"]  # fmt: skip
         lines.append(
             f"{'':24s}{'measured':>12s}{'spread':>12s}{'simulated':>12s}{'error/spread':>14s}"

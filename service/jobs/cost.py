@@ -48,6 +48,7 @@ from ..config import Settings
 from ..convert import case_of
 from ..schemas.calibrations import CalibrationRequest
 from ..schemas.estimates import EstimateRequest
+from ..schemas.hindcast import HindcastRequest
 from ..schemas.optimisations import OptimisationRequest
 from ..schemas.simulations import SimulationRequest
 
@@ -166,6 +167,22 @@ def calibration_cost(req: CalibrationRequest) -> JobCost:
     return _cost([case], None, runs, 1, 1, 1000.0)
 
 
+def hindcast_cost(req: HindcastRequest) -> JobCost:
+    """One run over the warm-up and the window (closed by the route to the span it read;
+    10 s, as a calibration's, while open), plus a step per point of the replayed inputs."""
+    from simcore.spec.model_plain import case_from_model
+
+    from simcore.studies.calibrate_hindcast import INPUT_HZ, INPUTS
+
+    span = 10.0 if req.window_span_s is None else req.window_span_s
+    case = case_from_model(req.model, req.warmup_s + span)
+    cost = _cost([case], req.method, 1, 1, 1, req.sample_hz)
+    # every point of the replayed inputs' schedules ends an integration interval
+    extra = span * INPUT_HZ * len(INPUTS)
+    return replace(cost, steps=cost.steps + extra,
+                   element_steps=cost.element_steps + extra * cost.elements * IMPLICIT_STEP_COST)  # fmt: skip
+
+
 def estimate_cost(req: EstimateRequest) -> JobCost:
     """No simulation: the string's elements are what a budget bounds (the wave inversion
     is linear in them, the Kalman smoother is used on short chains only)."""
@@ -181,6 +198,7 @@ COSTS: dict[type, Callable[[Any], JobCost]] = {
     OptimisationRequest: optimisation_cost,
     CalibrationRequest: calibration_cost,
     EstimateRequest: estimate_cost,
+    HindcastRequest: hindcast_cost,
 }
 
 

@@ -67,6 +67,10 @@ def run_job(job: JobSpec, channel: Channel | None = None) -> TaskOutcome:
 
 
 def _simulation(job: JobSpec, channel: Channel | None, watch: StopWatch) -> TaskOutcome:
+    from .hindcast_task import is_hindcast, run_hindcast_job
+
+    if is_hindcast(job.spec):  # driven by a record's inputs (POST /v1/simulations/hindcast)
+        return run_hindcast_job(job, channel, watch)
     req = SimulationRequest.model_validate(job.spec)
     watch.check()
     # the compiled loop reads the watch's flag: a cancel or the deadline stops it mid-run

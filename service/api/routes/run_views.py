@@ -30,25 +30,19 @@ from fastapi import APIRouter, Header, HTTPException, Request, status
 from fastapi.responses import FileResponse, RedirectResponse, Response
 
 from simcore.results.figures import measured_figures
-from simcore.units import rpm_to_rad_s
 
 from ... import store
 from ...archive.layout import overlay_layout
 from ...archive.writer import save_archive_bytes
 from ...config import Settings
-from ...jobs.calibration_task import read_window
 from ...measured.archive import measured_run
 from ...measured.overlay import overlay_archive, overlay_paths
-from ...schemas.calibrations import CalibrationRequest
 from ...schemas.errors import NOT_FOUND
 from ..deps import StateDep
 from ..file_response import file_or_not_modified
-from ..run_links import (
-    MEASURED_KINDS,
-    measured_file,
-    measured_url,
-    overlay_layout_url,
-)
+from ..measured_jobs import has_measurement as job_has_measurement
+from ..measured_jobs import measured_window
+from ..run_links import measured_file, measured_url, overlay_layout_url
 from ..state import AppState
 from .runs import (
     _MCAP_RESPONSES,
@@ -83,7 +77,7 @@ def viewer_location(request: Request, settings: Settings, files: list[str], layo
 
 
 def has_measurement(state: AppState, row: dict[str, Any]) -> bool:
-    return bool(row["archive_path"]) and store.job_kind(state.db, row["job_id"]) in MEASURED_KINDS
+    return bool(row["archive_path"]) and job_has_measurement(state.db, row["job_id"])
 
 
 def measured_files(state: AppState, row: dict[str, Any]) -> tuple[Path, dict[str, str]]:
@@ -96,7 +90,8 @@ def measured_files(state: AppState, row: dict[str, Any]) -> tuple[Path, dict[str
     if not has_measurement(state, row):
         raise HTTPException(
             status.HTTP_404_NOT_FOUND,
-            f"run {row['id']} has no measurement: only a calibration's run is fitted to one",
+            f"run {row['id']} has no measurement: only a calibration's run (fitted to one)"
+            " and a hindcast's (driven by one) have one",
         )
     mcap = measured_file(state.settings.data_dir, row["id"], ".mcap")
     paths_file = measured_file(state.settings.data_dir, row["id"], ".json")
@@ -104,13 +99,11 @@ def measured_files(state: AppState, row: dict[str, Any]) -> tuple[Path, dict[str
         if not (mcap.is_file() and paths_file.is_file()):
             job = store.get_job(state.db, row["job_id"])
             assert job is not None  # a run's job is removed only with its runs
-            req = CalibrationRequest.of_stored(job["spec"])
-            series = read_window(req)
-            figures = measured_figures(
-                series, stick_threshold_rad_s=rpm_to_rad_s(req.stick_threshold_rpm)
-            )
+            window = measured_window(job["kind"], job["spec"])
+            series = window.series
+            figures = measured_figures(series, stick_threshold_rad_s=window.stick_threshold_rad_s)
             run = measured_run(series, figures)
-            start_ns = int(job["epoch_ns"]) + round(req.warmup_s * 1e9)
+            start_ns = int(job["epoch_ns"]) + round(window.warmup_s * 1e9)
             data = overlay_archive(run, run_id=row["id"], epoch_ns=start_ns)
             mcap.parent.mkdir(parents=True, exist_ok=True)
             save_archive_bytes(data, mcap.parent, run_id=row["id"])

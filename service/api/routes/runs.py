@@ -26,14 +26,15 @@ from ...schemas.runs import RunDetail, RunList, RunOut
 from ..deps import Authorized, CacheDep, StateDep
 from ..file_response import file_or_not_modified
 from ..replay import replayable
-from ..run_links import MEASURED_KINDS, measured_url, overlay_path, remove_measured, viewer_path
+from ..measured_jobs import has_measurement
+from ..run_links import measured_url, overlay_path, remove_measured, viewer_path
 from ..state import AppState
 
 router = APIRouter(prefix="/v1/runs", tags=["runs"])
 
 
 def _out(row: dict[str, Any], detail: bool = False, measured: bool = False) -> RunOut:
-    """The run's resource; ``measured``: it was fitted to a measurement (a calibration's)."""
+    """The run's resource; ``measured``: it has a measurement (a calibration's, a hindcast's)."""
     fields = {k: row[k] for k in RunOut.model_fields if k in row}
     fields["settled_window_s"] = [row["settled_window_start_s"], row["settled_window_end_s"]]
     fields["string"] = row["string_name"]
@@ -130,7 +131,7 @@ async def get_run(run_id: str, request: Request, state: StateDep, cache: CacheDe
         row = store.get_run(state.db, run_id)
         if row is None:
             return None
-        measured = store.job_kind(state.db, row["job_id"]) in MEASURED_KINDS
+        measured = has_measurement(state.db, row["job_id"])
         return _out(row, detail=True, measured=measured).model_dump_json().encode()
 
     found = await cache.aget(("run", run_id), one, stable=True)

@@ -1,0 +1,80 @@
+"""The hindcast job: read the record's window, replay its inputs, archive the run.
+
+A simulation job whose spec is a :class:`~service.schemas.hindcast.HindcastRequest` (it
+holds ``measurement``; a plain simulation's never does). The run is
+:func:`service.hindcast.run_hindcast`, the CLI's ``simulate --inputs`` path; its result is
+the run's summary (as a simulation's) plus ``hindcast``: what was replayed, the fit's
+figures and verdict, and the record's overlaid channels on the run's clock
+(``measured_series``, at most :data:`MEASURED_POINTS` each) for a plot over the run's
+``/series``. The viewer's overlay reads the record again (:func:`read_hindcast_window`).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from simcore.spec.model_plain import case_from_model
+from simcore.units import rpm_to_rad_s
+
+from ..cli.measure_cmd import parse_window
+from ..config import Settings
+from ..hindcast import overlay_series, run_hindcast
+from ..measured.limits import UploadLimits
+from ..schemas.hindcast import HindcastRequest
+from .limits import StopWatch
+from .model import JobSpec, TaskOutcome
+from .outcomes import Channel, outcome_of_run
+from .phases import ARCHIVED, SIMULATED, Phase, share
+from .rows import clean
+from .upload_pool import read_measurement
+
+MEASURED_POINTS = 2000
+
+
+def is_hindcast(spec: dict[str, Any]) -> bool:
+    """Whether a simulation job's spec is a hindcast's."""
+    return "measurement" in spec
+
+
+def read_hindcast_window(req: HindcastRequest, limits: UploadLimits | None = None) -> Any:
+    """The record's window, read under the upload limits (the API's capped pool where one
+    is installed, else this process; ``limits`` default to the settings')."""
+    m = req.measurement
+    return read_measurement(
+        m.data(), f"measurement.{m.format}", limits or Settings().upload_limits,
+        map=tuple(m.map), sample_hz=m.sample_hz, header=m.header,
+        window=parse_window(req.window), drop_empty=not m.map,
+    )  # fmt: skip
+
+
+def threshold_of(req: HindcastRequest) -> float | None:
+    return None if req.stick_threshold_rpm is None else rpm_to_rad_s(req.stick_threshold_rpm)
+
+
+def run_hindcast_job(job: JobSpec, channel: Channel | None, watch: StopWatch) -> TaskOutcome:
+    req = HindcastRequest.model_validate(job.spec)
+    series = read_hindcast_window(req)
+    watch.check()
+    h = run_hindcast(case_from_model(req.model, 1.0), series, warmup_s=req.warmup_s,
+                     sample_hz=req.sample_hz, stick_threshold_rad_s=threshold_of(req),
+                     method=req.method, stop=watch.flag)  # fmt: skip
+    watch.check()
+    if channel is not None:
+        channel.report(SIMULATED, Phase.archiving)
+
+    def archived(fraction: float) -> None:
+        if channel is not None:
+            channel.report(share(fraction, SIMULATED, ARCHIVED), Phase.archiving)
+
+    run = outcome_of_run(
+        h.result, job=job, cell_index=0, sample_hz=req.sample_hz,
+        should_stop=watch.should_stop, progress=archived,
+    )  # fmt: skip
+    watch.check()
+    body = clean(h.result.to_dict())
+    body["run_id"] = run.run_id
+    body["hindcast"] = clean(
+        {**h.to_dict(), "source": series.source,
+         "measured_series": overlay_series(series, req.warmup_s, MEASURED_POINTS)}
+    )  # fmt: skip
+    return TaskOutcome(job.job_id, ok=True, result=body, runs=[run])
