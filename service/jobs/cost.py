@@ -171,7 +171,6 @@ def hindcast_cost(req: HindcastRequest) -> JobCost:
     """One run over the warm-up and the window (closed by the route to the span it read;
     10 s, as a calibration's, while open), plus a step per point of the replayed inputs."""
     from simcore.spec.model_plain import case_from_model
-
     from simcore.studies.calibrate_hindcast import INPUT_HZ, INPUTS
 
     span = 10.0 if req.window_span_s is None else req.window_span_s

@@ -7,16 +7,21 @@ from __future__ import annotations
 import csv
 import io
 import json
-from pathlib import Path
+from dataclasses import replace
 
 import httpx
+import numpy as np
 import pytest
 from mcap.reader import make_reader
 
 from service.archive.messages import Resolution
+from simcore import OutputOptions, simulate
+from simcore.results.figures import measured_from_result
+from simcore.spec.drive import ImposedSpeedDrive
+from simcore.spec.model_plain import case_from_model
+from simcore.spec.schedule import Schedule
 from tests.real_data import UFRJ_BIT_SPEED, UFRJ_MAP, UFRJ_TIME, UFRJ_TOP_SPEED, ufrj_rig_csv
 from tests.service.test_calibrations import MAP as RIG_MAP
-from tests.service.test_calibrations import TEMPLATE as RIG_TEMPLATE
 from tests.service.test_calibrations import csv_bytes as rig_csv
 from tests.service.test_cli_hindcast import MODEL as UFRJ_MODEL
 from tests.service.test_jobs import job
@@ -84,3 +89,111 @@ def test_the_ufrj_record_replayed_through_the_api(make_service) -> None:  # noqa
     at = min(sim_rows, key=lambda m: abs(m.log_time - mid.log_time))
     measured_top = json.loads(mid.data)["speed_rad_s"][0]
     assert json.loads(at.data)["speed_rad_s"][0] == pytest.approx(measured_top, rel=0.05)
+
+
+# the laboratory rig of tests.simcore.rig_data, its top speed imposed
+RIG_TRUE = {
+    "string": {"lumped": {"drive_inertia_kg_m2": 0.5, "bit_inertia_kg_m2": 0.1,
+                          "stiffness_nm_per_rad": [10.0], "damping_nms_per_rad": [0.05],
+                          "drive_damping_nms_per_rad": 0.1, "bit_radius_m": 0.02,
+                          "bit_damping_nms_per_rad": 0.5}},
+    "formation": {"name": "rig", "mu_c": 0.5, "mu_s": 0.8, "stribeck_gamma_s_per_rad": 0.9},
+    "drive": {"kind": "imposed_speed", "speed_rad_s": 1.5},
+    "wob_n": 500.0,
+}  # fmt: skip
+
+
+def logged_rig_csv() -> bytes:
+    """A 1 kHz log of 5-10 s of the rig run from rest at 1.5 rad/s, its top speed ramped to
+    2.5 rad/s from 5 s: a hindcast with a 5 s warm-up (inputs held at their first values:
+    1.5 rad/s, as the run had them) starts where the run was, and must follow it."""
+    case = case_from_model(RIG_TRUE, 10.0)
+    ramp = Schedule((5.0, 10.0), (1.5, 2.5), "drive.speed_rad_s")
+    run = simulate(replace(case, drive=ImposedSpeedDrive(speed_rad_s=1.5, schedule=ramp)),
+                   output=OutputOptions(sample_hz=1000.0))  # fmt: skip
+    m = measured_from_result(run).window(5.0, 10.0)
+    out = io.StringIO()
+    table = np.column_stack([m.t_s, m.top_speed_rad_s, m.bit_speed_rad_s, m.bit_torque_nm,
+                             np.full(len(m.t_s), 500.0)])  # fmt: skip
+    np.savetxt(out, table, delimiter=",", header="t,top,bit,tob,wob", comments="", fmt="%.9g")
+    return out.getvalue().encode()
+
+
+LOG_MAP = ["time=t:s", "top_speed=top:rad/s", "bit_speed=bit:rad/s", "bit_torque=tob:N.m",
+           "wob=wob:N"]  # fmt: skip
+
+
+def test_a_hindcast_from_the_runs_own_state_follows_the_run(service) -> None:  # noqa: ANN001
+    r = post(service, logged_rig_csv(), model=RIG_TRUE, map=LOG_MAP, warmup_s=5)
+    assert r.status_code == 202, r.text
+    service.drain(timeout_s=300)
+    done = job(service, r.json()["id"])
+    assert done["status"] == "succeeded", done["error"]
+    hind = done["result"]["hindcast"]
+    assert hind["replayed"] == ["wob", "top_speed"] and hind["verdict"] == "fits", hind
+    figures = hind["figures"]
+    assert figures["waveform_correlation"]["simulated"] > 0.999
+    for name in ("period_s", "stick_fraction", "bit_speed_max_rad_s", "bit_torque_mean_nm"):
+        assert figures[name]["simulated"] == pytest.approx(figures[name]["measured"], rel=2e-3)
+    assert hind["window_s"] == [5.0, 10.0]  # the window closed to the span read
+
+
+def test_a_record_replayed_from_rest_is_compared_not_assumed_to_fit(service) -> None:  # noqa: ANN001
+    """A sensor's record of a PI-driven rig (noise, a 40 Hz filter) from 6 s, replayed after
+    a 2 s warm-up from rest: the bit's stick-slip does not take the record's phase, and the
+    figures say so (the waveform correlation far below 1) rather than a verdict of fit."""
+    r = post(service, rig_csv(), model=RIG_TRUE, map=RIG_MAP, window="6:10", warmup_s=2)
+    assert r.status_code == 202, r.text
+    service.drain(timeout_s=300)
+    done = job(service, r.json()["id"])
+    assert done["status"] == "succeeded", done["error"]
+    hind = done["result"]["hindcast"]
+    assert hind["replayed"] == ["top_speed"]  # the record has no WOB: the model's own holds
+    assert hind["figures"]["waveform_correlation"]["simulated"] < 0.5
+    assert hind["verdict"] != "fits"
+
+
+@pytest.mark.parametrize(
+    ("query", "kind", "status", "field"),
+    [
+        ({"model": {**RIG_TRUE, "wob": 1}}, "text/csv", 422, "wob"),
+        ({"model": "{not json"}, "text/csv", 422, "model"),
+        ({"model": RIG_TRUE, "warmup_s": 601}, "text/csv", 422, "warmup_s"),
+        ({"model": RIG_TRUE, "sample_hz": 0}, "text/csv", 422, "sample_hz"),
+        ({"model": RIG_TRUE, "window": "6:nan"}, "text/csv", 422, "window"),
+        ({"model": RIG_TRUE, "window": "9:7"}, "text/csv", 422, "window"),
+        ({"model": RIG_TRUE, "map": ["time=t:fortnights"]}, "text/csv", 422, "map"),
+        ({"model": RIG_TRUE}, "application/json", 415, None),
+        # a motor line replays no top speed, and the record has no WOB: nothing to replay
+        ({"model": {**RIG_TRUE, "drive": {"kind": "motor_line", "stall_torque_nm": 4.0,
+                                          "no_load_speed_rad_s": 18.0}}},
+         "text/csv", 422, "inputs"),
+    ],
+)  # fmt: skip
+def test_a_bad_hindcast_is_refused_naming_its_field(service, query, kind, status, field) -> None:  # noqa: ANN001
+    query = {"map": RIG_MAP, "window": "6:10", **query}
+    if query["model"] == "{not json":
+        params = [("model", query.pop("model")), *((k, str(v)) for k, v in query.items()
+                                                   if k != "map")]  # fmt: skip
+        params += [("map", m) for m in RIG_MAP]
+        r = service.client.post("/v1/simulations/hindcast", params=params, content=rig_csv(),
+                                headers={"Content-Type": kind})  # fmt: skip
+    else:
+        r = post(service, rig_csv(), kind=kind, **query)
+    assert r.status_code == status, r.text
+    if field is not None:
+        assert field in r.json()["message"], r.json()
+    assert service.state.db.row("SELECT count(*) AS n FROM jobs")["n"] == 0  # nothing queued
+
+
+def test_a_record_over_the_archive_budget_is_refused_before_it_is_queued(make_service) -> None:  # noqa: ANN001
+    """The route reads the record before queueing: the window it holds (5-10 s here, none
+    given) sets the run's cost, checked against the server's budget."""
+    service = make_service(max_job_sampled_values=15_000)
+    # 2 elements: 12 channels; (2 s + 5 s) x 200 Hz x 12 = 16,800 values
+    r = post(service, rig_csv(), model=RIG_TRUE, map=RIG_MAP, warmup_s=2, sample_hz=200)
+    assert r.status_code == 422 and "sample_hz" in r.json()["message"], r.text
+    assert "STICKSLIP_MAX_JOB_SAMPLED_VALUES" in r.json()["message"]
+    r = post(service, rig_csv(), model=RIG_TRUE, map=RIG_MAP, warmup_s=2, sample_hz=200,
+             window="6:10")  # fmt: skip
+    assert r.status_code == 202, r.text  # 6 s x 200 Hz x 12 = 14,400 values

@@ -38,7 +38,7 @@ router = APIRouter(prefix="/v1/simulations", tags=["simulations"], dependencies=
 
 FIELDS = HindcastRequest.model_fields
 # where a field of the stored request came from in this route's query (or its body)
-QUERY_OF = {("measurement", "data_base64"): "body", ("measurement", "map"): "map",
+QUERY_OF: dict[tuple[Any, ...], str] = {("measurement", "data_base64"): "body", ("measurement", "map"): "map",
             ("measurement", "format"): "format", ("measurement", "header"): "header",
             ("measurement", "sample_hz"): "input_sample_hz"}  # fmt: skip
 
@@ -70,12 +70,18 @@ async def create_hindcast(
     request: Request,
     state: StateDep,
     response: Response,
-    model: Annotated[str, Query(max_length=100_000, description="the model as JSON: "
-                                + str(FIELDS["model"].description))],  # fmt: skip
+    model: Annotated[
+        str,
+        Query(
+            max_length=100_000, description="the model as JSON: " + str(FIELDS["model"].description)
+        ),
+    ],  # fmt: skip
     map: Annotated[  # noqa: A002
         list[str] | None,
-        Query(description="signal=column:unit, repeatable (as `stickslip measure --map`); "
-              "none for an MCAP archive of ours"),
+        Query(
+            description="signal=column:unit, repeatable (as `stickslip measure --map`); "
+            "none for an MCAP archive of ours"
+        ),
     ] = None,  # fmt: skip
     window: Annotated[str | None, Query(description=FIELDS["window"].description)] = None,
     warmup_s: Annotated[float, Query(description=FIELDS["warmup_s"].description)] = FIELDS[

@@ -25,8 +25,8 @@ from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
 from ...schemas.runs import RunDetail, RunList, RunOut
 from ..deps import Authorized, CacheDep, StateDep
 from ..file_response import file_or_not_modified
-from ..replay import replayable
 from ..measured_jobs import has_measurement
+from ..replay import replayable
 from ..run_links import measured_url, overlay_path, remove_measured, viewer_path
 from ..state import AppState
 
