@@ -82,9 +82,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     hind.add_argument("--window", metavar="A:B", help="replay A <= t <= B [s] of the record")
     hind.add_argument("--warmup", type=float, default=3.0, metavar="S",
                       help="simulated time before the replayed part, inputs held [s]")  # fmt: skip
-    hind.add_argument("--archive", metavar="DIR", help="write the replayed window and the run "
-                      "as MCAP archives in DIR, on one clock (the run's warm-up before the "
-                      "record's start): open both in Lichtblick/Foxglove to overlay them")  # fmt: skip
+    hind.add_argument("--archive", metavar="DIR", help="write the run and the replayed window "
+                      "(on /measured/* topics) as MCAP archives in DIR, on one clock (the run's "
+                      "warm-up before the record's start), and their overlay's layout: open "
+                      "both in Lichtblick/Foxglove with it to overlay them")  # fmt: skip
     p.set_defaults(func=run)
 
 
@@ -269,24 +270,35 @@ def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
 def _hindcast_archives(
     args: argparse.Namespace, series: Any, result: SimulationResult, threshold: float
 ) -> dict[str, str]:
-    """The measured window and the run, side by side in one directory, the run's epoch its
-    warm-up before the record's so that their clocks agree."""
+    """The run and the measured window side by side in one directory, as the API's overlay
+    serves them: the record on ``/measured/*`` topics (Lichtblick merges same-named topics
+    of the files it opens together: on ``/string`` the two would interleave into one
+    series), its first sample at the run's warm-up, and the layout plotting each measured
+    series against the simulated one."""
     import re
     import time
     from pathlib import Path
 
     from service.archive import save_run_archive
-    from service.measured.archive import measured_run, save_measured_archive
+    from service.archive.layout import overlay_layout
+    from service.archive.writer import save_archive_bytes
+    from service.measured.archive import measured_run
+    from service.measured.overlay import overlay_archive, overlay_paths
     from simcore.results.figures import measured_figures
 
     name = re.sub(r"[^A-Za-z0-9_-]", "_", Path(args.inputs).stem)[:100]
     epoch_ns = time.time_ns() // 1_000_000_000 * 1_000_000_000
-    figures = measured_figures(series, stick_threshold_rad_s=threshold)
-    measured = save_measured_archive(measured_run(series, figures), args.archive,
-                                     run_id=f"measured-{name}", epoch_ns=epoch_ns)  # fmt: skip
-    run = save_run_archive(result, args.archive, run_id=f"hindcast-{name}",
-                           epoch_ns=epoch_ns - int(round(args.warmup * 1e9)))  # fmt: skip
-    return {"measured": str(measured), "hindcast": str(run)}
+    run_epoch_ns = epoch_ns - int(round(args.warmup * 1e9))
+    measured = measured_run(series, measured_figures(series, stick_threshold_rad_s=threshold))
+    Path(args.archive).mkdir(parents=True, exist_ok=True)
+    data = overlay_archive(measured, run_id=f"measured-{name}", epoch_ns=epoch_ns)
+    measured_path = save_archive_bytes(data, args.archive, run_id=f"measured-{name}")
+    run = save_run_archive(result, args.archive, run_id=f"hindcast-{name}", epoch_ns=run_epoch_ns)
+    layout = overlay_layout(result.case.string, overlay_paths(measured),
+                            rop=result.case.formation.rop is not None)  # fmt: skip
+    layout_path = Path(args.archive) / f"overlay-{name}.json"
+    layout_path.write_text(json.dumps(layout, indent=1), encoding="utf-8")
+    return {"measured": str(measured_path), "hindcast": str(run), "layout": str(layout_path)}
 
 
 def _finite(obj: object) -> object:

@@ -4,10 +4,13 @@ WOB), the verdict on the first line, and both archives read back by the MCAP rea
 from __future__ import annotations
 
 import json
+import math
+from pathlib import Path
 
+import pytest
 from mcap.reader import make_reader
 
-from tests.real_data import UFRJ_MAP, ufrj_rig_csv
+from tests.real_data import UFRJ_BIT_SPEED, UFRJ_MAP, UFRJ_TIME, ufrj_rig_csv
 from tests.service.test_cli_simulate import stickslip
 
 MODEL = {
@@ -36,9 +39,35 @@ def test_a_record_is_replayed_and_archived_beside_the_run(tmp_path) -> None:  # 
     assert hind["verdict"].startswith(("fits", "does not fit"))
     top = hind["figures"]["top_speed_mean_rad_s"]
     assert abs(top["simulated"] - top["measured"]) < 0.01 * top["measured"]  # imposed: its own
-    for path in data["archive"].values():
-        with open(path, "rb") as f:
-            assert sum(1 for _ in make_reader(f).iter_messages()) > 0
+    # side by side: the run on /string, the record on /measured/string (Lichtblick merges
+    # same-named topics of files opened together), the record's first sample at the run's 1 s
+    paths = data["archive"]
+    with open(paths["hindcast"], "rb") as f:
+        sim = [m for _, _, m in make_reader(f).iter_messages(topics=["/string"],
+                                                             log_time_order=True)]  # fmt: skip
+    with open(paths["measured"], "rb") as f:
+        reader = make_reader(f)
+        summary = reader.get_summary()
+        assert summary is not None
+        assert sorted(c.topic for c in summary.channels.values()) == [
+            "/measured/events", "/measured/string"]  # fmt: skip
+        meas = [m for _, _, m in reader.iter_messages(topics=["/measured/string"],
+                                                      log_time_order=True)]  # fmt: skip
+    assert meas[0].log_time - sim[0].log_time == 1_000_000_000
+    assert len(meas) == 2001  # 8-10 s of the 1 kHz record
+    assert json.loads(meas[0].data)["speed_rad_s"][1] == pytest.approx(
+        float(_row_at(csv, 8.0)[UFRJ_BIT_SPEED]) * math.pi / 30, rel=1e-4, abs=1e-3
+    )
+    layout = json.loads(Path(paths["layout"]).read_text(encoding="utf-8"))
+    plotted = [p["value"] for p in layout["configById"]["Plot!speed"]["paths"]]
+    assert [p.split(".")[0] for p in plotted] == ["/measured/string", "/string"] * 2, plotted
+
+
+def _row_at(path, t_s: float) -> dict:  # noqa: ANN001
+    import csv as csv_module
+
+    with open(path, encoding="utf-8") as f:
+        return next(r for r in csv_module.DictReader(f) if float(r[UFRJ_TIME]) >= t_s - 1e-9)
 
 
 def test_inputs_without_any_the_model_can_take_are_refused() -> None:
