@@ -1,6 +1,7 @@
 // The dashboard: reads the API as any client does; mutating requests carry the bearer token
 // when the server asks for one (GET routes need none, so every page reads without it).
 import { stackedPlot } from "./plot.js";
+import { setupHindcast } from "./hindcast.js";
 
 const TOKEN_KEY = "stickslip-token";
 const state = {
@@ -425,6 +426,7 @@ async function start() {
   });
   $("#optimise-form").addEventListener("submit", submitOptimisation);
   $("#measure-form").addEventListener("submit", submitMeasurement);
+  setupHindcast({ token: () => state.token, tokenRequired: state.config.token_required, unit, toDisplay });
   await loadFormations();
   const jobs = await loadJobs();
   const done = jobs.find((j) => j.status === "succeeded");
