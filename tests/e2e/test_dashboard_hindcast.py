@@ -46,7 +46,7 @@ def test_the_hindcast_panel_draws_record_and_run_on_one_axis(tmp_path: Path) -> 
     finally:
         srv.stop()
     assert seen["consoleErrors"] == [] and seen["pageErrors"] == [], seen
-    assert seen["verdict"].startswith("fits (replayed wob, top_speed"), seen
+    assert seen["verdict"].startswith("fits (replayed wob, top_speed, the record's 5 to 10 s"), seen
     drawn = {s["name"]: s for s in seen["series"]}
     for label in ("bit speed", "top speed", "torque on bit"):
         for side in ("measured", "simulated"):

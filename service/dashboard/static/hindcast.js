@@ -22,6 +22,14 @@ const EXAMPLE_MODEL = {
   wob_n: 552.0,
 };
 
+// the run plot's look (style.css styles #run-plot), kept with the panel that uses it
+const STYLE = `
+#hindcast-plot svg { width: 100%; height: auto; display: block; }
+#hindcast-plot .axis text, #hindcast-plot .legend text { font-size: 11px; fill: var(--fg); }
+#hindcast-plot .grid line { stroke: #eceff2; }
+#hindcast-plot .frame { fill: none; stroke: #9aa6b2; }
+#hindcast-model { display: block; width: 100%; font-family: monospace; }`;
+
 function node(tag, attrs = {}, ...children) {
   const n = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) {
@@ -57,6 +65,7 @@ async function detail(r) {
 export function setupHindcast(page) {
   const panel = document.querySelector("#hindcast-panel");
   if (!panel) return;
+  document.head.append(node("style", {}, STYLE));
   panel.replaceChildren(node("h2", {}, "Hindcast: a record's inputs replayed"), form(),
     node("p", { id: "hindcast-verdict" }), node("p", { id: "hindcast-links" }),
     node("div", { id: "hindcast-plot" }, node("p", { class: "muted" }, "Replay a record to draw it against the run.")),
@@ -80,7 +89,7 @@ export function setupHindcast(page) {
   async function show(job) {
     const hind = job.result.hindcast;
     const runId = job.result.run_id;
-    $("#hindcast-verdict").textContent = `${hind.verdict} (replayed ${hind.replayed.join(", ")} of ${hind.source || "the record"}, ${num(hind.window_s[0])} to ${num(hind.window_s[1])} s)`;
+    $("#hindcast-verdict").textContent = `${hind.verdict} (replayed ${hind.replayed.join(", ")}, the record's ${num(hind.window_s[0])} to ${num(hind.window_s[1])} s from the run's ${num(hind.warmup_s)} s)`;
     $("#hindcast-figures tbody").replaceChildren(...Object.entries(hind.figures).map(([name, f]) =>
       node("tr", { "data-figure": name }, node("td", {}, name), node("td", {}, num(f.measured)), node("td", {}, num(f.spread)),
         node("td", {}, num(f.simulated)), node("td", {}, num(f.error_in_spread, 3)))));
