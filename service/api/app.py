@@ -32,6 +32,7 @@ from .routes import (
     estimates,
     formations,
     health,
+    hindcasts,
     jobs,
     maps,
     measurements,
@@ -57,8 +58,8 @@ the per-formation recommendations. Units are in every field name (`torque_nm`, `
 # Every router, in the order they are matched: the resources, then what people look at.
 ROUTERS = tuple(
     module.router
-    for module in (simulations, optimisations, calibrations, estimates, models, jobs, runs,
-                   run_views, formations, measurements, health, stream_routes,
+    for module in (simulations, hindcasts, optimisations, calibrations, estimates, models, jobs,
+                   runs, run_views, formations, measurements, health, stream_routes,
                    maps, series, dashboard, viewer)
 )  # fmt: skip
 

@@ -87,9 +87,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     hind.add_argument("--window", metavar="A:B", help="replay A <= t <= B [s] of the record")
     hind.add_argument("--warmup", type=float, default=3.0, metavar="S",
                       help="simulated time before the replayed part, inputs held [s]")  # fmt: skip
-    hind.add_argument("--archive", metavar="DIR", help="write the replayed window and the run "
-                      "as MCAP archives in DIR, on one clock (the run's warm-up before the "
-                      "record's start): open both in Lichtblick/Foxglove to overlay them")  # fmt: skip
+    hind.add_argument("--archive", metavar="DIR", help="write the run and the replayed window "
+                      "(on /measured/* topics) as MCAP archives in DIR, on one clock (the run's "
+                      "warm-up before the record's start), and their overlay's layout: open "
+                      "both in Lichtblick/Foxglove with it to overlay them")  # fmt: skip
     p.set_defaults(func=run)
 
 
@@ -233,12 +234,10 @@ def run(args: argparse.Namespace) -> int:
 
 
 def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
-    """The model driven by the record's measured inputs; the verdict on the first line."""
-    from dataclasses import replace as _replace
-
+    """The model driven by the record's measured inputs; the verdict on the first line
+    (:func:`service.hindcast.run_hindcast`, as the API's hindcast job)."""
+    from service.hindcast import run_hindcast as hindcast
     from service.measured import default_map, parse_map, read_measured
-    from simcore.studies.calibrate_hindcast import hindcast_case, replayed
-    from simcore.studies.calibrate_quality import assess
 
     from .measure_cmd import parse_window
 
@@ -247,33 +246,22 @@ def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
         raise ParameterError("map", "", "a column map for --inputs (--map signal=column:unit)")
     read = read_measured(args.inputs, parse_map(entries), drop_empty=not args.map)
     series = read.window(*parse_window(args.window))
-    case = hindcast_case(template, series, warmup_s=args.warmup)
-    threshold = rpm_to_rad_s(args.stick_threshold_rpm)
-    result = simulate(
-        case,
-        solver=SolverOptions(rtol=args.rtol, atol=args.atol),
-        output=OutputOptions(sample_hz=args.sample_hz, stick_threshold_rad_s=threshold,
-                             settled_fraction=series.duration_s / case.duration_s),
-        method=args.method,
-    )  # fmt: skip
-    sim = None
-    if result.status.ok and result.series is not None:
-        from simcore.results.figures import measured_from_result
-
-        window = measured_from_result(result).window(args.warmup, None)
-        sim = _replace(window, t_s=window.t_s - args.warmup + float(series.t_s[0]))
-    quality = assess(series, sim, threshold, waveform=True)
-    archives = _hindcast_archives(args, series, result, threshold) if args.archive else None
+    threshold = None if args.stick_threshold_rpm is None else rpm_to_rad_s(args.stick_threshold_rpm)
+    h = hindcast(template, series, warmup_s=args.warmup, sample_hz=args.sample_hz,
+                 stick_threshold_rad_s=threshold,
+                 solver=SolverOptions(rtol=args.rtol, atol=args.atol), method=args.method)  # fmt: skip
+    result, quality = h.result, h.quality
+    archives = (
+        _hindcast_archives(args, series, result, h.stick_threshold_rad_s) if args.archive else None
+    )
     if args.json:
         out = result.to_dict()
         if archives is not None:
             out["archive"] = archives
-        out["hindcast"] = {"replayed": list(replayed(series, template)),
-                           "window_s": [float(series.t_s[0]), float(series.t_s[-1])],
-                           **quality.to_dict()}  # fmt: skip
+        out["hindcast"] = h.to_dict()
         print(json.dumps(out, allow_nan=False, default=_finite))
     else:
-        lines = [quality.verdict, f"replayed {', '.join(replayed(series, template))} of "
+        lines = [quality.verdict, f"replayed {', '.join(h.replayed)} of "
                  f"{series.source or args.inputs} {series.t_s[0]:g} .. {series.t_s[-1]:g} s"]  # fmt: skip
         lines.append(
             f"{'':24s}{'measured':>12s}{'spread':>12s}{'simulated':>12s}{'error/spread':>14s}"
@@ -288,24 +276,35 @@ def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
 def _hindcast_archives(
     args: argparse.Namespace, series: Any, result: SimulationResult, threshold: float
 ) -> dict[str, str]:
-    """The measured window and the run, side by side in one directory, the run's epoch its
-    warm-up before the record's so that their clocks agree."""
+    """The run and the measured window side by side in one directory, as the API's overlay
+    serves them: the record on ``/measured/*`` topics (Lichtblick merges same-named topics
+    of the files it opens together: on ``/string`` the two would interleave into one
+    series), its first sample at the run's warm-up, and the layout plotting each measured
+    series against the simulated one."""
     import re
     import time
     from pathlib import Path
 
     from service.archive import save_run_archive
-    from service.measured.archive import measured_run, save_measured_archive
+    from service.archive.layout import overlay_layout
+    from service.archive.writer import save_archive_bytes
+    from service.measured.archive import measured_run
+    from service.measured.overlay import overlay_archive, overlay_paths
     from simcore.results.figures import measured_figures
 
     name = re.sub(r"[^A-Za-z0-9_-]", "_", Path(args.inputs).stem)[:100]
     epoch_ns = time.time_ns() // 1_000_000_000 * 1_000_000_000
-    figures = measured_figures(series, stick_threshold_rad_s=threshold)
-    measured = save_measured_archive(measured_run(series, figures), args.archive,
-                                     run_id=f"measured-{name}", epoch_ns=epoch_ns)  # fmt: skip
-    run = save_run_archive(result, args.archive, run_id=f"hindcast-{name}",
-                           epoch_ns=epoch_ns - int(round(args.warmup * 1e9)))  # fmt: skip
-    return {"measured": str(measured), "hindcast": str(run)}
+    run_epoch_ns = epoch_ns - int(round(args.warmup * 1e9))
+    measured = measured_run(series, measured_figures(series, stick_threshold_rad_s=threshold))
+    Path(args.archive).mkdir(parents=True, exist_ok=True)
+    data = overlay_archive(measured, run_id=f"measured-{name}", epoch_ns=epoch_ns)
+    measured_path = save_archive_bytes(data, args.archive, run_id=f"measured-{name}")
+    run = save_run_archive(result, args.archive, run_id=f"hindcast-{name}", epoch_ns=run_epoch_ns)
+    layout = overlay_layout(result.case.string, overlay_paths(measured),
+                            rop=result.case.formation.rop is not None)  # fmt: skip
+    layout_path = Path(args.archive) / f"overlay-{name}.json"
+    layout_path.write_text(json.dumps(layout, indent=1), encoding="utf-8")
+    return {"measured": str(measured_path), "hindcast": str(run), "layout": str(layout_path)}
 
 
 def _finite(obj: object) -> object:
