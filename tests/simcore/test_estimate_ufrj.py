@@ -64,3 +64,33 @@ def test_the_bit_speed_on_12_to_27_8_s_from_the_motor_side(record: MeasuredSerie
     assert abs(got.bit.stick_fraction - measured.bit.stick_fraction) <= 0.03
     assert got.oscillation_period_s == pytest.approx(measured.oscillation_period_s, rel=0.05)
     assert cmp.correlation >= 0.8
+
+
+@pytest.fixture(scope="module")
+def calibrated() -> DrillString:
+    """The string of the model calibrated on the record's 0.5-7.5 s window, by the
+    calibration and options of tests/validation/test_ufrj_calibration.py (cached there per
+    session: a validation run that also calibrates pays once)."""
+    from tests.validation.test_ufrj_calibration import calibration
+
+    return calibration().case.string
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(
+    reason="the calibration of main fits the shaft at 0.34 N m/rad against the NOTE's 3.2 "
+    "(its hindcast replays the top speed, so the drive side is the template's 0.03 kg m^2): "
+    "estimated stick fraction 0.27 against 0.046, period 0.345 s against 0.372 s, "
+    "correlation 0.82",
+)
+def test_the_bit_speed_on_12_to_27_8_s_from_a_calibrated_model(
+    record: MeasuredSeries, calibrated: DrillString
+) -> None:
+    est = estimate(calibrated, record.window(12.0, 27.8))
+    assert est.method == "kalman"
+    cmp = est.comparisons[0]
+    measured, got = cmp.measured, est.figures
+    assert measured.bit is not None and got.bit is not None
+    assert cmp.correlation >= 0.8
+    assert got.oscillation_period_s == pytest.approx(measured.oscillation_period_s, rel=0.05)
+    assert abs(got.bit.stick_fraction - measured.bit.stick_fraction) <= 0.03
