@@ -10,6 +10,10 @@ from ..archive.writer import archive_filename
 
 MEASURED_DIR = "measured"  # under the data folder: derived files, made again when missing
 MEASURED_KINDS = frozenset({"calibration"})  # the jobs whose runs were fitted to a measurement
+# the jobs whose run's own archive holds what it is compared with (an estimate's: the surface
+# signals, the estimate with its band and the measured downhole signals on one clock)
+ESTIMATE_KINDS = frozenset({"estimate"})
+OVERLAY_KINDS = MEASURED_KINDS | ESTIMATE_KINDS  # the runs with an overlay_viewer_url
 
 
 def viewer_path(run_id: str) -> str:

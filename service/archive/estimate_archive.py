@@ -13,6 +13,7 @@ directly); written with the official ``mcap`` writer, chunked and indexed:
 
 from __future__ import annotations
 
+import io
 import json
 from pathlib import Path
 from typing import Any
@@ -23,6 +24,24 @@ from mcap.writer import CompressionType, Writer
 from simcore.estimate import Estimate
 from simcore.results.measured import MeasuredSeries
 from simcore.units import RAD_S_PER_RPM
+
+from .layout import _path, _plot, _split
+from .writer import _atomic_write
+
+TOPIC_SURFACE = "/estimate/surface"
+TOPIC_BIT = "/estimate/bit"
+TOPIC_MEASURED = "/estimate/measured"
+TOPIC_FIGURES = "/estimate/figures"
+MEASURED = ("bit_speed", "bit_torque")  # the downhole signals a record may hold
+# plot id -> (estimated quantity, (surface field, its label), label, unit)
+SPEED_PLOT, TORQUE_PLOT = "Plot!estimate_speed", "Plot!estimate_torque"
+PLOTS = {
+    SPEED_PLOT: ("bit_speed", ("top_speed_rpm", "top speed"), "Bit speed", "r/min"),
+    TORQUE_PLOT: ("bit_torque", ("surface_torque_knm", "surface torque"), "Torque on bit",
+                  "kN m"),
+}  # fmt: skip
+# estimate, its band, the surface signal, the measurement
+PLOT_COLOURS = ("#4e98e2", "#9ec5ee", "#a0a0a0", "#f5774d")
 
 # quantity -> (field stem, factor from SI)
 DISPLAY = {
@@ -51,61 +70,102 @@ def estimate_tables(est: Estimate, series: MeasuredSeries) -> dict[str, dict[str
         bit[f"{base[0]}_lo_{base[1]}"] = lo * factor
         bit[f"{base[0]}_hi_{base[1]}"] = hi * factor
     measured: dict[str, np.ndarray] = {}
-    for signal in ("bit_speed", "bit_torque"):
+    for signal in MEASURED:
         x = series.signal(signal)
         if x is not None:
             stem, factor = DISPLAY[signal]
             measured[stem] = np.interp(est.t_s, series.t_s, x) * factor
-    tables = {"/estimate/surface": surface, "/estimate/bit": bit}
+    tables = {TOPIC_SURFACE: surface, TOPIC_BIT: bit}
     if measured:
-        tables["/estimate/measured"] = measured
+        tables[TOPIC_MEASURED] = measured
     return tables
+
+
+def estimate_archive(est: Estimate, series: MeasuredSeries, *, epoch_ns: int) -> bytes:
+    """The MCAP bytes of ``est`` (and the downhole signals ``series`` holds); the record's
+    time ``t`` is at ``epoch_ns + t - t0`` (ns), ``t0`` the estimate's first time."""
+    if not 0 <= int(epoch_ns) < 2**62:
+        raise ValueError(f"epoch_ns must be in [0, 2**62), got {epoch_ns!r}")
+    tables = estimate_tables(est, series)
+    stamps = int(epoch_ns) + np.round((est.t_s - est.t_s[0]) * 1e9).astype(np.int64)
+    fh = io.BytesIO()
+    writer = Writer(fh, compression=CompressionType.ZSTD)
+    writer.start(profile="", library="stickslip")
+    channels: dict[str, int] = {}
+    for topic, cols in tables.items():
+        sid = writer.register_schema(
+            name=topic.strip("/").replace("/", "."),
+            encoding="jsonschema",
+            data=_schema(topic, list(cols)),
+        )
+        channels[topic] = writer.register_channel(
+            topic=topic, message_encoding="json", schema_id=sid
+        )
+    fsid = writer.register_schema(
+        name="estimate.figures", encoding="jsonschema", data=_schema("figures", [])
+    )
+    fig_ch = writer.register_channel(topic=TOPIC_FIGURES, message_encoding="json", schema_id=fsid)
+    for i, ns in enumerate(stamps):
+        stamp = {"sec": int(ns // 1_000_000_000), "nsec": int(ns % 1_000_000_000)}
+        for topic, cols in tables.items():
+            msg: dict[str, Any] = {"timestamp": stamp}
+            msg |= {k: _finite(v[i]) for k, v in cols.items()}
+            data = json.dumps(msg, allow_nan=False).encode()
+            writer.add_message(
+                channel_id=channels[topic], log_time=int(ns), data=data, publish_time=int(ns)
+            )
+    body = json.dumps(est.to_dict(), allow_nan=False).encode()
+    writer.add_message(
+        channel_id=fig_ch, log_time=int(stamps[0]), data=body, publish_time=int(stamps[0])
+    )
+    writer.finish()
+    return fh.getvalue()
 
 
 def save_estimate_archive(
     est: Estimate, series: MeasuredSeries, directory: str | Path, *, run_id: str, epoch_ns: int
 ) -> Path:
-    """Write ``estimate-<run_id>.mcap`` in ``directory`` (made if missing); the record's time
-    ``t`` is at ``epoch_ns + t`` (ns)."""
+    """Write ``estimate-<run_id>.mcap`` in ``directory`` (made if missing), atomically (the
+    run archive's temporary name, fsync and rename: no partial file under the final name)."""
     out_dir = Path(directory)
     out_dir.mkdir(parents=True, exist_ok=True)
-    path = out_dir / f"estimate-{run_id}.mcap"
-    tables = estimate_tables(est, series)
-    stamps = epoch_ns + np.round((est.t_s - est.t_s[0]) * 1e9).astype(np.int64)
-    with path.open("wb") as fh:
-        writer = Writer(fh, compression=CompressionType.ZSTD)
-        writer.start(profile="", library="stickslip")
-        channels: dict[str, int] = {}
-        for topic, cols in tables.items():
-            sid = writer.register_schema(
-                name=topic.strip("/").replace("/", "."),
-                encoding="jsonschema",
-                data=_schema(topic, list(cols)),
-            )
-            channels[topic] = writer.register_channel(
-                topic=topic, message_encoding="json", schema_id=sid
-            )
-        fsid = writer.register_schema(
-            name="estimate.figures", encoding="jsonschema", data=_schema("figures", [])
-        )
-        fig_ch = writer.register_channel(
-            topic="/estimate/figures", message_encoding="json", schema_id=fsid
-        )
-        for i, ns in enumerate(stamps):
-            stamp = {"sec": int(ns // 1_000_000_000), "nsec": int(ns % 1_000_000_000)}
-            for topic, cols in tables.items():
-                msg: dict[str, Any] = {"timestamp": stamp}
-                msg |= {k: _finite(v[i]) for k, v in cols.items()}
-                data = json.dumps(msg, allow_nan=False).encode()
-                writer.add_message(
-                    channel_id=channels[topic], log_time=int(ns), data=data, publish_time=int(ns)
-                )
-        body = json.dumps(est.to_dict(), allow_nan=False).encode()
-        writer.add_message(
-            channel_id=fig_ch, log_time=int(stamps[0]), data=body, publish_time=int(stamps[0])
-        )
-        writer.finish()
-    return path
+    data = estimate_archive(est, series, epoch_ns=epoch_ns)
+    return _atomic_write(out_dir / f"estimate-{run_id}.mcap", lambda f: f.write(data))
+
+
+def estimate_layout(measured: tuple[str, ...] | list[str]) -> dict[str, Any]:
+    """The viewer layout of an estimate's archive: the estimated bit speed with its band,
+    the top speed and (where the record has it) the measured bit speed on one plot; the
+    torque on bit with its band, the surface torque and any measured torque on bit on the
+    other. ``measured``: the downhole signals the record holds (``bit_speed``,
+    ``bit_torque``)."""
+    unknown = sorted(set(measured) - set(MEASURED))
+    if unknown:
+        raise ValueError(f"unknown measured signals {unknown}; known: {sorted(MEASURED)}")
+    plots = {}
+    for key, (quantity, surface, label, unit) in PLOTS.items():
+        stem, _ = DISPLAY[quantity]
+        base, suffix = stem.rsplit("_", 1)
+        colour, band_colour, surface_colour, measured_colour = PLOT_COLOURS
+        paths = []
+        if quantity in measured:  # first, thin: the viewer draws the first series on top
+            paths.append(_path(f"{TOPIC_MEASURED}.{stem}", measured_colour,
+                               f"{label}, measured [{unit}]"))  # fmt: skip
+        paths += [
+            _path(f"{TOPIC_BIT}.{stem}", colour, f"{label}, estimated [{unit}]", line_size=3),
+            _path(f"{TOPIC_BIT}.{base}_lo_{suffix}", band_colour, f"band, low [{unit}]", line_size=1),
+            _path(f"{TOPIC_BIT}.{base}_hi_{suffix}", band_colour, f"band, high [{unit}]", line_size=1),
+            _path(f"{TOPIC_SURFACE}.{surface[0]}", surface_colour, f"{surface[1]} [{unit}]"),
+        ]  # fmt: skip
+        plots[key] = _plot(f"{label}: estimated (band) against measured", paths, unit)
+    return {
+        "configById": plots,
+        "globalVariables": {},
+        "userNodes": {},
+        "linkedGlobalVariables": [],
+        "playbackConfig": {"speed": 1},
+        "layout": _split(SPEED_PLOT, TORQUE_PLOT, "column", 50),
+    }
 
 
 def _finite(v: float) -> float | None:

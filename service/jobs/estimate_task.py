@@ -2,7 +2,12 @@
 
 One task on one worker (the estimate is a few linear passes over the record: seconds, no
 simulations to spread). The measurement travels in the job's spec (base64); its result is
-the estimate's plain data, as ``stickslip estimate --json`` prints it.
+the estimate's plain data, as ``stickslip estimate --json`` prints it. The estimate is also
+the job's run 0: a row whose figures are the estimated bit speed's and whose archive is the
+one ``stickslip estimate --archive`` writes (surface signals, the estimate with its band,
+the measured downhole signals), written by the run archives' atomic path (a temporary name
+renamed, and no row until the job's commit: a crash leaves no half-written file behind a
+row, and the start-up sweep removes a file without one).
 """
 
 from __future__ import annotations
@@ -11,16 +16,21 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from simcore.estimate import EstimateOptions, estimate
+import simcore
+from simcore.estimate import Estimate, EstimateOptions, estimate
+from simcore.results.measured import MeasuredSeries
+from simcore.results.result import SUMMARY_FIELDS
+from simcore.spec.drillstring import DrillString
 from simcore.spec.model_plain import model_from_dict
 
 from ..cli.estimate_cmd import with_motor_line
 from ..cli.measure_cmd import parse_window
 from ..measured import default_map, parse_map, read_measured
 from ..schemas.estimates import EstimateRequest, estimate_options
-from .model import JobSpec, TaskOutcome
-from .phases import SIMULATED
-from .rows import clean
+from .model import JobSpec, RunOutcome, TaskOutcome, run_id_for
+from .outcomes import placed_outcome
+from .phases import ARCHIVED, SIMULATED, Phase
+from .rows import clean, finite
 
 
 def read_window(req: EstimateRequest) -> Any:
@@ -47,14 +57,74 @@ def options_of(req: EstimateRequest) -> EstimateOptions:
     )
 
 
+def estimate_row(
+    est: Estimate, model: dict[str, Any], *, run_id: str, job_id: str, wob_n: float | None
+) -> dict[str, Any]:
+    """The run row of an estimate: the estimated bit speed's figures in the summary columns
+    (the same definitions as a simulated run's), the model's string, formation and drive, the
+    record's window as the duration; ``wob_n``: the record's mean WOB (the model's if None)."""
+    string, formation, drive, model_wob = model_from_dict(model)
+    bit = est.figures.bit
+    assert bit is not None  # an estimate always has a bit speed
+    summary = bit.to_dict()
+    is_torque = drive.control_unit == "N m"
+    body = clean(est.to_dict())
+    body["run_id"] = run_id
+    return {
+        "id": run_id,
+        "job_id": job_id,
+        "cell_index": 0,
+        "status": "success",
+        "message": f"estimate ({est.method}): {est.method_reason}",
+        **{k: clean(summary[k]) for k in SUMMARY_FIELDS if k != "settled_window_s"},
+        "settled_window_start_s": finite(float(bit.settled_window_s[0])),
+        "settled_window_end_s": finite(float(bit.settled_window_s[1])),
+        "drive_kind": drive.kind,
+        "torque_nm": drive.control_value if is_torque else None,
+        "speed_rad_s": None if is_torque else drive.control_value,
+        "wob_n": float(model_wob if wob_n is None else wob_n),
+        "duration_s": float(est.t_s[-1] - est.t_s[0]),
+        "sample_hz": float((len(est.t_s) - 1) / (est.t_s[-1] - est.t_s[0])),
+        "initial_state": None,
+        "formation": formation.name,
+        "formation_spec": clean(formation.to_dict()),
+        "string_name": string.name,
+        "string_spec": clean(string.to_dict()),
+        "drive": clean(drive.to_dict()),
+        "model_version": simcore.MODEL_VERSION,
+        "archive_path": None,
+        "archive_bytes": None,
+        "result": body,
+    }
+
+
+def estimate_run(
+    job: JobSpec, est: Estimate, series: MeasuredSeries, model: dict[str, Any]
+) -> RunOutcome:
+    """The estimate as the job's run 0, with its archive (:func:`estimate_archive`)."""
+    from ..archive.estimate_archive import estimate_archive
+
+    run_id = run_id_for(job.job_id, 0)
+    wob = None if series.wob_n is None else float(series.wob_n.mean())
+    row = estimate_row(est, model, run_id=run_id, job_id=job.job_id, wob_n=wob)
+    data = estimate_archive(est, series, epoch_ns=job.epoch_ns)
+    return placed_outcome(job, run_id, 0, row, data)
+
+
 def run_estimate(job: JobSpec, channel: Any) -> TaskOutcome:
     """The estimate of ``job`` (its model already an object: a name is resolved when the
     job is accepted, so the job is data on its own)."""
     req = EstimateRequest.model_validate(job.spec)
     if not isinstance(req.model, dict):  # accepted jobs hold the model itself
         raise ValueError("an estimate job's spec holds the model object")
-    string = model_from_dict(req.model)[0]
-    est = estimate(string, read_window(req), options=options_of(req))
+    string: DrillString = model_from_dict(req.model)[0]
+    series = read_window(req)
+    est = estimate(string, series, options=options_of(req))
     if channel is not None:
-        channel.report(SIMULATED)
-    return TaskOutcome(job.job_id, ok=True, result=clean(est.to_dict(series=req.series)), runs=[])
+        channel.report(SIMULATED, Phase.archiving)
+    run = estimate_run(job, est, series, req.model)
+    if channel is not None:
+        channel.report(ARCHIVED, Phase.archiving)
+    result = clean(est.to_dict(series=req.series))
+    result["run_id"] = run.run_id
+    return TaskOutcome(job.job_id, ok=True, result=result, runs=[run])

@@ -82,6 +82,14 @@ def outcome_of_run(
         if sample_hz > 0
         else None
     )
+    return placed_outcome(job, run_id, cell_index, row, data)
+
+
+def placed_outcome(
+    job: JobSpec, run_id: str, cell_index: int, row: dict[str, Any], data: bytes | None
+) -> RunOutcome:
+    """The run with its archive ``data``: written by this worker where the job names a folder
+    it shares (atomically, as ``run-<id>.mcap``), else carried back as bytes."""
     if data is not None and job.archive_dir is not None:
         from ..archive.writer import save_archive_bytes
 

@@ -74,7 +74,9 @@ class RunDetail(RunOut):
     )
     overlay_viewer_url: str | None = Field(
         description="a calibration's run: opens the run and its measurement together in"
-        " Lichtblick, each measured series plotted against the simulated one; null otherwise"
+        " Lichtblick, each measured series plotted against the simulated one; an estimate's"
+        " run: the estimate, its band and the measured downhole signals on the same axes;"
+        " null otherwise"
     )
 
 

@@ -90,3 +90,69 @@ def test_a_calibrated_model_by_name_in_the_api_and_the_cli(make_service, tmp_pat
     out = json.loads(capsys.readouterr().out)
     same = {k: v for k, v in out["figures"].items() if k != "source"}  # the file's name differs
     assert same == {k: v for k, v in j["result"]["figures"].items() if k != "source"}
+
+
+def test_an_estimate_job_stores_its_run_with_the_archive_and_an_overlay(service, csv_b64) -> None:
+    """The job's run 0 is the estimate: its row holds the estimated bit speed's figures, its
+    archive (read back by the official reader) the surface signals, the estimate with its
+    band and the measured bit speed on one clock, and its overlay opens that one file with a
+    layout whose every series is on one of its topics."""
+    import json
+    from urllib.parse import parse_qs, urlsplit
+
+    from mcap.reader import make_reader
+
+    from simcore.units import RAD_S_PER_RPM
+
+    jid = submit(service, "/v1/estimates", body(csv_b64, series=True))
+    service.drain(timeout_s=120)
+    j = job(service, jid)
+    assert j["status"] == "succeeded", j["error"]
+    result, run_id = j["result"], j["result"]["run_id"]
+    run = service.client.get(f"/v1/runs/{run_id}").json()
+    assert run["job_id"] == jid and run["regime"] == result["figures"]["bit"]["regime"]
+    assert run["stick_fraction"] == result["figures"]["bit"]["stick_fraction"]
+    assert run["measured_mcap_url"] is None  # the measurement is in the run's own archive
+    archive_dir = service.state.settings.data_dir / "archive"
+    assert not list(archive_dir.glob(".*.tmp"))  # written under a temporary name, renamed
+    data = service.client.get(run["mcap_url"]).content
+    reader = make_reader(io.BytesIO(data))
+    got: dict[str, list[dict]] = {}
+    for _, channel, message in reader.iter_messages(log_time_order=True):
+        got.setdefault(channel.topic, []).append(json.loads(message.data))
+    assert set(got) == {"/estimate/surface", "/estimate/bit", "/estimate/measured",
+                        "/estimate/figures"}  # fmt: skip
+    n = result["samples"]
+    assert all(
+        len(got[t]) == n for t in ("/estimate/surface", "/estimate/bit", "/estimate/measured")
+    )
+    rpm = np.array([m["bit_speed_rpm"] for m in got["/estimate/bit"]])
+    lo = np.array([m["bit_speed_lo_rpm"] for m in got["/estimate/bit"]])
+    hi = np.array([m["bit_speed_hi_rpm"] for m in got["/estimate/bit"]])
+    np.testing.assert_allclose(rpm * RAD_S_PER_RPM, result["series"]["bit_speed"], rtol=1e-12)
+    assert np.all(lo <= rpm) and np.all(rpm <= hi)
+    # the measured bit speed is the record's own (simulated truth, written to 8 digits)
+    m = measured_from_result(simulate(CASE, output=OutputOptions(sample_hz=100.0))).window(15, 30)
+    truth = np.interp(result["series"]["t_s"], m.t_s, m.bit_speed_rad_s) / RAD_S_PER_RPM
+    measured = np.array([x["bit_speed_rpm"] for x in got["/estimate/measured"]])
+    np.testing.assert_allclose(measured, truth, rtol=1e-6, atol=1e-6)
+    (figures,) = got["/estimate/figures"]
+    assert figures["figures"] == result["figures"]
+    # the overlay: the one archive, with the layout that plots estimate, band and measurement
+    r = service.client.get(run["overlay_viewer_url"], follow_redirects=False)
+    assert r.status_code == 307
+    query = parse_qs(urlsplit(r.headers["location"]).query)
+    assert [urlsplit(u).path for u in query["ds.url"]] == [run["mcap_url"]]
+    layout = service.client.get(urlsplit(query["layoutUrl"][0]).path).json()
+    speed = [p["value"] for p in layout["configById"]["Plot!estimate_speed"]["paths"]]
+    assert speed == ["/estimate/measured.bit_speed_rpm", "/estimate/bit.bit_speed_rpm",
+                     "/estimate/bit.bit_speed_lo_rpm", "/estimate/bit.bit_speed_hi_rpm",
+                     "/estimate/surface.top_speed_rpm"]  # fmt: skip
+    fields = {t: set(got[t][0]) for t in got}
+    for plot in layout["configById"].values():
+        for p in plot["paths"]:
+            topic, field = p["value"].split(".", 1)
+            assert field in fields[topic], p["value"]
+    # the run opened alone has the same layout (its archive has no /string)
+    alone = service.client.get(f"/v1/runs/{run_id}/layout").json()
+    assert alone == layout

@@ -44,6 +44,7 @@ from ...schemas.errors import NOT_FOUND
 from ..deps import StateDep
 from ..file_response import file_or_not_modified
 from ..run_links import (
+    ESTIMATE_KINDS,
     MEASURED_KINDS,
     measured_file,
     measured_url,
@@ -58,6 +59,7 @@ from .runs import (
     _stored_string,
     archive_file,
     archive_url,
+    estimate_layout_of,
     layout_url,
 )
 
@@ -80,6 +82,10 @@ def viewer_location(request: Request, settings: Settings, files: list[str], layo
     query = urlencode([("ds", "remote-file"), *(("ds.url", absolute(f)) for f in files),
                        ("layoutUrl", absolute(layout))])  # fmt: skip
     return f"{viewer}{'&' if '?' in viewer else '?'}{query}"
+
+
+def is_estimate(state: AppState, row: dict[str, Any]) -> bool:
+    return bool(row["archive_path"]) and store.job_kind(state.db, row["job_id"]) in ESTIMATE_KINDS
 
 
 def has_measurement(state: AppState, row: dict[str, Any]) -> bool:
@@ -132,9 +138,14 @@ def open_in_viewer(run_id: str, request: Request, state: StateDep) -> RedirectRe
             responses={**_REDIRECT, **NOT_FOUND})  # fmt: skip
 def open_overlay(run_id: str, request: Request, state: StateDep) -> RedirectResponse:
     """Open a calibration's run together with its measurement in Lichtblick, each measured
-    series plotted against the simulated one (307 to the viewer)."""
+    series plotted against the simulated one; an estimate's run (its archive holds the
+    measurement) with the estimate, its band and the measured signals on the same axes
+    (307 to the viewer)."""
     row = _run(state, run_id)
     archive_file(state, row)
+    if is_estimate(state, row):
+        return RedirectResponse(viewer_location(request, state.settings, [archive_url(run_id)],
+                                                overlay_layout_url(run_id)), 307)  # fmt: skip
     measured_files(state, row)  # made now: the viewer's first reads find it
     files = [archive_url(run_id), measured_url(run_id)]
     return RedirectResponse(
@@ -168,6 +179,8 @@ def get_overlay_layout(run_id: str, name_id: str, state: StateDep) -> dict[str, 
     """The overlay's Lichtblick layout: each measured series against the simulated one."""
     _same_run(run_id, name_id)
     row = _run(state, run_id)
+    if is_estimate(state, row):
+        return estimate_layout_of(row)
     _, paths = measured_files(state, row)
     return overlay_layout(_stored_string(row["string_spec"]), paths,
                           rop=row["formation_spec"].get("rop") is not None)  # fmt: skip

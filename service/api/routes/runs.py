@@ -26,14 +26,23 @@ from ...schemas.runs import RunDetail, RunList, RunOut
 from ..deps import Authorized, CacheDep, StateDep
 from ..file_response import file_or_not_modified
 from ..replay import replayable
-from ..run_links import MEASURED_KINDS, measured_url, overlay_path, remove_measured, viewer_path
+from ..run_links import (
+    ESTIMATE_KINDS,
+    MEASURED_KINDS,
+    OVERLAY_KINDS,
+    measured_url,
+    overlay_path,
+    remove_measured,
+    viewer_path,
+)
 from ..state import AppState
 
 router = APIRouter(prefix="/v1/runs", tags=["runs"])
 
 
-def _out(row: dict[str, Any], detail: bool = False, measured: bool = False) -> RunOut:
-    """The run's resource; ``measured``: it was fitted to a measurement (a calibration's)."""
+def _out(row: dict[str, Any], detail: bool = False, kind: str | None = None) -> RunOut:
+    """The run's resource; ``kind``: its job's (a calibration's run was fitted to a
+    measurement, an estimate's archive holds one: both have an overlay)."""
     fields = {k: row[k] for k in RunOut.model_fields if k in row}
     fields["settled_window_s"] = [row["settled_window_start_s"], row["settled_window_end_s"]]
     fields["string"] = row["string_name"]
@@ -41,10 +50,11 @@ def _out(row: dict[str, Any], detail: bool = False, measured: bool = False) -> R
     fields["mcap_url"] = archive_url(row["id"]) if archived else None
     fields["viewer_url"] = viewer_path(row["id"]) if archived else None
     if detail:
-        overlay = archived and measured
+        measured = archived and kind in MEASURED_KINDS
+        overlay = archived and kind in OVERLAY_KINDS
         return RunDetail(**fields, result=row["result"], formation_spec=row["formation_spec"],
                          string_spec=row["string_spec"],
-                         measured_mcap_url=measured_url(row["id"]) if overlay else None,
+                         measured_mcap_url=measured_url(row["id"]) if measured else None,
                          overlay_viewer_url=overlay_path(row["id"]) if overlay else None)  # fmt: skip
     return RunOut(**fields)
 
@@ -130,8 +140,8 @@ async def get_run(run_id: str, request: Request, state: StateDep, cache: CacheDe
         row = store.get_run(state.db, run_id)
         if row is None:
             return None
-        measured = store.job_kind(state.db, row["job_id"]) in MEASURED_KINDS
-        return _out(row, detail=True, measured=measured).model_dump_json().encode()
+        kind = store.job_kind(state.db, row["job_id"])
+        return _out(row, detail=True, kind=kind).model_dump_json().encode()
 
     found = await cache.aget(("run", run_id), one, stable=True)
     if found is None:
@@ -220,10 +230,20 @@ def get_run_mcap_file(
 @router.get("/{run_id}/layout", responses=NOT_FOUND)
 def get_run_layout(run_id: str, state: StateDep) -> dict[str, Any]:
     """A suggested Lichtblick/Foxglove layout for this run: its string's elements at their
-    depth scale, and an ROP plot only if its formation has an ROP model."""
+    depth scale, and an ROP plot only if its formation has an ROP model; an estimate's run:
+    its estimate, band and measurement (:func:`estimate_layout_of`)."""
     row = _run(state, run_id)
+    if store.job_kind(state.db, row["job_id"]) in ESTIMATE_KINDS:
+        return estimate_layout_of(row)
     return suggested_layout(_stored_string(row["string_spec"]),
                             rop=row["formation_spec"].get("rop") is not None)  # fmt: skip
+
+
+def estimate_layout_of(row: dict[str, Any]) -> dict[str, Any]:
+    """An estimate's run's layout: the measured signals are those its result compares."""
+    from ...archive.estimate_archive import estimate_layout
+
+    return estimate_layout([c["signal"] for c in row["result"].get("comparisons") or ()])
 
 
 def _stored_string(spec: dict[str, Any]) -> DrillString:
