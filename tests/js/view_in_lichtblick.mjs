@@ -185,7 +185,8 @@ async function openCase(browser, spec, c) {
     const now = await sceneShot();
     const settled = now && last && now.equals(last) && !(before && now.equals(before));
     last = now;
-    if (settled || Date.now() - t1 > SCENE_TIMEOUT_MS) break;
+    // a layout without a 3D view (an estimate's: plots only) has no scene to wait for
+    if (settled || c.scene.length === 0 || Date.now() - t1 > SCENE_TIMEOUT_MS) break;
   }
   const scene = last && (await colourStats(page, last, c.scene));
   console.error(`${c.name}: seek settled after ${(Date.now() - t1) / 1000} s`);

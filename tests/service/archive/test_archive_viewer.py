@@ -43,6 +43,7 @@ from service.archive.layout import panel_topics
 from service.measured.archive import measured_run, save_measured_archive, save_measured_layout
 from simcore.results.figures import measured_figures
 from simcore.results.measured import MeasuredSeries
+from simcore.spec.model_plain import model_to_dict
 from tests.service.test_calibrations import request as calibration_request
 from tests.simcore.rig_data import measure, rig_case
 
@@ -85,6 +86,23 @@ def rig_calibration(*, sample_hz: float) -> dict[str, Any]:
     return {**body, "measurement": {**body["measurement"], "data_base64": data}}
 
 
+def rig_estimate(*, sample_hz: float) -> dict[str, Any]:
+    """An estimate of the lab rig's synthetic record (5-10 s, kept at ``sample_hz``, under the
+    viewer's 60 Hz) from its surface signals, with its measured bit speed and torque on bit:
+    the archive holds all three, the overlay plots them on the same axes."""
+    m = measure(rig_case(), (5.0, 10.0))
+    every = round(1000.0 / sample_hz)
+    table = np.column_stack([m.t_s, m.top_speed_rad_s, m.surface_torque_nm, m.bit_speed_rad_s,
+                             m.bit_torque_nm])[::every]  # fmt: skip
+    out = io.StringIO()
+    np.savetxt(out, table, delimiter=",", header="t,top,tq,bit,tob", comments="", fmt="%.6g")
+    columns = ["time=t:s", "top_speed=top:rad/s", "surface_torque=tq:N.m", "bit_speed=bit:rad/s",
+               "bit_torque=tob:N.m"]  # fmt: skip
+    data = base64.b64encode(out.getvalue().encode()).decode()
+    return {"measurement": {"format": "csv", "map": columns, "data_base64": data},
+            "model": model_to_dict(rig_case())}  # fmt: skip
+
+
 # One run of each kind: name -> (POST path, body).
 CASES: dict[str, tuple[str, dict[str, Any]]] = {
     "stick_slip": ("/v1/simulations", {**BASE, "duration_s": 40}),
@@ -109,9 +127,12 @@ CASES: dict[str, tuple[str, dict[str, Any]]] = {
     # linear stage alone (no search: a second of work); a 1 s warm-up, so the measured
     # window (4 s) spans most of the plots' 5 s
     "calibration": ("/v1/calibrations", rig_calibration(sample_hz=50.0)),
+    # the estimate of the same record: its one archive holds surface, estimate and measurement
+    "estimate": ("/v1/estimates", rig_estimate(sample_hz=50.0)),
 }
 # opened with its measurement (the overlay) rather than alone (as the others are)
-OVERLAID = {"calibration"}
+OVERLAID = {"calibration", "estimate"}
+NO_SCENE = {"estimate"}  # plots only: an estimate's archive draws no string
 
 
 def chromium_binary() -> str | None:
@@ -277,13 +298,15 @@ def _case(url: str, name: str, run: dict[str, Any]) -> dict[str, Any]:
     files = target.params.get_list("ds.url")
     # the viewer picks its reader by the extension: every file's path ends in .mcap
     expected = [f"{url}{run['mcap_url']}"] + (
-        [f"{url}{run['measured_mcap_url']}"] if overlaid else []
+        [f"{url}{run['measured_mcap_url']}"] if overlaid and run["measured_mcap_url"] else []
     )
     assert files == expected and all(f.endswith(".mcap") for f in files), files
     assert files[0].endswith(f"/run-{rid}.mcap")
     layout = httpx.get(target.params["layoutUrl"]).json()
     # a lumped rig string has a drive and a bit only
     scene = [SCENE_COLOURS[-1]] if len(run["string_spec"]["inertia_kg_m2"]) == 2 else SCENE_COLOURS
+    if name in NO_SCENE:
+        scene = []
     return _case_of(name, f"{url}{link}", layout, scene=scene, origins=[url])
 
 
@@ -342,7 +365,9 @@ def _problems(case: dict[str, Any], seen: dict[str, Any]) -> list[str]:
         for colour, s in stats.items():
             if s["columnFraction"] < 0.5:
                 out.append(f"plot {pid}: series {colour} drawn over {s['columnFraction']:.0%}")
-    if seen["scene"] is None or any(s["pixels"] < 20 for s in seen["scene"].values()):
+    if not case["scene"]:
+        pass  # no 3D panel in the layout
+    elif seen["scene"] is None or any(s["pixels"] < 20 for s in seen["scene"].values()):
         out.append(f"3D view does not show every kind of element: {seen['scene']}")
     # nothing fetched from elsewhere: the app, its workers and wasm, the files, the layout
     out += [f"{n} requests to {o}" for o, n in seen["origins"].items() if o not in case["origins"]]
@@ -356,12 +381,18 @@ def test_every_kind_of_archive_replays_in_lichtblick(
 ) -> None:
     runs = _stored_runs(service_url)
     cases = [_case(service_url, name, run) for name, run in runs.items()] + [measured_case]
-    assert [c["has_rop"] for c in cases] == [False, False, True, False, True, True, False, False]
+    assert [c["has_rop"] for c in cases] == [False, False, True, False, True, True, False, False,
+                                             False]  # fmt: skip
     # the overlay plots each measured series against the simulated one on the same axes
     overlay = cases[list(CASES).index("calibration")]
     assert {pid: len(colours) for pid, colours in overlay["plots"].items()} == {
         "Plot!speed": 4, "Plot!torque": 4}  # fmt: skip
     assert "/measured/string" in overlay["topics"] and "/string" in overlay["topics"]
+    # the estimate's: measured, estimated, the band's two edges and the surface signal
+    estimated = cases[list(CASES).index("estimate")]
+    assert {pid: len(colours) for pid, colours in estimated["plots"].items()} == {
+        "Plot!estimate_speed": 5, "Plot!estimate_torque": 5}  # fmt: skip
+    assert {"/estimate/bit", "/estimate/measured", "/estimate/surface"} <= set(estimated["topics"])
     names = [*CASES, measured_case["name"]]
     t0 = time.monotonic()
     results = _view(cases, tmp_path)
