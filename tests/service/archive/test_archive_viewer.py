@@ -6,9 +6,10 @@ A real ``stickslip serve`` stores the runs and serves the Lichtblick web build i
 Chromium session driven by playwright (``tests/js/view_in_lichtblick.mjs``). So the test
 needs no file outside the repository. A calibration's run is also opened with its
 measurement (``overlay_viewer_url``: two files, each measured series plotted against the
-simulated one). A case fails on any viewer alert, on any console or page error, when a
-topic the layout reads is missing from the viewer's topic list, when a panel is not titled
-as the layout says, when a plot has not drawn each of its series across most of its width
+simulated one), and an estimate's run by the same link (its one archive: the estimate, its
+band and the measured bit speed and torque on bit on the same axes). A case fails on any
+viewer alert, on any console or page error, when a topic the layout reads is missing from
+the viewer's topic list, when a panel is not titled as the layout says, when a plot has not drawn each of its series across most of its width
 (pixels of the series' colour in a screenshot of the plot), and when the browser sent a
 request to any origin but the service's (and, for the archive the CLI wrote, the local file
 server holding it): nothing leaves the machine. Screenshots are kept in
@@ -99,8 +100,11 @@ def rig_estimate(*, sample_hz: float) -> dict[str, Any]:
     columns = ["time=t:s", "top_speed=top:rad/s", "surface_torque=tq:N.m", "bit_speed=bit:rad/s",
                "bit_torque=tob:N.m"]  # fmt: skip
     data = base64.b64encode(out.getvalue().encode()).decode()
+    model = model_to_dict(rig_case())
+    # a name of its own: the calibration case records other coefficients under "rig"
+    model["formation"]["name"] = "rig-estimated"
     return {"measurement": {"format": "csv", "map": columns, "data_base64": data},
-            "model": model_to_dict(rig_case())}  # fmt: skip
+            "model": model}  # fmt: skip
 
 
 # One run of each kind: name -> (POST path, body).
