@@ -18,6 +18,8 @@ RUN_COLUMNS = (
     "formation_spec", "string_name", "string_spec", "drive", "model_version", "archive_path",
     "archive_bytes", "result",
 )  # fmt: skip
+# read back with the kind (0010): a job's runs are stored without it, as 'simulation'
+RUN_READ_COLUMNS = (*RUN_COLUMNS, "kind")
 JSON_RUN_COLUMNS = {"formation_spec", "string_spec", "drive", "result"}
 LIST_SKIPPED = {"formation_spec", "string_spec", "result"}
 CELL_COLUMNS = (
@@ -299,7 +301,7 @@ def _run(row: dict[str, Any] | None) -> dict[str, Any] | None:
 
 
 def get_run(db: Database, run_id: str) -> dict[str, Any] | None:
-    return _run(db.row(f"SELECT {', '.join(RUN_COLUMNS)} FROM runs WHERE id = ?", [run_id]))
+    return _run(db.row(f"SELECT {', '.join(RUN_READ_COLUMNS)} FROM runs WHERE id = ?", [run_id]))
 
 
 def list_runs(
@@ -310,14 +312,16 @@ def list_runs(
     job_id: str | None,
     limit: int,
     offset: int,
+    kind: str | None = None,
 ) -> list[dict[str, Any]]:
     where, params = [], []
-    for col, val in (("formation", formation), ("regime", regime), ("job_id", job_id)):
+    for col, val in (("formation", formation), ("regime", regime), ("job_id", job_id),
+                     ("kind", kind)):  # fmt: skip
         if val is not None:
             where.append(f"{col} = ?")
             params.append(val)
     # the list shows summaries: the large result, formation and string JSON stay unread
-    columns = [c for c in RUN_COLUMNS if c not in LIST_SKIPPED]
+    columns = [c for c in RUN_READ_COLUMNS if c not in LIST_SKIPPED]
     sql = f"SELECT {', '.join(columns)} FROM runs"
     if where:
         sql += " WHERE " + " AND ".join(where)
@@ -326,6 +330,24 @@ def list_runs(
     for r in rows:
         r["drive"] = loads(r["drive"])
     return rows
+
+
+def insert_stream_run(db: Database, row: dict[str, Any]) -> bool:
+    """Record a live stream's run (kind 'stream', service/streams/run_row.py), once: a second
+    call for the same id (a restart after a crash between the two) changes nothing.
+    Returns whether it was new."""
+    with db.transaction(changes="added") as conn:
+        if conn.execute("SELECT 1 FROM runs WHERE id = ?", [row["id"]]).fetchone():
+            return False
+        _insert_many(conn, "runs", RUN_READ_COLUMNS,
+                     [[dumps(row[c]) if c in JSON_RUN_COLUMNS else row[c]
+                       for c in RUN_READ_COLUMNS]])  # fmt: skip
+    return True
+
+
+def stream_run_ids(db: Database) -> set[str]:
+    """The ids of the stored streams' runs (a restart registers the archives not among them)."""
+    return {r["id"] for r in db.rows("SELECT id FROM runs WHERE kind = 'stream'")}
 
 
 def delete_runs(db: Database, *, run_id: str | None = None, before: Any = None) -> list[str]:

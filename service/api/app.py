@@ -138,8 +138,10 @@ def create_app(
     app.state.stickslip = state
     # live streams are this process's own (service/streams), counted against their own limit
     streams = StreamRegistry(
-        settings.max_streams, settings.archive_dir / "streams", settings.stream_archive_chunk_bytes
-    )
+        settings.max_streams, settings.archive_dir / "streams", settings.stream_archive_chunk_bytes,
+        db=state.db, data_dir=settings.data_dir,
+    )  # fmt: skip
+    streams.recover()  # archives a killed process left: closed properly, recorded as runs
     app.state.streams = streams
     errors.install(app)
     routers = (simulations, optimisations, calibrations, estimates, models, jobs, runs,

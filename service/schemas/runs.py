@@ -9,6 +9,11 @@ from pydantic import BaseModel, Field
 
 class RunOut(BaseModel):
     id: str
+    kind: Literal["simulation", "stream"] = Field(
+        "simulation",
+        description="a job's simulation, or a live stream's estimate (its job_id"
+        " is the stream's id; its figures are those of the estimated bit speed)",
+    )
     job_id: str
     cell_index: int = Field(description="0 for a single run; the grid cell for an optimisation")
     status: str = Field(description="integration status (success, max_steps, ...)")

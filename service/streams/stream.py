@@ -2,7 +2,9 @@
 
 Everything here runs in the API process's event loop (the routes are ``async``): a batch is
 a few hundred microseconds of filtering, so no thread or lock is needed, and each event
-reaches every subscriber's queue in order. A subscriber that falls behind by more than
+reaches every subscriber's queue in order. The one long step, the filter's design from the
+first samples, runs on the designer's thread (:mod:`.design`); the batches that come
+meanwhile wait (counted ``waiting``) and run in order once it is done. A subscriber that falls behind by more than
 ``QUEUE_EVENTS`` events loses the oldest ones, counted (``dropped_events``): a slow viewer
 never holds up the stream or the server's memory.
 """
@@ -10,8 +12,10 @@ never holds up the stream or the server's memory.
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import time
 import uuid
+from concurrent.futures import Future
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -19,12 +23,13 @@ from typing import Any
 import numpy as np
 
 from simcore.estimate import EstimateOptions
-from simcore.estimate.online import OnlineBatch, OnlineFilter, OnlineState, open_filter, step
+from simcore.estimate.online import OnlineBatch, OnlineFilter, OnlineState, step
 from simcore.results.measured import MeasuredSeries
 from simcore.spec.drillstring import DrillString
 from simcore.units import RAD_S_PER_RPM, Unit
 
 from .body import Batch
+from .design import Designer
 
 QUEUE_EVENTS = 1000
 # samples kept before the filter exists: its design reads noise levels off the first ones
@@ -77,7 +82,12 @@ class Stream:
     last_severity: dict[str, Any] | None = None
     archive: Any = None  # .archive.StreamArchive while it is written
     archive_path: Path | None = None  # the finished archive
+    run_id: str | None = None  # its run row, once recorded
     closed: bool = False
+    designer: Designer | None = None  # the registry's, set when the stream is added
+    design: Future[Any] | None = None  # the designer's, while it works
+    design_error: str | None = None
+    failed_waiting: int = 0  # samples waiting when a design failed: it is tried again with more
 
     @property
     def waiting(self) -> int:
@@ -94,6 +104,8 @@ class Stream:
             "string": self.string_for_advice,
             "severity_window_s": self.window_s,
             "stick_threshold_rad_s": self.filt.threshold_rad_s if self.filt else None,
+            "designing": self.design is not None and not self.design.done(),
+            "design_error": self.design_error,
             "counts": self.counts.to_dict(self.waiting),
             "subscribers": len(self.subscribers),
             "dropped_events": self.dropped_events,
@@ -103,6 +115,7 @@ class Stream:
             if self.archive_path
             else (self.archive.path.name if self.archive is not None else None),
             "closed": self.closed,
+            "run_id": self.run_id,
         }
 
     def publish(self, kind: str, data: dict[str, Any]) -> None:
@@ -137,12 +150,12 @@ class Stream:
         if len(batch.t_s):
             self.pending.append(batch)
             self.pending_arrival.append(arrived_s)
-        if self.filt is None and self.waiting >= FIRST_SAMPLES:
-            self._open()
-        if self.filt is not None:
-            for b, at in zip(self.pending, self.pending_arrival, strict=True):
-                self._run(b, at)
-            self.pending, self.pending_arrival = [], []
+        if self.design is not None and self.design.done():
+            self._designed(self.design)
+        if self.filt is None:
+            self._start_design()
+        else:
+            self._run_pending()
         return {
             "rows": batch.rows,
             "used": c.used - before[0],
@@ -154,20 +167,67 @@ class Stream:
             "waiting": self.waiting,
         }
 
-    def _open(self) -> None:
+    def _run_pending(self) -> None:
+        for b, at in zip(self.pending, self.pending_arrival, strict=True):
+            self._run(b, at)
+        self.pending, self.pending_arrival = [], []
+
+    def _first(self) -> MeasuredSeries:
         t = np.concatenate([b.t_s for b in self.pending])
         order = np.argsort(t, kind="stable")
         t = t[order]
         keep = np.concatenate([[True], np.diff(t) > 0])
         w = np.concatenate([b.top_speed_rad_s for b in self.pending])[order][keep]
         tq = np.concatenate([b.surface_torque_nm for b in self.pending])[order][keep]
-        first = MeasuredSeries(t_s=t[keep], top_speed_rad_s=w, surface_torque_nm=tq)
-        self.filt, self.state = open_filter(
-            self.string, self.sample_hz, first, self.options, window_s=self.window_s
-        )
-        self.publish("started", {"t0_s": self.filt.t0_s,
-                                 "stick_threshold_rad_s": self.filt.threshold_rad_s,
-                                 "bit_torque_time_s": self.filt.design.t_bt})  # fmt: skip
+        return MeasuredSeries(t_s=t[keep], top_speed_rad_s=w, surface_torque_nm=tq)
+
+    def _start_design(self) -> None:
+        waiting = self.waiting
+        if self.design is not None or self.closed or self.designer is None:
+            return
+        if waiting < FIRST_SAMPLES or (self.failed_waiting and
+                                       waiting < self.failed_waiting + FIRST_SAMPLES):  # fmt: skip
+            return
+        # the samples waiting now design it; those that come meanwhile wait for it
+        fut = self.designer.submit(self.string, self.sample_hz, self._first(), self.options,
+                                   self.window_s)  # fmt: skip
+        self.design = fut
+        loop = asyncio.get_running_loop()
+
+        def done(f: Future[Any]) -> None:
+            with contextlib.suppress(RuntimeError):  # that loop is gone: the next batch takes it
+                loop.call_soon_threadsafe(self._designed, f)
+
+        fut.add_done_callback(done)
+
+    def _designed(self, fut: Future[Any]) -> None:
+        """Take a finished design (once: from the loop's callback or the next batch) and run
+        the batches that waited for it."""
+        if self.design is not fut:
+            return
+        self.design = None
+        exc = fut.exception()
+        if exc is not None:  # a bad first batch (ParameterError) or a numerical failure
+            self.design_error = str(exc)
+            self.failed_waiting = self.waiting
+            self.publish("error", {"detail": f"the filter's design failed: {exc}; tried again"
+                                   f" with {FIRST_SAMPLES} samples more"})  # fmt: skip
+            return
+        if self.closed:
+            return
+        filt, state = fut.result()
+        self.filt, self.state, self.design_error = filt, state, None
+        self.publish("started", {"t0_s": filt.t0_s, "stick_threshold_rad_s": filt.threshold_rad_s,
+                                 "bit_torque_time_s": filt.design.t_bt})  # fmt: skip
+        self._run_pending()
+
+    async def settle(self) -> None:
+        """Wait for a design under way and run the batches waiting for it."""
+        fut = self.design
+        if fut is not None:
+            with contextlib.suppress(Exception):  # its failure is _designed's to report
+                await asyncio.wrap_future(fut)
+            self._designed(fut)
 
     def _run(self, b: Batch, arrived_s: float) -> None:
         assert self.filt is not None and self.state is not None

@@ -114,22 +114,48 @@ class Design:
         return float(-0.5 * (np.sum(quad) + len(nu) * np.log(np.linalg.det(s))))
 
 
+def unit_process_noise(string: DrillString, ss: ChainStateSpace) -> np.ndarray:
+    """The continuous process noise's diagonal for a torque scale of 1 N m and a random-walk
+    time of 1 s: the noise of a design is this times ``torque_scale**2 / t_bt``."""
+    n = ss.n_elements
+    j = np.asarray(string.inertia_kg_m2)
+    q = np.zeros(ss.n_states)
+    q[ss.rock_torque] = q[ss.motor_torque] = 1.0
+    q[ss.speed(0) : ss.speed(n - 1) + 1] = (SPEED_NOISE_RELATIVE / j) ** 2
+    return q
+
+
+def signal_scales(signals: SurfaceSignals) -> tuple[float, float]:
+    """``(torque, speed)``: the record's mean magnitudes, the scales of its state."""
+    t_scale = max(float(np.mean(np.abs(signals.torque_nm))), 1e-9)
+    w_scale = max(float(np.mean(np.abs(signals.speed_rad_s))), 1e-9)
+    return t_scale, w_scale
+
+
 def design(
     string: DrillString, ss: ChainStateSpace, signals: SurfaceSignals, t_bt: float
 ) -> Design:
-    n = ss.n_elements
-    t_scale = max(float(np.mean(np.abs(signals.torque_nm))), 1e-9)
-    w_scale = max(float(np.mean(np.abs(signals.speed_rad_s))), 1e-9)
-    j = np.asarray(string.inertia_kg_m2)
-    q = np.zeros(ss.n_states)
-    q[ss.rock_torque] = q[ss.motor_torque] = t_scale**2 / t_bt
-    q[ss.speed(0) : ss.speed(n - 1) + 1] = (SPEED_NOISE_RELATIVE * t_scale / j) ** 2 / t_bt
+    t_scale, w_scale = signal_scales(signals)
+    q = unit_process_noise(string, ss) * t_scale**2 / t_bt
     s = _scales(string, ss, w_scale, t_scale)
     a = ss.a * s[None, :] / s[:, None]  # x = S x~
     cm = ss.c * s[None, :]
     ad, qd = discretise(a, np.diag(q / s**2), signals.dt_s)
+    return steady_gain(t_bt, s, ad, qd, cm, signals)
+
+
+def steady_gain(
+    t_bt: float,
+    s: np.ndarray,
+    ad: np.ndarray,
+    qd: np.ndarray,
+    cm: np.ndarray,
+    signals: SurfaceSignals,
+) -> Design:
+    """The design of the scaled discrete model ``(ad, qd, cm)``: the measurement noise of
+    ``signals`` and the steady Riccati solution and gain."""
     r = np.diag([signals.speed_noise_rad_s**2, signals.torque_noise_nm**2])
-    qd += 1e-12 * np.eye(ss.n_states)  # stabilisable in every direction, for the Riccati solver
+    qd = qd + 1e-12 * np.eye(len(s))  # stabilisable in every direction, for the Riccati solver
     p_pred = solve_discrete_are(ad.T, cm.T, qd, r)
     p_pred = 0.5 * (p_pred + p_pred.T)
     gain = p_pred @ cm.T @ np.linalg.inv(cm @ p_pred @ cm.T + r)

@@ -7,7 +7,9 @@ same random-walk bit torque, the same steady gain, stepped one sample at a time 
 state carried from one batch to the next. Streaming a record in batches gives the filter of
 the whole record at once, to the last bit (the same recursion, :func:`filter_record`).
 
-* :func:`open_filter` fixes the design from the first batch (its noise levels and scales,
+* :func:`filter_plan` is what the model and the sample rate fix alone (the chain's discrete
+  model for unit noise): streams of one model at one rate share it. :func:`open_filter`
+  fixes the rest of the design from the first batch (its noise levels and scales,
   as :func:`.kalman.design` reads them off a record), :func:`step` advances a frozen
   :class:`OnlineState` by a batch and hands back the new state and the batch's output.
 * Samples sit on the stream's grid ``t0 + k dt``. A missing grid sample is a prediction
@@ -39,10 +41,20 @@ from ..results.metrics import ssi
 from ..results.severity import DEFAULT_WINDOW_S
 from ..results.threshold import RELEASE_OF_THRESHOLD, below_band
 from ..spec.drillstring import DrillString
-from .chain import chain_state_space, fastest_free_period_s
-from .kalman import TIME_FACTORS, Design, _output_rows, design, initial_state
+from .chain import ChainStateSpace, chain_state_space, fastest_free_period_s
+from .kalman import (
+    TIME_FACTORS,
+    Design,
+    _output_rows,
+    _scales,
+    discretise,
+    initial_state,
+    signal_scales,
+    steady_gain,
+    unit_process_noise,
+)
 from .options import MAX_LUMPED_ELEMENTS, EstimateOptions
-from .signals import surface_signals
+from .signals import SurfaceSignals, surface_signals
 
 # the first batch must hold this many samples: its noise levels come from second differences
 MIN_FIRST_BATCH = 16
@@ -132,6 +144,59 @@ class OnlineBatch:
 NAMES = ("bit_speed", "bit_torque", "rock_torque", "twist")
 
 
+@dataclass(frozen=True)
+class FilterPlan:
+    """What a stream's filter owes to its model and sample rate alone, no sample in it: the
+    chain's state space, its transition over one step and its discrete process noise for a
+    torque scale of 1 N m and a random-walk time of 1 s (in SI: a design scales both to its
+    batch, :func:`_design`), the output rows, the random walk's base time."""
+
+    string: DrillString
+    sample_hz: float
+    sensor_time_constant_s: float
+    ss: ChainStateSpace
+    ad: np.ndarray
+    qd_unit: np.ndarray
+    rows: np.ndarray
+    base_t_bt_s: float
+
+
+def filter_plan(
+    string: DrillString, sample_hz: float, sensor_time_constant_s: float = 0.0
+) -> FilterPlan:
+    """The plan of :class:`FilterPlan` for ``string`` at ``sample_hz``.
+
+    Raises:
+        ParameterError: a distributed string, a rate that is not positive.
+    """
+    check_positive("sample_hz", sample_hz, "Hz")
+    check_streamable(string)
+    ss = chain_state_space(string, sensor_time_constant_s)
+    ad, qd = discretise(ss.a, np.diag(unit_process_noise(string, ss)), 1.0 / sample_hz)
+    return FilterPlan(
+        string=string,
+        sample_hz=float(sample_hz),
+        sensor_time_constant_s=float(sensor_time_constant_s),
+        ss=ss,
+        ad=ad,
+        qd_unit=qd,
+        rows=_output_rows(string, ss),
+        base_t_bt_s=0.1 * fastest_free_period_s(string),
+    )
+
+
+def _design(plan: FilterPlan, signals: SurfaceSignals, t_bt: float) -> Design:
+    """:func:`.kalman.design` from the plan: the discrete model is linear in the noise's
+    scale and similar under the state's scaling ``x = S x~`` (``expm(S^-1 A S) = S^-1
+    expm(A) S``), so only the Riccati equation is solved per batch."""
+    t_scale, w_scale = signal_scales(signals)
+    s = _scales(plan.string, plan.ss, w_scale, t_scale)
+    ad = plan.ad * s[None, :] / s[:, None]
+    qd = plan.qd_unit * (t_scale**2 / t_bt) / (s[:, None] * s[None, :])
+    cm = plan.ss.c * s[None, :]
+    return steady_gain(t_bt, s, ad, qd, cm, signals)
+
+
 def open_filter(
     string: DrillString,
     sample_hz: float,
@@ -139,10 +204,12 @@ def open_filter(
     options: EstimateOptions | None = None,
     *,
     window_s: float = DEFAULT_WINDOW_S,
+    plan: FilterPlan | None = None,
 ) -> tuple[OnlineFilter, OnlineState]:
     """The filter for ``string`` at ``sample_hz``, designed on the first batch ``first`` (its
     top speed and surface torque: their noise unless ``options`` gives it, their scales),
     and its state before the first sample (steady rotation at ``first``'s first sample).
+    ``plan``: :func:`filter_plan`'s for this string, rate and sensor (made here if absent).
 
     The random walk's time is ``options.bit_torque_time_s``, else the offline rule's
     choice (:data:`.kalman.TIME_FACTORS` times a tenth of the chain's fastest free period)
@@ -152,12 +219,21 @@ def open_filter(
 
     Raises:
         ParameterError: a distributed string (more than MAX_LUMPED_ELEMENTS elements), a
-            first batch shorter than MIN_FIRST_BATCH or without both surface signals.
+            first batch shorter than MIN_FIRST_BATCH or without both surface signals, a
+            plan of another string, rate or sensor.
     """
     options = options or EstimateOptions()
     check_positive("sample_hz", sample_hz, "Hz")
     check_positive("severity_window_s", window_s, "s")
     check_streamable(string)
+    if plan is None:
+        plan = filter_plan(string, sample_hz, options.sensor_time_constant_s)
+    elif (plan.string, plan.sample_hz, plan.sensor_time_constant_s) != (
+        string,
+        float(sample_hz),
+        float(options.sensor_time_constant_s),
+    ):
+        raise ParameterError("plan", "another string, rate or sensor", "this stream's plan")
     if len(first.t_s) < MIN_FIRST_BATCH:
         raise ParameterError(
             "samples", f"{len(first.t_s)} in the first batch", f"at least {MIN_FIRST_BATCH}"
@@ -165,16 +241,15 @@ def open_filter(
     signals = surface_signals(first, options.speed_noise_rad_s, options.torque_noise_nm)
     dt = 1.0 / sample_hz
     signals = replace(signals, t_s=signals.t_s[0] + dt * np.arange(len(signals.t_s)))
-    ss = chain_state_space(string, options.sensor_time_constant_s)
+    ss = plan.ss
     x0 = initial_state(string, ss, float(signals.speed_rad_s[0]), float(signals.torque_nm[0]))
     if options.bit_torque_time_s is not None:
-        d = design(string, ss, signals, options.bit_torque_time_s)
+        d = _design(plan, signals, options.bit_torque_time_s)
     else:
         y = np.column_stack([signals.speed_rad_s, signals.torque_nm])
-        base = 0.1 * fastest_free_period_s(string)
-        trials = [design(string, ss, signals, f * base) for f in TIME_FACTORS]
+        trials = [_design(plan, signals, f * plan.base_t_bt_s) for f in TIME_FACTORS]
         d = max(trials, key=lambda t: t.log_likelihood(y, x0 / t.scale))
-    rows = _output_rows(string, ss) * d.scale[None, :]
+    rows = plan.rows * d.scale[None, :]
     p_filt = (np.eye(ss.n_states) - d.gain @ d.cm) @ d.p_pred
     std = np.sqrt(np.maximum(np.diag(rows @ p_filt @ rows.T), 0.0))
     window = max(int(round(window_s * sample_hz)), 3)

@@ -58,6 +58,19 @@ def open_body(**over: object) -> dict:
     return {"model": model_to_dict(CASE), "sample_hz": HZ, "archive": False, **over}
 
 
+def designed(c, sid: str, timeout_s: float = 60.0) -> dict:
+    """The stream once its filter's design (on the designer's thread) is done."""
+    import time
+
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        view = c.get(f"/v1/streams/{sid}").json()
+        if not view["designing"]:
+            return view
+        time.sleep(0.01)
+    raise TimeoutError("the design did not finish")
+
+
 def test_batches_in_ndjson_and_csv_are_counted_and_estimated(service, surface) -> None:
     c = service.client
     r = c.post("/v1/streams", json=open_body())
@@ -70,6 +83,8 @@ def test_batches_in_ndjson_and_csv_are_counted_and_estimated(service, surface) -
         r = c.post(f"/v1/streams/{sid}/samples", content=text, headers={"content-type": kind})
         assert r.status_code == 200, r.text
         sent += 50
+        if a == 0:  # designed off the loop: the first 50 wait for it, then run with the next
+            assert r.json()["waiting"] == 50 and designed(c, sid)["counts"]["waiting"] == 50
     # a batch that repeats 5 samples already used, with 3 rows out of order and a repeat
     rows = ndjson(surface, 595, 610).splitlines()
     new = rows[5:]

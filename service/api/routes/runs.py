@@ -86,15 +86,18 @@ async def list_runs(
     formation: Annotated[str | None, Query(max_length=64, description="formation name")] = None,
     regime: Annotated[Literal["stuck", "stick_slip", "smooth"] | None, Query()] = None,
     job: Annotated[str | None, Query(max_length=64, description="job id")] = None,
+    kind: Annotated[Literal["simulation", "stream"] | None, Query()] = None,
     limit: Annotated[int, Query(ge=1, le=1000)] = 100,
     offset: Annotated[int, Query(ge=0, le=10_000_000)] = 0,
 ) -> Response:
-    """Stored runs, oldest first, filtered by formation, regime or job."""
+    """Stored runs, oldest first, filtered by formation, regime, job or kind (``stream``: a
+    live stream's, recorded when it closed)."""
 
     def page() -> bytes:
         rows = store.list_runs(
-            state.db, formation=formation, regime=regime, job_id=job, limit=limit, offset=offset
-        )
+            state.db, formation=formation, regime=regime, job_id=job, limit=limit, offset=offset,
+            kind=kind,
+        )  # fmt: skip
         return (
             RunList(runs=[_out(r) for r in rows], limit=limit, offset=offset)
             .model_dump_json()
@@ -102,7 +105,7 @@ async def list_runs(
         )
 
     # the same page is asked again and again between two jobs' results: kept, serialised
-    found = await cache.aget(("runs", formation, regime, job, limit, offset), page)
+    found = await cache.aget(("runs", formation, regime, job, kind, limit, offset), page)
     replayable(request)
     return _json(found)
 

@@ -122,7 +122,7 @@ async def open_stream(state: StateDep, request: Request, body: StreamOpen) -> di
         raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, str(exc),
                             {"Retry-After": "5"}) from None  # fmt: skip
     if body.archive:
-        reg.start_archive(stream, body.model_dump())
+        reg.start_archive(stream, body.model_dump(), model)
     base = f"/v1/streams/{stream.id}"
     return {**stream.view(), "advice_note": advice_note, "samples_url": f"{base}/samples",
             "events_url": f"{base}/events", "ws_url": f"{base}/ws"}  # fmt: skip
@@ -208,10 +208,12 @@ async def stream_events(stream_id: str, request: Request) -> StreamingResponse:
 
 @router.delete("/{stream_id}", responses={**MUTATING, **NOT_FOUND}, dependencies=[Authorized])
 async def close_stream(stream_id: str, request: Request) -> dict[str, Any]:
-    """Close a stream: its archive is finished and recorded as a run; its counts returned."""
+    """Close a stream: its archive is finished and recorded as a run (kind ``stream``, in
+    /v1/runs, its id ``run_id``); its counts returned."""
     _stream(request, stream_id)
-    stream = registry(request).close(stream_id)
-    assert stream is not None
+    stream = await registry(request).aclose(stream_id)
+    if stream is None:  # closed meanwhile by another request
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no open stream {stream_id!r}")
     return stream.view()
 
 
