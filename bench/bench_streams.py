@@ -187,16 +187,28 @@ def _print(label: str, r: dict[str, Any]) -> None:
           f" of a core over {r['wall_s']:.1f} s")  # fmt: skip
 
 
+RATIOS = (("server_p50_ms", "p50"), ("server_p99_ms", "p99"), ("steady_p99_ms", "steady p99"),
+          ("cpu_us_per_sample", "CPU per sample"))  # fmt: skip
+
+
+def _ratios(full: dict[str, Any], base: dict[str, Any]) -> None:
+    """The load's figures over the baseline's, both measured in this run (the machine's
+    load the same for both, near enough): what 50 streams cost beyond one."""
+    parts = [f"{label} x{full[k] / base[k]:.2f}" for k, label in RATIOS if base[k] > 0]
+    print(f"  load / baseline (same run): {', '.join(parts)}")
+
+
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(prog="python -m bench streams")
     p.add_argument("--streams", type=int, default=50)
     p.add_argument("--hz", type=float, default=100.0)
     p.add_argument("--duration-s", type=float, default=20.0)
     p.add_argument("--baseline-s", type=float, default=8.0)
+    p.add_argument("--server-log", type=Path, default=None, help="keep the server's output here")
     args = p.parse_args(argv or [])
     case = _case()
     with tempfile.TemporaryDirectory() as tmp:
-        srv = ServiceProcess(Path(tmp) / "data", free_port(), log=Path(tmp) / "server.log")
+        srv = ServiceProcess(Path(tmp) / "data", free_port(), log=args.server_log or Path(tmp) / "server.log")
         srv.migrate()
         srv.start()
         try:
@@ -206,6 +218,7 @@ def main(argv: list[str] | None = None) -> None:
             full = asyncio.run(_run(srv.url, args.streams, args.hz, args.duration_s, case,
                                     srv.pid))  # fmt: skip
             _print("load", full)
+            _ratios(full, base)
             print(f"load average after: {os.getloadavg()}")
             ok = full["all_accounted"] and full["server_p99_ms"] < 1e3 * TARGET_P99_S
             print(f"target p99 < {1e3 * TARGET_P99_S:.0f} ms (server) and every sample"

@@ -103,6 +103,7 @@ class Stream:
             "formation": self.formation,
             "string": self.string_for_advice,
             "severity_window_s": self.window_s,
+            "band_sigma": self.options.band_sigma,
             "stick_threshold_rad_s": self.filt.threshold_rad_s if self.filt else None,
             "designing": self.design is not None and not self.design.done(),
             "design_error": self.design_error,

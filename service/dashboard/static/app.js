@@ -1,6 +1,7 @@
 // The dashboard: reads the API as any client does; mutating requests carry the bearer token
 // when the server asks for one (GET routes need none, so every page reads without it).
 import { stackedPlot } from "./plot.js";
+import { startLive } from "./live.js";
 
 const TOKEN_KEY = "stickslip-token";
 const state = {
@@ -430,6 +431,7 @@ async function start() {
   const done = jobs.find((j) => j.status === "succeeded");
   if (done) await selectJob(done.id);
   else await loadRuns();
+  await startLive(state.config);
   document.body.dataset.ready = "true";
 }
 
