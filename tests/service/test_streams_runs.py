@@ -79,6 +79,11 @@ def test_a_closed_stream_is_a_run_with_the_figures_of_its_estimate(service, surf
     reader = make_reader(io.BytesIO(body))
     topics = [ch.topic for _, ch, _ in reader.iter_messages()]
     assert topics.count("/surface") == N and topics.count("/estimate") == N
+    # the viewer's layout plots what the archive holds, not a simulated run's topics
+    from service.archive.layout import panel_topics
+
+    shown = panel_topics(c.get(f"/v1/runs/{sid}/layout").json())
+    assert {"/surface", "/estimate"} <= shown <= set(topics)
     detail = c.get(f"/v1/runs/{sid}").json()
     assert detail["result"]["kind"] == "stream" and detail["result"]["estimates"] == N
 

@@ -145,3 +145,47 @@ def test_a_distributed_string_is_refused_with_the_limit_named() -> None:
     with pytest.raises(ParameterError, match="at least 16"):
         open_filter(rig(), HZ, MeasuredSeries(t_s=np.arange(5) / HZ,
                     top_speed_rad_s=np.ones(5), surface_torque_nm=np.ones(5)))  # fmt: skip
+
+
+@pytest.mark.parametrize("tau_s", [0.0, TAU_S])
+def test_a_shared_plan_gives_the_offline_design(record, tau_s) -> None:
+    """The plan (the model and rate's discrete model for unit noise, shared by streams) and
+    a batch's scales give the design :func:`kalman.design` makes from scratch: the same
+    Riccati solution and gain, to rounding, for the rig and a 12-element lumped chain."""
+    from dataclasses import replace
+
+    from simcore import Bit, DrillString
+    from simcore.estimate.chain import chain_state_space
+    from simcore.estimate.kalman import design
+    from simcore.estimate.online import _design, filter_plan
+    from simcore.estimate.signals import surface_signals
+
+    _, sensed_series = record
+    first = MeasuredSeries(t_s=sensed_series.t_s[:64],
+                           top_speed_rad_s=sensed_series.top_speed_rad_s[:64],
+                           surface_torque_nm=sensed_series.surface_torque_nm[:64])  # fmt: skip
+    signals = surface_signals(first)
+    signals = replace(signals, t_s=signals.t_s[0] + np.arange(len(signals.t_s)) / HZ)
+    chain = DrillString.from_lumped(
+        drive_inertia_kg_m2=0.5, bit_inertia_kg_m2=0.1, stiffness_nm_per_rad=[40.0] * 11,
+        damping_nms_per_rad=[0.05] * 11, bit=Bit(radius_m=0.02, damping_nms_per_rad=0.5),
+        pipe_inertia_kg_m2=[0.05] * 10, drive_damping_nms_per_rad=0.0, name="12-element chain",
+    )  # fmt: skip
+    for string in (rig(), chain):
+        plan = filter_plan(string, HZ, tau_s)
+        ss = chain_state_space(string, tau_s)
+        for t_bt in (1e-3, 0.1, 10.0):
+            want, got = design(string, ss, signals, t_bt), _design(plan, signals, t_bt)
+            for name in ("ad", "p_pred", "gain"):
+                a, b = getattr(want, name), getattr(got, name)
+                assert np.max(np.abs(a - b)) <= 1e-9 * np.max(np.abs(a)), (string.name, name)
+
+
+def test_a_plan_of_another_rate_is_refused(record) -> None:
+    from simcore.estimate.online import filter_plan
+
+    _, s = record
+    first = MeasuredSeries(t_s=s.t_s[:40], top_speed_rad_s=s.top_speed_rad_s[:40],
+                           surface_torque_nm=s.surface_torque_nm[:40])  # fmt: skip
+    with pytest.raises(ParameterError, match="plan"):
+        open_filter(rig(), HZ, first, plan=filter_plan(rig(), 2 * HZ))

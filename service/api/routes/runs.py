@@ -23,6 +23,7 @@ from ...archive.writer import archive_filename
 from ...jobs.runner import remove_archives
 from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
 from ...schemas.runs import RunDetail, RunList, RunOut
+from ...streams.layout import stream_layout
 from ..deps import Authorized, CacheDep, StateDep
 from ..file_response import file_or_not_modified
 from ..replay import replayable
@@ -225,6 +226,8 @@ def get_run_layout(run_id: str, state: StateDep) -> dict[str, Any]:
     """A suggested Lichtblick/Foxglove layout for this run: its string's elements at their
     depth scale, and an ROP plot only if its formation has an ROP model."""
     row = _run(state, run_id)
+    if row.get("kind") == "stream":  # a stream's archive has its own topics
+        return stream_layout()
     return suggested_layout(_stored_string(row["string_spec"]),
                             rop=row["formation_spec"].get("rop") is not None)  # fmt: skip
 
