@@ -25,7 +25,7 @@ from .limits import StopWatch
 from .model import JobSpec, TaskOutcome
 from .outcomes import Channel, outcome_of_run
 from .phases import ARCHIVED, SIMULATED, Phase, share
-from .rows import clean
+from simcore.results.plain import json_safe
 from .upload_pool import read_measurement
 
 MEASURED_POINTS = 2000
@@ -71,9 +71,9 @@ def run_hindcast_job(job: JobSpec, channel: Channel | None, watch: StopWatch) ->
         should_stop=watch.should_stop, progress=archived,
     )  # fmt: skip
     watch.check()
-    body = clean(h.result.to_dict())
+    body = json_safe(h.result.to_dict())
     body["run_id"] = run.run_id
-    body["hindcast"] = clean(
+    body["hindcast"] = json_safe(
         {**h.to_dict(), "source": series.source,
          "measured_series": overlay_series(series, req.warmup_s, MEASURED_POINTS)}
     )  # fmt: skip

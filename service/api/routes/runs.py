@@ -23,6 +23,7 @@ from ...archive.writer import archive_filename
 from ...jobs.runner import remove_archives
 from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
 from ...schemas.runs import RunDetail, RunList, RunOut
+from ...streams.layout import stream_layout
 from ..deps import Authorized, CacheDep, StateDep
 from ..file_response import file_or_not_modified
 from ..measured_jobs import has_measurement
@@ -91,15 +92,18 @@ async def list_runs(
     formation: Annotated[str | None, Query(max_length=64, description="formation name")] = None,
     regime: Annotated[Literal["stuck", "stick_slip", "smooth"] | None, Query()] = None,
     job: Annotated[str | None, Query(max_length=64, description="job id")] = None,
+    kind: Annotated[Literal["simulation", "stream"] | None, Query()] = None,
     limit: Annotated[int, Query(ge=1, le=1000)] = 100,
     offset: Annotated[int, Query(ge=0, le=10_000_000)] = 0,
 ) -> Response:
-    """Stored runs, oldest first, filtered by formation, regime or job."""
+    """Stored runs, oldest first, filtered by formation, regime, job or kind (``stream``: a
+    live stream's, recorded when it closed)."""
 
     def page() -> bytes:
         rows = store.list_runs(
-            state.db, formation=formation, regime=regime, job_id=job, limit=limit, offset=offset
-        )
+            state.db, formation=formation, regime=regime, job_id=job, limit=limit, offset=offset,
+            kind=kind,
+        )  # fmt: skip
         return (
             RunList(runs=[_out(r) for r in rows], limit=limit, offset=offset)
             .model_dump_json()
@@ -107,7 +111,7 @@ async def list_runs(
         )
 
     # the same page is asked again and again between two jobs' results: kept, serialised
-    found = await cache.aget(("runs", formation, regime, job, limit, offset), page)
+    found = await cache.aget(("runs", formation, regime, job, kind, limit, offset), page)
     replayable(request)
     return _json(found)
 
@@ -229,6 +233,8 @@ def get_run_layout(run_id: str, state: StateDep) -> dict[str, Any]:
     depth scale, and an ROP plot only if its formation has an ROP model; an estimate's run:
     its estimate, band and measurement (:func:`estimate_layout_of`)."""
     row = _run(state, run_id)
+    if row.get("kind") == "stream":  # a stream's archive has its own topics
+        return stream_layout()
     if store.job_kind(state.db, row["job_id"]) in ESTIMATE_KINDS:
         return estimate_layout_of(row)
     return suggested_layout(_stored_string(row["string_spec"]),

@@ -2,6 +2,7 @@
 // when the server asks for one (GET routes need none, so every page reads without it).
 import { stackedPlot } from "./plot.js";
 import { setupHindcast } from "./hindcast.js";
+import { startLive } from "./live.js";
 
 const TOKEN_KEY = "stickslip-token";
 const state = {
@@ -432,6 +433,7 @@ async function start() {
   const done = jobs.find((j) => j.status === "succeeded");
   if (done) await selectJob(done.id);
   else await loadRuns();
+  await startLive(state.config);
   document.body.dataset.ready = "true";
 }
 
