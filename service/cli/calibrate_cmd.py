@@ -23,6 +23,7 @@ from simcore.errors import ParameterError
 from simcore.results.threshold import STICK_THRESHOLD_RPM
 from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
 from simcore.studies.calibrate_params import FITTABLE
+from simcore.studies.calibrate_sensor import BIT_TORQUE_SENSORS
 from simcore.units import rpm_to_rad_s
 
 from .measure_cmd import parse_window
@@ -63,8 +64,12 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="drive every run with the record's WOB and, with --drive-kind "
                    "imposed_speed, its top speed (a hindcast: the drive leaves the fit)")  # fmt: skip
     p.add_argument("--workers", type=int, default=1, help="processes for the simulations")
-    p.add_argument("--stick-threshold-rpm", type=float, default=STICK_THRESHOLD_RPM,
-                   metavar="RPM")  # fmt: skip
+    p.add_argument("--stick-threshold-rpm", type=float, default=None, metavar="RPM",
+                   help="a fixed stick threshold (default: measure's, 3 x the bit speed's "
+                   f"noise floor, at least {STICK_THRESHOLD_RPM:g} r/min)")  # fmt: skip
+    p.add_argument("--bit-torque-sensor", choices=sorted(BIT_TORQUE_SENSORS),
+                   default="above_bit", help="where the record's torque on bit was read: "
+                   "the string above the bit, or the contact below the bit's inertia")  # fmt: skip
     header = p.add_mutually_exclusive_group()
     header.add_argument("--header", dest="header", action="store_true", default=None)
     header.add_argument("--no-header", dest="header", action="store_false")
@@ -104,7 +109,10 @@ def run(args: argparse.Namespace) -> int:
         local_nfev=args.local_nfev,
         seed=args.seed,
         warmup_s=args.warmup,
-        stick_threshold_rad_s=rpm_to_rad_s(args.stick_threshold_rpm),
+        stick_threshold_rad_s=None
+        if args.stick_threshold_rpm is None
+        else rpm_to_rad_s(args.stick_threshold_rpm),
+        bit_torque_sensor=args.bit_torque_sensor,
         bootstrap_windows=args.windows,
         replay_inputs=args.replay_inputs,
     )

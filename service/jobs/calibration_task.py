@@ -80,7 +80,10 @@ def _calibrate(
         local_nfev=req.local_nfev,
         seed=req.seed,
         warmup_s=req.warmup_s,
-        stick_threshold_rad_s=rpm_to_rad_s(req.stick_threshold_rpm),
+        stick_threshold_rad_s=None
+        if req.stick_threshold_rpm is None
+        else rpm_to_rad_s(req.stick_threshold_rpm),
+        bit_torque_sensor=req.bit_torque_sensor,
         bootstrap_windows=req.bootstrap_windows,
         replay_inputs=req.replay_inputs,
     )

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import base64
 import binascii
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, model_validator
 
@@ -70,7 +70,10 @@ class CalibrationRequest(Strict):
     local_nfev: int = Field(20, ge=0, le=1000)
     seed: int = Field(0, ge=0, le=2**31)
     warmup_s: float = Field(6.0, ge=0, le=600)
-    stick_threshold_rpm: float = Field(1.0, ge=0, le=1000)
+    stick_threshold_rpm: float | None = Field(
+        None, ge=0, le=1000, description="a fixed stick threshold (default: measure's rule)"
+    )
+    bit_torque_sensor: Literal["above_bit", "at_contact"] = "above_bit"
     replay_inputs: bool = Field(
         False,
         description="drive every run with the measurement's WOB and, with an imposed_speed "

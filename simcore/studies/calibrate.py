@@ -31,19 +31,20 @@ import numpy as np
 from scipy.optimize import differential_evolution, least_squares
 
 from ..errors import ParameterError, check_range
-from ..results.figures import measured_figures, measured_from_result
+from ..results.figures import measured_figures
 from ..results.measured import MeasuredSeries
 from ..results.result import SimulationResult
-from ..results.threshold import STICK_THRESHOLD_RAD_S
+from ..results.threshold import STICK_THRESHOLD_RAD_S, stick_threshold
 from ..spec.case import SimulationCase
 from ..spec.model_plain import model_to_dict
 from ..spec.options import SolverOptions
-from .calibrate_equations import LinearFit, linear_fit
+from .calibrate_equations import EQUATIONS, LinearFit, linear_fit
 from .calibrate_hindcast import hindcast_case
 from .calibrate_linear import correlation_of
 from .calibrate_loss import FAILED, Objective, Target
 from .calibrate_params import FITTABLE, apply, check_fit, resolve_bounds
 from .calibrate_quality import FitQuality, assess
+from .calibrate_sensor import check_sensor, measured_from_run
 from .calibrate_windows import WindowSpread, split_windows, spread
 
 MapFn = Callable[[Callable[[Any], Any], Iterable[Any]], Iterable[Any]]
@@ -62,7 +63,16 @@ class CalibrationOptions:
         popsize, maxiter, seed: differential evolution's (population ``popsize * p``).
         local_nfev: budget of the local least-squares stage (0: no local stage).
         warmup_s: simulated time before the compared window (the cycle settles).
-        stick_threshold_rad_s: the stick threshold of both measured and simulated figures.
+        stick_threshold_rad_s: the stick threshold of both measured and simulated figures;
+            None: the one ``measure`` applies to the window's bit speed,
+            ``max(1 r/min, 3 x noise floor)`` (:func:`simcore.results.threshold.stick_threshold`).
+        bit_torque_sensor: where the measured torque on bit is read
+            (:data:`simcore.studies.calibrate_sensor.BIT_TORQUE_SENSORS`): ``above_bit``, the
+            string's torque just above the bit (a downhole sub), or ``at_contact``, the
+            friction torque below the bit's inertia (a rig's brake or torque cell).
+        equations: the equations of motion the linear stage may use
+            (:data:`simcore.studies.calibrate_equations.EQUATIONS` names); None: every one.
+            A parameter none of them gives is fitted by the search.
         solver: integration settings of every run.
         bootstrap_windows: repeat the calibration on this many contiguous windows of the
             record for a data-driven std (:mod:`simcore.studies.calibrate_windows`); 0: no.
@@ -77,7 +87,9 @@ class CalibrationOptions:
     seed: int = 0
     local_nfev: int = 20
     warmup_s: float = 6.0
-    stick_threshold_rad_s: float = STICK_THRESHOLD_RAD_S
+    stick_threshold_rad_s: float | None = None
+    bit_torque_sensor: str = "above_bit"
+    equations: tuple[str, ...] | None = None
     solver: SolverOptions = field(default_factory=SolverOptions)
     bootstrap_windows: int = 0
     replay_inputs: bool = False
@@ -89,7 +101,13 @@ class CalibrationOptions:
         check_range("maxiter", self.maxiter, 0, 10_000)
         check_range("local_nfev", self.local_nfev, 0, 10_000)
         check_range("warmup_s", self.warmup_s, 0.0, 3600.0, "s")
-        check_range("stick_threshold_rad_s", self.stick_threshold_rad_s, 0.0, 100.0, "rad/s")
+        if self.stick_threshold_rad_s is not None:
+            check_range("stick_threshold_rad_s", self.stick_threshold_rad_s, 0.0, 100.0, "rad/s")
+        check_sensor(self.bit_torque_sensor)
+        if self.equations is not None:
+            unknown = [e for e in self.equations if e not in EQUATIONS]
+            if unknown:
+                raise ParameterError("equations", unknown, f"names of {sorted(EQUATIONS)}")
 
 
 @dataclass(frozen=True)
@@ -145,6 +163,7 @@ class Calibration:
     correlation: dict[str, dict[str, float]] = field(default_factory=dict)
     failed_candidates: int = 0
     notes: tuple[str, ...] = ()
+    stick_threshold_rad_s: float | None = None  # the one applied (fixed, or the measure rule)
 
     @property
     def verdict(self) -> str:
@@ -161,6 +180,7 @@ class Calibration:
             "correlation": self.correlation,
             "failed_candidates": self.failed_candidates,
             "notes": list(self.notes),
+            "stick_threshold_rad_s": self.stick_threshold_rad_s,
             "model": model_to_dict(self.case),
             "fitted": {f.name: f.to_dict() for f in self.fitted},
             "comparison": self.comparison,
@@ -174,6 +194,17 @@ class Calibration:
             },
             "windows": None if self.windows is None else self.windows.to_dict(),
         }
+
+
+def calibration_threshold(series: MeasuredSeries, fixed: float | None) -> float:
+    """The stick threshold of a calibration on ``series``: ``fixed`` when given, else the
+    rule ``measure`` applies to the window's bit speed (:func:`stick_threshold`); without a
+    bit speed, the floor (what a simulated speed gets)."""
+    if fixed is not None:
+        return float(fixed)
+    if series.bit_speed_rad_s is None:
+        return STICK_THRESHOLD_RAD_S
+    return stick_threshold(series.t_s, series.bit_speed_rad_s).rad_s
 
 
 def figures_dict(series: MeasuredSeries, threshold: float) -> dict[str, float | None]:
@@ -254,7 +285,9 @@ class _FinalRun:
         sim: MeasuredSeries | None = None
         figures: dict[str, float | None] = {}
         if best.status.ok and best.series is not None:
-            sim = measured_from_result(best).window(self.objective.warmup_s, None)
+            sim = measured_from_run(best, self.objective.sensor).window(
+                self.objective.warmup_s, None
+            )
             figures = figures_dict(sim, self.threshold_rad_s)
         if self.keep is None:
             return best, figures, None, sim
@@ -304,8 +337,9 @@ def calibrate(
         template = hindcast_case(template, measured, warmup_s=opts.warmup_s)
     names = check_fit(fit, template)
     ranges = dict(zip(names, resolve_bounds(names, template, bounds or {}), strict=True))
-    threshold = opts.stick_threshold_rad_s
-    lin = linear_fit(template, measured, names, threshold, ranges)
+    threshold = calibration_threshold(measured, opts.stick_threshold_rad_s)
+    lin = linear_fit(template, measured, names, threshold, ranges,
+                     sensor=opts.bit_torque_sensor, equations=opts.equations)  # fmt: skip
     case = apply(template, lin.values)
     rest = tuple(n for n in names if n not in lin.values)
     reasons: dict[str, list[str]] = {}
@@ -313,7 +347,8 @@ def calibrate(
         reasons.setdefault(why, []).append(n)
     notes = [f"{', '.join(ns)}: {why}; fitted by the search instead" for why, ns in reasons.items()]
     target = Target.of(measured, threshold)
-    obj = Objective(case, rest, tuple(ranges[n] for n in rest), target, opts.warmup_s, opts.solver)
+    obj = Objective(case, rest, tuple(ranges[n] for n in rest), target, opts.warmup_s, opts.solver,
+                    sensor=opts.bit_torque_sensor, waveform=opts.replay_inputs)  # fmt: skip
     evaluations = 0
     loss = None
     search: dict[str, tuple[float, float]] = {}
@@ -376,7 +411,7 @@ def calibrate(
         progress(1.0)
     return Calibration(
         case, fitted, comparison, loss, evaluations, lin, window, best, spread_, kept,
-        quality, correlation, books.failed, tuple(notes),
+        quality, correlation, books.failed, tuple(notes), threshold,
     )  # fmt: skip
 
 

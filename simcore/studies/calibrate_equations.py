@@ -6,6 +6,8 @@ of the fitted parameters it determines (a bounded least squares), or None when t
 do not carry it:
 
 * ``bit``: the torque balance at the bit (:func:`calibrate_linear.bit_equation`);
+* ``shaft``: the shaft's torque balance against its twist, from top and bit speed and the
+  torque on bit (:func:`calibrate_shaft.shaft_equation`);
 * ``top``: the torque balance at the top of a two-inertia chain
   (:func:`calibrate_linear.top_equation`);
 * ``drive``: the PI drive's law (:func:`calibrate_drive.drive_equation`), surface signals
@@ -20,8 +22,9 @@ the equation's parameters go to the search instead, with the reason
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import partial
 
 import numpy as np
 
@@ -39,16 +42,31 @@ from .calibrate_linear import (
     top_equation,
 )
 from .calibrate_params import FITTABLE, apply
+from .calibrate_shaft import SHAFT_TERMS, shaft_equation
 
 # the parameters each equation can hold (a failed equation hands these to the search)
 EQUATION_TERMS: dict[str, tuple[str, ...]] = {
     "bit": (*BIT_TERMS, *(n for names in CURVE_SHAPE.values() for n in names)),
+    "shaft": SHAFT_TERMS["at_contact"],
     "top": TOP_TERMS,
     "drive": DRIVE_TERMS,
 }
 
 Equation = Callable[[SimulationCase, MeasuredSeries, set[str], float, Limits], EquationFit | None]
-EQUATIONS: dict[str, Equation] = {"bit": bit_equation, "top": top_equation, "drive": drive_equation}
+
+
+def equations_for(sensor: str) -> dict[str, Equation]:
+    """The equations, in the order they are tried, for a torque on bit read at ``sensor``
+    (:data:`simcore.studies.calibrate_sensor.BIT_TORQUE_SENSORS`)."""
+    return {
+        "bit": partial(bit_equation, inertia=sensor == "above_bit"),
+        "shaft": partial(shaft_equation, sensor=sensor),
+        "top": top_equation,
+        "drive": drive_equation,
+    }
+
+
+EQUATIONS: dict[str, Equation] = equations_for("above_bit")
 # what an equation may raise on a record it cannot use (a singular system, a value the
 # model refuses): the equation is skipped, with the reason, never the calibration
 EQUATION_ERRORS = (ParameterError, ArithmeticError, ValueError, np.linalg.LinAlgError)
@@ -78,11 +96,15 @@ def linear_fit(
     fit: tuple[str, ...],
     threshold: float,
     limits: Limits | None = None,
+    *,
+    sensor: str = "above_bit",
+    equations: Sequence[str] | None = None,
 ) -> LinearFit:
     """The fitted parameters the signals' equations of motion determine (maybe none),
     each inside ``limits`` (the user's range cut to the physical one). An equation whose
     answer is on a bound, ill-conditioned or not a valid model hands all its parameters
-    to the search (:attr:`LinearFit.handed_over`); one that raises is skipped the same way."""
+    to the search (:attr:`LinearFit.handed_over`); one that raises is skipped the same way.
+    ``sensor``: where the torque on bit was read; ``equations``: the ones to use (None: all)."""
     limits = dict(limits or {})
     for n in fit:
         limits.setdefault(n, FITTABLE[n].limits)
@@ -93,7 +115,9 @@ def linear_fit(
     samples: dict[str, int] = {}
     handed: dict[str, str] = {}
     corr: dict[str, dict[str, float]] = {}
-    for name, solve in EQUATIONS.items():
+    for name, solve in equations_for(sensor).items():
+        if equations is not None and name not in equations:
+            continue
         todo = set(fit) - set(values) - set(handed)
         try:
             out = solve(case, series, todo, threshold, limits)

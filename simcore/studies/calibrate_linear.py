@@ -60,6 +60,7 @@ MIN_RUN_S = 0.05  # shorter slip intervals carry more edge than equation
 # each other within the data's noise: their values mean nothing alone
 MAX_CONDITION = 1e8
 BIT_TERMS = ("bit_inertia", "bit_damping", "mu_c", "mu_s", "viscous_friction")
+BIT_BODY = ("bit_inertia", "bit_damping")  # the bit's own terms, not the contact's
 TOP_TERMS = ("drive_inertia", "drive_damping", "stiffness", "link_damping")
 # each friction curve's shape parameters (FITTABLE names), found by variable projection
 CURVE_SHAPE: dict[str, tuple[str, ...]] = {
@@ -221,10 +222,20 @@ def _decay(case: SimulationCase, shape: dict[str, float], w: np.ndarray) -> np.n
 
 
 def bit_equation(
-    case: SimulationCase, series: MeasuredSeries, fit: set[str], threshold: float, limits: Limits
+    case: SimulationCase,
+    series: MeasuredSeries,
+    fit: set[str],
+    threshold: float,
+    limits: Limits,
+    *,
+    inertia: bool = True,
 ) -> EquationFit | None:
+    """The bit's torque balance in slip (module docstring). ``inertia`` False: the torque
+    was read at the contact (:mod:`simcore.studies.calibrate_sensor`), below the bit's
+    inertia and damping, so it is the friction alone and those two are not in it."""
     shape_names = CURVE_SHAPE[case.formation.curve.kind]
-    want = fit & {*BIT_TERMS, *shape_names}
+    terms = BIT_TERMS if inertia else tuple(n for n in BIT_TERMS if n not in BIT_BODY)
+    want = fit & {*terms, *shape_names}
     if not want or series.bit_speed_rad_s is None or series.bit_torque_nm is None:
         return None
     t, dt, sig = uniform(series)
@@ -244,7 +255,7 @@ def bit_equation(
     int_w = run_integral(w, runs, dt)
     int_torque = run_integral(torque, runs, dt)
     int_viscous = run_integral(rw * w, runs, dt)
-    known = {n: FITTABLE[n].get(case) for n in (*BIT_TERMS, *shape_names) if n not in fit}
+    known = {n: FITTABLE[n].get(case) for n in (*terms, *shape_names) if n not in fit}
     shape_fit = [n for n in shape_names if n in fit]
     fixed_shape = {n: known[n] for n in shape_names if n in known}
 
@@ -257,8 +268,8 @@ def bit_equation(
             "mu_s": run_integral(rw * e, runs, dt),
             "viscous_friction": int_viscous,
         }
-        lhs = int_torque - sum(known[n] * regress[n] for n in BIT_TERMS if n in known)
-        return {n: regress[n] for n in BIT_TERMS if n in fit}, lhs
+        lhs = int_torque - sum(known[n] * regress[n] for n in terms if n in known)
+        return {n: regress[n] for n in terms if n in fit}, lhs
 
     def rss(x: np.ndarray) -> float:
         cols, lhs = columns(dict(zip(shape_fit, x, strict=True)))

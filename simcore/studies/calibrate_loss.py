@@ -8,6 +8,8 @@ only (what the simulation would have logged through the same sensors):
 * with a bit speed: the stick fraction, and the bit speed's mean and max relative to the
   measured max;
 * per signal: its mean and its 5-95 % spread relative to the measured signal's scale;
+* for a hindcast (``waveform``), the bit speed's rms difference from the measured, sample
+  by sample (the replayed inputs fix the phase);
 * per signal: its amplitude spectrum (Hann window, up to :data:`SPECTRUM_HZ_OF_PERIOD`
   times the measured oscillation frequency), relative to the measured spectrum's norm,
   weighted so that the spectra together weigh as much as the figures.
@@ -25,7 +27,6 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..errors import ParameterError
-from ..results.figures import measured_from_result
 from ..results.measured import MeasuredSeries
 from ..results.result import SimulationResult
 from ..results.threshold import oscillation_period_s, stuck_intervals
@@ -33,10 +34,12 @@ from ..solvers.dispatch import simulate
 from ..spec.case import SimulationCase
 from ..spec.options import MAX_SAMPLE_HZ, OutputOptions, SolverOptions
 from .calibrate_params import apply
+from .calibrate_sensor import measured_from_run
 
 LOG = logging.getLogger("simcore.calibrate")
 SPECTRUM_HZ_OF_PERIOD = 8.0
 SPECTRUM_WEIGHT = 1.0
+WAVEFORM_WEIGHT = 1.0  # the hindcast's sample-by-sample residual, against one figure's
 FAILED = 10.0  # every residual of a parameter set that cannot be simulated
 PERIOD_SIGNALS = ("bit_speed", "top_speed", "surface_torque", "bit_torque")
 
@@ -140,6 +143,8 @@ class Objective:
     warmup_s: float
     solver: SolverOptions
     method: str | None = None
+    sensor: str = "above_bit"  # where the record's torque on bit was read (calibrate_sensor)
+    waveform: bool = False  # a hindcast: the bit speed is compared sample by sample too
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "_measured", self.target.features(self.target.values))
@@ -147,7 +152,22 @@ class Objective:
 
     @property
     def n_residuals(self) -> int:
-        return len(self._measured)  # type: ignore[attr-defined]
+        return len(self._measured) + int(self._compares_waveform)  # type: ignore[attr-defined]
+
+    @property
+    def _compares_waveform(self) -> bool:
+        return self.waveform and "bit_speed" in self.target.values
+
+    def _waveform_residual(self, signals: dict[str, np.ndarray]) -> list[float]:
+        """A hindcast's bit speed against the measured, sample by sample: the rms of the
+        difference over the measured speed's own rms about its mean (0: the same cycles at
+        the same times; 1.4: cycles of the right size at unrelated times). The figures are
+        phase-free; this is what holds the replayed cycles to the record's."""
+        if not self._compares_waveform:
+            return []
+        w = self.target.values["bit_speed"]
+        scale = max(float(np.std(w)), 1e-9)
+        return [float(np.sqrt(np.mean((signals["bit_speed"] - w) ** 2))) / scale * WAVEFORM_WEIGHT]
 
     def values_of(self, x: np.ndarray) -> dict[str, float]:
         """The parameters at ``x``, each inside its bounds (clipped after the mapping too:
@@ -172,7 +192,7 @@ class Objective:
     def simulated_signals(self, result: SimulationResult) -> dict[str, np.ndarray] | None:
         if not result.status.ok or result.series is None:
             return None
-        sim = measured_from_result(result)
+        sim = measured_from_run(result, self.sensor)
         t = self.warmup_s + self.target.t_s
         return {s: np.interp(t, sim.t_s, np.asarray(sim.signal(s))) for s in self.target.signals}
 
@@ -192,6 +212,7 @@ class Objective:
         if signals is None:
             return np.full(self.n_residuals, FAILED)
         r = (self.target.features(signals) - self._measured) / self._scales  # type: ignore[attr-defined]
+        r = np.concatenate([r, self._waveform_residual(signals)])
         return np.where(np.isfinite(r), r, FAILED)
 
     def loss(self, x: np.ndarray) -> float:
