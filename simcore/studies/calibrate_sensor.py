@@ -9,7 +9,7 @@ acceleration (tens of percent of the torque in a slip of a light bit):
   logs);
 * ``at_contact``: the friction torque the formation puts on the bit, below the bit's
   inertia (a laboratory rig's brake or torque cell under the bit disc):
-  ``T = T_shaft - J_b dw_b/dt``, the simulated ``bit_friction_torque_nm``.
+  ``T = T_shaft - J_b dw_b/dt``, the simulated ``-bit_friction_torque_nm``.
 
 A calibration compares the simulated channel of the record's sensor with the measured one,
 and its linear stage writes the equations of motion for that sensor
@@ -33,7 +33,9 @@ from ..results.result import SimulationResult
 
 BIT_TORQUE_SENSORS: dict[str, Callable[[SimulationResult], np.ndarray]] = {
     "above_bit": lambda r: np.asarray(r.series.link_torque_nm[:, -1]),  # type: ignore[union-attr]
-    "at_contact": lambda r: np.asarray(r.series.bit_friction_torque_nm),  # type: ignore[union-attr]
+    # the series holds the torque acting on the bit (negative against a forward rotation);
+    # a torque cell reads the torque the bit puts on the formation, its opposite
+    "at_contact": lambda r: -np.asarray(r.series.bit_friction_torque_nm),  # type: ignore[union-attr]
 }
 
 
