@@ -12,7 +12,9 @@ friction curve from the search. Routes:
 * ``hindcast``: every run replays the record's measured top speed and WOB (the drive an
   imposed speed), so the motor leaves the fit;
 * ``motor_line``: the DC motor's torque-speed line of NOTE.md drives the top; the search
-  fits the top inertia with the friction curve, the record's WOB replayed.
+  fits the top inertia with the friction curve, the record's WOB replayed;
+* ``hindcast_shaft_searched``: the hindcast with the torque taken as read above the bit and
+  the shaft left to the search (the limit cycle's figures, not the shaft's values).
 
 ``calibrated_case(route)`` is the calibrated :class:`~simcore.spec.case.SimulationCase`
 (cached per process); skipped with the reason where the record is absent.
@@ -21,6 +23,7 @@ friction curve from the search. Routes:
 from __future__ import annotations
 
 from functools import cache
+from typing import NamedTuple
 
 from simcore.results.measured import MeasuredSeries
 from simcore.spec.case import SimulationCase
@@ -49,9 +52,30 @@ SHAFT = ("stiffness", "link_damping", "bit_inertia")  # the shaft equation's
 CURVE = ("mu_s", "mu_c", "stribeck_speed", "shape_exponent")  # the search's
 CURVE_BOUNDS = {"mu_s": (0.03, 0.15), "mu_c": (0.0, 0.08), "stribeck_speed": (2.0, 60.0),
                 "shape_exponent": (1.0, 6.0)}  # fmt: skip
-OPTIONS = CalibrationOptions(popsize=5, maxiter=5, local_nfev=6, warmup_s=1.0,
-                             stick_threshold_rad_s=THRESHOLD, replay_inputs=True,
-                             bit_torque_sensor="at_contact", equations=("shaft",))  # fmt: skip
+BUDGET = {"popsize": 5, "maxiter": 5, "local_nfev": 6, "warmup_s": 1.0,
+          "stick_threshold_rad_s": THRESHOLD, "replay_inputs": True}  # fmt: skip
+OPTIONS = CalibrationOptions(**BUDGET, bit_torque_sensor="at_contact", equations=("shaft",))
+
+
+class Route(NamedTuple):
+    model: dict
+    fit: tuple[str, ...]
+    bounds: dict[str, tuple[float, float]]
+    options: CalibrationOptions
+
+
+ROUTES: dict[str, Route] = {
+    "hindcast": Route(IMPOSED, (*SHAFT, *CURVE), CURVE_BOUNDS, OPTIONS),
+    "motor_line": Route(TEMPLATE, (*SHAFT, *CURVE, "drive_inertia"),
+                        {**CURVE_BOUNDS, "drive_inertia": (1e-5, 0.03)}, OPTIONS),
+    # the torque on bit taken as the string's above the bit: the friction curve and the bit
+    # inertia from the bit's equation, the shaft from the search (the limit cycle's figures
+    # are reproduced, the shaft is not identified: its stiffness ends on its lower bound)
+    "hindcast_shaft_searched": Route(IMPOSED, ("mu_s", "mu_c", "stribeck_speed",
+                                               "shape_exponent", "bit_inertia", "stiffness",
+                                               "link_damping"), {},
+                                     CalibrationOptions(**BUDGET, equations=("bit",))),
+}  # fmt: skip
 
 
 @cache
@@ -61,23 +85,16 @@ def record() -> MeasuredSeries:
     return read_measured(ufrj_rig_csv(), parse_map([UFRJ_MAP]))
 
 
-ROUTES: dict[str, tuple[dict, tuple[str, ...], dict[str, tuple[float, float]]]] = {
-    "hindcast": (IMPOSED, (*SHAFT, *CURVE), CURVE_BOUNDS),
-    "motor_line": (TEMPLATE, (*SHAFT, *CURVE, "drive_inertia"),
-                   {**CURVE_BOUNDS, "drive_inertia": (1e-5, 0.03)}),
-}  # fmt: skip
-
-
 def first_guess(route: str = "hindcast") -> SimulationCase:
-    return case_from_model(ROUTES[route][0], 1.0)
+    return case_from_model(ROUTES[route].model, 1.0)
 
 
 @cache
 def calibration(route: str = "hindcast") -> Calibration:
     """The calibration of ``route`` (see the module docstring) on 0.5-7.5 s."""
-    _, fit, bounds = ROUTES[route]
-    return calibrate(first_guess(route), record().window(*FIT_WINDOW), fit=list(fit),
-                     bounds=bounds, options=OPTIONS)  # fmt: skip
+    r = ROUTES[route]
+    return calibrate(first_guess(route), record().window(*FIT_WINDOW), fit=list(r.fit),
+                     bounds=r.bounds, options=r.options)  # fmt: skip
 
 
 def calibrated_case(route: str = "hindcast") -> SimulationCase:
