@@ -47,8 +47,8 @@ from .calibrate_shaft import SHAFT_TERMS, shaft_equation
 # the parameters each equation can hold (a failed equation hands these to the search)
 EQUATION_TERMS: dict[str, tuple[str, ...]] = {
     "bit": (*BIT_TERMS, *(n for names in CURVE_SHAPE.values() for n in names)),
-    "shaft": SHAFT_TERMS["at_contact"],
     "top": TOP_TERMS,
+    "shaft": SHAFT_TERMS["at_contact"],
     "drive": DRIVE_TERMS,
 }
 
@@ -60,8 +60,8 @@ def equations_for(sensor: str) -> dict[str, Equation]:
     (:data:`simcore.studies.calibrate_sensor.BIT_TORQUE_SENSORS`)."""
     return {
         "bit": partial(bit_equation, inertia=sensor == "above_bit"),
-        "shaft": partial(shaft_equation, sensor=sensor),
         "top": top_equation,
+        "shaft": partial(shaft_equation, sensor=sensor),
         "drive": drive_equation,
     }
 

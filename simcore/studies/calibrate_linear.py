@@ -60,7 +60,7 @@ MIN_RUN_S = 0.05  # shorter slip intervals carry more edge than equation
 # each other within the data's noise: their values mean nothing alone
 MAX_CONDITION = 1e8
 BIT_TERMS = ("bit_inertia", "bit_damping", "mu_c", "mu_s", "viscous_friction")
-BIT_BODY = ("bit_inertia", "bit_damping")  # the bit's own terms, not the contact's
+BIT_BODY = ("bit_inertia",)  # the bit's own term; its damping acts at the contact
 TOP_TERMS = ("drive_inertia", "drive_damping", "stiffness", "link_damping")
 # each friction curve's shape parameters (FITTABLE names), found by variable projection
 CURVE_SHAPE: dict[str, tuple[str, ...]] = {
@@ -232,7 +232,7 @@ def bit_equation(
 ) -> EquationFit | None:
     """The bit's torque balance in slip (module docstring). ``inertia`` False: the torque
     was read at the contact (:mod:`simcore.studies.calibrate_sensor`), below the bit's
-    inertia and damping, so it is the friction alone and those two are not in it."""
+    inertia, so it is the contact's torque (friction and the bit's damping) alone."""
     shape_names = CURVE_SHAPE[case.formation.curve.kind]
     terms = BIT_TERMS if inertia else tuple(n for n in BIT_TERMS if n not in BIT_BODY)
     want = fit & {*terms, *shape_names}

@@ -2,10 +2,12 @@
 
 With top and bit speed and the torque on bit measured, the shaft's torque balance is linear
 in its stiffness and damping, and, for a torque read at the contact
-(:mod:`simcore.studies.calibrate_sensor`), in the bit's inertia and damping too::
+(:mod:`simcore.studies.calibrate_sensor`), in the bit's inertia too::
 
     above_bit:   T = k (theta_d - theta_b) + c (w_d - w_b)
-    at_contact:  T = k (theta_d - theta_b) + c (w_d - w_b) - J_b dw_b/dt - c_b w_b
+    at_contact:  T = k (theta_d - theta_b) + c (w_d - w_b) - J_b dw_b/dt
+
+(the bit's damping acts at the contact, with the friction: the cell reads it).
 
 at every sample, stuck or slipping (a stuck bit's torque is the shaft's). The twist is the
 integral of ``w_d - w_b`` less an unknown initial twist; the equation is integrated over
@@ -39,7 +41,7 @@ from .calibrate_params import FITTABLE
 # the terms each sensor's equation holds, in the order the columns are built
 SHAFT_TERMS: dict[str, tuple[str, ...]] = {
     "above_bit": ("stiffness", "link_damping"),
-    "at_contact": ("stiffness", "link_damping", "bit_inertia", "bit_damping"),
+    "at_contact": ("stiffness", "link_damping", "bit_inertia"),
 }
 
 
@@ -52,8 +54,7 @@ def shaft_equation(
     *,
     sensor: str = "above_bit",
 ) -> EquationFit | None:
-    """The shaft's stiffness and damping (and, ``at_contact``, the bit's inertia and
-    damping) from the torque on bit and the two speeds; None when the chain is not two
+    """The shaft's stiffness and damping (and, ``at_contact``, the bit's inertia) from the torque on bit and the two speeds; None when the chain is not two
     inertias, a signal is missing or no fitted parameter is in the equation."""
     terms = SHAFT_TERMS[sensor]
     want = fit & set(terms)
@@ -72,7 +73,6 @@ def shaft_equation(
         "stiffness": run_integral(twist, chunks, dt),
         "link_damping": run_change(twist, chunks),
         "bit_inertia": -run_change(wb, chunks),
-        "bit_damping": -run_integral(wb, chunks, dt),
     }
     known = {name: FITTABLE[name].get(case) for name in terms if name not in fit}
     lhs = run_integral(smooth(sig["bit_torque"], dt), chunks, dt)
