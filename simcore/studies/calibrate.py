@@ -39,7 +39,7 @@ from ..spec.case import SimulationCase
 from ..spec.model_plain import model_to_dict
 from ..spec.options import SolverOptions
 from .calibrate_equations import EQUATIONS, LinearFit, linear_fit
-from .calibrate_hindcast import hindcast_case
+from .calibrate_hindcast import hindcast_case, replayed
 from .calibrate_linear import correlation_of
 from .calibrate_loss import FAILED, Objective, Target
 from .calibrate_params import FITTABLE, apply, check_fit, resolve_bounds
@@ -79,7 +79,10 @@ class CalibrationOptions:
         replay_inputs: drive every run with the record's measured WOB and, with an
             imposed-speed drive, its top speed (a hindcast,
             :mod:`simcore.studies.calibrate_hindcast`): the drive leaves the fit, and the
-            bit speed's waveform correlation joins the fit's figures.
+            bit speed is compared sample by sample (a residual of the search, the waveform
+            correlation among the fit's figures): with the top's motion given, the cycles
+            must fall where the record's do, which pins the shaft's stiffness that the
+            phase-free figures leave free.
     """
 
     popsize: int = 10
@@ -333,6 +336,9 @@ def calibrate(
     """
     opts = options or CalibrationOptions()
     original = template
+    # the bit speed is compared sample by sample only where the top's motion is replayed:
+    # under its own drive the model's cycles keep their own phase
+    waveform = opts.replay_inputs and "top_speed" in replayed(measured, template)
     if opts.replay_inputs:
         template = hindcast_case(template, measured, warmup_s=opts.warmup_s)
     names = check_fit(fit, template)
@@ -348,7 +354,7 @@ def calibrate(
     notes = [f"{', '.join(ns)}: {why}; fitted by the search instead" for why, ns in reasons.items()]
     target = Target.of(measured, threshold)
     obj = Objective(case, rest, tuple(ranges[n] for n in rest), target, opts.warmup_s, opts.solver,
-                    sensor=opts.bit_torque_sensor, waveform=opts.replay_inputs)  # fmt: skip
+                    sensor=opts.bit_torque_sensor, waveform=waveform)  # fmt: skip
     evaluations = 0
     loss = None
     search: dict[str, tuple[float, float]] = {}
@@ -394,7 +400,7 @@ def calibrate(
     if sim_window is not None:  # on the record's time base (simulated warmup_s is t0)
         shift = float(measured.t_s[0]) - opts.warmup_s
         sim_window = replace(sim_window, t_s=sim_window.t_s + shift)
-    quality = assess(measured, sim_window, threshold, waveform=opts.replay_inputs)
+    quality = assess(measured, sim_window, threshold, waveform=waveform)
     if books.failed:
         notes.append(f"{books.failed} candidates could not be simulated (a penalty each)")
     window = (float(measured.t_s[0]), float(measured.t_s[-1]))

@@ -7,15 +7,11 @@ run replays the record's WOB; a hindcast its top speed too. The other windows ar
 predicted by replaying their own measured top speed and WOB with the calibrated string and
 friction: nothing else of them enters. Stick: bit speed below 2 r/min.
 
-What holds and what does not (docs/validation.md, "Calibration on the UFRJ rig"):
-
-* the shaft is identified by its equation of motion (stiffness, damping, bit inertia), and
-  the hindcast with it follows the measured bit speed cycle by cycle;
-* with that shaft no static friction curve gives both the torque levels and the stick
-  fraction: the calibration's best sticks about 2.5x the measured (a known gap, strict
-  xfail: it turns into a failure the day a friction law with memory closes it);
-* with the shaft searched instead (``hindcast_shaft_searched``), the limit cycle's figures
-  are met on every window but the shaft's stiffness is a tenth of the rig's.
+What holds (docs/validation.md, "Calibration on the UFRJ rig"): the shaft is identified
+by its equation of motion (stiffness and bit inertia near NOTE.md's, their ratio closer);
+the hindcast, its search holding the bit speed to the record's sample by sample, gets a
+shaft of the same frequency, follows the measured cycles and meets the figures on every
+window; the motor line, on that string and friction, is checked in the docs' table.
 """
 
 from __future__ import annotations
@@ -66,6 +62,32 @@ def replayed(model, window: tuple[float, float]) -> dict[str, float | None]:  # 
     return out
 
 
+def at_operating_point(model, window: tuple[float, float]):  # noqa: ANN001, ANN201
+    """The motor-driven ``model`` at the window's WOB (replayed), its motor's no-load speed
+    (the voltage) set so that the simulated top speed's mean is the window's (a secant)."""
+    series = record().window(*window)
+    target = float(series.top_speed_rad_s.mean())
+    base = hindcast_case(replace(model, initial=None, wob_schedule=None), series,
+                         warmup_s=WARMUP_S)  # fmt: skip
+
+    def miss(w_nl: float) -> float:
+        case = replace(base, drive=replace(base.drive, no_load_speed_rad_s=w_nl))
+        return float(_run(case).top_speed_rad_s.mean()) - target
+
+    a, b = base.drive.no_load_speed_rad_s, base.drive.no_load_speed_rad_s + 1.0
+    fa, fb = miss(a), miss(b)
+    for _ in range(3):
+        if fb == fa:
+            break
+        a, b, fa = b, b - fb * (b - a) / (fb - fa), fb
+        fb = miss(b)
+    return replace(base, drive=replace(base.drive, no_load_speed_rad_s=b))
+
+
+def motor_driven(model, window: tuple[float, float]) -> dict[str, float | None]:  # noqa: ANN001
+    return window_figures(_run(at_operating_point(model, window)), THRESHOLD, None)
+
+
 def measured(window: tuple[float, float]) -> dict[str, float | None]:
     return window_figures(record().window(*window), THRESHOLD, None)
 
@@ -87,40 +109,24 @@ def test_the_shaft_is_identified(window: tuple[float, float]) -> None:
 
 
 @pytest.mark.slow
-def test_the_identified_shaft_follows_the_cycles() -> None:
-    """The hindcast with the identified shaft follows the measured bit speed cycle by cycle
-    (waveform correlation; 0.30 with the searched, soft shaft) at the measured period."""
-    cal = calibration("hindcast")
-    assert "stiffness" in cal.linear.values  # from the equation, not the search
-    q = cal.quality
-    assert q is not None
-    assert q.figure("waveform_correlation").simulated > 0.65
-    period = q.figure("period_s")
-    assert period.simulated == pytest.approx(period.measured, rel=0.10)
-    soft = replayed(calibration("hindcast_shaft_searched").case, FIT_WINDOW)
-    assert soft["waveform_correlation"] < q.figure("waveform_correlation").simulated - 0.2
-
-
-@pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="no static friction curve gives the identified shaft "
-                   "the measured stick fraction with the measured torque (docs/validation.md)")  # fmt: skip
-def test_the_identified_shaft_sticks_as_measured() -> None:
-    stick = calibration("hindcast").quality.figure("stick_fraction")
-    assert stick.simulated == pytest.approx(stick.measured, abs=0.03)
-
-
-@pytest.mark.slow
 def test_the_calibrated_window_is_reproduced() -> None:
-    q = calibration("hindcast_shaft_searched").quality
+    """Period and stick fraction, the bit speed followed cycle by cycle, and a shaft off
+    its search range's edges with the bit's frequency on it near NOTE.md's."""
+    cal = calibration("hindcast")
+    q = cal.quality
     assert q is not None
     period, stick = q.figure("period_s"), q.figure("stick_fraction")
     assert period.simulated == pytest.approx(period.measured, rel=0.10)
     assert stick.simulated == pytest.approx(stick.measured, abs=0.03)
+    assert q.figure("waveform_correlation").simulated > 0.8
+    assert not any(n.startswith("stiffness") for n in cal.notes)  # not on a bound
+    k, j = cal.values["stiffness"], cal.values["bit_inertia"]
+    assert math.sqrt(k / j) == pytest.approx(math.sqrt(NOTE_STIFFNESS / NOTE_BIT_INERTIA), rel=0.15)
 
 
 @pytest.mark.slow
 def test_the_other_windows_are_predicted() -> None:
-    model = calibration("hindcast_shaft_searched").case
+    model = calibration("hindcast").case
     # 8-11 s oscillates without sticking: the prediction oscillates at the measured frequency
     # (the spectrum's first peak; its peak spacing skips a cycle now and then, so the period
     # rule, which asks peaks and autocorrelation to agree, may give none) and never sticks
@@ -149,7 +155,7 @@ def _cell(d: dict[str, float | None]) -> str:
 if __name__ == "__main__":  # the table of docs/validation.md
     import sys
 
-    routes = sys.argv[1:] or ["hindcast", "hindcast_shaft_searched"]
+    routes = sys.argv[1:] or ["hindcast", "hindcast_shaft_equation", "motor_line"]
     for w in WINDOWS:
         print("measured", w, _cell(measured(w)))
     for route in routes:
@@ -157,6 +163,7 @@ if __name__ == "__main__":  # the table of docs/validation.md
         print(f"## {route}: {cal.verdict}; {cal.evaluations} runs")
         print(json.dumps({k: round(v, 5) for k, v in cal.values.items()}))
         print("notes:", *cal.notes, sep="\n  ")
+        run = motor_driven if route == "motor_line" else replayed
         for w in WINDOWS:
-            print(w, "first guess", _cell(replayed(first_guess(route), w)))
-            print(w, "calibrated ", _cell(replayed(cal.case, w)))
+            print(w, "first guess", _cell(run(first_guess(route), w)))
+            print(w, "calibrated ", _cell(run(cal.case, w)))

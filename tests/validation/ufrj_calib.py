@@ -4,17 +4,18 @@ test, the docs' table and any test that needs the calibrated rig (the estimate's
 The record and the rig: ``../shared/data/ufrj-rig/NOTE.md`` (F.F. Real, D.M. Lobo, T.G.
 Ritto, F.A.N.C. Pinto, J. Petroleum Sci. Eng. 170 (2018) 755-762; D.M. Lobo, T.G. Ritto,
 D.A. Castello, M.L.M. de Souza, Int. J. Mech. Sci. 177 (2020) 105578). The template is the rig
-as NOTE.md describes it. The record's torque on bit is read at the contact, below the bit's
-inertia (:mod:`simcore.studies.calibrate_sensor`), so the shaft's stiffness and damping and
-the bit's inertia come from the shaft's equation of motion (linear, no simulation); the
-friction curve from the search. Routes:
+as NOTE.md describes it. Routes:
 
 * ``hindcast``: every run replays the record's measured top speed and WOB (the drive an
-  imposed speed), so the motor leaves the fit;
-* ``motor_line``: the DC motor's torque-speed line of NOTE.md drives the top; the search
-  fits the top inertia with the friction curve, the record's WOB replayed;
-* ``hindcast_shaft_searched``: the hindcast with the torque taken as read above the bit and
-  the shaft left to the search (the limit cycle's figures, not the shaft's values).
+  imposed speed), so the motor leaves the fit; the friction curve and the bit inertia
+  from the bit's equation of motion (the torque as read above the bit), the shaft's
+  stiffness and damping from the search, which compares the bit speed with the record's
+  sample by sample;
+* ``hindcast_shaft_equation``: the torque as read at the contact, below the bit's inertia
+  (:mod:`simcore.studies.calibrate_sensor`): the shaft's stiffness and damping and the bit
+  inertia from the shaft's equation (linear, no simulation), the friction curve searched;
+* ``motor_line``: the ``hindcast``'s string and friction driven by NOTE.md's DC motor line
+  (3.84 N m stall, 18.3 rad/s no-load), the top inertia fitted (WOB replayed).
 
 ``calibrated_case(route)`` is the calibrated :class:`~simcore.spec.case.SimulationCase`
 (cached per process); skipped with the reason where the record is absent.
@@ -22,11 +23,13 @@ friction curve from the search. Routes:
 
 from __future__ import annotations
 
+from dataclasses import replace
 from functools import cache
 from typing import NamedTuple
 
 from simcore.results.measured import MeasuredSeries
 from simcore.spec.case import SimulationCase
+from simcore.spec.drive import ImposedSpeedDrive, MotorLineDrive
 from simcore.spec.model_plain import case_from_model
 from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
 from simcore.units import rpm_to_rad_s
@@ -54,7 +57,8 @@ CURVE_BOUNDS = {"mu_s": (0.03, 0.15), "mu_c": (0.0, 0.08), "stribeck_speed": (2.
                 "shape_exponent": (1.0, 6.0)}  # fmt: skip
 BUDGET = {"popsize": 5, "maxiter": 5, "local_nfev": 6, "warmup_s": 1.0,
           "stick_threshold_rad_s": THRESHOLD, "replay_inputs": True}  # fmt: skip
-OPTIONS = CalibrationOptions(**BUDGET, bit_torque_sensor="at_contact", equations=("shaft",))
+SEARCHED = ("mu_s", "mu_c", "stribeck_speed", "shape_exponent", "bit_inertia", "stiffness",
+            "link_damping")  # fmt: skip
 
 
 class Route(NamedTuple):
@@ -65,17 +69,16 @@ class Route(NamedTuple):
 
 
 ROUTES: dict[str, Route] = {
-    "hindcast": Route(IMPOSED, (*SHAFT, *CURVE), CURVE_BOUNDS, OPTIONS),
-    "motor_line": Route(TEMPLATE, (*SHAFT, *CURVE, "drive_inertia"),
-                        {**CURVE_BOUNDS, "drive_inertia": (1e-5, 0.03)}, OPTIONS),
-    # the torque on bit taken as the string's above the bit: the friction curve and the bit
-    # inertia from the bit's equation, the shaft from the search (the limit cycle's figures
-    # are reproduced, the shaft is not identified: its stiffness ends on its lower bound)
-    "hindcast_shaft_searched": Route(IMPOSED, ("mu_s", "mu_c", "stribeck_speed",
-                                               "shape_exponent", "bit_inertia", "stiffness",
-                                               "link_damping"), {},
-                                     CalibrationOptions(**BUDGET, equations=("bit",))),
+    # the curve and the bit inertia from the bit's equation (the torque as read above the
+    # bit), the shaft from the search, held to the measured bit speed sample by sample
+    "hindcast": Route(IMPOSED, SEARCHED, {}, CalibrationOptions(**BUDGET, equations=("bit",))),
+    # the torque as read at the contact: the shaft from its equation, the curve searched
+    "hindcast_shaft_equation": Route(
+        IMPOSED, (*SHAFT, *CURVE), CURVE_BOUNDS,
+        CalibrationOptions(**BUDGET, bit_torque_sensor="at_contact", equations=("shaft",))),
 }  # fmt: skip
+MOTOR_FIT = ("drive_inertia",)
+MOTOR_BOUNDS = {"drive_inertia": (1e-5, 0.03)}
 
 
 @cache
@@ -86,17 +89,38 @@ def record() -> MeasuredSeries:
 
 
 def first_guess(route: str = "hindcast") -> SimulationCase:
-    return case_from_model(ROUTES[route].model, 1.0)
+    model = TEMPLATE if route == "motor_line" else ROUTES[route].model
+    return case_from_model(model, 1.0)
 
 
 @cache
 def calibration(route: str = "hindcast") -> Calibration:
     """The calibration of ``route`` (see the module docstring) on 0.5-7.5 s."""
+    if route == "motor_line":
+        return _motor_line()
     r = ROUTES[route]
     return calibrate(first_guess(route), record().window(*FIT_WINDOW), fit=list(r.fit),
                      bounds=r.bounds, options=r.options)  # fmt: skip
 
 
+def _motor_line() -> Calibration:
+    """The hindcast's string and friction under NOTE.md's motor line, its top inertia
+    fitted by the search (the motor's own figures: no top speed imposed, WOB replayed)."""
+    hind = calibration("hindcast").case
+    template = replace(hind, drive=MotorLineDrive(stall_torque_nm=3.84, no_load_speed_rad_s=18.3),
+                       initial=None, wob_schedule=None)  # fmt: skip
+    options = replace(ROUTES["hindcast"].options, equations=())
+    return calibrate(template, record().window(*FIT_WINDOW), fit=list(MOTOR_FIT),
+                     bounds=MOTOR_BOUNDS, options=options)  # fmt: skip
+
+
 def calibrated_case(route: str = "hindcast") -> SimulationCase:
-    """The UFRJ rig's model calibrated on 0.5-7.5 s by ``route`` (its duration the fit's)."""
-    return calibration(route).case
+    """The UFRJ rig's model calibrated on 0.5-7.5 s by ``route``, without the fit window's
+    replayed inputs: the window's mean WOB and, for a hindcast, an imposed speed at its mean
+    top speed (set a schedule or another drive for another window)."""
+    case = calibration(route).case
+    window = record().window(*FIT_WINDOW)
+    drive = case.drive
+    if isinstance(drive, ImposedSpeedDrive):
+        drive = ImposedSpeedDrive(speed_rad_s=float(window.top_speed_rad_s.mean()))
+    return replace(case, drive=drive, wob_schedule=None, wob_n=float(window.wob_n.mean()))
