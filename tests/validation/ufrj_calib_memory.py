@@ -14,8 +14,8 @@ hindcast), integrated here with a fixed step, under
   ``T = sigma_0 z + sigma_1 dz/dt``, ``g`` the same Stribeck curve in torque.
 
 Each law's parameters are fitted on 0.5-7.5 s (Nelder-Mead on the stick fraction, the bit
-speed's waveform correlation and the torque on bit's mean and rms misfit), then the other
-windows predicted. Run: ``python -m tests.validation.ufrj_calib_memory`` (about a minute;
+speed's waveform correlation and the torque on bit's mean and rms misfit; for a static
+curve also without the torque), then the other windows predicted. Run: ``python -m tests.validation.ufrj_calib_memory`` (about a minute;
 needs numba). The record: F.F. Real, D.M. Lobo, T.G. Ritto, F.A.N.C. Pinto, J. Petroleum
 Sci. Eng. 170 (2018) 755-762.
 """
@@ -99,13 +99,15 @@ def hindcast(law: str, p: np.ndarray, window: tuple[float, float]) -> dict[str, 
     }
 
 
-def _loss(law: str, p: np.ndarray) -> float:
+def _loss(law: str, p: np.ndarray, torque: bool) -> float:
     f = hindcast(law, p, WINDOWS[0])
     if not np.isfinite(f["stick"]):
         return 1e6
-    return (((f["stick"] - f["stick_measured"]) / 0.01) ** 2 + ((1 - f["rho"]) / 0.05) ** 2
-            + ((f["torque_mean"] - f["torque_mean_measured"]) / 0.05) ** 2
-            + (f["torque_rms_misfit"] / 0.3) ** 2)  # fmt: skip
+    loss = ((f["stick"] - f["stick_measured"]) / 0.01) ** 2 + ((1 - f["rho"]) / 0.05) ** 2
+    if torque:
+        loss += ((f["torque_mean"] - f["torque_mean_measured"]) / 0.05) ** 2
+        loss += (f["torque_rms_misfit"] / 0.3) ** 2
+    return loss
 
 
 def torque_curve() -> np.ndarray:
@@ -121,7 +123,9 @@ def torque_curve() -> np.ndarray:
     return least_squares(r, [0.109, 0.03, 10.0, 2.0], bounds=([0, 0, 0.5, 0.5], [1, 1, 50, 10])).x
 
 
-def fitted(law: str, start: np.ndarray) -> np.ndarray:
+def fitted(law: str, start: np.ndarray, torque: bool = True) -> np.ndarray:
+    """``law``'s parameters fitted on 0.5-7.5 s; ``torque`` False: on the stick fraction
+    and the waveform only (what a static curve needs to stick as measured)."""
     lo = {"static": [0.0, 0.0, 1.0, 0.5], "lugre": [0.0, 0.0, 1.0, 0.5, 10.0, 1e-3]}[law]
     hi = {"static": [0.3, 0.3, 80.0, 8.0], "lugre": [0.3, 0.3, 80.0, 8.0, 1e4, 3.0]}[law]
 
@@ -129,7 +133,7 @@ def fitted(law: str, start: np.ndarray) -> np.ndarray:
         p = np.asarray(x)
         if np.any(p < lo) or np.any(p > hi) or p[1] >= p[0]:
             return 1e6
-        return _loss(law, p)
+        return _loss(law, p, torque)
 
     return minimize(loss, start, method="Nelder-Mead", options={"maxfev": 300}).x
 
@@ -139,6 +143,7 @@ if __name__ == "__main__":
     rows = [
         ("static, the torque's curve", "static", curve),
         ("static, fitted", "static", fitted("static", curve)),
+        ("static, fitted without the torque", "static", fitted("static", curve, torque=False)),
         ("lugre, fitted", "lugre", fitted("lugre", np.array([*curve, 300.0, 0.3]))),
     ]
     for label, law, p in rows:

@@ -106,8 +106,9 @@ def measured_files(state: AppState, row: dict[str, Any]) -> tuple[Path, dict[str
             assert job is not None  # a run's job is removed only with its runs
             req = CalibrationRequest.of_stored(job["spec"])
             series = read_window(req)
-            figures = measured_figures(
-                series, stick_threshold_rad_s=rpm_to_rad_s(req.stick_threshold_rpm)
+            fixed = req.stick_threshold_rpm
+            figures = measured_figures(  # the calibration's rule: fixed, or measure's
+                series, stick_threshold_rad_s=None if fixed is None else rpm_to_rad_s(fixed)
             )
             run = measured_run(series, figures)
             start_ns = int(job["epoch_ns"]) + round(req.warmup_s * 1e9)
