@@ -14,8 +14,9 @@ as NOTE.md describes it. Routes:
 * ``hindcast_shaft_equation``: the torque as read at the contact, below the bit's inertia
   (:mod:`simcore.studies.calibrate_sensor`): the shaft's stiffness and damping and the bit
   inertia from the shaft's equation (linear, no simulation), the friction curve searched;
-* ``motor_line``: the ``hindcast``'s string and friction driven by NOTE.md's DC motor line
-  (3.84 N m stall, 18.3 rad/s no-load), the top inertia fitted (WOB replayed).
+* ``motor_line``: the ``hindcast``'s string driven by NOTE.md's DC motor line (3.84 N m
+  stall, 18.3 rad/s no-load), the top inertia and the friction curve fitted by the search
+  (WOB replayed).
 
 ``calibrated_case(route)`` is the calibrated :class:`~simcore.spec.case.SimulationCase`
 (cached per process); skipped with the reason where the record is absent.
@@ -77,8 +78,8 @@ ROUTES: dict[str, Route] = {
         IMPOSED, (*SHAFT, *CURVE), CURVE_BOUNDS,
         CalibrationOptions(**BUDGET, bit_torque_sensor="at_contact", equations=("shaft",))),
 }  # fmt: skip
-MOTOR_FIT = ("drive_inertia",)
-MOTOR_BOUNDS = {"drive_inertia": (1e-5, 0.03)}
+MOTOR_FIT = ("drive_inertia", *CURVE)
+MOTOR_BOUNDS = {"drive_inertia": (1e-6, 0.03), **CURVE_BOUNDS}
 
 
 @cache
@@ -104,7 +105,7 @@ def calibration(route: str = "hindcast") -> Calibration:
 
 
 def _motor_line() -> Calibration:
-    """The hindcast's string and friction under NOTE.md's motor line, its top inertia
+    """The hindcast's string under NOTE.md's motor line, its top inertia and friction curve
     fitted by the search (the motor's own figures: no top speed imposed, WOB replayed)."""
     hind = calibration("hindcast").case
     template = replace(hind, drive=MotorLineDrive(stall_torque_nm=3.84, no_load_speed_rad_s=18.3),
