@@ -55,7 +55,9 @@ def serial(body: dict) -> Calibration:
     req = CalibrationRequest.model_validate(body)
     options = CalibrationOptions(
         popsize=req.popsize, maxiter=req.maxiter, local_nfev=req.local_nfev, seed=req.seed,
-        warmup_s=req.warmup_s, stick_threshold_rad_s=rpm_to_rad_s(req.stick_threshold_rpm),
+        warmup_s=req.warmup_s,
+        stick_threshold_rad_s=None if req.stick_threshold_rpm is None
+        else rpm_to_rad_s(req.stick_threshold_rpm),
     )  # fmt: skip
     return calibrate(case_from_model(req.model, 1.0), read_window(req), fit=req.fit,
                      bounds=req.bounds, options=options)  # fmt: skip
