@@ -22,6 +22,7 @@ from service.measured import default_map, parse_map, read_measured
 from simcore.errors import ParameterError
 from simcore.results.threshold import STICK_THRESHOLD_RPM
 from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
+from simcore.studies.calibrate_equations import EQUATIONS
 from simcore.studies.calibrate_params import FITTABLE
 from simcore.studies.calibrate_sensor import BIT_TORQUE_SENSORS
 from simcore.units import rpm_to_rad_s
@@ -70,6 +71,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--bit-torque-sensor", choices=sorted(BIT_TORQUE_SENSORS),
                    default="above_bit", help="where the record's torque on bit was read: "
                    "the string above the bit, or the contact below the bit's inertia")  # fmt: skip
+    p.add_argument("--equations", metavar="E,...", help="the equations of motion the linear "
+                   f"stage may use, of {','.join(EQUATIONS)} (default: all; the rest goes to "
+                   "the search)")  # fmt: skip
     header = p.add_mutually_exclusive_group()
     header.add_argument("--header", dest="header", action="store_true", default=None)
     header.add_argument("--no-header", dest="header", action="store_false")
@@ -113,6 +117,9 @@ def run(args: argparse.Namespace) -> int:
         if args.stick_threshold_rpm is None
         else rpm_to_rad_s(args.stick_threshold_rpm),
         bit_torque_sensor=args.bit_torque_sensor,
+        equations=None
+        if args.equations is None
+        else tuple(e.strip() for e in args.equations.split(",") if e.strip()),
         bootstrap_windows=args.windows,
         replay_inputs=args.replay_inputs,
     )
