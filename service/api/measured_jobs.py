@@ -35,7 +35,9 @@ def _calibration(spec: dict[str, Any]) -> MeasuredWindow:
     from ..schemas.calibrations import CalibrationRequest
 
     req = CalibrationRequest.of_stored(spec)
-    return MeasuredWindow(read_window(req), req.warmup_s, rpm_to_rad_s(req.stick_threshold_rpm))
+    fixed = req.stick_threshold_rpm  # None: the record's own, as measure's rule
+    threshold = None if fixed is None else rpm_to_rad_s(fixed)
+    return MeasuredWindow(read_window(req), req.warmup_s, threshold)
 
 
 def _hindcast(spec: dict[str, Any]) -> MeasuredWindow:
