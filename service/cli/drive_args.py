@@ -123,6 +123,8 @@ FIELD_OPTIONS: dict[str, tuple[str, str | None, str, str]] = {
     "stall_torque_nm": ("stall_torque", "stall_torque_knm", "kN m", "N m"),
     "no_load_speed_rad_s": ("no_load_speed", "no_load_speed_rpm", "rpm", "rad/s"),
 }
+
+
 # a field's options: its dest with the SI unit's suffix (``--torque-nm``) and the drillers'
 def _flags(name: str) -> str:
     dest, drillers, _, si_unit = FIELD_OPTIONS[name]
@@ -179,7 +181,9 @@ def drive_from_args(args: argparse.Namespace) -> Drive:
             motor[0], getattr(args, motor[0]), f"a setting of a {_kinds_with('stall_torque_nm')} drive"
         )  # fmt: skip
     if control == "speed_rad_s" and speed is None:
-        raise ParameterError("speed", None, f"given for a {kind} drive (--speed-rad-s or --speed-rpm)")
+        raise ParameterError(
+            "speed", None, f"given for a {kind} drive (--speed-rad-s or --speed-rpm)"
+        )
     if control != "speed_rad_s" and speed is not None:
         raise ParameterError("speed", speed, f"not given for a {kind} drive", "rad/s")
     if control != "torque_nm" and torque is not None:

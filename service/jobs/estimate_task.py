@@ -19,7 +19,7 @@ from typing import Any
 import simcore
 from simcore.estimate import Estimate, EstimateOptions, estimate
 from simcore.results.measured import MeasuredSeries
-from simcore.results.plain import json_safe
+from simcore.results.plain import finite_or_none, json_safe
 from simcore.results.result import SUMMARY_FIELDS
 from simcore.spec.drillstring import DrillString
 from simcore.spec.model_plain import model_from_dict
@@ -31,7 +31,6 @@ from ..schemas.estimates import EstimateRequest, estimate_options
 from .model import JobSpec, RunOutcome, TaskOutcome, run_id_for
 from .outcomes import placed_outcome
 from .phases import ARCHIVED, SIMULATED, Phase
-from .rows import finite
 
 
 def read_window(req: EstimateRequest) -> Any:
@@ -78,8 +77,8 @@ def estimate_row(
         "status": "success",
         "message": f"estimate ({est.method}): {est.method_reason}",
         **{k: json_safe(summary[k]) for k in SUMMARY_FIELDS if k != "settled_window_s"},
-        "settled_window_start_s": finite(float(bit.settled_window_s[0])),
-        "settled_window_end_s": finite(float(bit.settled_window_s[1])),
+        "settled_window_start_s": finite_or_none(float(bit.settled_window_s[0])),
+        "settled_window_end_s": finite_or_none(float(bit.settled_window_s[1])),
         "drive_kind": drive.kind,
         "torque_nm": drive.control_value if is_torque else None,
         "speed_rad_s": None if is_torque else drive.control_value,

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from simcore.results.plain import json_safe
 from simcore.spec.model_plain import case_from_model
 from simcore.units import rpm_to_rad_s
 
@@ -25,7 +26,6 @@ from .limits import StopWatch
 from .model import JobSpec, TaskOutcome
 from .outcomes import Channel, outcome_of_run
 from .phases import ARCHIVED, SIMULATED, Phase, share
-from simcore.results.plain import json_safe
 from .upload_pool import read_measurement
 
 MEASURED_POINTS = 2000

@@ -21,11 +21,10 @@ from mcap.reader import make_reader
 import simcore
 from simcore.results.figures import measured_figures
 from simcore.results.measured import MeasuredSeries
+from simcore.results.plain import finite_or_none, json_safe
 from simcore.results.result import SUMMARY_FIELDS
 from simcore.spec.model_plain import model_from_dict
 from simcore.units import RAD_S_PER_RPM
-
-from ..jobs.rows import clean, finite
 
 KIND = "stream"
 
@@ -92,9 +91,9 @@ def stream_run_row(path: Path, data_dir: Path) -> dict[str, Any] | None:
         "message": "closed by a restart: its archive up to the last flushed chunk"
         if recovered
         else "closed",
-        **{k: clean(summary[k]) for k in SUMMARY_FIELDS if k != "settled_window_s"},
-        "settled_window_start_s": finite(float(figures.bit.settled_window_s[0])),
-        "settled_window_end_s": finite(float(figures.bit.settled_window_s[1])),
+        **{k: json_safe(summary[k]) for k in SUMMARY_FIELDS if k != "settled_window_s"},
+        "settled_window_start_s": finite_or_none(float(figures.bit.settled_window_s[0])),
+        "settled_window_end_s": finite_or_none(float(figures.bit.settled_window_s[1])),
         "drive_kind": drive.kind,
         # the operating point the stream ran at: its mean surface signals
         "torque_nm": levels["surface_torque"].mean if "surface_torque" in levels else None,
@@ -104,14 +103,14 @@ def stream_run_row(path: Path, data_dir: Path) -> dict[str, Any] | None:
         "sample_hz": float(meta["sample_hz"]),
         "initial_state": None,
         "formation": request.get("formation") or formation.name,
-        "formation_spec": clean(formation.to_dict()),
+        "formation_spec": json_safe(formation.to_dict()),
         "string_name": string.name,
-        "string_spec": clean(string.to_dict()),
-        "drive": clean(drive.to_dict()),
+        "string_spec": json_safe(string.to_dict()),
+        "drive": json_safe(drive.to_dict()),
         "model_version": simcore.MODEL_VERSION,
         "archive_path": str(path.resolve().relative_to(data_dir.resolve())),
         "archive_bytes": path.stat().st_size,
-        "result": clean(
+        "result": json_safe(
             {
                 "kind": KIND,
                 "stream_id": sid,

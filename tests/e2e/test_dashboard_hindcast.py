@@ -15,10 +15,12 @@ from urllib.parse import parse_qs, urlsplit
 
 import pytest
 
-from tests.service.test_hindcast_api import LOG_MAP, RIG_TRUE, logged_rig_csv
+from tests.helpers import chromium
+from tests.service.helpers import HINDCAST_LOG_MAP as LOG_MAP
+from tests.service.helpers import HINDCAST_RIG as RIG_TRUE
+from tests.service.helpers import hindcast_rig_csv as logged_rig_csv
 
 from .conftest import Server
-from .test_dashboard_browser import chromium
 
 pytestmark = [pytest.mark.e2e, pytest.mark.slow]
 

@@ -25,9 +25,9 @@ from simcore.results.figures import measured_from_result
 from simcore.spec.drive import MotorLineDrive
 from simcore.spec.model_plain import model_to_dict
 from simcore.units import RAD_S_PER_RPM
+from tests.helpers import chromium
 
 from .conftest import Server
-from .test_dashboard_browser import chromium
 
 sys.path.append(str(Path(__file__).resolve().parents[1] / "simcore"))
 from drive_cases import STRIBECK, WOB, rig  # noqa: E402

@@ -13,6 +13,7 @@ import subprocess
 import sys
 import time
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -20,8 +21,11 @@ import lasio
 import numpy as np
 
 from service.jobs.model import run_id_for
-from simcore import SimulationCase
-from simcore.spec.drive import MotorLineDrive
+from simcore import OutputOptions, SimulationCase, simulate
+from simcore.results.figures import measured_from_result
+from simcore.spec.drive import ImposedSpeedDrive, MotorLineDrive
+from simcore.spec.model_plain import case_from_model
+from simcore.spec.schedule import Schedule
 from simcore.studies.lab_rig import measure, rig_case
 from tests.simcore.drive_cases import STRIBECK, WOB
 from tests.simcore.drive_cases import rig as two_inertia_rig
@@ -285,3 +289,49 @@ def cancelled_cleanly(service, jid: str, *, within_s: float, quick_s: float) -> 
     started = time.monotonic()
     service.drain()
     assert job(service, quick)["status"] == "succeeded" and time.monotonic() - started < quick_s
+
+
+# --- hindcasts: the laboratory rig (simcore.studies.lab_rig), its top speed imposed ---------
+HINDCAST_RIG = {
+    "string": {"lumped": {"drive_inertia_kg_m2": 0.5, "bit_inertia_kg_m2": 0.1,
+                          "stiffness_nm_per_rad": [10.0], "damping_nms_per_rad": [0.05],
+                          "drive_damping_nms_per_rad": 0.1, "bit_radius_m": 0.02,
+                          "bit_damping_nms_per_rad": 0.5}},
+    "formation": {"name": "rig", "mu_c": 0.5, "mu_s": 0.8, "stribeck_gamma_s_per_rad": 0.9},
+    "drive": {"kind": "imposed_speed", "speed_rad_s": 1.5},
+    "wob_n": 500.0,
+}  # fmt: skip
+
+
+def hindcast_rig_csv() -> bytes:
+    """A 1 kHz log of 5-10 s of the rig run from rest at 1.5 rad/s, its top speed ramped to
+    2.5 rad/s from 5 s: a hindcast with a 5 s warm-up (inputs held at their first values:
+    1.5 rad/s, as the run had them) starts where the run was, and must follow it."""
+    case = case_from_model(HINDCAST_RIG, 10.0)
+    ramp = Schedule((5.0, 10.0), (1.5, 2.5), "drive.speed_rad_s")
+    run = simulate(replace(case, drive=ImposedSpeedDrive(speed_rad_s=1.5, schedule=ramp)),
+                   output=OutputOptions(sample_hz=1000.0))  # fmt: skip
+    m = measured_from_result(run).window(5.0, 10.0)
+    out = io.StringIO()
+    table = np.column_stack([m.t_s, m.top_speed_rad_s, m.bit_speed_rad_s, m.bit_torque_nm,
+                             np.full(len(m.t_s), 500.0)])  # fmt: skip
+    np.savetxt(out, table, delimiter=",", header="t,top,bit,tob,wob", comments="", fmt="%.9g")
+    return out.getvalue().encode()
+
+
+HINDCAST_LOG_MAP = ["time=t:s", "top_speed=top:rad/s", "bit_speed=bit:rad/s", "bit_torque=tob:N.m",
+           "wob=wob:N"]  # fmt: skip
+
+
+# a model of the UFRJ rig as a calibration through the hindcast route fitted it
+UFRJ_HINDCAST_MODEL = {
+    "string": {"lumped": {"drive_inertia_kg_m2": 0.03, "bit_inertia_kg_m2": 0.00428,
+                          "stiffness_nm_per_rad": [0.336], "damping_nms_per_rad": [0.206],
+                          "drive_damping_nms_per_rad": 0.0, "bit_radius_m": 0.05,
+                          "bit_damping_nms_per_rad": 0.0}},
+    "formation": {"name": "ufrj", "mu_s": 0.0913, "mu_c": 0.0453,
+                  "curve": {"kind": "generalised_stribeck", "stribeck_speed_rad_s": 8.91,
+                            "shape_exponent": 5.18}},
+    "drive": {"kind": "imposed_speed", "speed_rad_s": 8.5},
+    "wob_n": 552.0,
+}  # fmt: skip

@@ -11,19 +11,8 @@ import pytest
 from mcap.reader import make_reader
 
 from tests.real_data import UFRJ_BIT_SPEED, UFRJ_MAP, UFRJ_TIME, ufrj_rig_csv
+from tests.service.helpers import UFRJ_HINDCAST_MODEL as MODEL
 from tests.service.helpers import stickslip
-
-MODEL = {
-    "string": {"lumped": {"drive_inertia_kg_m2": 0.03, "bit_inertia_kg_m2": 0.00428,
-                          "stiffness_nm_per_rad": [0.336], "damping_nms_per_rad": [0.206],
-                          "drive_damping_nms_per_rad": 0.0, "bit_radius_m": 0.05,
-                          "bit_damping_nms_per_rad": 0.0}},
-    "formation": {"name": "ufrj", "mu_s": 0.0913, "mu_c": 0.0453,
-                  "curve": {"kind": "generalised_stribeck", "stribeck_speed_rad_s": 8.91,
-                            "shape_exponent": 5.18}},
-    "drive": {"kind": "imposed_speed", "speed_rad_s": 8.5},
-    "wob_n": 552.0,
-}  # fmt: skip
 
 
 def test_a_record_is_replayed_and_archived_beside_the_run(tmp_path) -> None:  # noqa: ANN001

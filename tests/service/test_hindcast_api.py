@@ -7,24 +7,20 @@ from __future__ import annotations
 import csv
 import io
 import json
-from dataclasses import replace
 
 import httpx
-import numpy as np
 import pytest
 from mcap.reader import make_reader
 
 from service.archive.messages import Resolution
-from simcore import OutputOptions, simulate
-from simcore.results.figures import measured_from_result
-from simcore.spec.drive import ImposedSpeedDrive
-from simcore.spec.model_plain import case_from_model
-from simcore.spec.schedule import Schedule
 from tests.real_data import UFRJ_BIT_SPEED, UFRJ_MAP, UFRJ_TIME, UFRJ_TOP_SPEED, ufrj_rig_csv
-from tests.service.test_calibrations import MAP as RIG_MAP
-from tests.service.test_calibrations import csv_bytes as rig_csv
-from tests.service.test_cli_hindcast import MODEL as UFRJ_MODEL
-from tests.service.test_jobs import job
+from tests.service.helpers import CALIBRATION_MAP as RIG_MAP
+from tests.service.helpers import HINDCAST_LOG_MAP as LOG_MAP
+from tests.service.helpers import HINDCAST_RIG as RIG_TRUE
+from tests.service.helpers import UFRJ_HINDCAST_MODEL as UFRJ_MODEL
+from tests.service.helpers import calibration_csv as rig_csv
+from tests.service.helpers import hindcast_rig_csv as logged_rig_csv
+from tests.service.helpers import job
 
 RESOLUTION = Resolution()
 RPM = 3.141592653589793 / 30
@@ -89,38 +85,6 @@ def test_the_ufrj_record_replayed_through_the_api(make_service) -> None:  # noqa
     at = min(sim_rows, key=lambda m: abs(m.log_time - mid.log_time))
     measured_top = json.loads(mid.data)["speed_rad_s"][0]
     assert json.loads(at.data)["speed_rad_s"][0] == pytest.approx(measured_top, rel=0.05)
-
-
-# the laboratory rig of tests.simcore.rig_data, its top speed imposed
-RIG_TRUE = {
-    "string": {"lumped": {"drive_inertia_kg_m2": 0.5, "bit_inertia_kg_m2": 0.1,
-                          "stiffness_nm_per_rad": [10.0], "damping_nms_per_rad": [0.05],
-                          "drive_damping_nms_per_rad": 0.1, "bit_radius_m": 0.02,
-                          "bit_damping_nms_per_rad": 0.5}},
-    "formation": {"name": "rig", "mu_c": 0.5, "mu_s": 0.8, "stribeck_gamma_s_per_rad": 0.9},
-    "drive": {"kind": "imposed_speed", "speed_rad_s": 1.5},
-    "wob_n": 500.0,
-}  # fmt: skip
-
-
-def logged_rig_csv() -> bytes:
-    """A 1 kHz log of 5-10 s of the rig run from rest at 1.5 rad/s, its top speed ramped to
-    2.5 rad/s from 5 s: a hindcast with a 5 s warm-up (inputs held at their first values:
-    1.5 rad/s, as the run had them) starts where the run was, and must follow it."""
-    case = case_from_model(RIG_TRUE, 10.0)
-    ramp = Schedule((5.0, 10.0), (1.5, 2.5), "drive.speed_rad_s")
-    run = simulate(replace(case, drive=ImposedSpeedDrive(speed_rad_s=1.5, schedule=ramp)),
-                   output=OutputOptions(sample_hz=1000.0))  # fmt: skip
-    m = measured_from_result(run).window(5.0, 10.0)
-    out = io.StringIO()
-    table = np.column_stack([m.t_s, m.top_speed_rad_s, m.bit_speed_rad_s, m.bit_torque_nm,
-                             np.full(len(m.t_s), 500.0)])  # fmt: skip
-    np.savetxt(out, table, delimiter=",", header="t,top,bit,tob,wob", comments="", fmt="%.9g")
-    return out.getvalue().encode()
-
-
-LOG_MAP = ["time=t:s", "top_speed=top:rad/s", "bit_speed=bit:rad/s", "bit_torque=tob:N.m",
-           "wob=wob:N"]  # fmt: skip
 
 
 def test_a_hindcast_from_the_runs_own_state_follows_the_run(service) -> None:  # noqa: ANN001

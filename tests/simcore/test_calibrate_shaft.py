@@ -13,7 +13,7 @@ from simcore.results.threshold import STICK_THRESHOLD_RAD_S, stick_threshold
 from simcore.studies.calibrate import CalibrationOptions, calibration_threshold
 from simcore.studies.calibrate_equations import linear_fit
 from simcore.studies.calibrate_sensor import measured_from_run
-from tests.simcore.rig_data import measure, rig_case
+from simcore.studies.lab_rig import measure, rig_case
 
 SHAFT = ("stiffness", "link_damping", "bit_inertia")
 WINDOW = (6.0, 10.0)

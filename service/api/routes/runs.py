@@ -141,7 +141,9 @@ async def get_run(run_id: str, request: Request, state: StateDep, cache: CacheDe
             return None
         measured = has_measurement(state.db, row["job_id"])
         estimate = store.job_kind(state.db, row["job_id"]) in ESTIMATE_KINDS
-        return _out(row, detail=True, measured=measured, estimate=estimate).model_dump_json().encode()
+        return (
+            _out(row, detail=True, measured=measured, estimate=estimate).model_dump_json().encode()
+        )
 
     found = await cache.aget(("run", run_id), one, stable=True)
     if found is None:
