@@ -154,10 +154,17 @@ async def answer(name: str, db: Any, cache: Any, args: dict[str, Any]) -> Recomm
     except AmbiguousString as exc:
         raise HTTPException(status.HTTP_409_CONFLICT, str(exc)) from None
     if isinstance(rec, NoneQualifies):
+        # the margin's reason names its own remedy; the others get the route's options
+        hint = (
+            ""
+            if "; try " in rec.reason
+            else (
+                ". Try a finer grid near the boundary, a smaller safety_margin, or robust_only=false"
+            )
+        )
         raise HTTPException(
             status.HTTP_404_NOT_FOUND,
-            f"no stored result in formation {name!r} qualifies: {rec.reason}. Try a finer grid"
-            " near the boundary, a smaller safety_margin, or robust_only=false.",
+            f"no stored result in formation {name!r} qualifies: {rec.reason}{hint}.",
         )
     if rec is None:
         n = await cache.aget(("count_points", name), lambda: count_points(db, name))
