@@ -103,14 +103,14 @@ RIG_TRUE = {
 }  # fmt: skip
 
 
-def logged_rig_csv() -> bytes:
-    """A 1 kHz log of 5-10 s of the rig run from rest at 1.5 rad/s, its top speed ramped to
+def logged_rig_csv(sample_hz: float = 1000.0) -> bytes:
+    """A 1 kHz (or ``sample_hz``) log of 5-10 s of the rig run from rest at 1.5 rad/s, its top speed ramped to
     2.5 rad/s from 5 s: a hindcast with a 5 s warm-up (inputs held at their first values:
     1.5 rad/s, as the run had them) starts where the run was, and must follow it."""
     case = case_from_model(RIG_TRUE, 10.0)
     ramp = Schedule((5.0, 10.0), (1.5, 2.5), "drive.speed_rad_s")
     run = simulate(replace(case, drive=ImposedSpeedDrive(speed_rad_s=1.5, schedule=ramp)),
-                   output=OutputOptions(sample_hz=1000.0))  # fmt: skip
+                   output=OutputOptions(sample_hz=sample_hz))  # fmt: skip
     m = measured_from_result(run).window(5.0, 10.0)
     out = io.StringIO()
     table = np.column_stack([m.t_s, m.top_speed_rad_s, m.bit_speed_rad_s, m.bit_torque_nm,
