@@ -13,9 +13,31 @@ import httpx
 
 from tests.service.test_hindcast_api import LOG_MAP, RIG_TRUE, logged_rig_csv
 
+from . import test_archive_viewer as viewer
 from .test_archive_viewer import SCENE_COLOURS, _case_of, _problems, _view, service_url
 
 __all__ = ["service_url"]  # the module's server fixture, shared
+
+
+def _crowded(view):  # noqa: ANN001, ANN202
+    """``view()`` with the driver's time limit scaled by the load past the core count, as
+    the viewer test's budget is (the driver's own 150 s a case ran out at a load of 29 on 2
+    cores, the overlay drawn: tests/artifacts/viewer/hindcast.png)."""
+    import os
+    import subprocess
+
+    crowding = max(1.0, os.getloadavg()[0] / (os.cpu_count() or 1))
+    run = subprocess.run
+
+    def patient(*args, **kw):  # noqa: ANN002, ANN003, ANN202
+        kw["timeout"] = kw.get("timeout", 150) * crowding
+        return run(*args, **kw)
+
+    viewer.subprocess.run = patient  # type: ignore[attr-defined]
+    try:
+        return view()
+    finally:
+        viewer.subprocess.run = run  # type: ignore[attr-defined]
 
 
 # a 1 s warm-up: the record spans most of each plot's width (the driver waits for that);
@@ -50,6 +72,6 @@ def test_a_hindcasts_run_opens_with_its_record_in_lichtblick(
     # top and bit speed, measured and simulated; the torque on bit, measured and simulated
     assert len(case["plots"]["Plot!speed"]) == 4 and len(case["plots"]["Plot!torque"]) >= 2
     assert "/measured/string" in case["topics"] and "/string" in case["topics"]
-    (seen,) = _view([case], tmp_path)
+    (seen,) = _crowded(lambda: _view([case], tmp_path))
     problems = _problems(case, seen)
     assert not problems, json.dumps(problems, indent=1)
