@@ -69,12 +69,14 @@ class RunDetail(RunOut):
     formation_spec: dict[str, Any]
     string_spec: dict[str, Any]
     measured_mcap_url: str | None = Field(
-        description="a calibration's run: the measurement it was fitted to, as an archive on"
-        " /measured/* topics that opens beside the run's; null for other runs"
+        description="a calibration's run (the measurement it was fitted to) or a hindcast's"
+        " (the record whose inputs it replayed): that window as an archive on /measured/*"
+        " topics that opens beside the run's; null for other runs"
     )
     overlay_viewer_url: str | None = Field(
-        description="a calibration's run: opens the run and its measurement together in"
-        " Lichtblick, each measured series plotted against the simulated one; null otherwise"
+        description="a calibration's or a hindcast's run: opens the run and its measurement"
+        " together in Lichtblick, each measured series plotted against the simulated one;"
+        " null otherwise"
     )
 
 

@@ -78,3 +78,18 @@ def test_inputs_without_any_the_model_can_take_are_refused() -> None:
     out = stickslip("simulate", "--model-json", json.dumps(model), "--inputs", str(csv),
                     "--map", bit_only, "--window", "8:9")  # fmt: skip
     assert out.returncode == 2 and "inputs" in out.stderr and "Traceback" not in out.stderr
+
+
+def test_without_a_stick_threshold_the_records_own_is_used() -> None:
+    """No --stick-threshold-rpm: the record's rule (3 x its bit speed's noise floor, at
+    least 1 r/min) for record and run alike, as `stickslip measure` states it."""
+    csv = ufrj_rig_csv()
+    out = stickslip("simulate", "--model-json", json.dumps(MODEL), "--inputs", str(csv),
+                    "--map", UFRJ_MAP, "--window", "8:9", "--warmup", "1", "--json")  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    hind = json.loads(out.stdout)["hindcast"]
+    measured = stickslip("measure", str(csv), "--map", UFRJ_MAP, "--window", "8:9", "--json")
+    assert measured.returncode == 0, measured.stderr
+    threshold = json.loads(measured.stdout)["stick_threshold_rad_s"]
+    assert hind["stick_threshold_rad_s"] == pytest.approx(threshold, rel=1e-12)
+    assert hind["stick_threshold_rad_s"] >= math.pi / 30  # the 1 r/min floor

@@ -10,7 +10,7 @@ names only these paths, stays the same for every client (it is cached and replay
 
 The overlay: Lichtblick opens repeated ``ds.url`` files as one source, merging topics by
 name. A calibration's run (the best fit) is opened with its measurement, cut to the window
-it was fitted on, as a second archive on ``/measured/*`` topics
+it was fitted on (a hindcast's with the record window it replayed: :mod:`..measured_jobs`), as a second archive on ``/measured/*`` topics
 (:mod:`service.measured.overlay`), with a layout that plots each measured series against
 the simulated one (:func:`service.archive.layout.overlay_layout`). The measurement starts
 at the run's warm-up (``warmup_s``): the simulated time the calibration compared it with.
@@ -124,7 +124,7 @@ def open_in_viewer(run_id: str, request: Request, state: StateDep) -> RedirectRe
 @router.get("/{run_id}/overlay", status_code=307, response_class=RedirectResponse,
             responses={**_REDIRECT, **NOT_FOUND})  # fmt: skip
 def open_overlay(run_id: str, request: Request, state: StateDep) -> RedirectResponse:
-    """Open a calibration's run together with its measurement in Lichtblick, each measured
+    """Open a calibration's or a hindcast's run with its measurement in Lichtblick, each measured
     series plotted against the simulated one (307 to the viewer)."""
     row = _run(state, run_id)
     archive_file(state, row)
@@ -147,7 +147,7 @@ def get_measured_mcap(
     byte_range: Annotated[str | None, _RANGE_HEADER] = None,
     if_none_match: Annotated[str | None, Header(alias="If-None-Match", max_length=1000)] = None,
 ) -> Response:
-    """A calibration's run: the measurement it was fitted to, as an MCAP archive on
+    """A calibration's or a hindcast's run: the measurement it was compared with, as an MCAP archive on
     `/measured/string` and `/measured/events`, its time 0 at the run's warm-up (`HEAD`,
     `ETag`, `Range` as the run's archive)."""
     _same_run(run_id, name_id)
