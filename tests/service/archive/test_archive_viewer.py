@@ -46,7 +46,10 @@ from simcore.results.figures import measured_figures
 from simcore.results.measured import MeasuredSeries
 from simcore.spec.model_plain import model_to_dict
 from simcore.studies.lab_rig import measure, rig_case
+from tests.service.helpers import HINDCAST_LOG_MAP as LOG_MAP
+from tests.service.helpers import HINDCAST_RIG as RIG_TRUE
 from tests.service.helpers import calibration_request
+from tests.service.helpers import hindcast_rig_csv as logged_rig_csv
 
 from .conftest import JS_DIR
 
@@ -343,8 +346,12 @@ def _view(cases: list[dict[str, Any]], work: Path) -> list[dict[str, Any]]:
         pytest.fail("tests/js/node_modules/playwright-core is missing: run `make install-test`")
     spec = work / "viewer-spec.json"
     spec.write_text(json.dumps({"chromium": chromium, "outDir": str(ARTIFACTS), "cases": cases}))
+    # 150 s a case, scaled by the load past the core count (a case ran out at a load of 29 on
+    # 2 cores with its plots drawn: the driver waits on a crowded machine, it is not stuck)
+    crowding = max(1.0, os.getloadavg()[0] / (os.cpu_count() or 1))
     done = subprocess.run(["node", str(JS_DIR / "view_in_lichtblick.mjs"), str(spec)],
-                          capture_output=True, text=True, timeout=150 * len(cases))  # fmt: skip
+                          capture_output=True, text=True,
+                          timeout=150 * len(cases) * crowding)  # fmt: skip
     assert done.returncode == 0, f"viewer driver failed:\n{done.stderr[-4000:]}"
     (ARTIFACTS / "driver.log").write_text(done.stderr)
     results = json.loads(done.stdout)["results"]
@@ -417,3 +424,40 @@ def test_every_kind_of_archive_replays_in_lichtblick(
         f"the viewer check took {viewer_s:.0f} s, budget {budget_s:.0f} s"
         f" (load {os.getloadavg()[0]:.1f} on {cores} cores)"
     )
+
+
+# a 1 s warm-up: the record spans most of each plot's width (the driver waits for that);
+# logged at 50 Hz: above 60 Hz a topic raises the viewer's "high frequency topics" alert
+# (a 1 kHz record's does, as a run's archive at 200 Hz does)
+def test_a_hindcasts_run_opens_with_its_record_in_lichtblick(
+    service_url: str, tmp_path: Path
+) -> None:
+    params = [("model", json.dumps(RIG_TRUE)), ("warmup_s", "1"), ("sample_hz", "50"),
+              *(("map", m) for m in LOG_MAP)]  # fmt: skip
+    with httpx.Client(base_url=service_url, timeout=30) as c:
+        r = c.post("/v1/simulations/hindcast", params=params, content=logged_rig_csv(50.0),
+                   headers={"Content-Type": "text/csv"})  # fmt: skip
+        assert r.status_code == 202, r.text
+        deadline = time.monotonic() + 240
+        while (job := c.get(f"/v1/jobs/{r.json()['id']}").json())["status"] in (
+            "queued",
+            "running",
+        ):
+            assert time.monotonic() < deadline, job
+            time.sleep(0.2)
+        assert job["status"] == "succeeded", job["error"]
+        run = c.get(f"/v1/runs/{job['run_ids'][0]}").json()
+        opened = c.get(run["overlay_viewer_url"])
+        assert opened.status_code == 307, opened.text
+        target = httpx.URL(opened.headers["location"])
+        assert target.params.get_list("ds.url") == [f"{service_url}{run['mcap_url']}",
+                                                    f"{service_url}{run['measured_mcap_url']}"]  # fmt: skip
+        layout = httpx.get(target.params["layoutUrl"]).json()
+    case = _case_of("hindcast", f"{service_url}{run['overlay_viewer_url']}", layout,
+                    scene=[SCENE_COLOURS[-1]], origins=[service_url])  # fmt: skip
+    # top and bit speed, measured and simulated; the torque on bit, measured and simulated
+    assert len(case["plots"]["Plot!speed"]) == 4 and len(case["plots"]["Plot!torque"]) >= 2
+    assert "/measured/string" in case["topics"] and "/string" in case["topics"]
+    (seen,) = _view([case], tmp_path)
+    problems = _problems(case, seen)
+    assert not problems, json.dumps(problems, indent=1)
