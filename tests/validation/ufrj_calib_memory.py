@@ -143,7 +143,13 @@ if __name__ == "__main__":
     rows = [
         ("static, the torque's curve", "static", curve),
         ("static, fitted", "static", fitted("static", curve)),
-        ("static, fitted without the torque", "static", fitted("static", curve, torque=False)),
+        # started from a lower, flatter curve (a grid's best): from the torque's curve the
+        # simplex stays in that curve's basin
+        (
+            "static, fitted without the torque",
+            "static",
+            fitted("static", np.array([0.08, 0.05, 25.0, 2.0]), torque=False),
+        ),
         ("lugre, fitted", "lugre", fitted("lugre", np.array([*curve, 300.0, 0.3]))),
     ]
     for label, law, p in rows:
