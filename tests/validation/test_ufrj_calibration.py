@@ -28,11 +28,13 @@ from simcore.spec.drive import ImposedSpeedDrive
 from simcore.spec.options import OutputOptions
 from simcore.studies.calibrate_equations import linear_fit
 from simcore.studies.calibrate_hindcast import hindcast_case
+from simcore.studies.calibrate_params import FITTABLE
 from simcore.studies.calibrate_quality import window_figures
 from tests.validation.ufrj_calib import (
     FIT_WINDOW,
     SHAFT,
     THRESHOLD,
+    calibrated_case,
     calibration,
     first_guess,
     record,
@@ -137,6 +139,17 @@ def test_the_other_windows_are_predicted() -> None:
     m, p = measured((12.0, 27.8)), replayed(model, (12.0, 27.8))
     assert p["period_s"] == pytest.approx(m["period_s"], rel=0.15)
     assert p["stick_fraction"] == pytest.approx(m["stick_fraction"], abs=0.04)
+
+
+@pytest.mark.slow
+def test_the_calibrated_model_stands_alone() -> None:
+    """What other tests take (``calibrated_case``): the fitted values without the fit
+    window's replayed inputs, a case that runs on its own."""
+    case = calibrated_case("hindcast")
+    assert case.wob_schedule is None and case.drive.schedule is None
+    assert FITTABLE["stiffness"].get(case) == calibration("hindcast").values["stiffness"]
+    run = simulate(replace(case, duration_s=4.0), output=OutputOptions(sample_hz=100.0))
+    assert run.status.ok
 
 
 WINDOWS = (FIT_WINDOW, (8.0, 11.0), (12.0, 27.8))
