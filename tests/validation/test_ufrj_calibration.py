@@ -176,7 +176,7 @@ if __name__ == "__main__":  # the table of docs/validation.md
         print(f"## {route}: {cal.verdict}; {cal.evaluations} runs")
         print(json.dumps({k: round(v, 5) for k, v in cal.values.items()}))
         print("notes:", *cal.notes, sep="\n  ")
-        run = motor_driven if route == "motor_line" else replayed
+        run = motor_driven if route.startswith("motor_line") else replayed
         for w in WINDOWS:
             print(w, "first guess", _cell(run(first_guess(route), w)))
             print(w, "calibrated ", _cell(run(cal.case, w)))

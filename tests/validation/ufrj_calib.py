@@ -16,7 +16,8 @@ as NOTE.md describes it. Routes:
   inertia from the shaft's equation (linear, no simulation), the friction curve searched;
 * ``motor_line``: the ``hindcast``'s string driven by NOTE.md's DC motor line (3.84 N m
   stall, 18.3 rad/s no-load), the top inertia and the friction curve fitted by the search
-  (WOB replayed).
+  (WOB replayed); ``motor_line_with_motor``: the motor line's stall torque and no-load
+  speed fitted too, with the friction levels.
 
 ``calibrated_case(route)`` is the calibrated :class:`~simcore.spec.case.SimulationCase`
 (cached per process); skipped with the reason where the record is absent.
@@ -78,8 +79,15 @@ ROUTES: dict[str, Route] = {
         IMPOSED, (*SHAFT, *CURVE), CURVE_BOUNDS,
         CalibrationOptions(**BUDGET, bit_torque_sensor="at_contact", equations=("shaft",))),
 }  # fmt: skip
-MOTOR_FIT = ("drive_inertia", *CURVE)
-MOTOR_BOUNDS = {"drive_inertia": (1e-6, 0.03), **CURVE_BOUNDS}
+# per motor-line route: what the search fits, in which ranges
+MOTOR_ROUTES: dict[str, tuple[tuple[str, ...], dict[str, tuple[float, float]]]] = {
+    "motor_line": (("drive_inertia", *CURVE), {"drive_inertia": (1e-6, 0.03), **CURVE_BOUNDS}),
+    # the motor's own line too (a rig's motor is rarely known better than its shaft)
+    "motor_line_with_motor": (
+        ("drive_inertia", "stall_torque", "no_load_speed", "mu_s", "mu_c"),
+        {"drive_inertia": (1e-6, 0.03), "stall_torque": (1.5, 10.0),
+         "no_load_speed": (10.0, 30.0), "mu_s": (0.03, 0.15), "mu_c": (0.0, 0.08)}),
+}  # fmt: skip
 
 
 @cache
@@ -90,29 +98,29 @@ def record() -> MeasuredSeries:
 
 
 def first_guess(route: str = "hindcast") -> SimulationCase:
-    model = TEMPLATE if route == "motor_line" else ROUTES[route].model
+    model = TEMPLATE if route in MOTOR_ROUTES else ROUTES[route].model
     return case_from_model(model, 1.0)
 
 
 @cache
 def calibration(route: str = "hindcast") -> Calibration:
     """The calibration of ``route`` (see the module docstring) on 0.5-7.5 s."""
-    if route == "motor_line":
-        return _motor_line()
+    if route in MOTOR_ROUTES:
+        return _motor_line(*MOTOR_ROUTES[route])
     r = ROUTES[route]
     return calibrate(first_guess(route), record().window(*FIT_WINDOW), fit=list(r.fit),
                      bounds=r.bounds, options=r.options)  # fmt: skip
 
 
-def _motor_line() -> Calibration:
+def _motor_line(fit: tuple[str, ...], bounds: dict[str, tuple[float, float]]) -> Calibration:
     """The hindcast's string under NOTE.md's motor line, its top inertia and friction curve
     fitted by the search (the motor's own figures: no top speed imposed, WOB replayed)."""
     hind = calibration("hindcast").case
     template = replace(hind, drive=MotorLineDrive(stall_torque_nm=3.84, no_load_speed_rad_s=18.3),
                        initial=None, wob_schedule=None)  # fmt: skip
     options = replace(ROUTES["hindcast"].options, equations=())
-    return calibrate(template, record().window(*FIT_WINDOW), fit=list(MOTOR_FIT),
-                     bounds=MOTOR_BOUNDS, options=options)  # fmt: skip
+    return calibrate(template, record().window(*FIT_WINDOW), fit=list(fit), bounds=bounds,
+                     options=options)  # fmt: skip
 
 
 def calibrated_case(route: str = "hindcast") -> SimulationCase:
