@@ -69,9 +69,9 @@ def test_the_bit_speed_on_12_to_27_8_s_from_the_motor_side(record: MeasuredSerie
 @pytest.fixture(scope="module")
 def calibrated() -> DrillString:
     """The string of the model calibrated on the record's 0.5-7.5 s window, by the
-    calibration and options of tests/validation/test_ufrj_calibration.py (cached there per
+    calibration and options of tests/validation/ufrj_calib.py (cached there per
     session: a validation run that also calibrates pays once)."""
-    from tests.validation.test_ufrj_calibration import calibration
+    from tests.validation.ufrj_calib import calibration
 
     return calibration().case.string
 
