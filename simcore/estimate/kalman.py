@@ -22,6 +22,7 @@ from .chain import ChainStateSpace, chain_state_space, fastest_free_period_s, li
 from .constrained import smooth_with_stuck
 from .options import EstimateOptions
 from .signals import SurfaceSignals
+from .stick_rule import held, rounded_stops
 
 # the speeds' own process noise, relative to the unknown torque's: the chain's model error
 SPEED_NOISE_RELATIVE = 1e-2
@@ -29,6 +30,8 @@ SPEED_NOISE_RELATIVE = 1e-2
 # free estimate is below the threshold, the second where the first rerun is; more creep (each
 # imposed stop pulls its neighbours below the threshold), measured in docs/validation.md
 STUCK_PASSES = 2
+# a rounded stop's tangents are taken this many filter memories either side of its bottom
+REACH_MEMORIES = 1.0
 # the reruns start from a wide prior: the record may open with the bit stuck, not rotating
 DIFFUSE = 1e4
 # the random walk's time is chosen among these multiples of its default by likelihood
@@ -192,8 +195,13 @@ def kalman_estimate(
     m = len(y)
     var = np.tile(np.diag(rows @ p_smooth @ rows.T), (m, 1))
     stuck = np.zeros(m, dtype=bool)
+    threshold = options.stick_threshold_rad_s
+    # stops the free smoother rounded off (simcore.estimate.stick_rule), kept in every pass
+    reach = int(np.ceil(REACH_MEMORIES * memory_s(ad, cm, gain)))  # samples
+    bottoms = rounded_stops(xs @ rows[0], threshold, reach)
+    bottoms = held(bottoms, xs @ rows[1], options.static_torque_nm)
     for _ in range(STUCK_PASSES):
-        now = xs @ rows[0] < options.stick_threshold_rad_s
+        now = (xs @ rows[0] < threshold) | bottoms
         if not now.any() or np.array_equal(now, stuck):
             break
         stuck = now
@@ -207,6 +215,15 @@ def kalman_estimate(
         stuck_passes=int(stuck.any()),
         bit_torque_time_s=d.t_bt,
     )
+
+
+def memory_s(ad: np.ndarray, cm: np.ndarray, gain: np.ndarray, dt_s: float = 1.0) -> float:
+    """The steady filter's memory: the time constant of its slowest closed-loop mode
+    (``(I - K C) A_d``), over which it rounds a corner of the bit's speed, in units of
+    ``dt_s`` (samples by default)."""
+    lam = np.abs(np.linalg.eigvals((np.eye(len(ad)) - gain @ cm) @ ad))
+    slowest = float(np.clip(np.max(lam), 1e-300, 1.0 - 1e-12))
+    return -dt_s / np.log(slowest)
 
 
 def _output_rows(string: DrillString, ss: ChainStateSpace) -> np.ndarray:

@@ -43,6 +43,10 @@ class EstimateOptions:
             sample rate, lowered to where the inverse's noise gain reaches 10.
         band_sigma: the band is the estimate +- this many standard deviations.
         stick_threshold_rad_s: the estimate's figures count the bit as stuck below this.
+        static_torque_nm: the bit's static friction capacity ``mu_s WOB R_bit`` (a
+            case's ``static_limit_nm``); the Kalman smoother's stops end where the string's
+            torque at the bit passes it (Karnopp's rule, :mod:`simcore.estimate.stick_rule`).
+            None: not known, the stops end where the smoothed speed leaves zero.
     """
 
     method: str = AUTO
@@ -53,6 +57,7 @@ class EstimateOptions:
     cutoff_hz: float | None = None
     band_sigma: float = 2.0
     stick_threshold_rad_s: float = STICK_THRESHOLD_RAD_S
+    static_torque_nm: float | None = None
 
     def __post_init__(self) -> None:
         if self.method not in METHOD_NAMES:
@@ -63,6 +68,7 @@ class EstimateOptions:
             ("torque_noise_nm", "N m"),
             ("bit_torque_time_s", "s"),
             ("cutoff_hz", "Hz"),
+            ("static_torque_nm", "N m"),
         ):
             value = getattr(self, name)
             if value is not None:

@@ -10,6 +10,10 @@ the top speed and that torque only, is then held to the measured bit speed: stic
 within 0.03, oscillation period within 5 %, correlation at least 0.8. The NOTE
 warns that the period between stick events is not the oscillation's on this record (not
 every cycle sticks), so the period compared is the oscillation's (both by measure's code).
+The bit's static capacity given to the estimator is the NOTE's median break-away torque,
+3.0 N m; cycle by cycle (between the measured bit speed's peaks), the estimate must stop
+in at least three quarters of the cycles in which the measured bit stops (below 2 r/min),
+and stop in no more than two in which it does not.
 """
 
 from __future__ import annotations
@@ -18,13 +22,15 @@ import numpy as np
 import pytest
 
 from service.measured import parse_map, read_measured
-from simcore import Bit, DrillString
+from simcore import Bit, DrillString, SimulationCase
 from simcore.estimate import EstimateOptions, estimate
 from simcore.results.measured import MeasuredSeries
 from tests.real_data import UFRJ_MAP, ufrj_rig_csv
 
 DRIVE_INERTIA_GRID = (1e-4, 3e-4, 1e-3, 3e-3, 1e-2)  # kg m^2
 DECIMATE = 5  # 1 kHz -> 200 Hz: the oscillation (2.7 Hz) keeps 74 samples a cycle
+BREAK_AWAY_NM = 3.0  # NOTE.md: the median break-away torque at the bit
+MEASURED_STOP_RAD_S = 2.0 * np.pi / 60.0  # NOTE.md's stick: below 2 r/min
 
 
 def rig(drive_inertia: float) -> DrillString:
@@ -56,7 +62,8 @@ def test_the_bit_speed_on_12_to_27_8_s_from_the_motor_side(record: MeasuredSerie
     calibration = record.window(0.5, 7.5)
     rms = {j: estimate(rig(j), calibration).comparisons[0].rms_error for j in DRIVE_INERTIA_GRID}
     best = min(rms, key=rms.__getitem__)
-    est = estimate(rig(best), record.window(12.0, 27.8), options=EstimateOptions())
+    window = record.window(12.0, 27.8)
+    est = estimate(rig(best), window, options=EstimateOptions(static_torque_nm=BREAK_AWAY_NM))
     assert est.method == "kalman"
     cmp = est.comparisons[0]
     measured, got = cmp.measured, est.figures
@@ -64,29 +71,53 @@ def test_the_bit_speed_on_12_to_27_8_s_from_the_motor_side(record: MeasuredSerie
     assert abs(got.bit.stick_fraction - measured.bit.stick_fraction) <= 0.03
     assert got.oscillation_period_s == pytest.approx(measured.oscillation_period_s, rel=0.05)
     assert cmp.correlation >= 0.8
+    w_measured = np.interp(est.t_s, window.t_s, np.asarray(window.bit_speed_rad_s))
+    stops_measured, stops_estimated = cycle_stops(w_measured, est.values["bit_speed"])
+    assert stops_measured.sum() >= 20  # the window is stick-slip cycle after cycle
+    assert (stops_estimated & stops_measured).sum() >= 0.75 * stops_measured.sum()
+    assert (stops_estimated & ~stops_measured).sum() <= 2
+
+
+def cycle_stops(w_measured: np.ndarray, w_estimated: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per cycle between the measured bit speed's peaks: does the measured bit stop (below
+    NOTE's 2 r/min), does the estimate (below the estimate's threshold, 1 r/min)?"""
+    from scipy.signal import find_peaks
+
+    from simcore.results.threshold import STICK_THRESHOLD_RAD_S
+
+    peaks, _ = find_peaks(w_measured, distance=40, prominence=3.0)  # 0.2 s, 3 rad/s
+    spans = list(zip(peaks[:-1], peaks[1:], strict=True))
+    measured = np.array([w_measured[a:b].min() < MEASURED_STOP_RAD_S for a, b in spans])
+    estimated = np.array([w_estimated[a:b].min() < STICK_THRESHOLD_RAD_S for a, b in spans])
+    return measured, estimated
 
 
 @pytest.fixture(scope="module")
-def calibrated() -> DrillString:
-    """The string of the model calibrated on the record's 0.5-7.5 s window, by the
+def calibrated() -> SimulationCase:
+    """The model calibrated on the record's 0.5-7.5 s window, by the
     calibration and options of tests/validation/test_ufrj_calibration.py (cached there per
     session: a validation run that also calibrates pays once)."""
     from tests.validation.test_ufrj_calibration import calibration
 
-    return calibration().case.string
+    return calibration().case
 
 
 @pytest.mark.slow
 @pytest.mark.xfail(
-    reason="the calibration of main fits the shaft at 0.34 N m/rad against the NOTE's 3.2 "
-    "(its hindcast replays the top speed, so the drive side is the template's 0.03 kg m^2): "
-    "estimated stick fraction 0.27 against 0.046, period 0.345 s against 0.372 s, "
-    "correlation 0.82",
+    reason="the calibrated model's drive side is the template's 0.03 kg m^2 (its hindcast "
+    "replays the top speed, so the calibration does not identify it; the fit on 0.5-7.5 s "
+    "gives 1e-4): the motor line's torque less 0.03 dw/dt misstates the shaft's torque and "
+    "the waveform's correlation is 0.35; stick fraction 0.038 against 0.046 and period "
+    "0.3727 s against 0.3725 s are met",
 )
 def test_the_bit_speed_on_12_to_27_8_s_from_a_calibrated_model(
-    record: MeasuredSeries, calibrated: DrillString
+    record: MeasuredSeries, calibrated: SimulationCase
 ) -> None:
-    est = estimate(calibrated, record.window(12.0, 27.8))
+    est = estimate(
+        calibrated.string,
+        record.window(12.0, 27.8),
+        options=EstimateOptions(static_torque_nm=calibrated.static_limit_nm),
+    )
     assert est.method == "kalman"
     cmp = est.comparisons[0]
     measured, got = cmp.measured, est.figures
