@@ -78,6 +78,7 @@ def test_sse_then_kill_9_then_the_archive_is_closed(tmp_path: Path) -> None:
         estimated = sum(len(d["t_s"]) for k, d in got if k == "estimate")
         assert estimated == 1200
         assert kinds.count("stick_onset") >= 5 and "severity" in kinds and kinds[-1] == "closed"
+        first_sid = sid
         # a second stream, the server killed while it runs
         sid = c.post("/v1/streams", json=body).json()["id"]
         for text in data:
@@ -96,6 +97,15 @@ def test_sse_then_kill_9_then_the_archive_is_closed(tmp_path: Path) -> None:
             topics = [ch.topic for _, ch, _ in r.iter_messages(log_time_order=False)]
             assert r.get_summary().statistics.message_count == len(cut)
         assert topics == cut
+        # both recorded as runs: the one closed by request, the one the restart closed
+        c.close()
+        c = httpx.Client(base_url=srv.url, timeout=30.0)  # the restarted server's port
+        runs = {r["id"]: r for r in c.get("/v1/runs", params={"kind": "stream"}).json()["runs"]}
+        assert set(runs) == {first_sid, sid}
+        assert runs[first_sid]["status"] == "closed" and runs[sid]["status"] == "recovered"
+        assert all(r["regime"] == "stick_slip" and r["viewer_url"] for r in runs.values())
+        mcap = c.get(runs[sid]["mcap_url"])
+        assert mcap.status_code == 200 and len(mcap.content) == runs[sid]["archive_bytes"]
     finally:
         c.close()
         srv.stop()
