@@ -208,7 +208,9 @@ def main(argv: list[str] | None = None) -> None:
     args = p.parse_args(argv or [])
     case = _case()
     with tempfile.TemporaryDirectory() as tmp:
-        srv = ServiceProcess(Path(tmp) / "data", free_port(), log=args.server_log or Path(tmp) / "server.log")
+        srv = ServiceProcess(
+            Path(tmp) / "data", free_port(), log=args.server_log or Path(tmp) / "server.log"
+        )
         srv.migrate()
         srv.start()
         try:
