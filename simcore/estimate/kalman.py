@@ -49,15 +49,26 @@ class Outputs:
 
 
 def discretise(a: np.ndarray, qc: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """``(A_d, Q_d)`` of ``dx = A x dt + dW``, ``E[dW dW^T] = Q_c dt`` (Van Loan's block)."""
+    """``(A_d, Q_d)`` of ``dx = A x dt + dW``, ``E[dW dW^T] = Q_c dt`` (Van Loan's block).
+
+    Van Loan's block holds ``exp(-A dt)``, which overflows for a stiff chain (a drive inertia
+    of 1e-6 kg m^2 on a 5 N m/rad shaft at 200 Hz); so it is taken over ``dt / 2^m`` with
+    ``|A| dt / 2^m <= 1`` and doubled back exactly, ``Q(2h) = Q(h) + A_d(h) Q(h) A_d(h)^T``,
+    ``A_d(2h) = A_d(h)^2`` (m = 0, the plain block, wherever it does not overflow)."""
     n = a.shape[0]
+    norm = float(np.abs(a).sum(axis=0).max()) * dt
+    m = int(np.ceil(np.log2(norm))) if norm > 1.0 else 0
+    h = dt / 2**m
     block = np.zeros((2 * n, 2 * n))
     block[:n, :n] = -a
     block[:n, n:] = qc
     block[n:, n:] = a.T
-    e = expm(block * dt)
+    e = expm(block * h)
     ad = e[n:, n:].T
     qd = ad @ e[:n, n:]
+    for _ in range(m):
+        qd = qd + ad @ qd @ ad.T
+        ad = ad @ ad
     return ad, 0.5 * (qd + qd.T)
 
 

@@ -23,10 +23,12 @@ import numpy as np
 from service.jobs.model import run_id_for
 from simcore import OutputOptions, SimulationCase, simulate
 from simcore.results.figures import measured_from_result
+from simcore.results.measured import MeasuredSeries
 from simcore.spec.drive import ImposedSpeedDrive, MotorLineDrive
-from simcore.spec.model_plain import case_from_model
+from simcore.spec.model_plain import case_from_model, model_to_dict
 from simcore.spec.schedule import Schedule
 from simcore.studies.lab_rig import measure, rig_case
+from simcore.units import RAD_S_PER_RPM
 from tests.simcore.drive_cases import STRIBECK, WOB
 from tests.simcore.drive_cases import rig as two_inertia_rig
 
@@ -154,6 +156,30 @@ def calibration_request(**over: object) -> dict:
 
 STREAM_HZ = 100.0
 STREAM_CASE = SimulationCase(two_inertia_rig(), STRIBECK, MotorLineDrive(10.0, 3.0), WOB, 30.0)
+
+
+def ndjson(s: MeasuredSeries, a: int, b: int) -> str:
+    """Samples ``a:b`` of ``s`` as a stream's NDJSON batch, in drillers' units."""
+    rows = zip(s.t_s[a:b], s.top_speed_rad_s[a:b], s.surface_torque_nm[a:b], strict=True)
+    return "\n".join(json.dumps({"t": float(t), "top_speed": float(w) / RAD_S_PER_RPM,
+                                 "surface_torque": float(q)}) for t, w, q in rows)  # fmt: skip
+
+
+def open_body(**over: object) -> dict:
+    """A stream's opening body for :data:`STREAM_CASE`, fields ``over`` replaced."""
+    return {"model": model_to_dict(STREAM_CASE), "sample_hz": STREAM_HZ, "archive": False, **over}
+
+
+def designed(c, sid: str, timeout_s: float = 60.0) -> dict:
+    """The stream once its filter's design (on the designer's thread) is done."""
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        view = c.get(f"/v1/streams/{sid}").json()
+        if not view["designing"]:
+            return view
+        time.sleep(0.01)
+    raise TimeoutError("the design did not finish")
+
 
 # --- a many-section field string ----------------------------------------------------------
 

@@ -8,7 +8,6 @@ sample sent.
 
 from __future__ import annotations
 
-import json
 import warnings
 
 import numpy as np
@@ -21,7 +20,7 @@ from simcore.results.figures import measured_from_result
 from simcore.results.measured import MeasuredSeries
 from simcore.spec.model_plain import model_to_dict
 from simcore.units import RAD_S_PER_RPM
-from tests.service.helpers import STREAM_CASE, STREAM_HZ
+from tests.service.helpers import STREAM_CASE, STREAM_HZ, designed, ndjson, open_body
 
 with warnings.catch_warnings():  # starlette asks for httpx2 instead of httpx: not a failure
     warnings.simplefilter("ignore")
@@ -35,34 +34,11 @@ def surface() -> MeasuredSeries:
     ).window(15, 30)
 
 
-def ndjson(s: MeasuredSeries, a: int, b: int) -> str:
-    rows = zip(s.t_s[a:b], s.top_speed_rad_s[a:b], s.surface_torque_nm[a:b], strict=True)
-    return "\n".join(json.dumps({"t": float(t), "top_speed": float(w) / RAD_S_PER_RPM,
-                                 "surface_torque": float(q)}) for t, w, q in rows)  # fmt: skip
-
-
 def csv(s: MeasuredSeries, a: int, b: int) -> str:
     lines = ["surface_torque,t,top_speed"]
     for t, w, q in zip(s.t_s[a:b], s.top_speed_rad_s[a:b], s.surface_torque_nm[a:b], strict=True):
         lines.append(f"{float(q)!r},{float(t)!r},{float(w) / RAD_S_PER_RPM!r}")
     return "\n".join(lines)
-
-
-def open_body(**over: object) -> dict:
-    return {"model": model_to_dict(STREAM_CASE), "sample_hz": STREAM_HZ, "archive": False, **over}
-
-
-def designed(c, sid: str, timeout_s: float = 60.0) -> dict:
-    """The stream once its filter's design (on the designer's thread) is done."""
-    import time
-
-    end = time.monotonic() + timeout_s
-    while time.monotonic() < end:
-        view = c.get(f"/v1/streams/{sid}").json()
-        if not view["designing"]:
-            return view
-        time.sleep(0.01)
-    raise TimeoutError("the design did not finish")
 
 
 def test_batches_in_ndjson_and_csv_are_counted_and_estimated(service, surface) -> None:

@@ -10,8 +10,6 @@ reader on the file the row points to.
 from __future__ import annotations
 
 import io
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -22,9 +20,9 @@ from simcore.estimate import EstimateOptions
 from simcore.estimate.online import open_filter, step
 from simcore.results.figures import measured_figures, measured_from_result
 from simcore.results.measured import MeasuredSeries
-
-sys.path.append(str(Path(__file__).resolve().parent))
-from test_streams_api import CASE, HZ, designed, ndjson, open_body  # noqa: E402
+from tests.service.helpers import STREAM_CASE as CASE
+from tests.service.helpers import STREAM_HZ as HZ
+from tests.service.helpers import designed, ndjson, open_body
 
 NDJSON = {"content-type": "application/x-ndjson"}
 N = 1500  # 15 s at 100 Hz: about ten stick-slip cycles of the rig

@@ -18,6 +18,8 @@ and stop in no more than two in which it does not.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -102,22 +104,27 @@ def calibrated() -> SimulationCase:
     return calibration().case
 
 
+def with_drive_inertia(string: DrillString, j: float) -> DrillString:
+    return replace(string, inertia_kg_m2=(j, *string.inertia_kg_m2[1:]))
+
+
 @pytest.mark.slow
-@pytest.mark.xfail(
-    reason="the calibrated model's drive side is the template's 0.03 kg m^2 (its hindcast "
-    "replays the top speed, so the calibration does not identify it; the fit on 0.5-7.5 s "
-    "gives 1e-4): the motor line's torque less 0.03 dw/dt misstates the shaft's torque and "
-    "the waveform's correlation is 0.35; stick fraction 0.038 against 0.046 and period "
-    "0.3727 s against 0.3725 s are met",
-)
 def test_the_bit_speed_on_12_to_27_8_s_from_a_calibrated_model(
     record: MeasuredSeries, calibrated: SimulationCase
 ) -> None:
-    est = estimate(
-        calibrated.string,
-        record.window(12.0, 27.8),
-        options=EstimateOptions(static_torque_nm=calibrated.static_limit_nm),
-    )
+    # the calibration replays the top speed, so it fits the bit side (shaft, bit inertia,
+    # friction) and never sees the drive's inertia; that one is fitted as the NOTE rig's
+    # is, on the same 0.5-7.5 s window (the estimate's RMS error over a decade grid)
+    fit = record.window(0.5, 7.5)
+    cap = EstimateOptions(static_torque_nm=calibrated.static_limit_nm)
+    rms = {
+        j: estimate(with_drive_inertia(calibrated.string, j), fit, options=cap)
+        .comparisons[0]
+        .rms_error
+        for j in DRIVE_INERTIA_GRID
+    }
+    string = with_drive_inertia(calibrated.string, min(rms, key=rms.__getitem__))
+    est = estimate(string, record.window(12.0, 27.8), options=cap)
     assert est.method == "kalman"
     cmp = est.comparisons[0]
     measured, got = cmp.measured, est.figures
