@@ -4,7 +4,7 @@
 (constant torque) or scipy's explicit ``solve_ivp`` (speed control): O(N^3), or crawling on a
 stiff refined chain. For chains longer than
 :data:`simcore.physics.lookahead.DENSE_MAX_ELEMENTS` it calls this instead: the locked chain
-is followed on the implicit path (:func:`simcore.solvers.kernel.implicit.run_implicit`,
+is followed on the implicit path (:func:`simcore.solvers.kernel.hybrid.run_implicit`,
 which locates a break-away as an event) in spans of doubling length, until the bit breaks
 away (True), the chain is at rest with the torque at the bit settled (False), or the
 lookahead's horizon ends (False). The horizon is that of the dense lookahead, 25 slowest
@@ -24,8 +24,7 @@ from scipy.sparse.linalg import ArpackNoConvergence, eigs
 from ...physics.lookahead import DECAY_TIMES, DENSE_MAX_ELEMENTS, MAX_HORIZON_S
 from ...physics.model import ChainModel, link_torques
 from ...spec.drive import CONSTANT_TORQUE, DRIVE_CODES
-from .hybrid import S_EVENTS, S_STATUS
-from .implicit import run_implicit
+from .hybrid import S_EVENTS, S_STATUS, run_implicit
 from .implicit_solve import pack_implicit
 from .solve import NEVER_STOP, _read_only
 

@@ -10,7 +10,7 @@ from ...physics.model import ChainModel, initial_vector
 from ...results.raw import RawRun
 from ...spec.case import SimulationCase
 from ...spec.options import OutputOptions, SolverOptions
-from .implicit import run_implicit
+from .hybrid import run_implicit
 from .solve import NEVER_STOP, _read_only, pack_model, run_packed
 
 
