@@ -116,56 +116,57 @@ MAX_FACTOR = 10.0
 ERROR_EXPONENT = -0.2
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def set_point_at(fp, t):
     """The drive's set point (its control value) at ``t`` on the current piece."""
     return fp[F_DRIVE_P0] + fp[F_SET_RATE] * (t - fp[F_PIECE_T0])
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def normal_torque_at(fp, t):
     """``N = R_b W`` at ``t`` on the current piece (a WOB schedule moves it)."""
     return fp[F_NORMAL_TORQUE] + fp[F_NORMAL_RATE] * (t - fp[F_PIECE_T0])
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def static_limit_at(fp, t):
     """``T_s`` at ``t`` on the current piece."""
     return fp[F_STATIC_LIMIT] + fp[F_STATIC_RATE] * (t - fp[F_PIECE_T0])
 
 
 @njit(cache=True, nogil=True, inline="always")
-def drive_law(fp, t, y, n):
+def drive_law(code, sp, p1, p2, p3, p4, w0, z):
     """``(T_m, dz/dt)``: the drive's torque and its controller state's rate, selected by
     the drive's code. The one place in the explicit kernel that mirrors
     :data:`simcore.spec.drive.DRIVE_LAWS` (compiled code cannot call through a table):
     a new drive adds its class and row there and its branch here and in
     ``sdirk.drive_implicit``, nothing else. The formulas are each class's ``torque`` law
-    (docs/model.md section 3); ``fp[F_DRIVE_P0:]`` holds the five numbers of its
-    ``encode()`` (the first, the set point, moved by its schedule), ``y[2 n]`` its state if
-    it has one. A kinematic drive has no torque law (:func:`rhs` prescribes its speed)."""
-    p0 = F_DRIVE_P0
-    code = fp[F_DRIVE_CODE]
-    sp = set_point_at(fp, t)
+    (docs/model.md section 3); ``sp, p1..p4`` are the five numbers of its ``encode()`` (the
+    first, the set point, at ``t`` on its schedule's piece), ``w0`` the drive's speed and
+    ``z`` its state if it has one (else 0). A kinematic drive has no torque law
+    (:func:`rhs` prescribes its speed).
+
+    Scalars only, and inlined: an array passed into an inlined helper costs a reference
+    count per call, which the right-hand side (seven calls a step) cannot afford."""
     if code == CONSTANT_TORQUE:
         return sp, 0.0
     if code == IMPOSED_SPEED:
         return 0.0, 0.0
     if code == MOTOR_LINE:  # slope (T_stall / w_nl) times the distance to no-load speed
-        return fp[p0 + 1] * (sp - y[n]), 0.0
+        return p1 * (sp - w0), 0.0
     if code != SPEED_PI:  # a drive without its branch here: NaN fails the run, never another law
         return math.nan, math.nan
     # set speed, kp, ki, upper and lower torque limits; back-calculation anti-windup
-    err = sp - y[n]
-    cmd = fp[p0 + 1] * err + y[2 * n]
-    tm = min(max(cmd, fp[p0 + 4]), fp[p0 + 3])
-    dz = fp[p0 + 2] * err
-    if fp[p0 + 2] > 0.0:
-        dz = dz + (tm - cmd) * (fp[p0 + 2] / fp[p0 + 1])
+    err = sp - w0
+    cmd = p1 * err + z
+    tm = min(max(cmd, p4), p3)
+    dz = p2 * err
+    if p2 > 0.0:
+        dz = dz + (tm - cmd) * (p2 / p1)
     return tm, dz
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def bit_friction_coefficient(fp, nt, x):
     """``(mu, sigma)`` of the formation's friction curve at ``x = s w_b`` under the normal
     torque ``nt`` (:func:`normal_torque_at` under a WOB schedule; see
@@ -185,18 +186,24 @@ def bit_friction_coefficient(fp, nt, x):
 @njit(cache=True, nogil=True)
 def rhs(fp, mode, s, t, y, out, row):
     """``out[row] = dy/dt`` at time ``t`` in the given bit mode (the same formulas as
-    simcore.physics.model)."""
+    simcore.physics.model). Every read of ``fp`` is here and the helpers take scalars (see
+    :func:`drive_law`)."""
     n = int(fp[F_N])
     oj = F_HEADER
     ok = F_HEADER + n
     oc = F_HEADER + 2 * n - 1
     w0 = y[n]
-    tm, dz = drive_law(fp, t, y, n)
-    if fp[F_N_DRIVE_STATES] > 0.0:
+    p0 = F_DRIVE_P0
+    code = fp[F_DRIVE_CODE]
+    with_state = fp[F_N_DRIVE_STATES] > 0.0
+    z = y[2 * n] if with_state else 0.0
+    sp = fp[p0] + fp[F_SET_RATE] * (t - fp[F_PIECE_T0])  # set_point_at
+    tm, dz = drive_law(code, sp, fp[p0 + 1], fp[p0 + 2], fp[p0 + 3], fp[p0 + 4], w0, z)
+    if with_state:
         out[row, 2 * n] = dz
     tau_prev = fp[ok] * (y[0] - y[1]) + fp[oc] * (y[n] - y[n + 1])
     out[row, 0] = w0
-    if fp[F_DRIVE_CODE] == IMPOSED_SPEED:  # the drive element follows its set speed
+    if code == IMPOSED_SPEED:  # the drive element follows its set speed
         out[row, n] = fp[F_SET_RATE]
     else:
         out[row, n] = (tm - fp[F_DRIVE_DAMPING] * w0 - tau_prev) / fp[oj]
@@ -210,8 +217,17 @@ def rhs(fp, mode, s, t, y, out, row):
         out[row, 2 * n - 1] = 0.0
     else:
         wb = y[2 * n - 1]
-        nt = normal_torque_at(fp, t)
-        mu = bit_friction_coefficient(fp, nt, s * wb)[0]
+        nt = fp[F_NORMAL_TORQUE] + fp[F_NORMAL_RATE] * (t - fp[F_PIECE_T0])  # normal_torque_at
+        mu = friction_curve(
+            fp[F_CURVE_CODE],
+            fp[F_MU_C],
+            fp[F_MU_S],
+            fp[F_CURVE_RATE],
+            fp[F_CURVE_SHAPE],
+            fp[F_CURVE_VISCOUS],
+            nt,
+            s * wb,
+        )[0]
         tf = -s * nt * mu - fp[F_BIT_DAMPING] * wb
         out[row, n - 1] = wb
         out[row, 2 * n - 1] = (tau_prev + tf) / fp[oj + n - 1]
