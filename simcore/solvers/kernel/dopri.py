@@ -28,6 +28,7 @@ from numba import njit
 
 from ...spec.codes import STICK
 from ...spec.drive import CONSTANT_TORQUE, IMPOSED_SPEED, MOTOR_LINE, SPEED_PI
+from ._jit import borrowing
 from .friction_curve import friction_curve
 
 # scalar slots of fp
@@ -116,19 +117,19 @@ MAX_FACTOR = 10.0
 ERROR_EXPONENT = -0.2
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def set_point_at(fp, t):
     """The drive's set point (its control value) at ``t`` on the current piece."""
     return fp[F_DRIVE_P0] + fp[F_SET_RATE] * (t - fp[F_PIECE_T0])
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def normal_torque_at(fp, t):
     """``N = R_b W`` at ``t`` on the current piece (a WOB schedule moves it)."""
     return fp[F_NORMAL_TORQUE] + fp[F_NORMAL_RATE] * (t - fp[F_PIECE_T0])
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def static_limit_at(fp, t):
     """``T_s`` at ``t`` on the current piece."""
     return fp[F_STATIC_LIMIT] + fp[F_STATIC_RATE] * (t - fp[F_PIECE_T0])
@@ -166,7 +167,7 @@ def drive_law(code, sp, p1, p2, p3, p4, w0, z):
     return tm, dz
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def bit_friction_coefficient(fp, nt, x):
     """``(mu, sigma)`` of the formation's friction curve at ``x = s w_b`` under the normal
     torque ``nt`` (:func:`normal_torque_at` under a WOB schedule; see
@@ -183,7 +184,7 @@ def bit_friction_coefficient(fp, nt, x):
     )
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def rhs(fp, mode, s, t, y, out, row):
     """``out[row] = dy/dt`` at time ``t`` in the given bit mode (the same formulas as
     simcore.physics.model). Every read of ``fp`` is here and the helpers take scalars (see
@@ -233,7 +234,7 @@ def rhs(fp, mode, s, t, y, out, row):
         out[row, 2 * n - 1] = (tau_prev + tf) / fp[oj + n - 1]
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def bit_torque(fp, y):
     """``T_e``, the torque the last link carries to the bit."""
     n = int(fp[F_N])
@@ -242,7 +243,7 @@ def bit_torque(fp, y):
     )
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def rms_scaled(v, y, rtol, atol, ns):
     acc = 0.0
     for i in range(ns):
@@ -251,7 +252,7 @@ def rms_scaled(v, y, rtol, atol, ns):
     return math.sqrt(acc / ns)
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def initial_step(fp, mode, s, t0, y0, K, ytmp, t_bound, max_step, rtol, atol, ns):
     """scipy's ``select_initial_step`` (order 4); ``K[0]`` holds ``f(t0, y0)``; uses ``K[1]``."""
     interval = abs(t_bound - t0)
@@ -280,7 +281,7 @@ def initial_step(fp, mode, s, t0, y0, K, ytmp, t_bound, max_step, rtol, atol, ns
     return min(100.0 * h0, h1, interval, max_step)
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def dopri_step(fp, mode, s, t, y, h, K, ynew, ytmp, rtol, atol, ns):
     """One trial step from ``y`` at ``t`` (``K[0] = f(t, y)``): fills ``K[1:7]``, ``ynew``;
     error norm."""
@@ -316,7 +317,7 @@ def dopri_step(fp, mode, s, t, y, h, K, ynew, ytmp, rtol, atol, ns):
     return math.sqrt(acc / ns)
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def dense_coefficients(K, Q, ns):
     """``Q = (K^T P)^T``, shape ``(4, ns)``: the quartic interpolant of the last step."""
     for j in range(4):
@@ -331,20 +332,20 @@ def dense_coefficients(K, Q, ns):
             )
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def dense_at(Q, y_old, t_old, h, t, c):
     """Component ``c`` of the interpolant at time ``t``."""
     x = (t - t_old) / h
     return y_old[c] + h * (x * (Q[0, c] + x * (Q[1, c] + x * (Q[2, c] + x * Q[3, c]))))
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def dense_x(Q, y_old, h, x, c):
     """Component ``c`` of the interpolant at the step fraction ``x = (t - t_old) / h``."""
     return y_old[c] + h * (x * (Q[0, c] + x * (Q[1, c] + x * (Q[2, c] + x * Q[3, c]))))
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def dense_bit_torque(fp, Q, y_old, t_old, h, t):
     """``T_e`` of the interpolant at ``t`` (only the four components it needs)."""
     n = int(fp[F_N])

@@ -10,8 +10,8 @@ scipy's quartic.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from ._jit import borrowing, owning
 from .dopri import ERROR_EXPONENT, MIN_FACTOR, dense_coefficients, dopri_step, initial_step, rhs
 
 NFEV_PER_STEP = 6  # FSAL: the seventh stage is the next step's first
@@ -23,7 +23,7 @@ STOP_EVERY = 1024
 __all__ = ["ERROR_EXPONENT", "INF_SHRINK", "NFEV_PER_STEP", "STOP_EVERY"]
 
 
-@njit(cache=True, nogil=True)
+@owning
 def buffers(ns):
     """``(K, F, W)``: the seven stages, the row holding ``f`` at a step's start (``K[0]``
     itself: first same as last) and the method's scratch (none)."""
@@ -31,20 +31,20 @@ def buffers(ns):
     return K, K, np.empty((1, 1))
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def first_step(fp, mode, s, t, y, F, ytmp, t_bound, max_step, rtol, atol, ns, h_prev):
     """``f(t, y)`` into ``F[0]`` and the interval's first trial step: ``(h, evaluations)``."""
     rhs(fp, mode, s, t, y, F, 0)
     return initial_step(fp, mode, s, t, y, F, ytmp, t_bound, max_step, rtol, atol, ns), 2
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def attempt(fp, mode, s, t, y, h, K, F, W, ynew, ytmp, rtol, atol, ns):
     """One trial step into ``ynew`` (``K[6] = f(ynew)``); its error norm."""
     return dopri_step(fp, mode, s, t, y, h, K, ynew, ytmp, rtol, atol, ns)
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def interpolant(y, ynew, K, F, h, Q, ns):
     """The accepted step's quartic continuous extension (scipy's ``RK45``) into ``Q``."""
     dense_coefficients(K, Q, ns)

@@ -14,19 +14,19 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from ._jit import borrowing
 
 NEWTON_ITERATIONS = 60
 # a root located to dx misses the extreme by |w''| (h dx)^2 / 2: nothing at this dx
 X_TOL = 1e-12
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def _slope(q0, q1, q2, q3, x):
     return q0 + x * (2.0 * q1 + x * (3.0 * q2 + x * 4.0 * q3))
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def _root(q0, q1, q2, q3, u, v, pu):
     """The root of the cubic in ``[u, v]``, where it changes sign (``pu = p(u)``)."""
     x = 0.5 * (u + v)
@@ -48,7 +48,7 @@ def _root(q0, q1, q2, q3, u, v, pu):
     return x
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def _piece(Q, y_old, h, c, u, v, wmax, wmin):
     """Fold the extreme of the piece ``[u, v]`` (``p`` monotone there) into ``wmax, wmin``."""
     q0, q1, q2, q3 = Q[0, c], Q[1, c], Q[2, c], Q[3, c]
@@ -62,7 +62,7 @@ def _piece(Q, y_old, h, c, u, v, wmax, wmin):
     return wmax, wmin
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def _turning(Q, y_old, h, c, x_lo, x_hi, wmax, wmin):
     """The interior extremes: cut at the turning points of ``p``, one root per piece."""
     # the turning points of p: roots of 12 q3 x^2 + 6 q2 x + 2 q1 (stable quadratic formula)
@@ -93,7 +93,7 @@ def _turning(Q, y_old, h, c, x_lo, x_hi, wmax, wmin):
     return wmax, wmin
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def fold_extremes(Q, y_old, h, c, x_lo, x_hi, wmax, wmin):
     """``(max(wmax, max w), min(wmin, min w))`` of component ``c`` over ``[x_lo, x_hi]``."""
     q0, q1, q2, q3 = Q[0, c], Q[1, c], Q[2, c], Q[3, c]

@@ -13,9 +13,9 @@ samples and statistics are not written again.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from . import explicit, implicit
+from ._jit import owning
 from .interval import N_ROW
 from .loop import (
     CHATTER,
@@ -42,7 +42,7 @@ run_hybrid = make_run(explicit)
 run_implicit = make_run(implicit)
 
 
-@njit(cache=True, nogil=True)
+@owning
 def run_cells(
     fp_all,
     fp_off,

@@ -15,10 +15,10 @@ that this path adds travels after the explicit kernel's flat model.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from ...spec.codes import STICK
 from ...spec.drive import IMPOSED_SPEED
+from ._jit import borrowing, owning
 from .dopri import F_DRIVE_CODE, F_DRIVE_DAMPING, F_HEADER, F_N, initial_step, rhs
 from .sdirk import ERROR_EXPONENT, N_STAGES, sdirk_step
 
@@ -29,7 +29,7 @@ STOP_EVERY = 1
 __all__ = ["ERROR_EXPONENT", "INF_SHRINK", "NFEV_PER_STEP", "STOP_EVERY"]
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def rhs_wall(fp, mode, s, t, y, out, row):
     """``out[row] = dy/dt``: the explicit kernel's right-hand side plus the wall damping."""
     rhs(fp, mode, s, t, y, out, row)
@@ -43,7 +43,7 @@ def rhs_wall(fp, mode, s, t, y, out, row):
         out[row, 2 * n - 1] = 0.0
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def hermite(y0, y1, K0, K, h, Q, ns):
     """Cubic Hermite interpolant of a step in the quartic layout ``y0 + h sum Q_j x^(j+1)``."""
     last = K.shape[0] - 1
@@ -57,14 +57,14 @@ def hermite(y0, y1, K0, K, h, Q, ns):
         Q[3, c] = 0.0
 
 
-@njit(cache=True, nogil=True)
+@owning
 def buffers(ns):
     """``(K, F, W)``: the five stage derivatives, ``f`` at a step's start (row 0; row 1 is
     :func:`.dopri.initial_step`'s scratch) and the stage solves' scratch."""
     return np.empty((N_STAGES, ns)), np.empty((2, ns)), np.empty((8, ns))
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def first_step(fp, mode, s, t, y, F, ytmp, t_bound, max_step, rtol, atol, ns, h_prev):
     """``f(t, y)`` into ``F[0]`` and the interval's first trial step: ``(h, evaluations)``.
 
@@ -77,14 +77,14 @@ def first_step(fp, mode, s, t, y, F, ytmp, t_bound, max_step, rtol, atol, ns, h_
     return initial_step(fp, mode, s, t, y, F, ytmp, t_bound, max_step, rtol, atol, ns), 2
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def attempt(fp, mode, s, t, y, h, K, F, W, ynew, ytmp, rtol, atol, ns):
     """One trial SDIRK4 step into ``ynew`` (``K[4] = f(ynew)``: stiffly accurate); its error
     norm, ``inf`` if a stage's end equations had no solution."""
     return sdirk_step(fp, mode, s, t, y, h, K, ynew, W, rtol, atol, ns)
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def interpolant(y, ynew, K, F, h, Q, ns):
     """The accepted step's cubic Hermite extension into ``Q`` (quartic layout)."""
     hermite(y, ynew, F, K, h, Q, ns)

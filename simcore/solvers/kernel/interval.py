@@ -21,10 +21,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from ...spec.codes import EVENT_SLIP, EVENT_STICK, SLIP, STICK
 from ...units import RAD_S_PER_RPM
+from ._jit import borrowing, owning
 from .dopri import (
     F_N,
     F_PIECE_T0,
@@ -52,7 +52,7 @@ GL_W = (0.34785484513745357, 0.6521451548625464, 0.6521451548625464, 0.347854845
 EPS = 2.220446049250313e-16
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def _event_value(fp, mode, s, Q, y_old, t_old, h, t):
     if mode == STICK:
         return abs(dense_bit_torque(fp, Q, y_old, t_old, h, t)) - static_limit_at(fp, t)
@@ -60,7 +60,7 @@ def _event_value(fp, mode, s, Q, y_old, t_old, h, t):
     return s * dense_at(Q, y_old, t_old, h, t, 2 * n - 1) + fp[F_ZERO_CROSSING]
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def _locate(fp, mode, s, Q, y_old, t_old, h, a, b, ga, gb):
     """A root of the event function in ``[a, b]`` (signs of ``ga``, ``gb`` differ): Illinois."""
     if ga == 0.0:
@@ -90,7 +90,7 @@ def _locate(fp, mode, s, Q, y_old, t_old, h, a, b, ga, gb):
     return b
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def _rop(fp, w, t):
     # a WOB schedule moves the coefficient (it is cut at 0 below the WOB threshold)
     coef = fp[F_ROP_COEFFICIENT] + fp[F_ROP_RATE] * (t - fp[F_PIECE_T0])
@@ -99,7 +99,7 @@ def _rop(fp, w, t):
     return coef * (max(w, 0.0) / RAD_S_PER_RPM) ** fp[F_ROP_EXPONENT]
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def _fold(fp, Q, y_old, t_old, h, inv_h, lo, hi, ib, wmax, wmin, rop):
     """Fold ``[lo, hi]`` (inside one step) into a row: located speed extremes, ROP by 4-point GL."""
     half = 0.5 * (hi - lo)
@@ -115,7 +115,7 @@ def _fold(fp, Q, y_old, t_old, h, inv_h, lo, hi, ib, wmax, wmin, rop):
     return wmax, wmin, rop
 
 
-@njit(cache=True, nogil=True)
+@owning
 def _grow_rows(rows, n_rows):
     if n_rows < rows.shape[0]:
         return rows
@@ -124,7 +124,7 @@ def _grow_rows(rows, n_rows):
     return bigger
 
 
-@njit(cache=True, nogil=True)
+@owning
 def _grow_events(ev_t, ev_k, n_ev):
     if n_ev < ev_t.shape[0]:
         return ev_t, ev_k
@@ -135,7 +135,7 @@ def _grow_events(ev_t, ev_k, n_ev):
     return t2, k2
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def open_row(acc, a, phi):
     """Start the statistics row of an interval (or of a split) at ``a``, bit angle ``phi``."""
     acc[R_A] = a
@@ -146,7 +146,7 @@ def open_row(acc, a, phi):
     acc[R_PHI_END] = phi
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def initial_mode(fp, y, ev_t, ev_k):
     """``(mode, s, n_events)`` at the start: a turning bit slips its way; a bit at rest
     slips at once (an event at t = 0) if the torque on it reaches the static limit."""
@@ -161,7 +161,7 @@ def initial_mode(fp, y, ev_t, ev_k):
     return STICK, 1.0, 0
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def event_value_at(fp, mode, s, y, t):
     """The event function at state ``y`` at ``t``: ``|T_e| - T_s(t)`` in stick,
     ``s w_b + offset`` in slip."""
@@ -170,7 +170,7 @@ def event_value_at(fp, mode, s, y, t):
     return s * y[2 * int(fp[F_N]) - 1] + fp[F_ZERO_CROSSING]
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def locate_switch(fp, mode, s, Q, y, ynew, t, t_new, h, t_end, g_old):
     """Returns ``(crossed, g_new, t1, last)``: whether the step ``[t, t_new]`` switches the
     mode, the event function at its end, where the step's part in this mode ends (the
@@ -193,7 +193,7 @@ def locate_switch(fp, mode, s, Q, y, ynew, t, t_new, h, t_end, g_old):
     return True, g_new, te, False
 
 
-@njit(cache=True, nogil=True)
+@owning
 def record_step(
     fp,
     mode,
@@ -274,7 +274,7 @@ def record_step(
     return rows, n_rows, isp, nxt
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def state_at_switch(fp, mode, Q, y, t, h, te, phi_held, ye):
     """The state at a switch at ``te`` into ``ye``: the bit at exactly zero speed and,
     after a stick, at the angle it was held at."""
@@ -286,7 +286,7 @@ def state_at_switch(fp, mode, Q, y, t, h, te, phi_held, ye):
     ye[2 * n - 1] = 0.0
 
 
-@njit(cache=True, nogil=True)
+@owning
 def close_interval(rows, n_rows, acc, b, mode):
     """The interval's last row, ending at ``b``. Returns ``(rows, n_rows)``."""
     rows = _grow_rows(rows, n_rows)
@@ -303,7 +303,7 @@ def close_interval(rows, n_rows, acc, b, mode):
     return rows, n_rows + 1
 
 
-@njit(cache=True, nogil=True)
+@owning
 def switch_mode(fp, ye, mode, s, te, ev_t, ev_k, n_ev, reversals):
     """The mode after a switch at ``te``: stick to slip (an event), slip to stick (an event)
     or, a bit that reaches zero speed with ``|T_e| >= T_s``, a reversal (counted).

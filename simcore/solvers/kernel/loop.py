@@ -38,9 +38,9 @@ import math
 from types import ModuleType
 
 import numpy as np
-from numba import njit
 
 from ...spec.codes import STICK
+from ._jit import owning
 from .dopri import F_N, F_N_DRIVE_STATES, MAX_FACTOR, MIN_FACTOR, SAFETY
 from .interval import (
     N_ACC,
@@ -67,7 +67,7 @@ S_STEPS, S_REJECTED, S_NFEV, S_REVERSALS, S_MODE, S_STATUS, S_SAMPLES, S_EVENTS,
 N_STATS = 9
 
 
-@njit(cache=True, nogil=True)
+@owning
 def run_outcome(stats, steps, rejected, nfev, reversals, mode, status, samples, n_ev, n_rows,
                 s, t_last):  # fmt: skip
     """Write a finished run's counters into ``stats`` and return its two floats (the slip
@@ -103,7 +103,7 @@ def make_run(method: ModuleType):  # type: ignore[no-untyped-def]
     ``STOP_EVERY`` steps.
     """
 
-    @njit(cache=True, nogil=True)
+    @owning
     def run(
         fp,
         y0,

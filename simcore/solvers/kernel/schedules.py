@@ -13,15 +13,15 @@ method never steps across a jump or a kink.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from ...spec.drive import IMPOSED_SPEED
+from ._jit import borrowing
 from .dopri import F_DRIVE_CODE, F_DRIVE_P0, F_PIECE_T0, F_SCHEDULES
 
 TRACK_HEAD = 4  # slot, rate slot, count, before
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def piece(fp, o, t):
     """``(value, rate)`` of the track at ``fp[o:]`` on the piece that starts at ``t``: the
     rule of :func:`simcore.spec.schedule.pieces` for one time."""
@@ -41,7 +41,7 @@ def piece(fp, o, t):
     return fp[ov + i] + rate * (t - fp[ot + i]), rate
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def enter_piece(fw, t, y, n):
     """Start the schedules' piece at ``t`` in the loop's own model copy ``fw``; a kinematic
     drive's element takes the set speed there (a step in it is a step of the speed)."""
@@ -58,7 +58,7 @@ def enter_piece(fw, t, y, n):
         y[n] = fw[F_DRIVE_P0]
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def next_break(fp, t, t_end):
     """The first breakpoint of any track after ``t``, or ``t_end`` if none comes before."""
     best = t_end

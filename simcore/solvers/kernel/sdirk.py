@@ -33,10 +33,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from ...spec.codes import STICK
 from ...spec.drive import CONSTANT_TORQUE, IMPOSED_SPEED, MOTOR_LINE, SPEED_PI
+from ._jit import borrowing
 from .dopri import (
     F_BIT_DAMPING,
     F_DRIVE_CODE,
@@ -74,7 +74,7 @@ def ground_offset(n: int) -> int:
     return F_HEADER + 3 * n - 2
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def factor(fp, mode, hg, dd, ml):
     """Thomas factorisation of ``A`` for ``hg``: pivots ``dd`` and multipliers ``ml``."""
     n = int(fp[F_N])
@@ -104,7 +104,7 @@ def factor(fp, mode, hg, dd, ml):
             prev_off = -(fp[oc + i] + hg * fp[ok + i])
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def solve(fp, hg, dd, ml, r, x):
     """``x = A^-1 r`` with the factors of :func:`factor` (``r`` is left untouched)."""
     n = int(fp[F_N])
@@ -118,7 +118,7 @@ def solve(fp, hg, dd, ml, r, x):
         x[i] = (x[i] + (fp[oc + i] + hg * fp[ok + i]) * x[i + 1]) / dd[i]
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def drive_implicit(fp, w0, zb, hg, sp):
     """Motor torque, its slope in ``w0`` and the PI state of a stage whose drive speed is
     ``w0`` and set point ``sp``: the branch of each drive law (``dopri.drive_law``) that
@@ -149,7 +149,7 @@ def drive_implicit(fp, w0, zb, hg, sp):
     return sat, 0.0, (zb + a * sat) / (1.0 + a)
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def bit_law(fp, s, wb, t):
     """Slip friction ``T_f`` at the bit speed ``wb`` (direction ``s``) at ``t`` and its slope
     ``d T_f / d w_b = sigma - c_b`` for the Newton iteration, for every friction curve."""
@@ -159,7 +159,7 @@ def bit_law(fp, s, wb, t):
     return tf, sigma - fp[F_BIT_DAMPING]
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def stage(fp, mode, s, tc, hg, dd, ml, u0, ub, base, y_guess, r, w, out):
     """Solve one stage at time ``tc`` from its base ``base = y_n + h sum_j a_ij K_j``;
     ``out`` = stage value.
@@ -263,7 +263,7 @@ def stage(fp, mode, s, tc, hg, dd, ml, u0, ub, base, y_guess, r, w, out):
     return True
 
 
-@njit(cache=True, nogil=True)
+@borrowing
 def sdirk_step(fp, mode, s, t, y, h, K, Y, work, rtol, atol, ns):
     """One SDIRK4 step of size ``h`` from ``y`` at ``t``.
 
