@@ -116,10 +116,14 @@ def _fold(fp, Q, y_old, t_old, h, inv_h, lo, hi, ib, wmax, wmin, rop):
 
 
 @owning
-def _grow_rows(rows, n_rows):
-    if n_rows < rows.shape[0]:
+def _grow_rows(rows, n_rows, need):
+    """``rows`` (``n_rows`` of them filled) with room for ``need`` rows at least."""
+    if need <= rows.shape[0]:
         return rows
-    bigger = np.empty((2 * rows.shape[0], N_ROW))
+    size = 2 * rows.shape[0]
+    while size < need:
+        size *= 2
+    bigger = np.empty((size, N_ROW))
     bigger[:n_rows] = rows[:n_rows]
     return bigger
 
@@ -193,7 +197,7 @@ def locate_switch(fp, mode, s, Q, y, ynew, t, t_new, h, t_end, g_old):
     return True, g_new, te, False
 
 
-@owning
+@borrowing
 def record_step(
     fp,
     mode,
@@ -217,7 +221,8 @@ def record_step(
 ):
     """Samples in ``[t, t1)`` (and ``t1`` itself at the end of the run), then statistics:
     a row closed at every split time in ``[t, t1)``, the rest folded into ``acc``.
-    Returns ``(rows, n_rows, isp, nxt)``."""
+    Returns ``(n_rows, isp, nxt)``; ``rows`` has room for every split time left (the
+    buffer starts with a row per split time, and :func:`close_interval` keeps it so)."""
     n = int(fp[F_N])
     ns = y.shape[0]
     ib = 2 * n - 1
@@ -246,7 +251,6 @@ def record_step(
     while isp < n_splits and splits[isp] < t1:
         sp = splits[isp]
         isp += 1
-        rows = _grow_rows(rows, n_rows)
         rows[n_rows, 0] = acc[R_A]
         rows[n_rows, 1] = sp
         rows[n_rows, 2] = mode
@@ -271,7 +275,7 @@ def record_step(
             fp, Q, y, t, h, inv_h, lo, t1, ib, acc[R_WMAX], acc[R_WMIN], acc[R_ROP]
         )
         acc[R_PHI_END] = dense_x(Q, y, h, (t1 - t) * inv_h, ia)
-    return rows, n_rows, isp, nxt
+    return n_rows, isp, nxt
 
 
 @borrowing
@@ -287,9 +291,11 @@ def state_at_switch(fp, mode, Q, y, t, h, te, phi_held, ye):
 
 
 @owning
-def close_interval(rows, n_rows, acc, b, mode):
-    """The interval's last row, ending at ``b``. Returns ``(rows, n_rows)``."""
-    rows = _grow_rows(rows, n_rows)
+def close_interval(rows, n_rows, acc, b, mode, splits_left):
+    """The interval's last row, ending at ``b``. Returns ``(rows, n_rows)``, with room left
+    for a row per split time still to come (``splits_left``): :func:`record_step` never
+    grows the buffer, so it only borrows arrays (:mod:`._jit`)."""
+    rows = _grow_rows(rows, n_rows, n_rows + 1 + splits_left)
     rows[n_rows, 0] = acc[R_A]
     rows[n_rows, 1] = b
     rows[n_rows, 2] = mode

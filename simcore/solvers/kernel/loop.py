@@ -234,7 +234,7 @@ def make_run(method: ModuleType):  # type: ignore[no-untyped-def]
                     fw, mode, s, Q, y, ynew, t, t_new, h, t_bound, g_old
                 )
                 final = last and t_bound >= t_end  # samples at t1 itself only at the run's end
-                rows, n_rows, isp, nxt = record_step(
+                n_rows, isp, nxt = record_step(
                     fw, mode, s, Q, y, t, h, t1, final, splits, isp, rows, n_rows, acc,
                     sample_t, sample_y, sample_mode, sample_dir, nxt,
                 )  # fmt: skip
@@ -252,7 +252,9 @@ def make_run(method: ModuleType):  # type: ignore[no-untyped-def]
                     break
             if status != OK:
                 break
-            rows, n_rows = close_interval(rows, n_rows, acc, te if event else t_bound, mode)
+            rows, n_rows = close_interval(
+                rows, n_rows, acc, te if event else t_bound, mode, n_splits - isp
+            )
             if not event:
                 if t_bound >= t_end:
                     t = t_end
