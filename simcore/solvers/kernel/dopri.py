@@ -138,14 +138,19 @@ def static_limit_at(fp, t):
 @njit(cache=True, nogil=True, inline="always")
 def drive_law(code, sp, p1, p2, p3, p4, w0, z):
     """``(T_m, dz/dt)``: the drive's torque and its controller state's rate, selected by
-    the drive's code. The one place in the explicit kernel that mirrors
-    :data:`simcore.spec.drive.DRIVE_LAWS` (compiled code cannot call through a table):
-    a new drive adds its class and row there and its branch here and in
-    ``sdirk.drive_implicit``, nothing else. The formulas are each class's ``torque`` law
-    (docs/model.md section 3); ``sp, p1..p4`` are the five numbers of its ``encode()`` (the
-    first, the set point, at ``t`` on its schedule's piece), ``w0`` the drive's speed and
-    ``z`` its state if it has one (else 0). A kinematic drive has no torque law
-    (:func:`rhs` prescribes its speed).
+    the drive's code (compiled code cannot call through :data:`simcore.spec.drive.DRIVE_LAWS`).
+    The formulas are each class's ``torque`` law (docs/model.md section 3); ``sp, p1..p4``
+    are the five numbers of its ``encode()`` (the first, the set point, at ``t`` on its
+    schedule's piece), ``w0`` the drive's speed and ``z`` its state if it has one (else 0).
+    A kinematic drive has no torque law (:func:`rhs` prescribes its speed).
+
+    Adding a drive, in the kernel: its branch here (the explicit method) and in
+    :func:`.sdirk.drive_implicit` (the implicit stage's torque, slope and state). A drive
+    with a controller state also needs its row in :func:`.implicit_lookahead.locked_matrix`
+    and :func:`.implicit_lookahead.stiff`, which linearise the PI loop's; a kinematic one,
+    the ``IMPOSED_SPEED`` cases of :func:`rhs`, :func:`.implicit.rhs_wall` and
+    :func:`.sdirk.stage`. The files outside the kernel are listed in :mod:`simcore.spec.drive`.
+    An unknown code returns NaN: the run fails, it never runs another law.
 
     Scalars only, and inlined: an array passed into an inlined helper costs a reference
     count per call, which the right-hand side (seven calls a step) cannot afford."""
@@ -155,7 +160,7 @@ def drive_law(code, sp, p1, p2, p3, p4, w0, z):
         return 0.0, 0.0
     if code == MOTOR_LINE:  # slope (T_stall / w_nl) times the distance to no-load speed
         return p1 * (sp - w0), 0.0
-    if code != SPEED_PI:  # a drive without its branch here: NaN fails the run, never another law
+    if code != SPEED_PI:  # a drive without its branch here
         return math.nan, math.nan
     # set speed, kp, ki, upper and lower torque limits; back-calculation anti-windup
     err = sp - w0

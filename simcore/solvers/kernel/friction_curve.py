@@ -1,11 +1,16 @@
 """The friction curve ``mu(s w_b)`` of a slipping bit, compiled: value and velocity weakening.
 
 The one place in the kernel that mirrors :data:`simcore.spec.friction_curve.FRICTION_CURVES`
-(compiled code cannot call through a table): a new curve adds its class and row there and
-its branch here. Both the explicit right-hand side (:func:`.dopri.rhs`, which uses the value)
-and the implicit path's Newton iteration (:func:`.sdirk.bit_law`, value and slope) call it,
-so every curve runs on both paths. Not the contact model (hybrid or Karnopp band), which is
-:data:`simcore.physics.friction.FRICTION_LAWS`.
+(compiled code cannot call through a table). Both the explicit right-hand side
+(:func:`.dopri.rhs`, which uses the value) and the implicit path's Newton iteration
+(:func:`.sdirk.bit_law`, value and slope) call it, so every curve runs on both methods.
+Adding a curve, in the kernel: its branch here and nothing else (its three numbers travel
+in the flat model's curve slots, :func:`.solve.pack_model`); the files outside the kernel
+are listed in :mod:`simcore.spec.friction_curve`. Not the contact model (hybrid or Karnopp
+band), which is :data:`simcore.physics.friction.FRICTION_LAWS`.
+
+The exponential, the default, is the first test made: a case on it pays one comparison for
+the table (and one for the viscous term).
 """
 
 from __future__ import annotations
