@@ -124,6 +124,7 @@ def make_run(method: ModuleType):  # type: ignore[no-untyped-def]
         ns = 2 * n + int(fp[F_N_DRIVE_STATES])
         ia = n - 1  # bit angle
         n_splits = splits.shape[0]
+        n_samples = sample_y.shape[0]
         isp = 0  # the next split time
 
         K, F, W = method.buffers(ns)  # stages, f at a step's start, scratch
@@ -234,10 +235,17 @@ def make_run(method: ModuleType):  # type: ignore[no-untyped-def]
                     fw, mode, s, Q, y, ynew, t, t_new, h, t_bound, g_old
                 )
                 final = last and t_bound >= t_end  # samples at t1 itself only at the run's end
-                n_rows, isp, nxt = record_step(
-                    fw, mode, s, Q, y, t, h, t1, final, splits, isp, rows, n_rows, acc,
-                    sample_t, sample_y, sample_mode, sample_dir, nxt,
-                )  # fmt: skip
+                # a stuck step with no sample and no split time in it records nothing: most
+                # steps of a stick phase skip the call
+                if (
+                    mode != STICK
+                    or (nxt < n_samples and sample_t[nxt] <= t1)
+                    or (isp < n_splits and splits[isp] < t1)
+                ):
+                    n_rows, isp, nxt = record_step(
+                        fw, mode, s, Q, y, t, h, t1, final, splits, isp, rows, n_rows, acc,
+                        sample_t, sample_y, sample_mode, sample_dir, nxt,
+                    )  # fmt: skip
                 if crossed:
                     te = t1
                     state_at_switch(fw, mode, Q, y, t, h, te, phi_held, ye)
