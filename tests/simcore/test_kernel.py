@@ -30,7 +30,8 @@ from simcore.physics.model import ChainModel, initial_vector
 from simcore.results.raw import sample_times, split_times
 from simcore.results.result import SimulationResult
 from simcore.solvers.batch import run_batch
-from simcore.solvers.kernel.hybrid import run_cells
+from simcore.solvers.kernel import explicit, implicit
+from simcore.solvers.kernel.hybrid import run_cells, run_hybrid, run_implicit
 from simcore.solvers.kernel.solve import pack_model, solve_kernel
 from simcore.spec.drive import DRIVES
 from simcore.spec.presets import medium_hard, soft, wang2023, wang2023_base, wang2023_case_study
@@ -338,3 +339,16 @@ def test_batch_reference_path_still_works() -> None:
     assert ref[0].summary.regime == ker[0].summary.regime
     assert [e.kind for e in ref[0].events] == [e.kind for e in ker[0].events]
     assert np.allclose([e.t_s for e in ref[0].events], [e.t_s for e in ker[0].events], atol=1e-4)
+
+
+def test_the_explicit_and_implicit_paths_run_one_loop() -> None:
+    """The step-and-event loop is written once: both runs are copies of ``loop.make_run``'s
+    function, each closed over its own method module (a loop written again fails this)."""
+    assert run_hybrid.py_func.__code__ is run_implicit.py_func.__code__
+    methods = [fn.py_func.__closure__[0].cell_contents for fn in (run_hybrid, run_implicit)]
+    assert methods == [explicit, implicit]
+    for method in methods:
+        for name in ("buffers", "first_step", "attempt", "interpolant"):
+            assert callable(getattr(method, name)), (method.__name__, name)
+        for name in ("NFEV_PER_STEP", "ERROR_EXPONENT", "INF_SHRINK", "STOP_EVERY"):
+            assert isinstance(getattr(method, name), (int, float)), (method.__name__, name)
