@@ -16,6 +16,6 @@ from __future__ import annotations
 from numba import njit
 
 owning = njit(cache=True, nogil=True)
-borrowing = njit(cache=True, nogil=True, _nrt=False)
+borrowing = njit(cache=True, nogil=True, _nrt=False)  # type: ignore[call-overload]  # private option
 
 __all__ = ["borrowing", "owning"]

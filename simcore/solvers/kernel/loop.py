@@ -87,7 +87,7 @@ def run_outcome(stats, steps, rejected, nfev, reversals, mode, status, samples, 
     return floats
 
 
-def make_run(method: ModuleType):  # type: ignore[no-untyped-def]
+def make_run(method: ModuleType):
     """The loop compiled against ``method`` (see the module docstring): a function
     ``run(fp, y0, t_end, splits, rtol, atol, max_step, max_steps, sample_t, sample_y,
     sample_mode, sample_dir, stop)`` returning ``(event_t, event_kind, rows, final_y, stats,
