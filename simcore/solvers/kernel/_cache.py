@@ -2,7 +2,7 @@
 
 numba checks a cached function against the modification time of the file that defines
 it, not of the files it calls: after an edit of ``dopri.py`` or ``extremes.py`` alone, a
-cached ``hybrid.run_hybrid`` would still run the old inlined code. So the cache is tied to
+cached ``hybrid.run_hybrid`` (the loop of ``loop.py``) would still run the old inlined code. So the cache is tied to
 a fingerprint of every source file of this package, and dropped when it changes.
 """
 

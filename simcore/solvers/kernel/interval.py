@@ -1,9 +1,9 @@
-"""What both compiled loops do around an accepted step, written once.
+"""What the loop (:mod:`.loop`) does around an accepted step, whatever the method.
 
-The explicit kernel (:func:`.hybrid.run_hybrid`, Dormand-Prince) and the implicit path
-(:func:`.implicit.run_implicit`, SDIRK4) differ in how they take a step and in its
-continuous extension (quartic or cubic Hermite, both in the quartic layout ``y_old + h
-sum Q_j x^(j+1)``); what they do with an accepted step is the same, and lives here:
+The explicit method (:mod:`.explicit`, Dormand-Prince) and the implicit one
+(:mod:`.implicit`, SDIRK4) differ in how they take a step and in its continuous extension
+(quartic or cubic Hermite, both in the quartic layout ``y_old + h sum Q_j x^(j+1)``); what
+is done with an accepted step is the same, and lives here:
 
 * :func:`initial_mode`: the bit's mode at the start;
 * :func:`locate_switch`: the event function at the step's ends, a crossing located on the
@@ -13,7 +13,7 @@ sum Q_j x^(j+1)``); what they do with an accepted step is the same, and lives he
 * :func:`state_at_switch`, :func:`close_interval`, :func:`switch_mode`: the state at a
   switch, the interval's last row, and the new mode (an event, or a reversal).
 
-Semantics: :mod:`simcore.solvers.kernel.hybrid`'s docstring.
+Semantics: :mod:`simcore.solvers.kernel.loop`'s docstring.
 """
 
 from __future__ import annotations

@@ -232,7 +232,7 @@ def run_packed(
     """The sample buffers, one compiled loop ``run`` over a packed model, and its RawRun.
 
     Shared by the explicit (:func:`.hybrid.run_hybrid`) and implicit
-    (:func:`.implicit.run_implicit`) paths, whose loops take the same arguments; ``extra``
+    (:func:`.hybrid.run_implicit`) paths, one loop taking the same arguments; ``extra``
     follows them (the stop flag).
     """
     t_end = float(case.duration_s)
