@@ -49,7 +49,7 @@ services:
       # the nanny starts each worker with MALLOC_TRIM_THRESHOLD_=65536, which also pins
       # glibc's mmap threshold at 128 kB: a long run's arrays are then mapped and unmapped
       # again and again, ~1.7x slower than in a plain process (README, "On a cluster");
-      # these let malloc keep them (tests/service/cluster.py starts workers the same way)
+      # these let malloc keep them (bench/cluster.py starts workers the same way)
       DASK_DISTRIBUTED__NANNY__PRE_SPAWN_ENVIRON: >-
         {"MALLOC_TRIM_THRESHOLD_": "134217728", "MALLOC_MMAP_THRESHOLD_": "33554432"}
     healthcheck:
