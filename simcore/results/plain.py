@@ -29,9 +29,7 @@ def json_safe(value: Any) -> Any:
     numpy scalars -> Python numbers, non-finite floats -> None."""
     if isinstance(value, Mapping):
         return {str(k): json_safe(v) for k, v in value.items()}
-    if isinstance(value, np.ndarray):
-        value = value.tolist()  # Python scalars; a 0-d array becomes its one value
-    if isinstance(value, list | tuple):
+    if isinstance(value, list | tuple | np.ndarray):
         return [json_safe(v) for v in value]
     if isinstance(value, bool | np.bool_):
         return bool(value)
