@@ -8,6 +8,8 @@ from pydantic import BaseModel, Field
 
 from simcore.studies.selection import StrategyName
 
+from .optimisations import DriveKind
+
 
 class FormationOut(BaseModel):
     name: str
@@ -34,7 +36,7 @@ class RecommendationOut(BaseModel):
     string_name: str = Field(description="the string the recommendation is for")
     string_key: str = Field(description="hash of the string's parameters (its content)")
     strategy: StrategyName
-    drive_kind: Literal["constant_torque", "speed_pi"]
+    drive_kind: DriveKind  # any of simcore's drive laws: a map may be on any of them
     torque_nm: float | None = Field(description="constant drive torque [N m] (torque drive)")
     speed_rad_s: float | None = Field(description="drive set speed [rad/s] (speed drive)")
     wob_n: float = Field(description="weight on bit [N]")
