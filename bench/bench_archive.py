@@ -39,7 +39,7 @@ TARGET_KB = 1500
 # tree; pinned so the baseline stays the same format 2 whatever service/archive becomes.
 ARCHIVE_V2_COMMIT = "0eb5e78fb2d6c0101467462fc48c9a5901fcd31d"
 ARCHIVE_V2_PACKAGE = "service/archive"
-# Imported as a subpackage of ``service`` so its ``from ..jobs.model import ...`` still resolves.
+# Imported as a subpackage of ``service`` so its ``from ..jobs.work.job import ...`` still resolves.
 ARCHIVE_V2_MODULE = "service._archive_v2"
 REPO_ROOT = Path(__file__).resolve().parent.parent
 

@@ -72,7 +72,7 @@ def job_spec(warmup_s: float = OPTIONS.warmup_s) -> dict[str, Any]:
 
 def serial(spec: dict[str, Any]) -> Callable[[], Any]:
     """``calibrate()`` in this process on the job's own measurement and template."""
-    from service.jobs.calibration_task import read_window
+    from service.jobs.work.calibration import read_window
     from service.schemas.calibrations import CalibrationRequest
     from simcore.spec.model_plain import case_from_model
     from simcore.studies.calibrate import CalibrationOptions, calibrate
@@ -89,8 +89,8 @@ def serial(spec: dict[str, Any]) -> Callable[[], Any]:
 
 
 def fanned(executor: Any, spec: dict[str, Any]) -> Callable[[], tuple[Any, float]]:
-    from service.jobs.fanout import FanOut
-    from service.jobs.model import JobSpec
+    from service.jobs.coordinate.fanout import FanOut
+    from service.jobs.work.job import JobSpec
 
     fan = FanOut(executor, Path(tempfile.mkdtemp(prefix="bench-calibrate-")), owns_base=False)
 

@@ -54,8 +54,8 @@ def median_s(run: Callable[[], object]) -> tuple[float, object]:
 
 
 def fanned(executor: object, template: object, grid: Grid) -> Callable[[], object]:
-    from service.jobs.fanout import ChunkMap, Control
-    from service.jobs.model import JobSpec
+    from service.jobs.coordinate.chunk_map import ChunkMap, Control
+    from service.jobs.work.job import JobSpec
 
     def run() -> object:
         job = JobSpec(job_id=f"bench-{time.monotonic_ns()}", kind="map", spec={}, epoch_ns=0)
@@ -70,8 +70,8 @@ def fanned(executor: object, template: object, grid: Grid) -> Callable[[], objec
 
 def overhead_ms(executor: object) -> tuple[float, float]:
     """(round trip, pipelined) milliseconds per empty chunk task."""
-    from service.jobs.chunks import CellsWork, ChunkSpec
-    from service.jobs.model import JobSpec
+    from service.jobs.work.chunks import CellsWork, ChunkSpec
+    from service.jobs.work.job import JobSpec
 
     job = JobSpec(job_id="bench-overhead", kind="map", spec={}, epoch_ns=0)
     empty = ChunkSpec(job, 1, 0, CellsWork((), SolverOptions(), OutputOptions(sample_hz=0.0), None))
@@ -103,7 +103,7 @@ def cluster(n_workers: int, port: int = PORT) -> Iterator[str]:
 def on_each_executor(measure: Callable[[str, object], None], port: int = PORT) -> None:
     """``measure(label, executor)`` on the local pool of 2 processes, then on a real
     scheduler with 1, then 2, single-thread workers (each executor closed after)."""
-    from service.jobs.executors import DaskExecutor, LocalExecutor
+    from service.jobs.coordinate.executors import DaskExecutor, LocalExecutor
 
     pool = LocalExecutor(2)
     try:

@@ -21,7 +21,7 @@ from fastapi import FastAPI
 
 from service.api.app import create_app
 from service.config import Settings
-from service.jobs.executors import LocalExecutor
+from service.jobs.coordinate.executors import LocalExecutor
 
 from .bench_load import seed
 

@@ -18,7 +18,7 @@ from typing import Any
 import duckdb
 from mcap.reader import make_reader
 
-from service.jobs.model import run_id_for
+from service.jobs.work.job import run_id_for
 
 TERMINAL = ("succeeded", "failed", "cancelled")
 MAX_ATTEMPTS = 3  # runs a job may fail on its own (README, "Jobs")

@@ -35,8 +35,8 @@ from simcore import (
 from simcore.spec.presets import default_string_for, string_preset
 from simcore.studies.selection import StrategyName
 
+from .convert import optimisation_of
 from .db import Database, loads
-from .jobs.optimisation_task import build_request
 from .schemas.optimisations import OptimisationRequest
 
 Strategy = StrategyName
@@ -146,7 +146,7 @@ def recommend(
     if job is None:
         return None
     spec, result = loads(job["spec"]), loads(job["result"])
-    request = build_request(OptimisationRequest.model_validate(spec))
+    request = optimisation_of(OptimisationRequest.model_validate(spec))
     stored = db.rows(ALL_CELLS, {**params, "kind": request.template.drive.kind})
     cells, run_of, jobs_of = newest_per_point(stored)
     values = tuple(sorted({c.value for c in cells}))

@@ -13,11 +13,11 @@ from simcore.solvers.kernel import refresh_cache
 
 from ..config import Settings
 from ..db import Database
-from ..jobs.executors import Executor, make_executor
-from ..jobs.fanout import FanOut
-from ..jobs.ledger import ChunkLedger
-from ..jobs.runner import JobRunner
-from ..jobs.upload_pool import UploadPool, install
+from ..jobs.coordinate.executors import Executor, make_executor
+from ..jobs.coordinate.fanout import FanOut
+from ..jobs.coordinate.ledger import ChunkLedger
+from ..jobs.coordinate.runner import JobRunner
+from ..measured.upload_pool import UploadPool, install
 from ..migrate import current_version, head_version
 from ..storage import StorageHealth
 from ..streams.registry import StreamRegistry

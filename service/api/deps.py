@@ -10,7 +10,7 @@ from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
 from ..config import Settings
 from ..db import Database
-from ..jobs.runner import JobRunner
+from ..jobs.coordinate.runner import JobRunner
 from .cache import ReadCache
 from .state import AppState
 

@@ -14,9 +14,9 @@ from fastapi.responses import JSONResponse
 from simcore import ParameterError
 
 from .. import store
-from ..jobs.capacity import Refused
-from ..jobs.cost import OverBudget
+from ..jobs.coordinate.cost import OverBudget
 from ..measured.limits import UploadTooLarge
+from ..refused import Refused
 from ..schemas.common import FieldError
 from ..schemas.inputs import dotted, message, tag_loc
 from ..storage import storage_cause

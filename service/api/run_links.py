@@ -7,9 +7,10 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..archive.writer import archive_filename
+from ..jobs.coordinate.kinds import measured_kinds
 
 MEASURED_DIR = "measured"  # under the data folder: derived files, made again when missing
-MEASURED_KINDS = frozenset({"calibration"})  # the jobs whose runs were fitted to a measurement
+MEASURED_KINDS = measured_kinds()  # the jobs whose runs were fitted to a measurement
 
 
 def viewer_path(run_id: str) -> str:

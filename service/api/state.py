@@ -6,9 +6,9 @@ from dataclasses import dataclass
 
 from ..config import Settings
 from ..db import Database
-from ..jobs.executors import Executor
-from ..jobs.runner import JobRunner
-from ..jobs.upload_pool import UploadPool, uninstall
+from ..jobs.coordinate.executors import Executor
+from ..jobs.coordinate.runner import JobRunner
+from ..measured.upload_pool import UploadPool, uninstall
 from ..storage import StorageHealth
 from .cache import ReadCache
 

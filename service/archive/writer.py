@@ -20,7 +20,6 @@ import numpy as np
 
 from simcore import SimulationResult
 
-from ..jobs.model import JobCancelled
 from . import messages
 from .channels import EVENTS_CHANNEL, SCENE_CHANNEL, TF_CHANNEL, ExtraChannel, string_channel
 from .container import ChannelRecord, Messages, SchemaRecord, write_mcap
@@ -34,6 +33,11 @@ _RUN_ID = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]{0,127}")
 # the share of an archive's writing that encoding its messages takes (the rest: compressing),
 # about what bench/bench_archive.py profiles at 50 Hz
 ENCODED = 0.7
+
+
+class ArchiveStopped(Exception):
+    """The caller's ``should_stop()`` said stop: the write was abandoned (a job turns it
+    into its cancellation, :mod:`service.jobs.work.outcomes`)."""
 
 
 def archive_filename(run_id: str | int) -> str:
@@ -77,7 +81,7 @@ def write_run_archive(
 
     Raises:
         ValueError: the result has no sampled series, or a bad ``run_id`` or ``epoch_ns``.
-        JobCancelled: ``should_stop()`` returned True (``stream`` then holds a partial file).
+        ArchiveStopped: ``should_stop()`` returned True (``stream`` then holds a partial file).
     """
     archive_filename(run_id)
     if result.series is None or len(result.series) == 0:
@@ -98,7 +102,7 @@ def write_run_archive(
 def _checkpoint(should_stop: Callable[[], bool] | None) -> Callable[[], None]:
     def check() -> None:
         if should_stop is not None and should_stop():
-            raise JobCancelled("archive write stopped: the job was cancelled")
+            raise ArchiveStopped("archive write stopped: the job was cancelled")
 
     return check
 
@@ -124,7 +128,7 @@ def save_run_archive(
 
     Raises:
         ValueError: as :func:`write_run_archive`. OSError: the file system failed.
-        JobCancelled: ``should_stop()`` returned True; no file is left behind.
+        ArchiveStopped: ``should_stop()`` returned True; no file is left behind.
     """
 
     def write(f: IO[bytes]) -> None:

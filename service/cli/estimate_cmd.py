@@ -15,26 +15,23 @@ import math
 import re
 import sys
 import time
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from service.measured import default_map, parse_map, read_measured
+from service.measured.options import parse_window, with_motor_line
 from service.schemas.estimates import estimate_options
 from service.schemas.inputs import MODEL, read
 from simcore.errors import ParameterError
 from simcore.estimate import Estimate, estimate
 from simcore.estimate.options import METHOD_NAMES
 from simcore.results.figures import MeasuredFigures
-from simcore.results.measured import MeasuredSeries
 from simcore.results.threshold import STICK_THRESHOLD_RPM
 from simcore.spec.drillstring import DrillString
 from simcore.spec.model_plain import model_from_dict
 from simcore.units import RAD_S_PER_RPM
-
-from .measure_cmd import parse_window
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -110,23 +107,6 @@ def model_string(args: argparse.Namespace) -> DrillString:
     if found is None:
         raise ParameterError("model", args.model, "the name of a succeeded calibration")
     return model_from_dict(found["model"])[0]
-
-
-def with_motor_line(series: MeasuredSeries, text: str | None) -> MeasuredSeries:
-    if text is None:
-        return series
-    a, colon, b = text.partition(":")
-    try:
-        if not colon:
-            raise ValueError
-        slope, no_load = float(a), float(b)
-    except ValueError:
-        raise ParameterError("motor_line", text, "A:B, numbers (N m s/rad : rad/s)") from None
-    if series.top_speed_rad_s is None:
-        raise ParameterError("motor_line", text, "given with a mapped top_speed")
-    if series.surface_torque_nm is not None:
-        raise ParameterError("motor_line", text, "given only without a mapped surface_torque")
-    return replace(series, surface_torque_nm=slope * (no_load - series.top_speed_rad_s))
 
 
 def _positive(name: str, value: float | None, unit: str) -> None:

@@ -21,6 +21,7 @@ from pathlib import Path
 from service.measured import DEFAULT_NULLS, default_map, parse_map
 from service.measured.archive import measured_log_run, save_measured_archive, save_measured_layout
 from service.measured.measure import measure_log, measurement_dict
+from service.measured.options import parse_window
 from simcore.errors import ParameterError
 from simcore.results.activities import ActivityRules
 from simcore.results.figures import MeasuredFigures
@@ -112,20 +113,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=run)
-
-
-def parse_window(text: str | None) -> tuple[float | None, float | None]:
-    if text is None:
-        return None, None
-    start, colon, end = text.partition(":")
-    if not colon:
-        raise ParameterError("window", text, "a range A:B in seconds (A or B may be empty)")
-    try:
-        lo = float(start) if start.strip() else None
-        hi = float(end) if end.strip() else None
-    except ValueError:
-        raise ParameterError("window", text, "a range A:B of numbers in seconds") from None
-    return lo, hi
 
 
 def run(args: argparse.Namespace) -> int:

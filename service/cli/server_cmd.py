@@ -212,10 +212,6 @@ def _optimisation_body(args: argparse.Namespace) -> dict[str, Any]:
     return body
 
 
-SUBMIT_PATHS = {"simulate": "/v1/simulations", "optimise": "/v1/optimisations",
-                "calibrate": "/v1/calibrations"}  # fmt: skip
-
-
 def _calibration_body(args: argparse.Namespace) -> dict[str, Any]:
     """``submit calibrate``: the measurement's bytes and map, the template model, the fit."""
     import base64
@@ -247,12 +243,22 @@ def _calibration_body(args: argparse.Namespace) -> dict[str, Any]:
     return body
 
 
+# the request body of each kind ``submit`` sends, by the kind's verb; its path is the
+# table of kinds' (service.jobs.coordinate.kinds)
+SUBMIT_BODIES = {"simulate": _simulation_body, "optimise": _optimisation_body,
+                 "calibrate": _calibration_body}  # fmt: skip
+
+
+def submit_path(verb: str) -> str:
+    """The API collection a kind is submitted to, from the table of kinds (imported here,
+    not at the CLI's start: it brings every job's task body with it)."""
+    from ..jobs.coordinate.kinds import KINDS
+
+    return next(k.path for k in KINDS.values() if k.verb == verb)
+
+
 def _body(args: argparse.Namespace) -> dict[str, Any]:
-    if args.kind == "simulate":
-        return _simulation_body(args)
-    if args.kind == "calibrate":
-        return _calibration_body(args)
-    return _optimisation_body(args)
+    return SUBMIT_BODIES[args.kind](args)
 
 
 def error_text(r: Any) -> str:
@@ -274,7 +280,7 @@ def cmd_submit(args: argparse.Namespace) -> int:
     body = _body(args)
     headers = {"Idempotency-Key": args.idempotency_key} if args.idempotency_key else {}
     with _client(args) as client:
-        r = client.post(SUBMIT_PATHS[args.kind], json=body, headers=headers)
+        r = client.post(submit_path(args.kind), json=body, headers=headers)
         if r.status_code != 202:
             print(f"stickslip submit: {r.status_code}: {error_text(r)}", file=sys.stderr)
             return 2 if r.status_code in (400, 413, 415, 422) else 1
@@ -337,7 +343,7 @@ def register(subparsers: Any) -> None:
     p = subparsers.add_parser(
         "submit", help="submit a simulation or optimisation to a running service"
     )
-    p.add_argument("kind", choices=tuple(SUBMIT_PATHS))
+    p.add_argument("kind", choices=tuple(SUBMIT_BODIES))
     p.add_argument("--string", help="string preset")
     p.add_argument("--formation", help="formation preset, or a custom one as JSON")
     p.add_argument(

@@ -1,6 +1,6 @@
 """An uploaded measurement read where its cost is capped: plain in, plain out.
 
-:func:`read_upload` is the task an upload worker runs (:mod:`service.jobs.upload_pool`)
+:func:`read_upload` is the task an upload worker runs (:mod:`service.measured.upload_pool`)
 and what a job's own worker runs in-process: the file's headers are checked against the
 limits first (:func:`service.measured.inspect.inspect_file`), then it is read, windowed and,
 if asked, reduced to its figures. Every failure comes back as an :class:`UploadOutcome`

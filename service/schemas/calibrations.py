@@ -118,7 +118,7 @@ class CalibrationRequest(Strict):
 
     @property
     def formation(self) -> CustomFormation:
-        """The template's formation (what :func:`service.jobs.submit.accept` records)."""
+        """The template's formation (what :func:`service.jobs.coordinate.submit.accept` records)."""
         f = self.model.get("formation")
         if not isinstance(f, dict):
             raise FieldError("model.formation", "model.formation must be an object")

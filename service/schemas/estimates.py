@@ -51,7 +51,7 @@ class EstimateRequest(Strict):
 
     @property
     def formation(self) -> CustomFormation:
-        """The model's formation (what :func:`service.jobs.submit.accept` records)."""
+        """The model's formation (what :func:`service.jobs.coordinate.submit.accept` records)."""
         f = self.model.get("formation") if isinstance(self.model, dict) else None
         if not isinstance(f, dict):
             raise FieldError("model.formation", "model.formation must be an object")

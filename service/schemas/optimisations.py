@@ -19,7 +19,7 @@ MAX_CELLS = 400
 # a sweep is read for its summaries, and 10 Hz still resolves a 5-10 s stick-slip cycle.
 DEFAULT_CELL_SAMPLE_HZ = 10.0
 # one duration limit for the CLI and the API (simcore's); what a job may cost is the
-# budget of service.jobs.cost (element steps, archived samples), named in its 422
+# budget of service.jobs.coordinate.cost (element steps, archived samples), named in its 422
 MAX_DURATION_S = SIMCORE_MAX_DURATION_S
 MAX_ARCHIVED_SAMPLES = 4_000_000  # cells x duration_s x sample_hz
 CASE_STUDY = tuple(study.name for study in case_study())  # the paper's grids, from simcore

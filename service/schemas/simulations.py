@@ -16,7 +16,7 @@ from .drives import DriveIn, WobSchedule
 from .inputs import ModelDict
 
 # one duration limit for the CLI and the API (simcore's); what a job may cost is the
-# budget of service.jobs.cost (element steps, archived samples), named in its 422
+# budget of service.jobs.coordinate.cost (element steps, archived samples), named in its 422
 MAX_DURATION_S = SIMCORE_MAX_DURATION_S
 MAX_SAMPLE_HZ = 200.0
 MAX_SAMPLES = 360_000

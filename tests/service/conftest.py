@@ -14,8 +14,8 @@ import pytest
 from service.api.app import create_app
 from service.config import Settings
 from service.db import Database
-from service.jobs.executors import LocalExecutor
-from service.jobs.upload_pool import UploadPool
+from service.jobs.coordinate.executors import LocalExecutor
+from service.measured.upload_pool import UploadPool
 from service.migrate import migrate
 
 

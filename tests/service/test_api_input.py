@@ -255,7 +255,7 @@ def test_a_cross_field_rule_names_its_field(service, path, body, field) -> None:
 
 
 def test_the_safety_margin_field_reaches_simcores_selection(service) -> None:
-    from service.jobs.optimisation_task import build_request
+    from service.convert import optimisation_of as build_request
     from service.schemas.optimisations import OptimisationRequest
 
     body = {"formation": "soft", "torque_nm": [3000, 3600, 4200], "wob_n": [93000]}

@@ -7,7 +7,7 @@ import logging
 
 import pytest
 
-from service.jobs.model import run_id_for
+from service.jobs.work.job import run_id_for
 
 SMALL = {"torque_nm": 10000, "wob_n": 97347, "duration_s": 10, "sample_hz": 10}
 

@@ -10,8 +10,9 @@ import json
 import numpy as np
 import pytest
 
-from service.jobs.model import JobSpec, run_id_for
-from service.jobs.tasks import run_job
+from service.jobs.coordinate.kinds import serial_run
+from service.jobs.work.job import JobSpec, run_id_for
+from service.jobs.work.tasks import run_job
 from service.schemas.calibrations import CalibrationRequest
 from tests.service.test_jobs import FlagAfter, job, submit
 from tests.simcore.rig_data import TRUE, measure, rig_case
@@ -114,7 +115,7 @@ def test_a_calibration_task_stops_at_the_next_generation_once_cancelled() -> Non
     body["measurement"] = {**body["measurement"], "map": MAP[:3]}
     spec = JobSpec(job_id="c" * 32, kind="calibration", spec=body, epoch_ns=0)
     channel = FlagAfter(2)
-    outcome = run_job(spec, channel)
+    outcome = run_job(spec, channel, serial_run(spec.kind))
     assert outcome.cancelled and not outcome.ok and outcome.runs == []
     assert len(channel.reports) == 2
 

@@ -15,9 +15,9 @@ from collections.abc import Iterator
 
 import pytest
 
-from service.jobs.chunks import chunk_bounds
-from service.jobs.executors import LocalExecutor
-from service.jobs.model import run_id_for
+from service.jobs.coordinate.executors import LocalExecutor
+from service.jobs.work.chunks import chunk_bounds
+from service.jobs.work.job import run_id_for
 from tests.service import cluster
 
 # 8 x 4 = 32 cells kept in full (archives built on the workers), plus their robustness

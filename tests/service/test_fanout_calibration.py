@@ -19,9 +19,9 @@ import pytest
 from mcap.reader import make_reader
 
 from service import store
-from service.jobs.calibration_task import read_window
-from service.jobs.fanout import FanOut
-from service.jobs.model import JobSpec, run_id_for
+from service.jobs.coordinate.fanout import FanOut
+from service.jobs.work.calibration import read_window
+from service.jobs.work.job import JobSpec, run_id_for
 from service.schemas.calibrations import CalibrationRequest
 from simcore.spec.model_plain import case_from_model
 from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate

@@ -14,8 +14,8 @@ from pathlib import Path
 import psutil
 import pytest
 
-from service.jobs.upload_pool import FOLDER_PREFIX, read_in_process
 from service.measured.limits import UploadLimits, UploadTooLarge
+from service.measured.upload_pool import FOLDER_PREFIX, read_in_process
 from tests.service.measured import hostile
 from tests.service.test_calibrations import request as calibration_request
 

@@ -11,9 +11,9 @@ import time
 import pytest
 
 from service.convert import case_of
-from service.jobs.cost import run_steps_per_second, simulation_cost, steps_per_second
-from service.jobs.executors import LocalExecutor
-from service.jobs.model import JobSpec
+from service.jobs.coordinate.cost import run_steps_per_second, simulation_cost, steps_per_second
+from service.jobs.coordinate.executors import LocalExecutor
+from service.jobs.work.job import JobSpec
 from service.schemas.simulations import SimulationRequest
 from simcore import (
     Bit,

@@ -12,7 +12,7 @@ from typing import Any
 from mcap.reader import make_reader
 
 from service import store
-from service.jobs.model import run_id_for
+from service.jobs.work.job import run_id_for
 
 BASE = {"torque_nm": 10000, "wob_n": 97347, "duration_s": 100}
 SMALL_OPT = {"formation": "soft", "torque_nm": [3000, 4500], "wob_n": [93000, 58000], "duration_s": 150,
@@ -266,7 +266,7 @@ def test_a_restart_is_not_charged_as_an_attempt(make_service, tmp_path: Path) ->
 
 
 def test_a_job_interrupted_by_five_restarts_fails_saying_so(make_service, tmp_path: Path) -> None:
-    from service.jobs.runner import MAX_INTERRUPTIONS
+    from service.jobs.coordinate.runner import MAX_INTERRUPTIONS
 
     data = tmp_path / "looping"
     first = make_service(data_dir=data)
@@ -349,16 +349,17 @@ class FlagAfter:
 
 
 def test_an_optimisation_task_stops_at_the_next_cell_once_cancelled() -> None:
-    from service.jobs.model import JobSpec
-    from service.jobs.tasks import run_job
+    from service.jobs.coordinate.kinds import serial_run
+    from service.jobs.work.job import JobSpec
+    from service.jobs.work.tasks import run_job
 
     spec = JobSpec(
         job_id="a" * 32, kind="optimisation", spec={**SMALL_OPT, "sample_hz": 0}, epoch_ns=0
     )
     channel = FlagAfter(2)
-    outcome = run_job(spec, channel)
+    outcome = run_job(spec, channel, serial_run(spec.kind))
     assert outcome.cancelled and not outcome.ok and outcome.runs == []
     assert len(channel.reports) == 2  # no cell ran after the flag was seen
     uncancelled = FlagAfter(10**6)
-    full = run_job(spec, uncancelled)
+    full = run_job(spec, uncancelled, serial_run(spec.kind))
     assert full.ok and len(full.cells) == 4 and 0 < max(uncancelled.reports) < 1

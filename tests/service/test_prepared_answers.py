@@ -20,7 +20,7 @@ from service.api.app import create_app
 from service.api.cache import ReadCache
 from service.config import Settings
 from service.db import Database
-from service.jobs.model import run_id_for
+from service.jobs.work.job import run_id_for
 
 from .conftest import migrated
 from .test_jobs import SMALL_OPT, submit

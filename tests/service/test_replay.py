@@ -9,7 +9,7 @@ import threading
 
 from service.api.cache import ReadCache
 from service.db import Database
-from service.jobs.model import run_id_for
+from service.jobs.work.job import run_id_for
 
 from .test_jobs import BASE, SMALL_OPT, submit
 

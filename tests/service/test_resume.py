@@ -24,7 +24,7 @@ import httpx
 import pytest
 
 from service.db import Database
-from service.jobs.model import run_id_for
+from service.jobs.work.job import run_id_for
 
 PORTS = range(8690, 8700)  # this suite's own ports; the first free one is used
 READY_S = 180.0  # the API warms its workers up before it serves: slow on a loaded machine

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from service.jobs.model import run_id_for
+from service.jobs.work.job import run_id_for
 
 from .test_jobs import BASE, job, submit
 

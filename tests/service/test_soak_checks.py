@@ -6,7 +6,7 @@ from __future__ import annotations
 import duckdb
 
 from bench.soak_checks import check_store
-from service.jobs.model import run_id_for
+from service.jobs.work.job import run_id_for
 
 from .test_jobs import job
 

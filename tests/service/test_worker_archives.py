@@ -10,8 +10,9 @@ from pathlib import Path
 
 from mcap.reader import make_reader
 
-from service.jobs.model import JobSpec, run_id_for
-from service.jobs.tasks import run_job
+from service.jobs.coordinate.kinds import serial_run
+from service.jobs.work.job import JobSpec, run_id_for
+from service.jobs.work.tasks import run_job
 
 from .test_jobs import BASE, job, submit
 
@@ -39,7 +40,10 @@ def test_a_worker_that_cannot_write_hands_the_bytes_back(tmp_path: Path) -> None
     # who runs CI containers, writes into read-only folders)
     folder = tmp_path / "not-a-folder"
     folder.write_bytes(b"")
-    outcome = run_job(JobSpec("w2", "simulation", SIM, epoch_ns=0, archive_dir=str(folder)))
+    outcome = run_job(
+        JobSpec("w2", "simulation", SIM, epoch_ns=0, archive_dir=str(folder)),
+        run=serial_run("simulation"),
+    )
     (run,) = outcome.runs
     assert outcome.ok and run.written is None and run.archive[:5] == b"\x89MCAP"
     assert [p.name for p in tmp_path.iterdir()] == [folder.name]

@@ -7,8 +7,8 @@ from typing import Annotated
 from fastapi import Header, Response
 from pydantic import BaseModel
 
-from ...jobs.capacity import Refused
-from ...jobs.submit import accept
+from ...jobs.coordinate.submit import accept
+from ...refused import Refused
 from ...schemas.jobs import JobAccepted
 from ..errors import STORAGE_RETRY_AFTER_S
 from ..state import AppState

@@ -7,7 +7,7 @@ from fastapi import APIRouter, Response, status
 from simcore.spec.model_plain import case_from_model
 from simcore.studies.calibrate_params import check_fit, resolve_bounds
 
-from ...jobs.calibration_task import read_window
+from ...jobs.work.calibration import read_window
 from ...schemas.calibrations import CalibrationRequest
 from ...schemas.errors import MUTATING
 from ...schemas.jobs import JobAccepted

@@ -12,7 +12,7 @@ from fastapi import APIRouter, HTTPException, Request, status
 from fastapi.responses import Response, StreamingResponse
 
 from ... import store
-from ...jobs.phases import STORING_MAX, Phase
+from ...jobs.work.phases import STORING_MAX, Phase
 from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
 from ...schemas.jobs import JobOut
 from ..cache import MISSING

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter, Body, Response, status
 
-from ...jobs.optimisation_task import build_request
+from ...convert import optimisation_of
 from ...models import with_stored_model
 from ...schemas.errors import MUTATING
 from ...schemas.jobs import JobAccepted
@@ -34,5 +34,5 @@ def create_optimisation(
     """Queue a grid sweep, robustness checks, boundary search and a recommendation; with
     ``"model": NAME`` the stored calibrated model is copied into the job."""
     request = with_stored_model(state.db, request)  # a ParameterError is a 422
-    build_request(request)  # a ParameterError here is a 422 before anything is stored
+    optimisation_of(request)  # a ParameterError here is a 422 before anything is stored
     return submit(state, "optimisation", request, idempotency_key, response)

@@ -36,7 +36,7 @@ from ... import store
 from ...archive.layout import overlay_layout
 from ...archive.writer import save_archive_bytes
 from ...config import Settings
-from ...jobs.calibration_task import read_window
+from ...jobs.work.calibration import read_window
 from ...measured.archive import measured_run
 from ...measured.overlay import overlay_archive, overlay_paths
 from ...schemas.calibrations import CalibrationRequest

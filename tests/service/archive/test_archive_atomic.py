@@ -145,7 +145,7 @@ def test_should_stop_is_asked_between_channels_and_chunks(
     tmp_path: Path, stick_slip_run: SimulationResult
 ) -> None:
     from service.archive import ArchiveOptions
-    from service.jobs.model import JobCancelled
+    from service.archive.writer import ArchiveStopped
 
     small_chunks = ArchiveOptions(chunk_size_bytes=16 * 1024)
     never = StopAfter(10**9)
@@ -161,7 +161,7 @@ def test_should_stop_is_asked_between_channels_and_chunks(
     # stopped at the last question (the last chunk) or at the first: nothing is left behind
     for n in (never.asked, 1):
         stop = StopAfter(n)
-        with pytest.raises(JobCancelled):
+        with pytest.raises(ArchiveStopped):
             save_run_archive(stick_slip_run, tmp_path, run_id="10", epoch_ns=EPOCH_NS,
                              options=small_chunks, should_stop=stop)  # fmt: skip
         assert stop.asked == n and os.listdir(tmp_path) == []

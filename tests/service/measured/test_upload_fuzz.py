@@ -25,9 +25,9 @@ import scipy.io
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from service.jobs.upload_pool import FOLDER_PREFIX, UploadPool
 from service.measured.limits import UploadLimits, UploadTooLarge
 from service.measured.upload import MeasureOptions
+from service.measured.upload_pool import FOLDER_PREFIX, UploadPool
 from simcore.errors import ParameterError
 from tests.service.measured import hostile
 

@@ -33,23 +33,23 @@ in the units that drive it:
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, replace
-from typing import Any
 
 import numpy as np
 
 from simcore import DrillString, SimulationCase, SolverOptions
 from simcore.physics.lookahead import MAX_GRID_POINTS
 from simcore.solvers.dispatch import resolve_method
+from simcore.spec.model_plain import case_from_model, model_from_dict
 from simcore.studies.optimise import BISECTION_STEPS
 
-from ..config import Settings
-from ..convert import case_of
-from ..schemas.calibrations import CalibrationRequest
-from ..schemas.estimates import EstimateRequest
-from ..schemas.optimisations import OptimisationRequest
-from ..schemas.simulations import SimulationRequest
+from ...config import Settings
+from ...convert import case_of, optimisation_of
+from ...measured.options import parse_window
+from ...schemas.calibrations import CalibrationRequest
+from ...schemas.estimates import EstimateRequest
+from ...schemas.optimisations import OptimisationRequest
+from ...schemas.simulations import SimulationRequest
 
 BASE_STEPS_PER_S = 10.0
 STIFF_RATE_FRACTION = 0.25
@@ -136,9 +136,7 @@ def simulation_cost(req: SimulationRequest) -> JobCost:
 
 
 def optimisation_cost(req: OptimisationRequest) -> JobCost:
-    from .optimisation_task import build_request
-
-    rq = build_request(req)
+    rq = optimisation_of(req)
     cells = len(rq.values) * len(rq.wobs_n)
     per = 1 + ROBUSTNESS_RUNS if req.robust_only else 1
     runs = cells * per + len(rq.wobs_n) * BISECTION_STEPS * per
@@ -153,10 +151,6 @@ def optimisation_cost(req: OptimisationRequest) -> JobCost:
 def calibration_cost(req: CalibrationRequest) -> JobCost:
     """An upper bound: every generation's population, the local stage's Jacobians and the
     final runs, each over the warm-up and the window (10 s when the window is open-ended)."""
-    from simcore.spec.model_plain import case_from_model
-
-    from ..cli.measure_cmd import parse_window
-
     lo, hi = parse_window(req.window)
     window_s = hi - lo if lo is not None and hi is not None else 10.0
     p = len(req.fit)
@@ -169,19 +163,8 @@ def calibration_cost(req: CalibrationRequest) -> JobCost:
 def estimate_cost(req: EstimateRequest) -> JobCost:
     """No simulation: the string's elements are what a budget bounds (the wave inversion
     is linear in them, the Kalman smoother is used on short chains only)."""
-    from simcore.spec.model_plain import model_from_dict
-
     n = model_from_dict(req.model)[0].n_elements if isinstance(req.model, dict) else 2
     return JobCost(elements=n, runs=0, cells=1, steps=0.0, element_steps=0.0, sampled_values=0.0)
-
-
-# the cost rule of each request type (a new job kind adds its row)
-COSTS: dict[type, Callable[[Any], JobCost]] = {
-    SimulationRequest: simulation_cost,
-    OptimisationRequest: optimisation_cost,
-    CalibrationRequest: calibration_cost,
-    EstimateRequest: estimate_cost,
-}
 
 
 def check_budget(cost: JobCost, settings: Settings) -> None:

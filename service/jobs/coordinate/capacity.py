@@ -10,21 +10,14 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
-from .. import store
-from ..config import Settings
-from ..db import Database
+from ... import store
+from ...config import Settings
+from ...db import Database
+from ...refused import Refused
+
+__all__ = ["QUEUE_RETRY_AFTER_S", "Refused", "check_capacity", "free_bytes"]
 
 QUEUE_RETRY_AFTER_S = 5
-
-
-class Refused(Exception):
-    """The server cannot take the job now."""
-
-    def __init__(self, status: int, detail: str, retry_after_s: int | None = None) -> None:
-        super().__init__(detail)
-        self.status = status
-        self.detail = detail
-        self.retry_after_s = retry_after_s
 
 
 def free_bytes(path: Path) -> int:

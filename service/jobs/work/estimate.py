@@ -14,11 +14,12 @@ from typing import Any
 from simcore.estimate import EstimateOptions, estimate
 from simcore.spec.model_plain import model_from_dict
 
-from ..cli.estimate_cmd import with_motor_line
-from ..cli.measure_cmd import parse_window
-from ..measured import default_map, parse_map, read_measured
-from ..schemas.estimates import EstimateRequest, estimate_options
-from .model import JobSpec, TaskOutcome
+from ...measured import default_map, parse_map, read_measured
+from ...measured.options import parse_window, with_motor_line
+from ...schemas.estimates import EstimateRequest, estimate_options
+from .job import JobSpec, TaskOutcome
+from .limits import StopWatch
+from .outcomes import Channel
 from .phases import SIMULATED
 from .rows import clean
 
@@ -47,7 +48,7 @@ def options_of(req: EstimateRequest) -> EstimateOptions:
     )
 
 
-def run_estimate(job: JobSpec, channel: Any) -> TaskOutcome:
+def run_estimate(job: JobSpec, channel: Channel | None, watch: StopWatch) -> TaskOutcome:
     """The estimate of ``job`` (its model already an object: a name is resolved when the
     job is accepted, so the job is data on its own)."""
     req = EstimateRequest.model_validate(job.spec)

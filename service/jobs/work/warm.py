@@ -18,8 +18,8 @@ def warm_up() -> int:
     from simcore import OutputOptions, simulate
     from simcore.spec.presets import case_study
 
+    from . import calibration, estimate, optimisation, simulation, tasks  # noqa: F401 - for their imports
     from .outcomes import archive_bytes
-    from .tasks import run_job  # noqa: F401 - imported for its imports
 
     case = case_study()[0].template
     short = dataclasses.replace(case, duration_s=WARM_UP_DURATION_S)

@@ -12,8 +12,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from ..archive.writer import archive_filename, save_archive_bytes
-from .model import RunOutcome
+from ...archive.writer import archive_filename, save_archive_bytes
+from ..work.job import RunOutcome
 
 
 def archive_error(exc: OSError | ValueError) -> str:

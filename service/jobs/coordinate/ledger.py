@@ -22,8 +22,8 @@ from typing import Any
 
 from simcore.solvers.batch import CellOutcome
 
-from ..db import Database
-from .model import RunOutcome
+from ...db import Database
+from ..work.job import RunOutcome
 
 
 def chunk_key(call: int, lo: int, hi: int, content: Sequence[Any]) -> str:

@@ -1,119 +1,38 @@
 """Where tasks run: a local process pool (the default) or a Dask distributed cluster.
 
-Both run the same top-level :func:`service.jobs.tasks.run_job` and hand back futures with
-``done()``, ``result()`` and ``cancel()``. Each also gives every job a *channel*, a small
+Both run the same top-level :func:`service.jobs.work.tasks.run_job`, handed the kind's
+serial run from the table of kinds (:mod:`service.jobs.coordinate.kinds`: the worker side
+never looks it up), and hand back futures with ``done()``, ``result()`` and ``cancel()``.
+Each also gives every job a *channel* (:mod:`service.jobs.work.channels`), a small
 picklable object the task uses to report progress and to see a cancellation flag (between
-cells, after a simulation, between an archive's chunks): shared-memory arrays made before the pool for the pool, Dask ``Variable``/``Event`` objects
-on a cluster. Nothing else is shared: no database, no filesystem.
+cells, after a simulation, between an archive's chunks): shared-memory arrays made before
+the pool for the pool, Dask ``Variable``/``Event`` objects on a cluster. Nothing else is
+shared: no database, no filesystem.
 """
 
 from __future__ import annotations
 
 import contextlib
-import ctypes
 import itertools
 import multiprocessing
 import os
 import signal
-import sys
 import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
-from typing import Any, Protocol
+from typing import Any
 
-from .chunks import ChunkSpec, run_chunk
-from .limits import limit_memory
-from .model import JobSpec
-from .phases import CODES, PHASES, Phase
-from .tasks import run_job
-
-
-class Executor(Protocol):
-    def submit(self, job: JobSpec) -> Any: ...
-    def submit_chunk(self, chunk: ChunkSpec) -> Any: ...
-    def slots(self) -> int: ...
-    def progress(self, job_id: str) -> float | None: ...
-    def phase(self, job_id: str) -> Phase | None: ...
-    def started(self, job_id: str) -> bool: ...
-    def cancel(self, job_id: str, future: Any) -> None: ...
-    def kill(self, job_id: str, reason: str) -> bool: ...
-    def forget(self, job_id: str) -> None: ...
-    def reset(self) -> dict[str, str]: ...
-    def close(self) -> None: ...
-
+from ..work.channels import DaskChannel, SlotChannel, init_pool_worker
+from ..work.chunks import ChunkSpec, run_chunk
+from ..work.job import JobSpec
+from ..work.phases import CODES, PHASES, Phase
+from ..work.tasks import run_job
+from .interface import Executor
+from .kinds import serial_run
 
 # -- local process pool -------------------------------------------------------------------
 
 SLOTS = 1024  # channels alive at once (jobs handed to the pool and not yet harvested)
-# in a pool worker: (owner, progress, cancel, pid, phase) arrays, one element per slot
-_SHARED: tuple[Any, Any, Any, Any, Any] | None = None
-
-
-class SlotChannel:
-    """Progress and cancel flag of one job in shared-memory arrays made before the pool.
-
-    The arrays reach the workers through the pool's initializer (no server process, unlike
-    a ``multiprocessing.Manager``); the channel itself is just ``(slot, token)``. A slot is
-    reused after its job is forgotten; the token tells a stale task that it is no longer
-    wanted, which it reads as a cancellation."""
-
-    thread_safe = True  # reads shared memory: any thread of the task may ask
-
-    def __init__(self, slot: int, token: int) -> None:
-        self.slot = slot
-        self.token = token
-
-    def begin(self) -> None:
-        """The task started in this process: the executor knows which worker runs it."""
-        if _SHARED is not None and _SHARED[0][self.slot] == self.token:
-            _SHARED[3][self.slot] = os.getpid()
-
-    def report(self, fraction: float, phase: Phase = Phase.simulating) -> None:
-        if _SHARED is not None and _SHARED[0][self.slot] == self.token:
-            _SHARED[4][self.slot] = CODES[phase]
-            _SHARED[1][self.slot] = float(fraction)
-
-    def cancelled(self) -> bool:
-        if _SHARED is None:
-            return False
-        owner, _, cancel, _, _ = _SHARED
-        return owner[self.slot] != self.token or bool(cancel[self.slot])
-
-
-PR_SET_PDEATHSIG = 1
-
-
-def _worker_init(
-    parent_pid: int, owner: Any, progress: Any, cancel: Any, pid: Any, phase: Any, memory_mb: int
-) -> None:
-    """Pool initializer: the shared channel arrays, the memory limit, and exit when the API
-    process dies."""
-    global _SHARED
-    _SHARED = (owner, progress, cancel, pid, phase)
-    limit_memory(memory_mb)
-    die_with_parent(parent_pid)
-
-
-def die_with_parent(parent_pid: int, poll_s: float = 0.5) -> None:
-    """Make this process exit when ``parent_pid`` dies, even by SIGKILL.
-
-    On Linux the kernel sends SIGKILL at the parent's death (``prctl(PR_SET_PDEATHSIG)``);
-    everywhere a daemon thread polls ``os.getppid()``, which changes when the process is
-    re-parented (the portable fallback, and a guard for the race before prctl ran)."""
-    if sys.platform.startswith("linux"):
-        with contextlib.suppress(OSError, AttributeError):
-            libc = ctypes.CDLL(None, use_errno=True)
-            libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
-    if os.getppid() != parent_pid:
-        os._exit(1)
-
-    def watch() -> None:
-        while True:
-            time.sleep(poll_s)
-            if os.getppid() != parent_pid:
-                os._exit(1)
-
-    threading.Thread(target=watch, name="stickslip-parent-watch", daemon=True).start()
 
 
 class LocalExecutor:
@@ -143,7 +62,7 @@ class LocalExecutor:
         return ProcessPoolExecutor(
             max_workers=self.workers,
             mp_context=self._ctx,
-            initializer=_worker_init,
+            initializer=init_pool_worker,
             initargs=(
                 os.getpid(),
                 self._owner,
@@ -179,7 +98,7 @@ class LocalExecutor:
         """Start every worker and have each run :func:`~service.jobs.warm.warm_up`, so that
         the first jobs do not pay for the workers' start; once per pool, before any job.
         Returns how many workers answered within ``timeout_s`` (a slow one is no error)."""
-        from .warm import warm_up
+        from ..work.warm import warm_up
 
         if self._warmed:
             return 0
@@ -198,7 +117,10 @@ class LocalExecutor:
         return len(seen)
 
     def submit(self, job: JobSpec) -> Any:
-        return _woken(self._pool, self._pool.submit(run_job, job, self._channel(job.job_id)))
+        return _woken(
+            self._pool,
+            self._pool.submit(run_job, job, self._channel(job.job_id), serial_run(job.kind)),
+        )
 
     def submit_chunk(self, chunk: ChunkSpec) -> Any:
         channel = self._channel(chunk.job.job_id, fresh=False)
@@ -305,49 +227,6 @@ def _exit_text(code: int) -> str:
 # -- Dask distributed ---------------------------------------------------------------------
 
 
-class DaskChannel:
-    """Progress in a Dask ``Variable``, the cancel flag in a Dask ``Event`` (by job id)."""
-
-    def __init__(self, job_id: str) -> None:
-        self.job_id = job_id
-
-    def report(self, fraction: float, phase: Phase = Phase.simulating) -> None:
-        from distributed import Variable
-
-        Variable(f"stickslip-progress-{self.job_id}").set([float(fraction), phase.value])
-
-    def cancelled(self) -> bool:
-        from distributed import Event
-
-        return Event(f"stickslip-cancel-{self.job_id}").is_set()
-
-    def attempt(self, chunk: str) -> int:
-        """Which attempt at the job's ``chunk`` this is (1: the first). The scheduler runs
-        a lost worker's chunks again by itself: the coordinator learns of it only here. A
-        count that cannot be kept (the scheduler busy) says 1, and so does the next attempt
-        at a chunk whose worker was lost in its first moments, before it counted: only the
-        count is lost."""
-        from distributed import Variable
-
-        counter = Variable(f"stickslip-chunk-{self.job_id}-{chunk}")
-        try:
-            try:
-                before = int(counter.get(timeout=0))
-            except TimeoutError:  # not set: no attempt before this one
-                before = 0
-            counter.set(before + 1)
-        except Exception:
-            return 1
-        return before + 1
-
-    def finished(self, chunk: str) -> None:
-        """The chunk ran to its end: its attempt count is not needed any more."""
-        from distributed import Variable
-
-        with contextlib.suppress(Exception):
-            Variable(f"stickslip-chunk-{self.job_id}-{chunk}").delete()
-
-
 class DaskExecutor:
     """``distributed.Client.submit`` of the same task on a cluster at ``dask://HOST:PORT``."""
 
@@ -366,7 +245,9 @@ class DaskExecutor:
             [0.0, Phase.simulating.value]
         )
         # pure=False: a re-run after a restart must run again, not reuse a cached result
-        return self.client.submit(run_job, job, DaskChannel(job.job_id), pure=False, retries=0)
+        return self.client.submit(
+            run_job, job, DaskChannel(job.job_id), serial_run(job.kind), pure=False, retries=0
+        )
 
     def submit_chunk(self, chunk: ChunkSpec) -> Any:
         # pure=False as for jobs; a chunk whose worker is lost is re-run by the scheduler on

@@ -36,7 +36,9 @@ from typing import Any, ClassVar
 from simcore import OutputOptions, ParameterError, SimulationCase, SolverOptions, simulate
 from simcore.solvers.batch import CellOutcome, run_batch
 
-from .model import JobCancelled, JobSpec, RunOutcome
+from .job import JobCancelled, JobSpec, RunOutcome
+from .limits import StopWatch, memory_error_message
+from .outcomes import outcome_of_run, stop_check
 
 # enough chunks per slot that the slowest chunk does not leave the others idle for long
 CHUNKS_PER_SLOT = 4
@@ -146,8 +148,6 @@ def run_chunk(chunk: ChunkSpec, channel: Any = None) -> ChunkOutcome:
     except ParameterError as exc:
         out.error = f"bad parameter: {exc}"
     except MemoryError:
-        from .limits import memory_error_message
-
         out.error = memory_error_message()
     except Exception as exc:  # recorded, not raised: the coordinator decides
         out.error = "".join(traceback.format_exception_only(type(exc), exc)).strip()
@@ -182,8 +182,6 @@ _KEPT: contextvars.ContextVar[_Kept | None] = contextvars.ContextVar("stickslip_
 
 
 def _calls(work: CallsWork, job: JobSpec, channel: Any) -> tuple[list[Any], list[RunOutcome]]:
-    from .outcomes import stop_check
-
     # a call is a simulation or more (~10 ms on a lab rig): the flag (a scheduler round
     # trip on Dask) is asked at most every STOP_POLL_S, besides once at the chunk's start
     kept = _Kept([], stop_check(channel))
@@ -228,9 +226,6 @@ KINDS: dict[str, Callable[..., tuple[list[Any], list[RunOutcome]]]] = {
 def _archived(
     chunk: CellsWork, first_index: int, job: JobSpec, channel: Any
 ) -> tuple[list[Any], list[RunOutcome]]:
-    from .limits import StopWatch
-    from .tasks import outcome_of_run
-
     outcomes: list[Any] = []
     runs: list[RunOutcome] = []
     # the job's deadline is kept by its coordinator, which raises this same flag

@@ -30,13 +30,13 @@ from datetime import UTC, datetime, timedelta
 from pathlib import Path
 from typing import Any
 
-from .. import store
-from ..archive.writer import archive_filename
-from ..db import Database
-from ..storage import StorageHealth, storage_cause
-from .executors import Executor
-from .model import JobSpec, TaskOutcome, run_id_for
-from .phases import ARCHIVED, STORING_MAX, Phase, share
+from ... import store
+from ...archive.writer import archive_filename
+from ...db import Database
+from ...storage import StorageHealth, storage_cause
+from ..work.job import JobSpec, TaskOutcome, run_id_for
+from ..work.phases import ARCHIVED, STORING_MAX, Phase, share
+from .interface import Executor
 from .placing import archive_error, placed_row
 
 log = logging.getLogger("stickslip.jobs")

@@ -10,13 +10,14 @@ from pydantic import BaseModel
 
 from simcore import presets
 
-from .. import store
-from ..config import Settings
-from ..convert import formation_name, formation_of
-from ..db import Database
+from ... import store
+from ...config import Settings
+from ...convert import formation_name, formation_of
+from ...db import Database
+from ..work.job import new_job_id
 from .capacity import check_capacity
-from .cost import COSTS, check_budget
-from .model import new_job_id
+from .cost import check_budget
+from .kinds import KINDS
 
 
 def spec_hash(kind: str, spec: dict[str, Any]) -> str:
@@ -51,7 +52,7 @@ def accept(
     store.IdempotencyConflict, store.FormationConflict.
     """
     if settings is not None:
-        check_budget(COSTS[type(request)](request), settings)
+        check_budget(KINDS[kind].cost(request), settings)
         check_capacity(db, settings, archives=float(getattr(request, "sample_hz", 0)) > 0)
     spec = request.model_dump(mode="json", exclude_none=True)
     return store.insert_job(

@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from .model import JobCancelled
+from .job import JobCancelled
 
 # how often the watch asks the channel (a round trip to the scheduler on Dask)
 WATCH_POLL_S = 0.1
@@ -33,17 +33,6 @@ class DeadlineExceeded(Exception):
         super().__init__(
             f"stopped: the job ran past its deadline of {deadline_s:g} s (STICKSLIP_JOB_DEADLINE_S)"
         )
-
-
-def limit_memory(megabytes: int) -> None:
-    """Cap this process's address space (0: leave it as it is)."""
-    if megabytes <= 0:
-        return
-    limit = megabytes * 2**20
-    _, hard = resource.getrlimit(resource.RLIMIT_AS)
-    if hard != resource.RLIM_INFINITY:
-        limit = min(limit, hard)
-    resource.setrlimit(resource.RLIMIT_AS, (limit, hard))
 
 
 def memory_error_message() -> str:

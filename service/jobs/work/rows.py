@@ -9,17 +9,6 @@ import simcore
 from simcore import SimulationResult
 from simcore.results.result import SUMMARY_FIELDS
 
-# One column per summary field; the settled window (a pair) is stored as two columns.
-SUMMARY_COLUMNS: tuple[str, ...] = tuple(
-    c
-    for name in SUMMARY_FIELDS
-    for c in (
-        ("settled_window_start_s", "settled_window_end_s")
-        if name == "settled_window_s"
-        else (name,)
-    )
-)
-
 
 def finite(v: Any) -> Any:
     return None if isinstance(v, float) and not math.isfinite(v) else v

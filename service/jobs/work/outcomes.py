@@ -1,7 +1,7 @@
-"""What both kinds of task share: the channel, cancellation checks, a run's outcome.
+"""What every task shares: the channel, cancellation checks, a run's outcome.
 
-Kept apart from :mod:`.tasks` (the dispatcher) and :mod:`.optimisation_task` so that
-neither imports the other back.
+Kept apart from :mod:`.tasks` (the entry) and the kinds' task bodies so that none imports
+another back.
 """
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ import time
 from collections.abc import Callable
 from typing import Any, Protocol
 
-from .model import JobCancelled, JobSpec, RunOutcome, run_id_for
+from .job import JobCancelled, JobSpec, RunOutcome, run_id_for
 from .phases import Phase
 from .rows import run_row
 
@@ -56,10 +56,13 @@ def archive_bytes(
 ) -> bytes | None:
     if result.series is None or len(result.series) == 0:
         return None
-    from ..archive.writer import write_run_archive
+    from ...archive.writer import ArchiveStopped, write_run_archive
 
-    return write_run_archive(result, run_id=run_id, epoch_ns=epoch_ns, should_stop=should_stop,
-                             progress=progress)  # fmt: skip
+    try:
+        return write_run_archive(result, run_id=run_id, epoch_ns=epoch_ns,
+                                 should_stop=should_stop, progress=progress)  # fmt: skip
+    except ArchiveStopped as exc:  # the writer's stop is the job's cancellation here
+        raise JobCancelled(str(exc)) from exc
 
 
 def outcome_of_run(
@@ -83,7 +86,7 @@ def outcome_of_run(
         else None
     )
     if data is not None and job.archive_dir is not None:
-        from ..archive.writer import save_archive_bytes
+        from ...archive.writer import save_archive_bytes
 
         try:
             path = save_archive_bytes(data, job.archive_dir, run_id=run_id)

@@ -28,9 +28,10 @@ from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Any
 
-from ..measured.limits import UploadLimits, UploadTooLarge
-from ..measured.upload import MeasureOptions, UploadOutcome, UploadRead, read_upload
-from .capacity import Refused
+from ..processes import die_with_parent, limit_memory
+from ..refused import Refused
+from .limits import UploadLimits, UploadTooLarge
+from .upload import MeasureOptions, UploadOutcome, UploadRead, read_upload
 
 FOLDER_PREFIX = "stickslip-upload-"
 RETRY_AFTER_S = 1
@@ -50,9 +51,6 @@ def _vm_size_mb() -> int:
 def _worker_init(parent_pid: int, memory_mb: int) -> None:
     """Read one small file through every step (loading the readers, DuckDB's threads, the
     figures' code), then cap the address space at what that took plus ``memory_mb``."""
-    from .executors import die_with_parent
-    from .limits import limit_memory
-
     folder = tempfile.mkdtemp(prefix=FOLDER_PREFIX)
     try:
         Path(folder, "warm.csv").write_bytes(
@@ -87,7 +85,7 @@ class _Worker:
     def start(self) -> None:
         """Wait until the process is up and capped (once per process). It is spawned from
         the pool's own long-lived thread: the kernel's parent-death signal (set by
-        :func:`~service.jobs.executors.die_with_parent`) follows the *thread* that forked,
+        :func:`~service.processes.die_with_parent`) follows the *thread* that forked,
         and a request's thread ends when idle, killing the reader it spawned."""
         if self.started:
             return

@@ -6,39 +6,38 @@ steps). The best fit's run (warm-up and the compared window, at the measurement'
 the job's run 0 with its archive; the result holds the fitted model, uncertainties and the
 comparison.
 
-A calibration is fanned out (:func:`run_fanned_calibration`, the coordinator of
-:mod:`service.jobs.fanout`): simcore's ``calibrate`` runs in the API process with a
-``map_fn`` that spreads every batch of simulations over the workers (a generation, a
-Jacobian, a local step, the bootstrap windows, the best fit's run), so that process only
-reads the measurement, fits the linear stage and keeps the search's books; the best fit's
-archive is encoded where that run ran (:class:`ArchiveBest`). :func:`run_calibration` is
-the same job as one task on one worker, its simulations in turn.
+A calibration is fanned out (``run_fanned_calibration`` of
+:mod:`service.jobs.coordinate.fanned`, above this layer): simcore's ``calibrate`` runs in
+the API process with a ``map_fn`` that spreads every batch of simulations over the workers
+(a generation, a Jacobian, a local step, the bootstrap windows, the best fit's run), so that
+process only reads the measurement, fits the linear stage and keeps the search's books;
+the best fit's archive is encoded where that run ran (:class:`ArchiveBest`). Both it and
+:func:`run_calibration` (the same job as one task on one worker, its simulations in turn)
+are built of :func:`calibrate_job` and :func:`calibration_outcome`.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING, Any, cast
+from typing import Any, cast
 
 from simcore.results.result import SimulationResult
 from simcore.spec.model_plain import case_from_model, model_to_dict
 from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
 from simcore.units import rpm_to_rad_s
 
-from ..cli.measure_cmd import parse_window
-from ..config import Settings
-from ..measured.limits import UploadLimits
-from ..schemas.calibrations import CalibrationRequest
+from ...config import Settings
+from ...measured.limits import UploadLimits
+from ...measured.options import parse_window
+from ...measured.upload_pool import read_measurement
+from ...schemas.calibrations import CalibrationRequest
 from .chunks import chunk_should_stop, keep_run
-from .model import JobCancelled, JobSpec, RunOutcome, TaskOutcome
-from .outcomes import outcome_of_run
+from .job import JobCancelled, JobSpec, RunOutcome, TaskOutcome
+from .limits import StopWatch
+from .outcomes import Channel, outcome_of_run, raise_if_cancelled
 from .phases import ARCHIVED, SIMULATED, Phase, share
 from .rows import clean
-from .upload_pool import read_measurement
-
-if TYPE_CHECKING:
-    from .fanout import ChunkMap
 
 
 def read_window(req: CalibrationRequest, limits: UploadLimits | None = None) -> Any:
@@ -67,7 +66,7 @@ class ArchiveBest:
         return keep_run(run)
 
 
-def _calibrate(
+def calibrate_job(
     job: JobSpec, progress: Callable[[float], None], map_fn: Any, archived: JobSpec
 ) -> tuple[CalibrationRequest, Any, Calibration]:
     """The calibration of ``job``; its best fit archived as a run of ``archived`` (the job
@@ -90,7 +89,7 @@ def _calibrate(
     return req, series, cal
 
 
-def _outcome(
+def calibration_outcome(
     job: JobSpec, req: CalibrationRequest, series: Any, cal: Calibration, runs: list[RunOutcome],
     **extra: object,
 ) -> TaskOutcome:  # fmt: skip
@@ -104,22 +103,8 @@ def _outcome(
     return TaskOutcome(job.job_id, ok=True, result=body, runs=runs)
 
 
-def run_fanned_calibration(job: JobSpec, cells: ChunkMap) -> TaskOutcome:
-    """The coordinator's calibration: every simulation on the workers."""
-
-    def progress(fraction: float) -> None:
-        # each simulation runs on a worker, the best fit's archive is encoded there and
-        # written as its chunk comes back: all of it is one phase up to ARCHIVED
-        cells.control.progress = share(fraction, 0.0, ARCHIVED)
-
-    # the best fit's archive comes back as bytes with its chunk, as cells' do
-    req, series, cal = _calibrate(job, progress, cells.map, cells.chunk_job)
-    return _outcome(job, req, series, cal, cells.runs, execution=cells.control.execution())
-
-
-def run_calibration(job: JobSpec, channel: Any) -> TaskOutcome:
+def run_calibration(job: JobSpec, channel: Channel | None, watch: StopWatch) -> TaskOutcome:
     """The calibration as one task (its simulations in turn, in this process)."""
-    from .outcomes import raise_if_cancelled
 
     def progress(fraction: float) -> None:
         raise_if_cancelled(channel)
@@ -127,12 +112,12 @@ def run_calibration(job: JobSpec, channel: Any) -> TaskOutcome:
             channel.report(share(fraction, 0.0, SIMULATED))  # fitting: simulations
 
     # the archive is written where the job names a folder this worker shares (a local pool)
-    req, series, cal = _calibrate(job, progress, map, replace(job, spec={}))
+    req, series, cal = calibrate_job(job, progress, map, replace(job, spec={}))
     raise_if_cancelled(channel)
     if channel is not None:
         channel.report(ARCHIVED, Phase.archiving)  # the archive was encoded with its run
     # ArchiveBest's run, made outside a chunk: with its archive's bytes
-    return _outcome(job, req, series, cal, [cast(RunOutcome, cal.kept)])
+    return calibration_outcome(job, req, series, cal, [cast(RunOutcome, cal.kept)])
 
 
-__all__ = ["ArchiveBest", "JobCancelled", "run_calibration", "run_fanned_calibration"]
+__all__ = ["ArchiveBest", "JobCancelled", "calibrate_job", "calibration_outcome", "run_calibration"]

@@ -1,0 +1,103 @@
+"""The table of job kinds: what each kind of job is, in one place.
+
+Every reader of a kind looks it up here: the executors (the serial run they hand a worker,
+:mod:`.executors`), the fan-out (whether a kind fans out, and its coordinator's run,
+:mod:`.fanout`), submission (its cost, :mod:`.submit`), the runner (through the fan-out),
+the API (which kinds' runs were fitted to a measurement, :mod:`service.api.run_links`)
+and the CLI (the path ``stickslip submit VERB`` posts to, :mod:`service.cli.server_cmd`).
+
+Adding a kind ``K`` takes, truly:
+
+1. its request schema, ``service/schemas/K.py`` (a pydantic model, SI fields);
+2. its task body, ``service/jobs/work/K.py``: ``run_K(job, channel, watch) -> TaskOutcome``,
+   plain values in and out (and, if it fans out, its coordinator's run in
+   :mod:`.fanned`);
+3. its cost rule in :mod:`.cost` (``K_cost(request) -> JobCost``);
+4. its entry in :data:`KINDS` below, and its name in ``JobKind``
+   (:mod:`service.jobs.work.job`) and in ``JobOut.kind`` (:mod:`service.schemas.jobs`,
+   the response schema, below this layer: a test holds the two to this table);
+5. its route, ``service/api/routes/K.py``, and the router's line in
+   :mod:`service.api.app` (the route's checks before it is queued are its own);
+6. to be submitted from the CLI, its body in :mod:`service.cli.server_cmd`
+   (``SUBMIT_BODIES``; its path comes from here).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from pydantic import BaseModel
+
+from ...schemas.calibrations import CalibrationRequest
+from ...schemas.estimates import EstimateRequest
+from ...schemas.optimisations import OptimisationRequest
+from ...schemas.simulations import SimulationRequest
+from ..work.calibration import run_calibration
+from ..work.estimate import run_estimate
+from ..work.job import JobKind, JobSpec, TaskOutcome
+from ..work.optimisation import run_optimisation
+from ..work.simulation import run_simulation
+from ..work.tasks import SerialRun
+from .chunk_map import ChunkMap
+from .cost import JobCost, calibration_cost, estimate_cost, optimisation_cost, simulation_cost
+from .fanned import run_fanned_calibration, run_fanned_optimisation
+
+# a kind's run in its coordinator's thread, its simulations on the workers
+FannedRun = Callable[[JobSpec, ChunkMap], TaskOutcome]
+
+# the rows a job's result is stored in besides the job's own: ``runs`` (one per simulated
+# run, with its archive when sampled) and ``cells`` (an optimisation's grid, its map)
+RUNS = "runs"
+CELLS = "cells"
+
+
+@dataclass(frozen=True)
+class Kind:
+    """One kind of job: its request schema, its runs, its cost, the rows it stores."""
+
+    name: JobKind
+    request: type[BaseModel]
+    serial: SerialRun  # the whole job as one task on one worker
+    cost: Callable[[Any], JobCost]  # an upper bound of its work, before it is queued
+    path: str  # the API's collection it is submitted to
+    verb: str  # the CLI's command for it (``stickslip VERB``, ``stickslip submit VERB``)
+    rows: frozenset[str]
+    fanned: FannedRun | None = None  # with a fan-out: its simulations over every worker
+    measured: bool = False  # its runs were fitted to a measurement (overlaid in the viewer)
+
+
+KINDS: dict[str, Kind] = {
+    k.name.value: k
+    for k in (
+        Kind(JobKind.simulation, SimulationRequest, run_simulation, simulation_cost,
+             "/v1/simulations", "simulate", frozenset({RUNS})),
+        Kind(JobKind.optimisation, OptimisationRequest, run_optimisation, optimisation_cost,
+             "/v1/optimisations", "optimise", frozenset({RUNS, CELLS}),
+             fanned=run_fanned_optimisation),
+        Kind(JobKind.calibration, CalibrationRequest, run_calibration, calibration_cost,
+             "/v1/calibrations", "calibrate", frozenset({RUNS}),
+             fanned=run_fanned_calibration, measured=True),
+        Kind(JobKind.estimate, EstimateRequest, run_estimate, estimate_cost,
+             "/v1/estimates", "estimate", frozenset()),
+    )
+}  # fmt: skip
+
+
+def serial_run(kind: str) -> SerialRun | None:
+    """The run a worker is handed for a job of ``kind`` (None: no such kind; the task then
+    fails naming it)."""
+    entry = KINDS.get(kind)
+    return None if entry is None else entry.serial
+
+
+def fanned_run(kind: str) -> FannedRun | None:
+    """The coordinator's run of ``kind``, if it fans out."""
+    entry = KINDS.get(kind)
+    return None if entry is None else entry.fanned
+
+
+def measured_kinds() -> frozenset[str]:
+    """The kinds whose runs were fitted to a measurement."""
+    return frozenset(name for name, k in KINDS.items() if k.measured)
