@@ -8,11 +8,11 @@ from collections.abc import Callable
 import numpy as np
 
 from ..errors import ParameterError
-from ..physics.friction import FRICTION_LAWS
 from ..results.assemble import assemble
 from ..results.raw import RawRun
 from ..results.result import SimulationResult
 from ..spec.case import SimulationCase
+from ..spec.friction_law import FRICTION_LAWS
 from ..spec.options import OutputOptions, SolverOptions
 from .band import solve_karnopp_band
 from .reference import solve_reference

@@ -1,6 +1,6 @@
 """Friction curves ``mu(w)`` of the bit in slip, in one table: :data:`FRICTION_CURVES`.
 
-Not to be confused with :data:`simcore.physics.friction.FRICTION_LAWS`, which chooses the
+Not to be confused with :data:`simcore.spec.friction_law.FRICTION_LAWS`, which chooses the
 *contact model* (the hybrid stick/slip switch or the paper's Karnopp band) and the
 integrators that solve it. A friction curve says how the friction coefficient of a slipping
 bit depends on its speed ``w >= 0``; every contact model uses the formation's curve.

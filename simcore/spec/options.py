@@ -7,8 +7,8 @@ from dataclasses import dataclass
 from typing import Literal
 
 from ..errors import ParameterError, check_range
-from ..physics.friction import FRICTION_LAWS
 from .bounds import MAX_SAMPLE_HZ, check
+from .friction_law import FRICTION_LAWS
 
 FrictionModel = Literal["hybrid", "karnopp_band"]
 MAX_SAMPLED_VALUES = 200_000_000

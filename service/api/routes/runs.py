@@ -20,7 +20,7 @@ from simcore import Bit, DrillString
 from ... import store
 from ...archive.layout import suggested_layout
 from ...archive.writer import archive_filename
-from ...jobs.coordinate.runner import remove_archives
+from ...jobs.coordinate.removal import remove_archives
 from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
 from ...schemas.runs import RunDetail, RunList, RunOut
 from ..deps import Authorized, CacheDep, StateDep

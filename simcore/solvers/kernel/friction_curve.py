@@ -5,7 +5,7 @@ The one place in the kernel that mirrors :data:`simcore.spec.friction_curve.FRIC
 its branch here. Both the explicit right-hand side (:func:`.dopri.rhs`, which uses the value)
 and the implicit path's Newton iteration (:func:`.sdirk.bit_law`, value and slope) call it,
 so every curve runs on both paths. Not the contact model (hybrid or Karnopp band), which is
-:data:`simcore.physics.friction.FRICTION_LAWS`.
+:data:`simcore.spec.friction_law.FRICTION_LAWS`.
 """
 
 from __future__ import annotations
