@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from simcore import MODEL_VERSION, SimulationResult
-from simcore.physics.model import ChainModel
+from simcore.physics.chain import ChainModel
 
 from . import encode
 from .channels import WELL_FRAME, element_frame

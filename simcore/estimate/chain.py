@@ -1,6 +1,6 @@
 """The lumped chain's own dynamics as a linear state-space model, for the Kalman smoother.
 
-Between events the chain of :mod:`simcore.physics.model` is linear in its twists and speeds;
+Between events the chain of :mod:`simcore.physics.chain` is linear in its twists and speeds;
 the only nonlinear part is the bit-rock torque, which is what an estimator does not know.
 It becomes a state of its own, a random walk (the "unknown input" of a stick-slip observer:
 the friction law is not assumed, so a stuck bit, whose torque is whatever holds it, and a

@@ -27,7 +27,7 @@ from scipy.optimize import brentq, minimize_scalar
 
 from ..spec.case import STICK
 from ..spec.drive import DRIVE_CODES
-from .model import ChainModel, derivatives, link_torques
+from .chain import ChainModel, derivatives, link_torques
 
 MAX_HORIZON_S = 3600.0
 DECAY_TIMES = 25.0

@@ -8,8 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..physics.lookahead import breaks_away_later
-from ..physics.model import (
+from ..physics.chain import (
     ChainModel,
     accelerations,
     bit_friction,
@@ -19,6 +18,7 @@ from ..physics.model import (
     link_torques,
     rop_of,
 )
+from ..physics.lookahead import breaks_away_later
 from ..spec.case import SLIP, SimulationCase
 from ..spec.codes import EVENT_SLIP
 from ..spec.options import OutputOptions, SolverOptions

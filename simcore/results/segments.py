@@ -15,7 +15,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ..physics.model import ChainModel, rop_of
+from ..physics.chain import ChainModel, rop_of
 from ..spec.case import STICK
 from .result import SEGMENT_DTYPE
 

@@ -22,7 +22,7 @@ import numpy as np
 from scipy.integrate import RK45, OdeSolution
 
 from ..errors import ParameterError
-from ..physics.model import ChainModel, derivatives, initial_vector, link_torques
+from ..physics.chain import ChainModel, derivatives, initial_vector, link_torques
 from ..results.raw import RawRun, sample_times, split_times
 from ..results.result import Status
 from ..results.segments import SegmentBuilder

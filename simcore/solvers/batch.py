@@ -25,7 +25,7 @@ from typing import Any, Protocol, TypeVar
 
 import numpy as np
 
-from ..physics.model import ChainModel, initial_vector
+from ..physics.chain import ChainModel, initial_vector
 from ..results.assemble import events_of, solver_stats, summarize
 from ..results.result import Event, SimulationResult, SolverStats, Status, Summary
 from ..spec.case import SimulationCase

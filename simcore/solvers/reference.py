@@ -8,12 +8,12 @@ ends at a located event,
 * in stick, when the torque reaching the bit reaches the static limit, ``|T_e| = T_s``
   (break-away, a ``slip`` event; the slip direction is ``sgn T_e``);
 * in slip, when the bit speed returns to zero (``s w_b = -1e-10 rad/s``, see
-  :data:`simcore.physics.model.ZERO_CROSSING_RAD_S`); there the bit sticks if
+  :data:`simcore.physics.chain.ZERO_CROSSING_RAD_S`); there the bit sticks if
   ``|T_e| < T_s`` (a ``stick`` event) and otherwise reverses (counted, not an event).
 
 A schedule's breakpoint ends an interval too, without a switch (docs/model.md section 3):
 the next one starts there afresh on the schedules' next linear piece
-(:meth:`simcore.physics.model.ChainModel.piece`), a kinematic drive's element at the new
+(:meth:`simcore.physics.chain.ChainModel.piece`), a kinematic drive's element at the new
 set speed; a stuck bit that holds more than the new static limit breaks away there.
 
 This path is slow (Python right-hand side) and exists to verify the compiled kernel.
@@ -26,8 +26,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ..physics.conditions import Piece, next_breakpoint
-from ..physics.model import (
+from ..physics.chain import (
     ZERO_CROSSING_RAD_S,
     ChainModel,
     derivatives,
@@ -35,6 +34,7 @@ from ..physics.model import (
     link_torques,
     power_terms,
 )
+from ..physics.conditions import Piece, next_breakpoint
 from ..results.raw import RawRun, sample_times, split_times
 from ..results.result import Status
 from ..results.segments import SegmentBuilder

@@ -35,7 +35,7 @@ from simcore import (
     formation_from_dict,
     simulate,
 )
-from simcore.physics.model import ChainModel
+from simcore.physics.chain import ChainModel
 from simcore.physics.steady import linearised_matrix, steady_rotations
 from simcore.solvers.kernel.sdirk import bit_law
 from simcore.solvers.kernel.solve import pack_model

@@ -108,8 +108,8 @@ def test_a_run_ending_in_stick_is_stuck_only_if_it_never_breaks_away(
     ("torque", "duration"), [(10_000.0, 12.0), (9400.0, 12.0), (9400.0, 40.0), (6000.0, 50.0)]
 )
 def test_closed_form_lookahead_agrees_with_integration(torque: float, duration: float) -> None:
+    from simcore.physics.chain import ChainModel
     from simcore.physics.lookahead import breaks_away_later
-    from simcore.physics.model import ChainModel
 
     case = base_case(torque, duration_s=duration)
     r = simulate(case, output=OutputOptions(sample_hz=0.0))

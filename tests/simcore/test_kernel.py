@@ -26,7 +26,7 @@ from simcore import (
     from_geometry,
     simulate,
 )
-from simcore.physics.model import ChainModel, initial_vector
+from simcore.physics.chain import ChainModel, initial_vector
 from simcore.results.raw import sample_times, split_times
 from simcore.results.result import SimulationResult
 from simcore.solvers.batch import run_batch

@@ -7,8 +7,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from simcore.physics.chain import ChainModel
 from simcore.physics.lookahead import breaks_away_later
-from simcore.physics.model import ChainModel
 from simcore.solvers.kernel.implicit_lookahead import horizon_s, locked_matrix, stiff
 from simcore.spec.model_plain import case_from_model
 

@@ -19,7 +19,7 @@ from simcore import (
     SolverOptions,
     SpeedControlledDrive,
 )
-from simcore.physics.model import ChainModel, derivatives, initial_vector
+from simcore.physics.chain import ChainModel, derivatives, initial_vector
 from simcore.results.raw import RawRun, split_times
 from simcore.results.segments import speed_extremes
 from simcore.solvers.kernel.extremes import fold_extremes

@@ -43,7 +43,7 @@ F_ROP_EXPONENT = 12
 F_DRIVE_CODE = 13
 F_N = 14
 F_N_DRIVE_STATES = 15
-F_ZERO_CROSSING = 16  # a slip ends at s w_b = -this (simcore.physics.model.ZERO_CROSSING_RAD_S)
+F_ZERO_CROSSING = 16  # a slip ends at s w_b = -this (simcore.physics.chain.ZERO_CROSSING_RAD_S)
 F_CURVE_CODE = 17  # ... the curve's code (simcore.spec.friction_curve.FRICTION_CURVES),
 F_CURVE_SHAPE = 18  # its shape exponent
 F_CURVE_VISCOUS = 19  # and its viscous term mu_v [s/rad]
@@ -185,7 +185,7 @@ def bit_friction_coefficient(fp, nt, x):
 @njit(cache=True, nogil=True)
 def rhs(fp, mode, s, t, y, out, row):
     """``out[row] = dy/dt`` at time ``t`` in the given bit mode (the same formulas as
-    simcore.physics.model)."""
+    simcore.physics.chain)."""
     n = int(fp[F_N])
     oj = F_HEADER
     ok = F_HEADER + n

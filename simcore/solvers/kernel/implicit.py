@@ -6,7 +6,7 @@ interpolant of its ends and their derivatives (in the quartic layout the located
 and events read, with the quartic term zero), and an interval after a mode switch starts
 with the last accepted step size (an implicit step is not limited by the chain's stiffness,
 so the explicit kernel's fresh start heuristic would throw away hundreds of steps' growth).
-The per-element damping to the wall (:attr:`simcore.physics.model.ChainModel.wall_damping`) that
+The per-element damping to the wall (:attr:`simcore.physics.chain.ChainModel.wall_damping`) that
 this path adds travels after the explicit kernel's flat model.
 """
 

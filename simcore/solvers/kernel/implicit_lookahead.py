@@ -21,8 +21,8 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import ArpackNoConvergence, eigs
 
+from ...physics.chain import ChainModel, link_torques
 from ...physics.lookahead import DECAY_TIMES, DENSE_MAX_ELEMENTS, MAX_HORIZON_S
-from ...physics.model import ChainModel, link_torques
 from ...spec.drive import CONSTANT_TORQUE, DRIVE_CODES
 from .hybrid import S_EVENTS, S_STATUS
 from .implicit import run_implicit

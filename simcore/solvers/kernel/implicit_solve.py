@@ -6,7 +6,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from ...physics.model import ChainModel, initial_vector
+from ...physics.chain import ChainModel, initial_vector
 from ...results.raw import RawRun
 from ...spec.case import SimulationCase
 from ...spec.options import OutputOptions, SolverOptions

@@ -8,9 +8,9 @@ from typing import Any
 
 import numpy as np
 
-from ...physics import model as model_module
+from ...physics import chain as chain_module
+from ...physics.chain import ChainModel, initial_vector
 from ...physics.conditions import NORMAL_TORQUE, ROP_COEFFICIENT, SET_POINT, STATIC_LIMIT
-from ...physics.model import ChainModel, initial_vector
 from ...results.raw import RawRun, sample_times, split_times
 from ...results.result import SEGMENT_DTYPE, Status
 from ...spec.case import SimulationCase
@@ -126,7 +126,7 @@ def pack_model(m: ChainModel, ground: np.ndarray | None = None) -> np.ndarray:
     )
     fp[F_DRIVE_P0 : F_DRIVE_P0 + N_DRIVE_NUMBERS] = np.asarray(m.drive_params, dtype=np.float64)
     # the slip-end offset of the reference path, if the shared model defines one
-    fp[F_ZERO_CROSSING] = float(getattr(model_module, "ZERO_CROSSING_RAD_S", 0.0))
+    fp[F_ZERO_CROSSING] = float(getattr(chain_module, "ZERO_CROSSING_RAD_S", 0.0))
     fp[F_CURVE_CODE] = float(m.curve_code)
     fp[F_CURVE_SHAPE], fp[F_CURVE_VISCOUS] = (float(v) for v in m.curve_params[1:3])
     end = F_HEADER + 3 * n - 2
