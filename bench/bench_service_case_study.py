@@ -11,7 +11,7 @@ load average, and the medians are of ``REPEATS`` runs; the CPU seconds the serve
 processes (API and workers) spent in the same window say what the wall time would be on an
 idle machine better than the wall time does (Linux only: read from /proc).
 The server is timed from its first POST after ``/readyz``: its workers are warmed up before
-it answers (``service/jobs/warm.py``), which ``start_s`` reports.
+it answers (``service/jobs/work/warm.py``), which ``start_s`` reports.
 """
 
 from __future__ import annotations

@@ -52,7 +52,7 @@ class Settings(BaseSettings):
         description="the runner's round (progress, deadlines) [s]; a submission or a finished"
         " job wakes it at once",
     )
-    # -- what one job may cost (checked at submission, service/jobs/cost.py) -------------
+    # -- what one job may cost (checked at submission, service/jobs/coordinate/cost.py) -------------
     max_string_elements: int = Field(
         1000, ge=2, description="lumped elements of a job's string (a 5 km string at 5 m)"
     )

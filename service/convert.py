@@ -99,7 +99,7 @@ def optimisation_of(req: OptimisationRequest) -> CoreRequest:
 
     Raises:
         ParameterError: a value the physics refuses, a model by name (resolve it first:
-            :func:`service.models.with_stored_model`), a speed grid on a torque-driven model.
+            :func:`service.db.models.with_stored_model`), a speed grid on a torque-driven model.
     """
     if isinstance(req.model, str):
         raise ParameterError("model", req.model, "resolved to the stored model before running")

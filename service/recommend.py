@@ -37,6 +37,7 @@ from simcore.studies.selection import StrategyName
 
 from .convert import optimisation_of
 from .db import Database, loads
+from .db import cells as cell_sql
 from .schemas.optimisations import OptimisationRequest
 
 Strategy = StrategyName
@@ -54,43 +55,9 @@ class AmbiguousString(Exception):
         )
 
 
-STRINGS = """
-SELECT string_key, any_value(string_name) AS string_name, count(*) AS n_cells
-FROM optimisation_cells
-WHERE formation = $formation AND model_version = $model AND string_key IS NOT NULL
-  AND ($kind IS NULL OR drive_kind = $kind)
-GROUP BY string_key ORDER BY string_key
-"""
-
-# The id first, then its spec and result by key: selecting the JSON columns in the ranking
-# query reads them for every candidate job (7.5 ms of 15 with 270 optimisations stored).
-NEWEST_JOB = """
-SELECT j.id, spec, result FROM jobs j WHERE j.id = (
-    SELECT id FROM jobs
-    WHERE kind = 'optimisation' AND status = 'succeeded' AND id IN (
-        SELECT job_id FROM optimisation_cells
-        WHERE formation = $formation AND model_version = $model AND string_key = $key
-          AND ($kind IS NULL OR drive_kind = $kind)
-    )
-    ORDER BY finished_at DESC, id DESC LIMIT 1
-)
-"""
-
-
-# every current-model cell of the formation, string and drive kind, newest job first: a
-# recommendation rests on all of them (the newest per grid point), not on one job's grid
-ALL_CELLS = """
-SELECT c.job_id, c.run_id, c.cell FROM optimisation_cells c JOIN jobs j ON j.id = c.job_id
-WHERE c.formation = $formation AND c.model_version = $model AND c.string_key = $key
-  AND c.drive_kind = $kind AND j.kind = 'optimisation' AND j.status = 'succeeded'
-ORDER BY j.finished_at DESC, j.id DESC, c.cell_index
-"""
-
-
 def strings_of(db: Database, formation: str, drive_kind: str | None = None) -> list[dict[str, Any]]:
     """The strings (key, name, number of cells) with current-model cells in a formation."""
-    params = {"formation": formation, "model": model_version(), "kind": drive_kind}
-    return db.rows(STRINGS, params)
+    return cell_sql.strings(db, formation=formation, model=model_version(), kind=drive_kind)
 
 
 def count_points(db: Database, formation: str) -> int:
@@ -142,12 +109,12 @@ def recommend(
         return None
     key = chosen["string_key"]
     params = {"formation": formation, "model": model_version(), "key": key, "kind": drive_kind}
-    job = db.row(NEWEST_JOB, params)
+    job = cell_sql.newest_job(db, params)
     if job is None:
         return None
     spec, result = loads(job["spec"]), loads(job["result"])
     request = optimisation_of(OptimisationRequest.model_validate(spec))
-    stored = db.rows(ALL_CELLS, {**params, "kind": request.template.drive.kind})
+    stored = cell_sql.all_cells(db, {**params, "kind": request.template.drive.kind})
     cells, run_of, jobs_of = newest_per_point(stored)
     values = tuple(sorted({c.value for c in cells}))
     wobs = tuple(sorted({c.wob_n for c in cells}))
@@ -260,8 +227,7 @@ def newest_boundary(db: Database, job_ids: list[str]) -> list[dict[str, Any]]:
     """The boundary point of each WOB from the newest job that bisected it."""
     points: dict[float, dict[str, Any]] = {}
     for job_id in dict.fromkeys(job_ids):
-        row = db.row("SELECT result FROM jobs WHERE id = $id", {"id": job_id})
-        for p in (loads(row["result"]) if row else {}).get("boundary") or []:
+        for p in (cell_sql.job_result(db, job_id) or {}).get("boundary") or []:
             points.setdefault(float(p["wob_n"]), p)
     return [points[w] for w in sorted(points)]
 

@@ -9,7 +9,7 @@ and no set of modules may import each other in a circle. The order, lowest first
     < simcore.solvers < simcore.estimate < simcore.studies < simcore (its public API)
     < service's base (schemas, refusals, process caps, the storage's health, advice)
     < service's data (conversions, archives, measurements, plots, streams, settings)
-    < service.db (every SQL statement, the stored models, recommendations)
+    < service.db (every SQL statement of the service's database) and the recommendations
     < service.jobs.work (the worker side) < service.jobs.coordinate (the coordinator)
     < service's edges (api, cli, dashboard, viewer)
 
@@ -41,7 +41,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
         "service.schemas",
         "service.refused",
         "service.processes",
-        "service.storage",
+        "service.storage_health",
         "service.advice",
     ),
     (
@@ -52,7 +52,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
         "service.streams",
         "service.config",
     ),
-    ("service.db", "service.store", "service.migrate", "service.models", "service.recommend"),
+    ("service.db", "service.recommend"),
     ("service.jobs", "service.jobs.work"),
     ("service.jobs.coordinate",),
     ("service.api", "service.cli", "service.dashboard", "service.viewer"),

@@ -13,13 +13,13 @@ from simcore.solvers.kernel import refresh_cache
 
 from ..config import Settings
 from ..db import Database
+from ..db.migrate import current_version, head_version
 from ..jobs.coordinate.executors import Executor, make_executor
 from ..jobs.coordinate.fanout import FanOut
 from ..jobs.coordinate.ledger import ChunkLedger
 from ..jobs.coordinate.runner import JobRunner
 from ..measured.upload_pool import UploadPool, install
-from ..migrate import current_version, head_version
-from ..storage import StorageHealth
+from ..storage_health import StorageHealth
 from ..streams.registry import StreamRegistry
 from . import errors
 from .cache import ReadCache

@@ -13,13 +13,13 @@ from fastapi.responses import JSONResponse
 
 from simcore import ParameterError
 
-from .. import store
+from ..db import store
 from ..jobs.coordinate.cost import OverBudget
 from ..measured.limits import UploadTooLarge
 from ..refused import Refused
 from ..schemas.common import FieldError
 from ..schemas.inputs import dotted, message, tag_loc
-from ..storage import storage_cause
+from ..storage_health import storage_cause
 
 log = logging.getLogger("stickslip.api")
 

@@ -9,7 +9,7 @@ from ..db import Database
 from ..jobs.coordinate.executors import Executor
 from ..jobs.coordinate.runner import JobRunner
 from ..measured.upload_pool import UploadPool, uninstall
-from ..storage import StorageHealth
+from ..storage_health import StorageHealth
 from .cache import ReadCache
 
 

@@ -94,7 +94,7 @@ def model_string(args: argparse.Namespace) -> DrillString:
         return model_from_dict(_model_json(args.model_json))[0]
     from service.config import Settings
     from service.db import Database
-    from service.models import stored_model
+    from service.db.models import stored_model
 
     settings = Settings() if args.data_dir is None else Settings(data_dir=Path(args.data_dir))
     if not settings.db_path.is_file():

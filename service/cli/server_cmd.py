@@ -27,7 +27,7 @@ def _settings(args: argparse.Namespace, **extra: Any) -> Any:
 
 def open_failure(exc: BaseException) -> str:
     """Why the database could not be opened, in one line."""
-    from ..storage import storage_cause
+    from ..storage_health import storage_cause
 
     text = str(exc)
     cause = storage_cause(exc)
@@ -42,7 +42,7 @@ def open_failure(exc: BaseException) -> str:
 
 def cmd_migrate(args: argparse.Namespace) -> int:
     from ..db import Database
-    from ..migrate import current_version, migrate
+    from ..db.migrate import current_version, migrate
 
     settings = _settings(args)
     try:

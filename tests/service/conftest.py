@@ -14,9 +14,9 @@ import pytest
 from service.api.app import create_app
 from service.config import Settings
 from service.db import Database
+from service.db.migrate import migrate
 from service.jobs.coordinate.executors import LocalExecutor
 from service.measured.upload_pool import UploadPool
-from service.migrate import migrate
 
 
 def migrated(data_dir: Path) -> Path:

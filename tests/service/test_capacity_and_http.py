@@ -9,8 +9,8 @@ from datetime import timedelta
 
 import httpx
 
-from service import store
 from service.api.middleware import ConcurrencyLimit
+from service.db import store
 
 from .test_jobs import BASE, job, submit
 

@@ -17,7 +17,7 @@ import pytest
 
 from bench.soak_disk import SmallDisk
 from service.db import Database
-from service.storage import storage_cause
+from service.storage_health import storage_cause
 
 
 @pytest.fixture

@@ -18,7 +18,7 @@ from collections.abc import Iterator
 import pytest
 from mcap.reader import make_reader
 
-from service import store
+from service.db import store
 from service.jobs.coordinate.fanout import FanOut
 from service.jobs.work.calibration import read_window
 from service.jobs.work.job import JobSpec, run_id_for

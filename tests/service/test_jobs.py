@@ -11,7 +11,7 @@ from typing import Any
 
 from mcap.reader import make_reader
 
-from service import store
+from service.db import store
 from service.jobs.work.job import run_id_for
 
 BASE = {"torque_nm": 10000, "wob_n": 97347, "duration_s": 100}

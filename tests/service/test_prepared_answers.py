@@ -1,4 +1,4 @@
-"""Answers over new results are prepared before the change is counted (service/db.py,
+"""Answers over new results are prepared before the change is counted (service/db/database.py,
 service/api/cache.py): while they are computed, readers are served the previous answers at
 once; from the count on, the new ones without computing; and a job is reported succeeded
 only once the runs list and the recommendation served include its results. And what
@@ -15,11 +15,10 @@ import time
 
 import anyio
 
-from service import store
 from service.api.app import create_app
 from service.api.cache import ReadCache
 from service.config import Settings
-from service.db import Database
+from service.db import Database, store
 from service.jobs.work.job import run_id_for
 
 from .conftest import migrated

@@ -7,7 +7,7 @@ from fastapi import APIRouter, Response, status
 from simcore import ParameterError
 from simcore.spec.model_plain import model_from_dict
 
-from ...models import stored_model
+from ...db.models import stored_model
 from ...schemas.errors import MUTATING
 from ...schemas.estimates import EstimateRequest
 from ...schemas.jobs import JobAccepted

@@ -13,7 +13,7 @@ from simcore.spec.drive import MAX_DRIVE_TORQUE_NM
 from simcore.spec.presets import case_study_of
 from simcore.studies.selection import STRATEGIES, StrategyName
 
-from ... import store
+from ...db import store
 from ...recommend import AmbiguousString, NoneQualifies, count_points, recommend
 from ...schemas.errors import AMBIGUOUS, INVALID, NOT_FOUND
 from ...schemas.formations import (

@@ -5,7 +5,7 @@ from __future__ import annotations
 from fastapi import APIRouter
 from fastapi.responses import JSONResponse
 
-from ...migrate import current_version, head_version
+from ...db.migrate import current_version, head_version
 from ..deps import StateDep
 
 router = APIRouter(tags=["health"])

@@ -11,7 +11,7 @@ import anyio
 from fastapi import APIRouter, HTTPException, Request, status
 from fastapi.responses import Response, StreamingResponse
 
-from ... import store
+from ...db import store
 from ...jobs.work.phases import STORING_MAX, Phase
 from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
 from ...schemas.jobs import JobOut
@@ -38,7 +38,7 @@ def job_view(state: AppState, job_id: str) -> JobOut:
     progress, status_ = job["progress"], job["status"]
     if status_ == "succeeded" and live_phase is Phase.storing:
         # committed, but the readers' answers over its results are still being prepared
-        # (service/db.py): it is reported succeeded once they are the ones served, so a
+        # (service/db/database.py): it is reported succeeded once they are the ones served, so a
         # client that reads succeeded finds its runs in the list and the recommendation
         status_ = "running"
         progress = STORING_MAX if live_progress is None else live_progress  # let go meanwhile

@@ -10,7 +10,7 @@ from typing import Annotated, Any
 
 from fastapi import APIRouter, HTTPException, Query, Response, status
 
-from ... import store
+from ...db import store
 from ...plots import MEDIA_TYPES, map_data, render_map
 from ...schemas.errors import ErrorBody
 from ...schemas.optimisation_list import OptimisationList, OptimisationSummary

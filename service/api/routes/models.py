@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter, HTTPException, status
 
-from ...models import stored_model, stored_models
+from ...db.models import stored_model, stored_models
 from ...schemas.errors import NOT_FOUND
 from ...schemas.models import ModelList, ModelOut, ModelSummary
 from ..deps import DbDep

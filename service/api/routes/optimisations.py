@@ -5,7 +5,7 @@ from __future__ import annotations
 from fastapi import APIRouter, Body, Response, status
 
 from ...convert import optimisation_of
-from ...models import with_stored_model
+from ...db.models import with_stored_model
 from ...schemas.errors import MUTATING
 from ...schemas.jobs import JobAccepted
 from ...schemas.optimisations import OptimisationRequest

@@ -32,10 +32,10 @@ from fastapi.responses import FileResponse, RedirectResponse, Response
 from simcore.results.figures import measured_figures
 from simcore.units import rpm_to_rad_s
 
-from ... import store
 from ...archive.layout import overlay_layout
 from ...archive.writer import save_archive_bytes
 from ...config import Settings
+from ...db import store
 from ...jobs.work.calibration import read_window
 from ...measured.archive import measured_run
 from ...measured.overlay import overlay_archive, overlay_paths

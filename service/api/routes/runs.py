@@ -17,9 +17,9 @@ from fastapi.responses import FileResponse, Response
 
 from simcore import Bit, DrillString
 
-from ... import store
 from ...archive.layout import suggested_layout
 from ...archive.writer import archive_filename
+from ...db import store
 from ...jobs.coordinate.removal import remove_archives
 from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
 from ...schemas.runs import RunDetail, RunList, RunOut

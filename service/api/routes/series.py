@@ -7,7 +7,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, HTTPException, Query, status
 
-from ... import store
+from ...db import store
 from ...plots.run_series import SERIES, run_series
 from ...schemas.errors import NOT_FOUND
 from ...schemas.series import RunSeries, SeriesOut

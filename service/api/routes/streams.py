@@ -23,7 +23,7 @@ from simcore.results.measured import MAP_SIGNALS
 from simcore.spec.model_plain import model_from_dict
 from simcore.units import RAD_S_PER_RPM, unit_named
 
-from ...models import stored_model
+from ...db.models import stored_model
 from ...recommend import AmbiguousString, NoneQualifies, recommend
 from ...schemas.errors import MUTATING, NOT_FOUND
 from ...streams.body import BatchTooLarge, parse_batch

@@ -10,9 +10,8 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
-from ... import store
 from ...config import Settings
-from ...db import Database
+from ...db import Database, store
 from ...refused import Refused
 
 __all__ = ["QUEUE_RETRY_AFTER_S", "Refused", "check_capacity", "free_bytes"]

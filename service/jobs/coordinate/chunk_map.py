@@ -28,7 +28,7 @@ from typing import Any, TypeVar
 from simcore import OutputOptions, SimulationCase, SolverOptions
 from simcore.solvers.batch import CellOutcome
 
-from ...storage import storage_cause
+from ...storage_health import storage_cause
 from ..work.chunks import (
     CALL_CHUNKS_PER_SLOT,
     CallsWork,

@@ -14,7 +14,7 @@ import logging
 import time
 from concurrent.futures.process import BrokenProcessPool
 
-from ... import store
+from ...db import store
 from ..work.job import JobSpec
 from .runner_state import InFlight, RunnerState
 

@@ -95,7 +95,7 @@ class LocalExecutor:
         return SlotChannel(slot, token)
 
     def warm(self, timeout_s: float = 60.0) -> int:
-        """Start every worker and have each run :func:`~service.jobs.warm.warm_up`, so that
+        """Start every worker and have each run :func:`~service.jobs.work.warm.warm_up`, so that
         the first jobs do not pay for the workers' start; once per pool, before any job.
         Returns how many workers answered within ``timeout_s`` (a slow one is no error)."""
         from ..work.warm import warm_up

@@ -16,8 +16,8 @@ from collections.abc import Collection
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
-from ... import store
-from ...storage import storage_cause
+from ...db import store
+from ...storage_health import storage_cause
 from ..work.job import TaskOutcome, run_id_for
 from ..work.phases import ARCHIVED, STORING_MAX, share
 from .holding import Holding
@@ -164,7 +164,7 @@ class Harvesting(Holding):
             unlink(written)
             self._remove_runs(_run_ids(outcome))
             return
-        # the cached answers were prepared before the commit was counted (service/db.py)
+        # the cached answers were prepared before the commit was counted (service/db/database.py)
         log.info("stored job %s: %d runs (%d archives, %.1f MB), %d cells in %.2f s",
                  job_id, len(rows), len(written),
                  sum(r.get("archive_bytes") or 0 for r in rows) / 1e6, len(outcome.cells),

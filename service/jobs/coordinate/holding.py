@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import logging
 
-from ...storage import storage_cause
+from ...storage_health import storage_cause
 from ..work.job import TaskOutcome
 from .runner_state import RunnerState
 

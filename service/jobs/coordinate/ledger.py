@@ -1,6 +1,6 @@
 """The finished chunks of fanned-out jobs, kept in the database so a restart resumes.
 
-A coordinator (:class:`service.jobs.fanout.ChunkMap`) saves each chunk as it finishes:
+A coordinator (:class:`service.jobs.coordinate.chunk_map.ChunkMap`) saves each chunk as it finishes:
 its cell outcomes and its run rows (their archives are already written). When the API
 dies mid-job and a new process re-runs the job, the coordinator finds the chunks of the
 earlier attempt here and takes them instead of submitting them again, so a finished cell
@@ -22,7 +22,7 @@ from typing import Any
 
 from simcore.solvers.batch import CellOutcome
 
-from ...db import Database
+from ...db import Database, chunks
 from ..work.job import RunOutcome
 
 
@@ -38,24 +38,13 @@ class ChunkLedger:
         self.db = db
 
     def load(self, job_id: str) -> dict[str, tuple[list[CellOutcome], list[RunOutcome]]]:
-        rows = self.db.rows("SELECT chunk_key, outcome FROM job_chunks WHERE job_id = ?", [job_id])
-        return {r["chunk_key"]: pickle.loads(r["outcome"]) for r in rows}
+        return {key: pickle.loads(blob) for key, blob in chunks.load(self.db, job_id).items()}
 
     def save(
         self, job_id: str, key: str, outcomes: list[CellOutcome], runs: list[RunOutcome]
     ) -> None:
         blob = pickle.dumps((outcomes, runs), protocol=pickle.HIGHEST_PROTOCOL)
-        with self.db.transaction(changes="none") as conn:
-            # only for a job still running: a chunk landing after a cancel would otherwise
-            # be kept, and its archives with it, for a job that will never finish
-            conn.execute(
-                "INSERT INTO job_chunks (job_id, chunk_key, outcome, run_ids)"
-                " SELECT ?, ?, ?, ? WHERE EXISTS"
-                " (SELECT 1 FROM jobs WHERE id = ? AND status = 'running')"
-                " ON CONFLICT DO NOTHING",
-                [job_id, key, blob, [r.run_id for r in runs], job_id],
-            )
+        chunks.save(self.db, job_id, key, blob, [r.run_id for r in runs])
 
     def forget(self, job_id: str) -> None:
-        with self.db.transaction(changes="none") as conn:
-            conn.execute("DELETE FROM job_chunks WHERE job_id = ?", [job_id])
+        chunks.forget(self.db, job_id)

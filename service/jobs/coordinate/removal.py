@@ -8,9 +8,8 @@ import contextlib
 import logging
 from pathlib import Path
 
-from ... import store
 from ...archive.writer import archive_filename
-from ...db import Database
+from ...db import Database, store
 
 log = logging.getLogger("stickslip.jobs")
 

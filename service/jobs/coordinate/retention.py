@@ -7,7 +7,7 @@ import logging
 import time
 from datetime import UTC, datetime, timedelta
 
-from ... import store
+from ...db import store
 from .removal import remove_archives
 from .runner_state import RunnerState
 

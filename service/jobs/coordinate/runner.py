@@ -30,9 +30,8 @@ import threading
 import time
 from pathlib import Path
 
-from ... import store
-from ...db import Database
-from ...storage import StorageHealth, storage_cause
+from ...db import Database, store
+from ...storage_health import StorageHealth, storage_cause
 from ..work.phases import Phase
 from .claiming import MAX_SUBMIT_BACKOFF_S, Claiming
 from .deadlines import KILL_GRACE_S, Deadlines

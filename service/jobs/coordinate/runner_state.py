@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from ...db import Database
-from ...storage import StorageHealth
+from ...storage_health import StorageHealth
 from ..work.job import TaskOutcome
 from ..work.phases import Phase
 from .interface import Executor

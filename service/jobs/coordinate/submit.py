@@ -10,10 +10,9 @@ from pydantic import BaseModel
 
 from simcore import presets
 
-from ... import store
 from ...config import Settings
 from ...convert import formation_name, formation_of
-from ...db import Database
+from ...db import Database, store
 from ..work.job import new_job_id
 from .capacity import check_capacity
 from .cost import check_budget

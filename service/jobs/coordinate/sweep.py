@@ -7,8 +7,7 @@ import logging
 import re
 from pathlib import Path
 
-from ... import store
-from ...db import Database
+from ...db import Database, store
 
 log = logging.getLogger("stickslip.jobs")
 # what the archive folder holds: run-<id>.mcap and temporary files named ".*.tmp" (those of

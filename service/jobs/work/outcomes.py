@@ -91,7 +91,7 @@ def outcome_of_run(
         try:
             path = save_archive_bytes(data, job.archive_dir, run_id=run_id)
         except OSError:  # a full disk, a read-only folder: the API stores it, or holds it
-            pass  # until the storage recovers, and reports the cause (service/storage.py)
+            pass  # until the storage recovers, and reports the cause (service/storage_health.py)
         else:
             return RunOutcome(run_id, cell_index, row, written=str(path), written_bytes=len(data))
     return RunOutcome(run_id=run_id, cell_index=cell_index, row=row, archive=data)

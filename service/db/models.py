@@ -17,9 +17,9 @@ from pydantic import ValidationError
 
 from simcore import ParameterError
 
-from .db import Database, loads
-from .schemas.inputs import ModelIn
-from .schemas.optimisations import OptimisationRequest
+from ..schemas.inputs import ModelIn
+from ..schemas.optimisations import OptimisationRequest
+from .database import Database, loads
 
 NEWEST = """
 SELECT id, result, finished_at FROM jobs

@@ -7,7 +7,7 @@ from typing import Any
 
 from simcore.results.result import SUMMARY_FIELDS
 
-from .db import Database, dumps, loads
+from .database import Database, dumps, loads
 
 # One column per summary field; the settled window (a pair) is stored as two columns.
 SUMMARY_COLUMNS: tuple[str, ...] = tuple(
@@ -181,7 +181,7 @@ def requeue_interrupted(db: Database, max_interruptions: int) -> tuple[int, int]
 
 
 def chunk_run_ids(db: Database, job_id: str) -> set[str]:
-    """Run ids of the finished chunks kept for a job (service/jobs/ledger.py)."""
+    """Run ids of the finished chunks kept for a job (service/jobs/coordinate/ledger.py)."""
     rows = db.rows("SELECT DISTINCT unnest(run_ids) AS id FROM job_chunks WHERE job_id = ?",
                    [job_id])  # fmt: skip
     return {r["id"] for r in rows}
@@ -242,7 +242,7 @@ def finish(
     previous attempt already stored are kept, not duplicated. Returns whether it was recorded.
     """
     with db.transaction(changes="added" if runs or cells else "none") as conn:
-        # its finished chunks are in the rows below now, or not wanted (service/jobs/ledger.py)
+        # its finished chunks are in the rows below now, or not wanted (service/jobs/coordinate/ledger.py)
         conn.execute("DELETE FROM job_chunks WHERE job_id = ?", [job_id])
         st = conn.execute("SELECT status FROM jobs WHERE id = ?", [job_id]).fetchone()
         if st is None or st[0] != "running":
