@@ -255,14 +255,14 @@ def test_a_cross_field_rule_names_its_field(service, path, body, field) -> None:
 
 
 def test_the_safety_margin_field_reaches_simcores_selection(service) -> None:
-    from service.convert import optimisation_of as build_request
+    from service.convert import optimisation_of
     from service.schemas.optimisations import OptimisationRequest
 
     body = {"formation": "soft", "torque_nm": [3000, 3600, 4200], "wob_n": [93000]}
     # default: one grid step (simcore.studies.selection.default_safety_margin)
-    assert build_request(OptimisationRequest(**body)).margin == 600.0
-    assert build_request(OptimisationRequest(**body, safety_margin=150.0)).margin == 150.0
-    assert build_request(OptimisationRequest(**body, safety_margin=0)).margin == 0.0
+    assert optimisation_of(OptimisationRequest(**body)).margin == 600.0
+    assert optimisation_of(OptimisationRequest(**body, safety_margin=150.0)).margin == 150.0
+    assert optimisation_of(OptimisationRequest(**body, safety_margin=0)).margin == 0.0
     r = service.client.post("/v1/optimisations", json={**body, "safety_margin": -1})
     assert r.status_code == 422 and field_of(r) == "body.safety_margin"
 

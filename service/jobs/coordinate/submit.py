@@ -50,8 +50,13 @@ def accept(
     Raises simcore.ParameterError (the physics refuses a value), OverBudget, Refused,
     store.IdempotencyConflict, store.FormationConflict.
     """
+    entry = KINDS[kind]
+    if not isinstance(request, entry.request):  # a route's mistake, not the client's
+        raise TypeError(
+            f"a {kind} job takes a {entry.request.__name__}, not {type(request).__name__}"
+        )
     if settings is not None:
-        check_budget(KINDS[kind].cost(request), settings)
+        check_budget(entry.cost(request), settings)
         check_capacity(db, settings, archives=float(getattr(request, "sample_hz", 0)) > 0)
     spec = request.model_dump(mode="json", exclude_none=True)
     return store.insert_job(
