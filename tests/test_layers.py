@@ -21,6 +21,8 @@ from __future__ import annotations
 
 import ast
 import functools
+import subprocess
+import sys
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -185,3 +187,21 @@ def test_the_checks_see_what_they_must() -> None:
         "service.archive.writer (layer 9) imports service.jobs.work.job (layer 11) at line 7"
     ]
     assert cycles({"a": {"b": 1}, "b": {"c": 1}, "c": {"a": 1}, "d": {"a": 1}}) == [["a", "b", "c"]]
+
+
+def test_the_worker_side_loads_without_the_coordinator() -> None:
+    """What a worker process imports to run any job (every module of the worker side):
+    none of the coordinator, the database, the API or the CLI comes with it (DuckDB does:
+    the measurement readers decode Parquet with it, in memory)."""
+    code = (
+        "import importlib, pkgutil, sys\n"
+        "import service.jobs.work as work\n"
+        "for m in pkgutil.iter_modules(work.__path__):\n"
+        "    importlib.import_module(f'service.jobs.work.{m.name}')\n"
+        "print('\\n'.join(sorted(sys.modules)))\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True
+    ).stdout.split()
+    above = ("service.jobs.coordinate", "service.db", "service.api", "service.cli")
+    assert [m for m in out if m.startswith(above)] == []

@@ -10,16 +10,18 @@ Adding a kind ``K`` takes, truly:
 
 1. its request schema, ``service/schemas/K.py`` (a pydantic model, SI fields);
 2. its task body, ``service/jobs/work/K.py``: ``run_K(job, channel, watch) -> TaskOutcome``,
-   plain values in and out (and, if it fans out, its coordinator's run in
-   :mod:`.fanned`);
+   plain values in and out (a worker's warm-up imports every module there by itself);
+   and, if it fans out, its coordinator's run in :mod:`.fanned`;
 3. its cost rule in :mod:`.cost` (``K_cost(request) -> JobCost``);
 4. its entry in :data:`KINDS` below, and its name in ``JobKind``
    (:mod:`service.jobs.work.job`) and in ``JobOut.kind`` (:mod:`service.schemas.jobs`,
-   the response schema, below this layer: a test holds the two to this table);
-5. its route, ``service/api/routes/K.py``, and the router's line in
-   :mod:`service.api.app` (the route's checks before it is queued are its own);
-6. to be submitted from the CLI, its body in :mod:`service.cli.server_cmd`
-   (``SUBMIT_BODIES``; its path comes from here).
+   the response schema, below this layer: ``tests/service/test_job_kinds.py`` holds the
+   two to this table);
+5. its route, ``service/api/routes/K.py`` (the checks before it is queued are its own),
+   and its module in the ``routers`` of :func:`service.api.app.create_app`;
+6. for the CLI: its body in ``SUBMIT_BODIES`` of :mod:`service.cli.server_cmd` (``stickslip
+   submit VERB``; the path comes from here) and the lines of its result in ``KINDS`` of
+   :mod:`service.cli.remote_text` (without them a job of it shows its head line only).
 """
 
 from __future__ import annotations

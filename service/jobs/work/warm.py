@@ -6,7 +6,10 @@ the paper's case at 10 Hz after that); :func:`warm_up` pays it at the server's s
 from __future__ import annotations
 
 import dataclasses
+import importlib
 import os
+import pkgutil
+from pathlib import Path
 
 # long enough to reach the sampled loop and to build an archive of every channel
 WARM_UP_DURATION_S = 1.0
@@ -18,8 +21,11 @@ def warm_up() -> int:
     from simcore import OutputOptions, simulate
     from simcore.spec.presets import case_study
 
-    from . import calibration, estimate, optimisation, simulation, tasks  # noqa: F401 - for their imports
     from .outcomes import archive_bytes
+
+    # every module of the worker side: each kind's task body brings its own imports
+    for module in pkgutil.iter_modules([str(Path(__file__).parent)]):
+        importlib.import_module(f"{__package__}.{module.name}")
 
     case = case_study()[0].template
     short = dataclasses.replace(case, duration_s=WARM_UP_DURATION_S)
