@@ -7,9 +7,11 @@ and no set of modules may import each other in a circle. The order, lowest first
 
     simcore.{errors, units, version} < simcore.spec < simcore.physics < simcore.results
     < simcore.solvers < simcore.estimate < simcore.studies < simcore (its public API)
-    < service's base (schemas, refusals, process caps, the storage's health, advice)
-    < service's data (conversions, archives, measurements, plots, streams, settings)
+    < service's base (schemas, refusals, process caps, the storage's health, advice, the
+      text forms of a measurement's options)
+    < service's data (conversions, hindcasts, archives, measurements, plots, settings)
     < service.db (every SQL statement of the service's database) and the recommendations
+    < service.streams (live streams, recorded into the database as runs)
     < service.jobs.work (the worker side) < service.jobs.coordinate (the coordinator)
     < service's edges (api, cli, dashboard, viewer)
 
@@ -45,16 +47,18 @@ LAYERS: tuple[tuple[str, ...], ...] = (
         "service.processes",
         "service.storage_health",
         "service.advice",
+        "service.measured.options",
     ),
     (
         "service.convert",
+        "service.hindcast",
         "service.archive",
         "service.measured",
         "service.plots",
-        "service.streams",
         "service.config",
     ),
     ("service.db", "service.recommend"),
+    ("service.streams",),
     ("service.jobs", "service.jobs.work"),
     ("service.jobs.coordinate",),
     ("service.api", "service.cli", "service.dashboard", "service.viewer"),
@@ -184,7 +188,7 @@ def test_the_checks_see_what_they_must() -> None:
     assert source[line - 1].startswith("    ")  # inside a function
     assert "from ...archive.writer import" in source[line - 1]
     assert upward({"service.archive.writer": {"service.jobs.work.job": 7}}) == [
-        "service.archive.writer (layer 9) imports service.jobs.work.job (layer 11) at line 7"
+        "service.archive.writer (layer 9) imports service.jobs.work.job (layer 12) at line 7"
     ]
     assert cycles({"a": {"b": 1}, "b": {"c": 1}, "c": {"a": 1}, "d": {"a": 1}}) == [["a", "b", "c"]]
 

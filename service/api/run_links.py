@@ -7,10 +7,11 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..archive.writer import archive_filename
-from ..jobs.coordinate.kinds import measured_kinds
 
 MEASURED_DIR = "measured"  # under the data folder: derived files, made again when missing
-MEASURED_KINDS = measured_kinds()  # the jobs whose runs were fitted to a measurement
+# the jobs whose run's own archive holds what it is compared with (an estimate's: the surface
+# signals, the estimate with its band and the measured downhole signals on one clock)
+ESTIMATE_KINDS = frozenset({"estimate"})
 
 
 def viewer_path(run_id: str) -> str:

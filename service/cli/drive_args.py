@@ -1,9 +1,9 @@
 """The drive and schedule options of ``stickslip simulate`` (and ``calibrate``).
 
 A drive is chosen by ``--drive`` or by the option that gives its control value: a torque
-(``--torque``, ``--torque-knm``) is a constant torque, a speed (``--speed``, ``--speed-rpm``)
-a PI speed loop, unless ``--drive imposed_speed`` makes it a kinematic drive; a motor line
-takes ``--stall-torque[-knm]`` and ``--no-load-speed[-rpm]``. Schedules are ``T:V`` points,
+(``--torque-nm``, ``--torque-knm``) is a constant torque, a speed (``--speed-rad-s``,
+``--speed-rpm``) a PI speed loop, unless ``--drive imposed_speed`` makes it a kinematic drive;
+a motor line takes ``--stall-torque-nm|-knm`` and ``--no-load-speed-rad-s|-rpm``. Schedules are ``T:V`` points,
 comma-separated, times in seconds, values in the unit of ``--set-point-unit`` /
 ``--wob-unit`` (any unit :mod:`simcore.units` knows: ``rpm``, ``kN m``, ``ft lbf``,
 ``klbf``...), by default the unit of the option that gave the drive's value (r/min after
@@ -13,12 +13,13 @@ comma-separated, times in seconds, values in the unit of ``--set-point-unit`` /
 from __future__ import annotations
 
 import argparse
-from dataclasses import replace
+from collections.abc import Callable
+from dataclasses import MISSING, fields, replace
 from typing import Any
 
 from simcore import ConstantTorqueDrive, SpeedControlledDrive
 from simcore.errors import ParameterError
-from simcore.spec.drive import DRIVES, Drive, ImposedSpeedDrive, MotorLineDrive
+from simcore.spec.drive import CONTROLS, DRIVES, Drive, ImposedSpeedDrive, MotorLineDrive
 from simcore.spec.presets import BASE_TORQUE_NM
 from simcore.spec.schedule import DESCRIBED_POINTS, Schedule
 from simcore.units import knm_to_nm, nm_to_knm, rad_s_to_rpm, rpm_to_rad_s, unit_named
@@ -38,22 +39,22 @@ def add_drive_arguments(p: argparse.ArgumentParser) -> None:
         help="drive law (default: constant_torque with a torque, speed_pi with a speed)",
     )
     value = p.add_mutually_exclusive_group()
-    value.add_argument("--torque", "--torque-nm", dest="torque", type=float, metavar="N_M",
+    value.add_argument("--torque-nm", dest="torque", type=float, metavar="N_M",
                        help=f"constant drive torque [N m] (default {BASE_TORQUE_NM:g})")  # fmt: skip
     value.add_argument(
         "--torque-knm", type=float, metavar="KN_M", help="constant drive torque [kN m]"
     )
-    value.add_argument("--speed", "--speed-rad-s", dest="speed", type=float, metavar="RAD_S",
+    value.add_argument("--speed-rad-s", dest="speed", type=float, metavar="RAD_S",
                        help="speed set point of a PI or imposed-speed drive [rad/s]")  # fmt: skip
     value.add_argument("--speed-rpm", type=float, metavar="RPM",
                        help="speed set point of a PI or imposed-speed drive [r/min]")  # fmt: skip
     stall = p.add_mutually_exclusive_group()
-    stall.add_argument("--stall-torque", "--stall-torque-nm", dest="stall_torque", type=float,
+    stall.add_argument("--stall-torque-nm", dest="stall_torque", type=float,
                        metavar="N_M", help="motor line: torque at zero speed [N m]")  # fmt: skip
     stall.add_argument("--stall-torque-knm", type=float, metavar="KN_M",
                        help="motor line: torque at zero speed [kN m]")  # fmt: skip
     no_load = p.add_mutually_exclusive_group()
-    no_load.add_argument("--no-load-speed", "--no-load-speed-rad-s", dest="no_load_speed",
+    no_load.add_argument("--no-load-speed-rad-s", dest="no_load_speed",
                          type=float, metavar="RAD_S", help="motor line: speed at zero torque [rad/s]")  # fmt: skip
     no_load.add_argument("--no-load-speed-rpm", type=float, metavar="RPM",
                          help="motor line: speed at zero torque [r/min]")  # fmt: skip
@@ -62,12 +63,12 @@ def add_drive_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--ki", dest="ki_nm_per_rad", type=float, metavar="N_M_PER_RAD",
                    help="speed drive: integral gain [N m/rad] (default 4000)")  # fmt: skip
     upper = p.add_mutually_exclusive_group()
-    upper.add_argument("--torque-limit", dest="torque_limit_nm", type=float, metavar="N_M",
+    upper.add_argument("--torque-limit-nm", dest="torque_limit_nm", type=float, metavar="N_M",
                        help="speed drive: largest motor torque [N m] (default 30000)")  # fmt: skip
     upper.add_argument("--torque-limit-knm", type=float, metavar="KN_M",
                        help="speed drive: largest motor torque [kN m]")  # fmt: skip
     lower = p.add_mutually_exclusive_group()
-    lower.add_argument("--torque-lower-limit", dest="torque_lower_limit_nm", type=float,
+    lower.add_argument("--torque-lower-limit-nm", dest="torque_lower_limit_nm", type=float,
                        metavar="N_M", help="speed drive: smallest motor torque [N m] (default 0; "
                        "negative lets the drive brake)")  # fmt: skip
     lower.add_argument("--torque-lower-limit-knm", type=float, metavar="KN_M",
@@ -79,7 +80,10 @@ def add_drive_arguments(p: argparse.ArgumentParser) -> None:
                    help="unit of the set-point schedule's values (default: the unit of the "
                    "drive's option, e.g. rpm after --speed-rpm)")  # fmt: skip
     p.add_argument(
-        "--wob-schedule", metavar="T:V,...", help="steps and ramps of the WOB: points time[s]:value"
+        "--wob-schedule",
+        metavar="T:V,...|JSON",
+        help="steps and ramps of the WOB: points time[s]:value, or the API's wob_schedule"
+        ' {"times_s": [...], "values": [N]}',
     )
     p.add_argument(
         "--wob-unit",
@@ -111,6 +115,35 @@ def _unit_factor(option: str, given: str | None, default: str, quantity: str) ->
     return unit_named(given or default, quantity, option).to_si
 
 
+# The options that give a drive field, by field: the option (in SI), and the option in
+# drillers' units with that unit, the default unit of a set-point schedule it gave.
+FIELD_OPTIONS: dict[str, tuple[str, str | None, str, str]] = {
+    "torque_nm": ("torque", "torque_knm", "kN m", "N m"),
+    "speed_rad_s": ("speed", "speed_rpm", "rpm", "rad/s"),
+    "stall_torque_nm": ("stall_torque", "stall_torque_knm", "kN m", "N m"),
+    "no_load_speed_rad_s": ("no_load_speed", "no_load_speed_rpm", "rpm", "rad/s"),
+}
+
+
+# a field's options: its dest with the SI unit's suffix (``--torque-nm``) and the drillers'
+def _flags(name: str) -> str:
+    dest, drillers, _, si_unit = FIELD_OPTIONS[name]
+    si = f"--{dest}-{si_unit.replace(' ', '').replace('/', '-').lower()}".replace("_", "-")
+    return f"{si} or --{drillers.replace('_', '-')}" if drillers else si
+
+
+MOTOR_OPTIONS = ("stall_torque", "stall_torque_knm", "no_load_speed", "no_load_speed_rpm")
+
+
+def _settings(kind: str) -> dict[str, bool]:
+    """The fields of a ``kind`` drive besides its schedule, each True where required."""
+    return {f.name: f.default is MISSING for f in fields(DRIVES[kind]) if f.name != "schedule"}
+
+
+def _kinds_with(name: str) -> str:
+    return " or ".join(k for k in DRIVES if name in _settings(k))
+
+
 def drive_from_args(args: argparse.Namespace) -> Drive:
     """The drive the options describe (ParameterError naming the option when they clash)."""
     gains: dict[str, Any] = {k: v for k in PI_GAINS if (v := getattr(args, k)) is not None}
@@ -128,41 +161,47 @@ def drive_from_args(args: argparse.Namespace) -> Drive:
         if args.no_load_speed_rpm is not None
         else args.no_load_speed
     )
-    motor = _given(args, "stall_torque", "stall_torque_knm", "no_load_speed", "no_load_speed_rpm")
+    motor = _given(args, *MOTOR_OPTIONS)
+    # without --drive: the law the motor options set, else the grid default of the control
     kind = args.drive or (
-        "motor_line" if motor else "speed_pi" if speed is not None else "constant_torque"
+        _kinds_with("stall_torque_nm").split(" or ")[0]
+        if motor
+        else CONTROLS["speed" if speed is not None else "torque"].kind
     )
-    if kind != "speed_pi" and gains:
-        name = next(iter(gains))
+    own = _settings(kind)
+    control = DRIVES[kind].control_field
+    stray = [name for name in gains if name not in own]
+    if stray:
         raise ParameterError(
-            name, gains[name], "a setting of a speed_pi drive (--speed or --speed-rpm)"
+            stray[0], gains[stray[0]], f"a setting of a {_kinds_with(stray[0])} drive"
+            " (--speed-rad-s or --speed-rpm)",
+        )  # fmt: skip
+    if motor and "stall_torque_nm" not in own:
+        raise ParameterError(
+            motor[0], getattr(args, motor[0]), f"a setting of a {_kinds_with('stall_torque_nm')} drive"
+        )  # fmt: skip
+    if control == "speed_rad_s" and speed is None:
+        raise ParameterError(
+            "speed", None, f"given for a {kind} drive (--speed-rad-s or --speed-rpm)"
         )
-    if kind != "motor_line" and motor:
-        raise ParameterError(motor[0], getattr(args, motor[0]), "a setting of a motor_line drive")
-    if kind in ("speed_pi", "imposed_speed") and speed is None:
-        raise ParameterError("speed", None, f"given for a {kind} drive (--speed or --speed-rpm)")
-    if kind in ("constant_torque", "motor_line") and speed is not None:
+    if control != "speed_rad_s" and speed is not None:
         raise ParameterError("speed", speed, f"not given for a {kind} drive", "rad/s")
-    if kind != "constant_torque" and torque is not None:
+    if control != "torque_nm" and torque is not None:
         raise ParameterError("torque", torque, f"not given for a {kind} drive", "N m")
-    unit = args.set_point_unit
-    if kind == "speed_pi":
-        drive: Drive = SpeedControlledDrive(speed_rad_s=speed, **gains)
-        default_unit = "rpm" if args.speed_rpm is not None else "rad/s"
-    elif kind == "imposed_speed":
-        drive = ImposedSpeedDrive(speed)
-        default_unit = "rpm" if args.speed_rpm is not None else "rad/s"
-    elif kind == "motor_line":
-        if stall is None or no_load is None:
-            missing = "stall_torque" if stall is None else "no_load_speed"
+    values = {"torque_nm": BASE_TORQUE_NM if torque is None else torque, "speed_rad_s": speed,
+              "stall_torque_nm": stall, "no_load_speed_rad_s": no_load, **gains}  # fmt: skip
+    params = {name: values[name] for name in own if values.get(name) is not None}
+    for name, required in own.items():
+        if required and name not in params:
             raise ParameterError(
-                missing, None, "given for a motor_line drive (both ends of the line)"
+                FIELD_OPTIONS[name][0],
+                None,
+                f"given for a {kind} drive ({_flags(name)})",
             )
-        drive = MotorLineDrive(stall, no_load)
-        default_unit = "rpm" if args.no_load_speed_rpm is not None else "rad/s"
-    else:
-        drive = ConstantTorqueDrive(torque if torque is not None else BASE_TORQUE_NM)
-        default_unit = "kN m" if args.torque_knm is not None else "N m"
+    drive: Drive = DRIVES[kind](**params)
+    _, drillers, drillers_unit, si_unit = FIELD_OPTIONS[control]
+    default_unit = drillers_unit if drillers and getattr(args, drillers) is not None else si_unit
+    unit = args.set_point_unit
     if args.set_point_schedule is None:
         if unit is not None:
             raise ParameterError("set_point_unit", unit, "given with --set-point-schedule")
@@ -179,27 +218,49 @@ def wob_schedule_from_args(args: argparse.Namespace) -> Schedule | None:
         if args.wob_unit is not None:
             raise ParameterError("wob_unit", args.wob_unit, "given with --wob-schedule")
         return None
-    default = "kN" if getattr(args, "wob_kn", None) is not None else "N"
-    factor = _unit_factor("wob_unit", args.wob_unit, default, "force")
-    return _points("wob_schedule", args.wob_schedule, factor, "wob_n")
+    return wob_schedule_of(args.wob_schedule, args.wob_unit, getattr(args, "wob_kn", None))
+
+
+def wob_schedule_of(text: str, unit: str | None, wob_kn: float | None) -> Schedule:
+    """``--wob-schedule``: ``T:V`` points in ``unit`` (default kN after ``--wob-kn``, else N)
+    or the API's JSON object (SI), read through its schema; one reading for every command."""
+    if text.lstrip().startswith("{"):
+        from pydantic import TypeAdapter
+
+        from ..schemas.drives import WobSchedule
+        from ..schemas.inputs import read_json
+
+        if unit is not None:
+            raise ParameterError("wob_unit", unit, "given with T:V points (the JSON is in N)")
+        spec = read_json(TypeAdapter(WobSchedule), "wob_schedule", "--wob-schedule", text)
+        return Schedule(tuple(spec.times_s), tuple(spec.values), "wob_n")
+    factor = _unit_factor("wob_unit", unit, "kN" if wob_kn is not None else "N", "force")
+    return _points("wob_schedule", text, factor, "wob_n")
+
+
+def _pi_text(d: SpeedControlledDrive) -> str:
+    limits = f"limit {nm_to_knm(d.torque_limit_nm):.4g} kN m"
+    if d.torque_lower_limit_nm != 0.0:
+        limits = f"limits {nm_to_knm(d.torque_lower_limit_nm):.4g}..{nm_to_knm(d.torque_limit_nm):.4g} kN m"
+    return f"speed control {rad_s_to_rpm(d.speed_rad_s):.4g} r/min (PI, {limits})"
+
+
+# each drive in drillers' units; a law without an entry is described as simcore does (SI)
+DRIVE_TEXTS: dict[str, Callable[[Any], str]] = {
+    ConstantTorqueDrive.kind: lambda d: f"constant torque {nm_to_knm(d.torque_nm):.4g} kN m",
+    SpeedControlledDrive.kind: _pi_text,
+    ImposedSpeedDrive.kind: lambda d: f"imposed speed {rad_s_to_rpm(d.speed_rad_s):.4g} r/min",
+    MotorLineDrive.kind: lambda d: (
+        f"motor line (stall {nm_to_knm(d.stall_torque_nm):.4g} kN m, "
+        f"no load {rad_s_to_rpm(d.no_load_speed_rad_s):.4g} r/min)"
+    ),
+}
 
 
 def drive_text(d: Drive) -> str:
     """The drive in drillers' units, for the summary."""
-    if isinstance(d, ConstantTorqueDrive):
-        text = f"constant torque {nm_to_knm(d.torque_nm):.4g} kN m"
-    elif isinstance(d, SpeedControlledDrive):
-        limits = f"limit {nm_to_knm(d.torque_limit_nm):.4g} kN m"
-        if d.torque_lower_limit_nm != 0.0:
-            limits = f"limits {nm_to_knm(d.torque_lower_limit_nm):.4g}..{nm_to_knm(d.torque_limit_nm):.4g} kN m"
-        text = f"speed control {rad_s_to_rpm(d.speed_rad_s):.4g} r/min (PI, {limits})"
-    elif isinstance(d, ImposedSpeedDrive):
-        text = f"imposed speed {rad_s_to_rpm(d.speed_rad_s):.4g} r/min"
-    else:
-        text = (
-            f"motor line (stall {nm_to_knm(d.stall_torque_nm):.4g} kN m, "
-            f"no load {rad_s_to_rpm(d.no_load_speed_rad_s):.4g} r/min)"
-        )
+    own = DRIVE_TEXTS.get(d.kind)
+    text = own(d) if own else replace(d, schedule=None).describe()
     if d.schedule is not None:
         torque = d.control_unit == "N m"
         unit, to_unit = ("kN m", nm_to_knm) if torque else ("r/min", rad_s_to_rpm)
@@ -216,4 +277,4 @@ def drive_text(d: Drive) -> str:
 
 
 __all__ = ["DRIVE_OPTIONS", "PI_GAINS", "add_drive_arguments", "drive_from_args", "drive_text",
-           "wob_schedule_from_args"]  # fmt: skip
+           "wob_schedule_from_args", "wob_schedule_of"]  # fmt: skip

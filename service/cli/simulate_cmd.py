@@ -1,8 +1,9 @@
 """``stickslip simulate``: one run of the model, printed as a summary or as JSON.
 
-Inputs in SI (``--torque``/``--torque-nm``, ``--wob``/``--wob-n``, ``--speed``/``--speed-rad-s``)
-or drillers' units (``--torque-knm``, ``--wob-kn``, ``--speed-rpm``), converted through
-:mod:`simcore.units`; the summary speaks kN and r/min, ``--json`` is SI.
+Inputs in SI (``--torque-nm``, ``--wob-n``, ``--speed-rad-s``) or drillers' units
+(``--torque-knm``, ``--wob-kn``, ``--speed-rpm``), the same options in every command
+(:mod:`service.cli.spellings`), converted through :mod:`simcore.units`; the summary speaks kN
+and r/min, ``--json`` is SI.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from simcore.errors import ParameterError
 from simcore.results.figures import figures_of_result
 from simcore.results.result import SimulationResult
 from simcore.results.threshold import STICK_THRESHOLD_RPM
+from simcore.spec.drillstring import DrillString
 from simcore.spec.friction_curve import curve_from_dict
 from simcore.spec.model_plain import case_from_model
 from simcore.spec.presets import (
@@ -40,10 +42,13 @@ from .drive_args import (
     drive_text,
     wob_schedule_from_args,
 )
+from .spellings import UNITS_HELP
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("simulate", help="simulate one run (defaults: the paper's base case)")
+    p = sub.add_parser(
+        "simulate", help="simulate one run (defaults: the paper's base case)", epilog=UNITS_HELP
+    )
     add_case_arguments(p)
     p.add_argument(
         "--duration",
@@ -82,9 +87,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     hind.add_argument("--window", metavar="A:B", help="replay A <= t <= B [s] of the record")
     hind.add_argument("--warmup", type=float, default=3.0, metavar="S",
                       help="simulated time before the replayed part, inputs held [s]")  # fmt: skip
-    hind.add_argument("--archive", metavar="DIR", help="write the replayed window and the run "
-                      "as MCAP archives in DIR, on one clock (the run's warm-up before the "
-                      "record's start): open both in Lichtblick/Foxglove to overlay them")  # fmt: skip
+    hind.add_argument("--archive", metavar="DIR", help="write the run and the replayed window "
+                      "(on /measured/* topics) as MCAP archives in DIR, on one clock (the run's "
+                      "warm-up before the record's start), and their overlay's layout: open "
+                      "both in Lichtblick/Foxglove with it to overlay them")  # fmt: skip
     p.set_defaults(func=run)
 
 
@@ -96,18 +102,17 @@ def add_case_arguments(p: argparse.ArgumentParser) -> None:
         help="a whole model {string, formation, drive, wob_n}, as `stickslip calibrate` prints "
         "it (instead of the options below)",
     )
-    p.add_argument("--preset", help="string preset (wang2023, wang2023_case_study)")
     p.add_argument(
-        "--string-json",
-        metavar="JSON",
-        help='a custom string, as the API\'s: {"kind": "lumped", ...} or {"kind": "geometry", ...}',
+        "--string",
+        metavar="NAME|JSON",
+        help="the string, as the API's string: a preset (wang2023, wang2023_case_study) or "
+        '{"kind": "lumped", ...} or {"kind": "geometry", ...}',
     )
-    p.add_argument("--formation", help="formation preset (wang2023_base, soft, medium_hard, hard)")
     p.add_argument(
-        "--formation-json",
-        metavar="JSON",
-        help="a custom formation: friction and ROP coefficients, optionally with its friction "
-        "curve {'curve': {'kind': ...}}",
+        "--formation",
+        metavar="NAME|JSON",
+        help="the formation, as the API's: a preset (wang2023_base, soft, medium_hard, hard) or "
+        '{"name": ..., "mu_c": ..., "mu_s": ..., "curve": {"kind": ...}, "rop": {...}}',
     )
     p.add_argument(
         "--friction-curve",
@@ -119,7 +124,6 @@ def add_case_arguments(p: argparse.ArgumentParser) -> None:
     add_drive_arguments(p)
     wob = p.add_mutually_exclusive_group()
     wob.add_argument(
-        "--wob",
         "--wob-n",
         dest="wob",
         type=float,
@@ -130,8 +134,20 @@ def add_case_arguments(p: argparse.ArgumentParser) -> None:
     wob.add_argument("--wob-kn", type=float, metavar="KN", help="weight on bit [kN]")
 
 
-CASE_OPTIONS = ("preset", "string_json", "formation", "formation_json", "friction_curve",
-                "wob_kn", *DRIVE_OPTIONS)  # fmt: skip
+CASE_OPTIONS = ("string", "formation", "friction_curve", "wob_kn", *DRIVE_OPTIONS)
+
+
+def is_json(text: str | None) -> bool:
+    """A ``NAME|JSON`` option's value is the API's object when it is one."""
+    return text is not None and text.lstrip().startswith("{")
+
+
+def string_from(text: str | None, formation: str, preset_formation: str | None) -> DrillString:
+    """``--string NAME|JSON``: a preset (default: the formation's own string) or the API's
+    object, read through its schema."""
+    if is_json(text):
+        return string_of(read_json(STRING, "string", "--string", text or ""), formation)
+    return string_preset(text or default_string_for(preset_formation))
 
 
 def model_from_json(text: str, duration_s: float) -> SimulationCase:
@@ -149,14 +165,9 @@ def case_from_args(args: argparse.Namespace) -> SimulationCase:
             name = given[0] if given else "wob"
             raise ParameterError(name, getattr(args, name), "not given with --model-json")
         return model_from_json(args.model_json, args.duration)
-    if args.formation and args.formation_json:
-        raise ParameterError(
-            "formation", args.formation, "given once (--formation or --formation-json)"
-        )
-    if args.preset and args.string_json:
-        raise ParameterError("preset", args.preset, "given once (--preset or --string-json)")
-    if args.formation_json:
-        formation_spec = read_json(FORMATION, "formation", "--formation-json", args.formation_json)
+    formation_name = args.formation if not is_json(args.formation) else None
+    if is_json(args.formation):
+        formation_spec = read_json(FORMATION, "formation", "--formation", args.formation)
         formation = formation_of(formation_spec)
     else:
         formation = formation_preset(args.formation or "wang2023_base")
@@ -164,11 +175,7 @@ def case_from_args(args: argparse.Namespace) -> SimulationCase:
         curve_spec = read_json(CURVE, "friction_curve", "--friction-curve", args.friction_curve)
         curve = curve_from_dict(curve_spec.model_dump(), "friction_curve")
         formation = replace(formation, curve=curve)
-    if args.string_json:
-        spec = read_json(STRING, "string", "--string-json", args.string_json)
-        string = string_of(spec, formation.name)
-    else:
-        string = string_preset(args.preset or default_string_for(args.formation))
+    string = string_from(args.string, formation.name, formation_name)
     drive = drive_from_args(args)
     if args.wob_kn is not None:
         wob_n = kn_to_n(args.wob_kn)
@@ -227,12 +234,10 @@ def run(args: argparse.Namespace) -> int:
 
 
 def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
-    """The model driven by the record's measured inputs; the verdict on the first line."""
-    from dataclasses import replace as _replace
-
+    """The model driven by the record's measured inputs; the verdict on the first line
+    (:func:`service.hindcast.run_hindcast`, as the API's hindcast job)."""
+    from service.hindcast import run_hindcast as hindcast
     from service.measured import default_map, parse_map, read_measured
-    from simcore.studies.calibrate_hindcast import hindcast_case, replayed
-    from simcore.studies.calibrate_quality import assess
 
     from .measure_cmd import parse_window
 
@@ -241,33 +246,22 @@ def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
         raise ParameterError("map", "", "a column map for --inputs (--map signal=column:unit)")
     read = read_measured(args.inputs, parse_map(entries), drop_empty=not args.map)
     series = read.window(*parse_window(args.window))
-    case = hindcast_case(template, series, warmup_s=args.warmup)
-    threshold = rpm_to_rad_s(args.stick_threshold_rpm)
-    result = simulate(
-        case,
-        solver=SolverOptions(rtol=args.rtol, atol=args.atol),
-        output=OutputOptions(sample_hz=args.sample_hz, stick_threshold_rad_s=threshold,
-                             settled_fraction=series.duration_s / case.duration_s),
-        method=args.method,
-    )  # fmt: skip
-    sim = None
-    if result.status.ok and result.series is not None:
-        from simcore.results.figures import measured_from_result
-
-        window = measured_from_result(result).window(args.warmup, None)
-        sim = _replace(window, t_s=window.t_s - args.warmup + float(series.t_s[0]))
-    quality = assess(series, sim, threshold, waveform=True)
-    archives = _hindcast_archives(args, series, result, threshold) if args.archive else None
+    threshold = None if args.stick_threshold_rpm is None else rpm_to_rad_s(args.stick_threshold_rpm)
+    h = hindcast(template, series, warmup_s=args.warmup, sample_hz=args.sample_hz,
+                 stick_threshold_rad_s=threshold,
+                 solver=SolverOptions(rtol=args.rtol, atol=args.atol), method=args.method)  # fmt: skip
+    result, quality = h.result, h.quality
+    archives = (
+        _hindcast_archives(args, series, result, h.stick_threshold_rad_s) if args.archive else None
+    )
     if args.json:
         out = result.to_dict()
         if archives is not None:
             out["archive"] = archives
-        out["hindcast"] = {"replayed": list(replayed(series, template)),
-                           "window_s": [float(series.t_s[0]), float(series.t_s[-1])],
-                           **quality.to_dict()}  # fmt: skip
+        out["hindcast"] = h.to_dict()
         print(json.dumps(out, allow_nan=False, default=_finite))
     else:
-        lines = [quality.verdict, f"replayed {', '.join(replayed(series, template))} of "
+        lines = [quality.verdict, f"replayed {', '.join(h.replayed)} of "
                  f"{series.source or args.inputs} {series.t_s[0]:g} .. {series.t_s[-1]:g} s"]  # fmt: skip
         lines.append(
             f"{'':24s}{'measured':>12s}{'spread':>12s}{'simulated':>12s}{'error/spread':>14s}"
@@ -282,24 +276,35 @@ def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
 def _hindcast_archives(
     args: argparse.Namespace, series: Any, result: SimulationResult, threshold: float
 ) -> dict[str, str]:
-    """The measured window and the run, side by side in one directory, the run's epoch its
-    warm-up before the record's so that their clocks agree."""
+    """The run and the measured window side by side in one directory, as the API's overlay
+    serves them: the record on ``/measured/*`` topics (Lichtblick merges same-named topics
+    of the files it opens together: on ``/string`` the two would interleave into one
+    series), its first sample at the run's warm-up, and the layout plotting each measured
+    series against the simulated one."""
     import re
     import time
     from pathlib import Path
 
     from service.archive import save_run_archive
-    from service.measured.archive import measured_run, save_measured_archive
+    from service.archive.layout import overlay_layout
+    from service.archive.writer import save_archive_bytes
+    from service.measured.archive import measured_run
+    from service.measured.overlay import overlay_archive, overlay_paths
     from simcore.results.figures import measured_figures
 
     name = re.sub(r"[^A-Za-z0-9_-]", "_", Path(args.inputs).stem)[:100]
     epoch_ns = time.time_ns() // 1_000_000_000 * 1_000_000_000
-    figures = measured_figures(series, stick_threshold_rad_s=threshold)
-    measured = save_measured_archive(measured_run(series, figures), args.archive,
-                                     run_id=f"measured-{name}", epoch_ns=epoch_ns)  # fmt: skip
-    run = save_run_archive(result, args.archive, run_id=f"hindcast-{name}",
-                           epoch_ns=epoch_ns - int(round(args.warmup * 1e9)))  # fmt: skip
-    return {"measured": str(measured), "hindcast": str(run)}
+    run_epoch_ns = epoch_ns - int(round(args.warmup * 1e9))
+    measured = measured_run(series, measured_figures(series, stick_threshold_rad_s=threshold))
+    Path(args.archive).mkdir(parents=True, exist_ok=True)
+    data = overlay_archive(measured, run_id=f"measured-{name}", epoch_ns=epoch_ns)
+    measured_path = save_archive_bytes(data, args.archive, run_id=f"measured-{name}")
+    run = save_run_archive(result, args.archive, run_id=f"hindcast-{name}", epoch_ns=run_epoch_ns)
+    layout = overlay_layout(result.case.string, overlay_paths(measured),
+                            rop=result.case.formation.rop is not None)  # fmt: skip
+    layout_path = Path(args.archive) / f"overlay-{name}.json"
+    layout_path.write_text(json.dumps(layout, indent=1), encoding="utf-8")
+    return {"measured": str(measured_path), "hindcast": str(run), "layout": str(layout_path)}
 
 
 def _finite(obj: object) -> object:

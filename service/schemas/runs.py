@@ -9,6 +9,11 @@ from pydantic import BaseModel, Field
 
 class RunOut(BaseModel):
     id: str
+    kind: Literal["simulation", "stream"] = Field(
+        "simulation",
+        description="a job's simulation, or a live stream's estimate (its job_id"
+        " is the stream's id; its figures are those of the estimated bit speed)",
+    )
     job_id: str
     cell_index: int = Field(description="0 for a single run; the grid cell for an optimisation")
     status: str = Field(description="integration status (success, max_steps, ...)")
@@ -69,12 +74,16 @@ class RunDetail(RunOut):
     formation_spec: dict[str, Any]
     string_spec: dict[str, Any]
     measured_mcap_url: str | None = Field(
-        description="a calibration's run: the measurement it was fitted to, as an archive on"
-        " /measured/* topics that opens beside the run's; null for other runs"
+        description="a calibration's run (the measurement it was fitted to) or a hindcast's"
+        " (the record whose inputs it replayed): that window as an archive on /measured/*"
+        " topics that opens beside the run's; null for other runs"
     )
     overlay_viewer_url: str | None = Field(
-        description="a calibration's run: opens the run and its measurement together in"
-        " Lichtblick, each measured series plotted against the simulated one; null otherwise"
+        description="a calibration's or a hindcast's run: opens the run and its measurement"
+        " together in Lichtblick, each measured series plotted against the simulated one; an"
+        " estimate's run: the estimate, its band and the measured downhole signals on the same"
+        " axes;"
+        " null otherwise"
     )
 
 

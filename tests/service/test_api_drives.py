@@ -5,24 +5,11 @@ from __future__ import annotations
 
 import pytest
 
-from service.schemas.drives import ConstantTorqueIn, ImposedSpeedIn, MotorLineIn, SpeedPiIn
+from service.schemas.drives import DRIVE_MODELS
 from simcore.spec.bounds import BOUNDS
 from simcore.spec.drive import DRIVES
-from tests.service.test_api_input import field_of
-from tests.service.test_jobs import job, submit
+from tests.service.helpers import RIG, RIG_ROCK, field_of, job, submit
 
-RIG = {
-    "kind": "lumped",
-    "name": "rig",
-    "drive_inertia_kg_m2": 0.5,
-    "bit_inertia_kg_m2": 0.1,
-    "stiffness_nm_per_rad": [10.0],
-    "damping_nms_per_rad": [0.0],
-    "drive_damping_nms_per_rad": 0.0,
-    "bit_radius_m": 0.02,
-    "bit_damping_nms_per_rad": 0.5,
-}
-RIG_ROCK = {"name": "rig", "mu_c": 0.5, "mu_s": 0.8, "stribeck_gamma_s_per_rad": 0.9}
 BASE = {"string": RIG, "formation": RIG_ROCK, "wob_n": 500.0, "duration_s": 4.0, "sample_hz": 10}
 
 DRIVE_BODIES = {
@@ -38,15 +25,21 @@ DRIVE_BODIES = {
 
 
 def test_every_drive_kind_has_a_request_schema() -> None:
-    kinds = {m.model_fields["kind"].annotation.__args__[0]
-             for m in (ConstantTorqueIn, SpeedPiIn, ImposedSpeedIn, MotorLineIn)}  # fmt: skip
+    kinds = {m.model_fields["kind"].annotation.__args__[0] for m in DRIVE_MODELS.values()}
     assert kinds == set(DRIVES) == set(DRIVE_BODIES)
+    assert [m.__name__ for m in DRIVE_MODELS.values()] == [
+        "ConstantTorqueIn", "SpeedPiIn", "ImposedSpeedIn", "MotorLineIn"
+    ]  # fmt: skip
 
 
 def test_the_schema_bounds_are_simcores() -> None:
-    lower = SpeedPiIn.model_json_schema()["properties"]["torque_lower_limit_nm"]["anyOf"][0]
+    schema = DRIVE_MODELS["speed_pi"].model_json_schema()["properties"]
+    lower = schema["torque_lower_limit_nm"]["anyOf"][0]
     bound = BOUNDS["drive.torque_lower_limit_nm"]
     assert (lower["minimum"], lower["maximum"]) == (bound.lo, bound.hi)
+    assert "kp_nms_per_rad" in schema and "speed_rad_s" in schema and "schedule" in schema
+    stall = DRIVE_MODELS["motor_line"].model_json_schema()
+    assert set(stall["required"]) == {"kind", "stall_torque_nm", "no_load_speed_rad_s"}
 
 
 def test_each_drive_runs_and_comes_back_described(service) -> None:

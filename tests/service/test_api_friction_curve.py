@@ -4,17 +4,39 @@ and listed; bad curves are a 422 (or a CLI error) naming the field."""
 from __future__ import annotations
 
 import json
+import typing
+from dataclasses import MISSING, fields
 
 import pytest
 
+from service.schemas.common import CurveIn
 from simcore.spec.bounds import BOUNDS
-from tests.service.test_api_input import field_of
-from tests.service.test_cli_simulate import stickslip
-from tests.service.test_cli_simulate_rig import rig
+from simcore.spec.friction_curve import FRICTION_CURVES
+from tests.service.helpers import field_of, rig, stickslip
 
 GAUSS = {"kind": "generalised_stribeck", "stribeck_speed_rad_s": 2.0, "shape_exponent": 2.0,
          "viscous_s_per_rad": 0.01}  # fmt: skip
 FLAT = {"name": "flat_rock", "mu_c": 0.5, "mu_s": 0.8, "curve": GAUSS}
+
+
+def test_the_request_models_are_simcores_curves() -> None:
+    """One request model per row of FRICTION_CURVES, with its fields, defaults and bounds:
+    a curve added to simcore without its model here fails."""
+    models = {m.model_fields["kind"].annotation.__args__[0]: m
+              for m in typing.get_args(typing.get_args(CurveIn)[0])}  # fmt: skip
+    assert set(models) == set(FRICTION_CURVES)
+    for kind, cls in FRICTION_CURVES.items():
+        own = {f.name: f.default for f in fields(cls)}
+        got = {n: f for n, f in models[kind].model_fields.items() if n != "kind"}
+        assert set(got) == set(own), kind
+        for name, default in own.items():
+            assert got[name].is_required() == (default is MISSING), (kind, name)
+            if default is not MISSING:
+                assert got[name].default == default, (kind, name)
+        props = models[kind].model_json_schema()["properties"]
+        for name in own:
+            bound = BOUNDS[f"formation.curve.{name}"]
+            assert props[name].get("maximum") == bound.hi, (kind, name)
 
 
 def test_a_formation_with_its_curve_runs_and_is_listed_with_it(service) -> None:
@@ -72,7 +94,7 @@ def test_curve_and_the_gamma_shorthand_together_are_refused(service) -> None:
 def test_the_cli_takes_a_friction_curve_for_any_formation() -> None:
     """The rig breaks away at the same time under either curve (the stuck phase and
     ``T_s = mu_s R_b W`` do not depend on the curve), and slips differently after."""
-    args = ("--speed", "3", "--kp", "0.8", "--ki", "0.4", "--torque-limit", "12",
+    args = ("--speed-rad-s", "3", "--kp", "0.8", "--ki", "0.4", "--torque-limit-nm", "12",
             "--duration", "20", "--json")  # fmt: skip
     plain = stickslip(*rig(*args))
     flat = stickslip(*rig("--friction-curve", json.dumps(GAUSS), *args))
@@ -80,8 +102,8 @@ def test_the_cli_takes_a_friction_curve_for_any_formation() -> None:
     a, b = json.loads(plain.stdout), json.loads(flat.stdout)
     assert b["first_slip_s"] == pytest.approx(a["first_slip_s"], rel=1e-9)
     assert b["events"] != a["events"]
-    text = stickslip(*rig("--friction-curve", json.dumps(GAUSS), "--speed", "3", "--kp", "0.8",
-                          "--ki", "0.4", "--torque-limit", "12", "--duration", "5"))  # fmt: skip
+    text = stickslip(*rig("--friction-curve", json.dumps(GAUSS), "--speed-rad-s", "3", "--kp", "0.8",
+                          "--ki", "0.4", "--torque-limit-nm", "12", "--duration", "5"))  # fmt: skip
     assert "generalised Stribeck, v_s 2 rad/s, delta 2, viscous 0.01 s/rad" in text.stdout
 
 

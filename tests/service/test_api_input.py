@@ -5,15 +5,7 @@ from __future__ import annotations
 import pytest
 
 from simcore.spec.bounds import BOUNDS
-
-BASE = {"torque_nm": 10000, "wob_n": 97347, "duration_s": 100}
-
-
-def field_of(r) -> str:
-    assert r.status_code == 422, r.text
-    body = r.json()
-    assert body["message"]
-    return ".".join(str(p) for p in body["detail"][0]["loc"])
+from tests.service.helpers import BASE, field_of
 
 
 def test_the_issue_example_and_an_empty_body_are_complete_requests(service) -> None:
@@ -259,8 +251,8 @@ def test_the_safety_margin_field_reaches_simcores_selection(service) -> None:
     from service.schemas.optimisations import OptimisationRequest
 
     body = {"formation": "soft", "torque_nm": [3000, 3600, 4200], "wob_n": [93000]}
-    # default: one grid step (simcore.studies.selection.default_safety_margin)
-    assert optimisation_of(OptimisationRequest(**body)).margin == 600.0
+    # default: 5 % of the largest torque (simcore.studies.selection.default_safety_margin)
+    assert optimisation_of(OptimisationRequest(**body)).margin == pytest.approx(210.0)
     assert optimisation_of(OptimisationRequest(**body, safety_margin=150.0)).margin == 150.0
     assert optimisation_of(OptimisationRequest(**body, safety_margin=0)).margin == 0.0
     r = service.client.post("/v1/optimisations", json={**body, "safety_margin": -1})

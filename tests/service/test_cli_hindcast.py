@@ -4,23 +4,15 @@ WOB), the verdict on the first line, and both archives read back by the MCAP rea
 from __future__ import annotations
 
 import json
+import math
+from pathlib import Path
 
+import pytest
 from mcap.reader import make_reader
 
-from tests.real_data import UFRJ_MAP, ufrj_rig_csv
-from tests.service.test_cli_simulate import stickslip
-
-MODEL = {
-    "string": {"lumped": {"drive_inertia_kg_m2": 0.03, "bit_inertia_kg_m2": 0.00428,
-                          "stiffness_nm_per_rad": [0.336], "damping_nms_per_rad": [0.206],
-                          "drive_damping_nms_per_rad": 0.0, "bit_radius_m": 0.05,
-                          "bit_damping_nms_per_rad": 0.0}},
-    "formation": {"name": "ufrj", "mu_s": 0.0913, "mu_c": 0.0453,
-                  "curve": {"kind": "generalised_stribeck", "stribeck_speed_rad_s": 8.91,
-                            "shape_exponent": 5.18}},
-    "drive": {"kind": "imposed_speed", "speed_rad_s": 8.5},
-    "wob_n": 552.0,
-}  # fmt: skip
+from tests.real_data import UFRJ_BIT_SPEED, UFRJ_MAP, UFRJ_TIME, ufrj_rig_csv
+from tests.service.helpers import UFRJ_HINDCAST_MODEL as MODEL
+from tests.service.helpers import stickslip
 
 
 def test_a_record_is_replayed_and_archived_beside_the_run(tmp_path) -> None:  # noqa: ANN001
@@ -36,9 +28,35 @@ def test_a_record_is_replayed_and_archived_beside_the_run(tmp_path) -> None:  # 
     assert hind["verdict"].startswith(("fits", "does not fit"))
     top = hind["figures"]["top_speed_mean_rad_s"]
     assert abs(top["simulated"] - top["measured"]) < 0.01 * top["measured"]  # imposed: its own
-    for path in data["archive"].values():
-        with open(path, "rb") as f:
-            assert sum(1 for _ in make_reader(f).iter_messages()) > 0
+    # side by side: the run on /string, the record on /measured/string (Lichtblick merges
+    # same-named topics of files opened together), the record's first sample at the run's 1 s
+    paths = data["archive"]
+    with open(paths["hindcast"], "rb") as f:
+        sim = [m for _, _, m in make_reader(f).iter_messages(topics=["/string"],
+                                                             log_time_order=True)]  # fmt: skip
+    with open(paths["measured"], "rb") as f:
+        reader = make_reader(f)
+        summary = reader.get_summary()
+        assert summary is not None
+        assert sorted(c.topic for c in summary.channels.values()) == [
+            "/measured/events", "/measured/string"]  # fmt: skip
+        meas = [m for _, _, m in reader.iter_messages(topics=["/measured/string"],
+                                                      log_time_order=True)]  # fmt: skip
+    assert meas[0].log_time - sim[0].log_time == 1_000_000_000
+    assert len(meas) == 2001  # 8-10 s of the 1 kHz record
+    assert json.loads(meas[0].data)["speed_rad_s"][1] == pytest.approx(
+        float(_row_at(csv, 8.0)[UFRJ_BIT_SPEED]) * math.pi / 30, rel=1e-4, abs=1e-3
+    )
+    layout = json.loads(Path(paths["layout"]).read_text(encoding="utf-8"))
+    plotted = [p["value"] for p in layout["configById"]["Plot!speed"]["paths"]]
+    assert [p.split(".")[0] for p in plotted] == ["/measured/string", "/string"] * 2, plotted
+
+
+def _row_at(path, t_s: float) -> dict:  # noqa: ANN001
+    import csv as csv_module
+
+    with open(path, encoding="utf-8") as f:
+        return next(r for r in csv_module.DictReader(f) if float(r[UFRJ_TIME]) >= t_s - 1e-9)
 
 
 def test_inputs_without_any_the_model_can_take_are_refused() -> None:
@@ -49,3 +67,18 @@ def test_inputs_without_any_the_model_can_take_are_refused() -> None:
     out = stickslip("simulate", "--model-json", json.dumps(model), "--inputs", str(csv),
                     "--map", bit_only, "--window", "8:9")  # fmt: skip
     assert out.returncode == 2 and "inputs" in out.stderr and "Traceback" not in out.stderr
+
+
+def test_without_a_stick_threshold_the_records_own_is_used() -> None:
+    """No --stick-threshold-rpm: the record's rule (3 x its bit speed's noise floor, at
+    least 1 r/min) for record and run alike, as `stickslip measure` states it."""
+    csv = ufrj_rig_csv()
+    out = stickslip("simulate", "--model-json", json.dumps(MODEL), "--inputs", str(csv),
+                    "--map", UFRJ_MAP, "--window", "8:9", "--warmup", "1", "--json")  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    hind = json.loads(out.stdout)["hindcast"]
+    measured = stickslip("measure", str(csv), "--map", UFRJ_MAP, "--window", "8:9", "--json")
+    assert measured.returncode == 0, measured.stderr
+    threshold = json.loads(measured.stdout)["stick_threshold_rad_s"]
+    assert hind["stick_threshold_rad_s"] == pytest.approx(threshold, rel=1e-12)
+    assert hind["stick_threshold_rad_s"] >= math.pi / 30  # the 1 r/min floor

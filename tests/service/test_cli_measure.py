@@ -5,22 +5,15 @@ from __future__ import annotations
 import json
 import math
 import re
-import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 import scipy.io
 
+from tests.service.helpers import FIELD_MAP, field_log, stickslip
+
 PERIOD, STUCK, PEAK_RPM = 2.0, 0.5, 90.0
-
-
-def stickslip(*args: str) -> subprocess.CompletedProcess[str]:
-    exe = shutil.which("stickslip", path=str(Path(sys.executable).parent))
-    cmd = [exe] if exe else [sys.executable, "-m", "service.cli"]
-    return subprocess.run([*cmd, *args], capture_output=True, text=True, timeout=120, check=False)
 
 
 @pytest.fixture
@@ -97,31 +90,6 @@ def test_measure_the_real_ufrj_record_reads_every_row() -> None:
     assert q["sample_hz"] == pytest.approx(1000.0, rel=1e-6)
 
 
-def field_log(path: Path) -> Path:
-    """2 h at 1 Hz, no header: r/min, ft lbf, klbf, psi; three stands drilled with their
-    connections; -999.25 rows, two repeated times, one row out of order."""
-    lines = []
-    for i in range(7200):
-        on = (i % 2400) < 2000
-        rpm = 130 + 20 * math.sin(2 * math.pi * i / 5) if on else 0.0
-        tq = 14_000 + 4_000 * math.sin(2 * math.pi * i / 5) if on else 100.0
-        spp = 3100.0 if on or (i % 2400) > 2300 else 20.0
-        row = f"{i:.1f},{rpm:.2f},{tq:.1f},{255 if on else 90:.1f},{spp:.0f}"
-        if 3000 <= i < 3020:
-            row = f"{i:.1f},-999.25,-999.25,-999.25,{spp:.0f}"
-        lines.append(row)
-        if i in (100, 5000):
-            lines.append(row)
-    lines[10], lines[11] = lines[11], lines[10]
-    path.write_text("\n".join(lines) + "\n")
-    return path
-
-
-FIELD_MAP = (
-    "time=#1,top_speed=#2:rpm,surface_torque=#3:ft lbf,hook_load=#4:klbf,standpipe_pressure=#5:psi"
-)
-
-
 def test_measure_a_field_log_per_activity(tmp_path: Path) -> None:
     path = field_log(tmp_path / "well.csv")
     out = stickslip("measure", str(path), "--map", FIELD_MAP, "--no-header", "--json")
@@ -189,3 +157,32 @@ def test_measure_archive_of_a_log_carries_activity_and_severity(tmp_path: Path) 
     layout = json.loads(Path(data["layout"]).read_text())
     paths = json.dumps(layout["configById"])
     assert "/rig.torque_index" in paths and "/rig.activity" in paths
+
+
+def test_measure_of_a_stored_runs_archive_agrees_with_its_stored_figures(
+    service, tmp_path: Path
+) -> None:
+    # 13 kN m at 97 kN from rest: stuck, one slip at ~5 s, then smooth; the run's figures are
+    # those of its settled window (20..40 s), not of the whole record with its start-up
+    body = {"torque_nm": 13000, "wob_n": 97000, "duration_s": 40, "sample_hz": 50}
+    jid = service.client.post("/v1/simulations", json=body).json()["id"]
+    service.drain()
+    (run_id,) = service.client.get(f"/v1/jobs/{jid}").json()["run_ids"]
+    stored = service.client.get(f"/v1/runs/{run_id}").json()
+    path = tmp_path / f"run-{run_id}.mcap"
+    path.write_bytes(service.client.get(f"/v1/runs/{run_id}/mcap").content)
+    got = stickslip("measure", str(path), "--json")
+    assert got.returncode == 0, got.stderr
+    out = json.loads(got.stdout)
+    assert out["window_s"] == pytest.approx(stored["settled_window_s"], abs=0.03)
+    bit = out["bit"]
+    assert bit["regime"] == stored["regime"] == "smooth"
+    assert bit["stick_fraction"] == pytest.approx(stored["stick_fraction"], abs=1e-9)
+    assert bit["ssi"] == pytest.approx(stored["ssi"], rel=0.02)
+    assert bit["bit_speed_mean_rad_s"] == pytest.approx(stored["bit_speed_mean_rad_s"], rel=1e-3)
+    assert out["stick_threshold_rad_s"] == pytest.approx(stored["stick_threshold_rad_s"])
+    # the whole record (--window 0:) is another answer: the start-up's stuck bit is in it
+    whole = json.loads(stickslip("measure", str(path), "--json", "--window", "0:").stdout)
+    assert whole["bit"]["ssi"] > 2 * stored["ssi"]
+    text = stickslip("measure", str(path)).stdout
+    assert "the run archive's settled window" in text

@@ -18,6 +18,7 @@ from collections.abc import Iterator
 import pytest
 from mcap.reader import make_reader
 
+from bench import cluster
 from service.db import store
 from service.jobs.coordinate.fanout import FanOut
 from service.jobs.work.calibration import read_window
@@ -26,16 +27,18 @@ from service.schemas.calibrations import CalibrationRequest
 from simcore.spec.model_plain import case_from_model
 from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
 from simcore.units import rpm_to_rad_s
-from tests.service import cluster
-from tests.service.test_calibrations import MAP, TEMPLATE, request
-from tests.service.test_fanout import (
+from tests.service.helpers import (
+    CALIBRATION_MAP,
+    CALIBRATION_TEMPLATE,
     FANNED_OPT,
+    calibration_request,
     cancelled_cleanly,
     control_of,
+    job,
     run_until,
     stored_once,
+    submit,
 )
-from tests.service.test_jobs import job, submit
 
 PORTS = iter(range(8901, 8949))  # this suite's schedulers: one port each, none reused
 
@@ -43,10 +46,10 @@ PORTS = iter(range(8901, 8949))  # this suite's schedulers: one port each, none 
 def surface_only(**over: object) -> dict:
     """The lab rig from its surface signals: the friction by the search, ki by the drive's
     law (the template's stiffness is the rig's: only what is fitted is unknown)."""
-    lumped = {**TEMPLATE["string"]["lumped"], "stiffness_nm_per_rad": [10.0]}  # type: ignore[dict-item]
-    body = request(fit=["mu_s", "mu_c", "ki"], model={**TEMPLATE, "string": {"lumped": lumped}},
+    lumped = {**CALIBRATION_TEMPLATE["string"]["lumped"], "stiffness_nm_per_rad": [10.0]}  # type: ignore[dict-item]
+    body = calibration_request(fit=["mu_s", "mu_c", "ki"], model={**CALIBRATION_TEMPLATE, "string": {"lumped": lumped}},
                    **over)  # fmt: skip
-    body["measurement"] = {**body["measurement"], "map": MAP[:3]}
+    body["measurement"] = {**body["measurement"], "map": CALIBRATION_MAP[:3]}
     return body
 
 
@@ -55,7 +58,9 @@ def serial(body: dict) -> Calibration:
     req = CalibrationRequest.model_validate(body)
     options = CalibrationOptions(
         popsize=req.popsize, maxiter=req.maxiter, local_nfev=req.local_nfev, seed=req.seed,
-        warmup_s=req.warmup_s, stick_threshold_rad_s=rpm_to_rad_s(req.stick_threshold_rpm),
+        warmup_s=req.warmup_s,
+        stick_threshold_rad_s=None if req.stick_threshold_rpm is None
+        else rpm_to_rad_s(req.stick_threshold_rpm),
     )  # fmt: skip
     return calibrate(case_from_model(req.model, 1.0), read_window(req), fit=req.fit,
                      bounds=req.bounds, options=options)  # fmt: skip

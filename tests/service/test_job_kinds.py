@@ -10,7 +10,7 @@ from typing import get_args
 
 import service.api.routes as routes
 from service.cli.server_cmd import SUBMIT_BODIES, submit_path
-from service.jobs.coordinate.kinds import KINDS, measured_kinds
+from service.jobs.coordinate.kinds import KINDS
 from service.jobs.work.job import JobKind
 from service.schemas.jobs import JobOut
 
@@ -43,4 +43,3 @@ def test_the_cli_submits_to_the_table_s_paths() -> None:
         "optimise": "/v1/optimisations",
         "calibrate": "/v1/calibrations",
     }
-    assert measured_kinds() == {"calibration"}

@@ -26,6 +26,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from service.cli import build_parser, main
+from service.cli.spellings import RENAMED
 
 CLOSED_URL = "http://127.0.0.1:9"  # discard port: nothing listens
 COMMANDS = ("simulate", "optimise", "submit", "recommend")
@@ -39,7 +40,21 @@ SHORT = {
     "--file": st.just("/nonexistent/record.csv"),
     "--archive": st.just("/nonexistent-dir/archive"),
     "--poll": st.just("0.01"),
-    "--formation": st.sampled_from(["soft", "wang2023_base", "hard", "granite", '{"name": 1}']),
+    "--formation": st.one_of(
+        st.sampled_from(["soft", "wang2023_base", "hard", "granite", '{"name": 1}']),
+        st.deferred(lambda: JSONS),
+        st.deferred(lambda: JUNK_JSON),
+    ),
+    "--string": st.one_of(
+        st.sampled_from(["wang2023", "wang2023_case_study", "nope"]),
+        st.deferred(lambda: JSONS),
+        st.deferred(lambda: JUNK_JSON),
+    ),
+    "--wob-schedule": st.one_of(
+        st.sampled_from(["0:90,10:80", "5:1:2", "x", "0:1e30", "150:90"]),
+        st.just('{"times_s": [0, 1], "values": [9e4, 8e4]}'),
+        st.deferred(lambda: JUNK_JSON),
+    ),
 }
 GRIDS = st.sampled_from(["9:10:1", "9", "10:9:-1", "1:2:0", "a:b:c", "3:1:1", "5,6", "-1:1:1",
                          "nan:1:1", "1e9:1e9:1"])  # fmt: skip
@@ -53,7 +68,7 @@ FORMATION = {"name": "fz", "mu_c": 0.5, "mu_s": 0.6}
 DRIVE = {"kind": "constant_torque", "torque_nm": 5.0}
 SCALARS = st.one_of(
     st.none(), st.booleans(), st.integers(-10, 10**7), st.text(max_size=8),
-    st.sampled_from([-1.0, 0.0, 1e30, 0.5]),
+    st.sampled_from([-1.0, 0.0, 1e30, 0.5, 1e-100, 5e-324]),  # valid but underflowing, too
 )  # fmt: skip
 
 
@@ -78,8 +93,16 @@ MODEL = st.fixed_dictionaries(
         "wob_n": st.sampled_from([500.0, -1.0, "500"]),
     }  # fmt: skip
 )
+SECTION = {"label": "dp", "length_m": 3000.0, "outer_diameter_m": 0.127,
+           "inner_diameter_m": 0.1086, "n_elements": 3}  # fmt: skip
+GEOMETRY = st.builds(
+    lambda section: {"kind": "geometry", "drive_inertia_kg_m2": 930.0, "bit_inertia_kg_m2": 0.5,
+                     "bit": {"radius_m": 0.108, "damping_nms_per_rad": 50.0},
+                     "drive_damping_nms_per_rad": 425.0, "sections": [section]},
+    near(SECTION),
+)  # fmt: skip
 JSONS = st.one_of(
-    near(LUMPED), near(FORMATION), near(DRIVE), MODEL,
+    near(LUMPED), near(FORMATION), near(DRIVE), MODEL, GEOMETRY,
     st.just({"lumped": {"drive_inertia_kg_m2": 1}}), st.just([1, 2]),
     st.just({"kind": "stribeck", "gama_s_per_rad": 1.0}),
 ).map(json.dumps)  # fmt: skip
@@ -100,7 +123,7 @@ def value_for(action: argparse.Action) -> st.SearchStrategy[list[str]]:
         return SHORT[flag].map(lambda v: [flag, v])
     if action.choices:
         return st.sampled_from([*map(str, action.choices), "nope"]).map(lambda v: [flag, v])
-    if "json" in flag or flag in ("--model", "--formation-json", "--friction-curve"):
+    if "json" in flag or flag in ("--model", "--friction-curve"):
         return st.one_of(JSONS, JUNK_JSON).map(lambda v: [flag, v])
     return st.one_of(NUMBERS, JSONS).map(lambda v: [flag, v])
 
@@ -113,15 +136,19 @@ def command_lines(draw: st.DrawFn) -> list[str]:
     argv = [command]
     if command == "submit":
         argv.append(draw(st.sampled_from(["simulate", "optimise", "calibrate"])))
+    old = {new: o for o, new in RENAMED.get(command, {}).items()}
     for action in chosen:
         grid = command == "optimise" and action.dest in ("torque", "torque_nm", "speed",
                                                            "speed_rpm", "wob", "wob_n")  # fmt: skip
-        argv += [action.option_strings[0], draw(GRIDS)] if grid else draw(value_for(action))
+        words = [action.option_strings[0], draw(GRIDS)] if grid else draw(value_for(action))
+        if words[0] in old and draw(st.booleans()):  # the old spelling, still accepted
+            words = [old[words[0]], *words[1:]]
+        argv += words
     defaults = {"simulate": ["--duration", "0.3"], "optimise": ["--duration", "0.3",
-                "--workers", "1", "--formation", "soft", "--torque", "9:10:1", "--wob", "93"],
+                "--workers", "1", "--formation", "soft", "--torque-knm", "9:10:1", "--wob-kn", "93"],
                 "submit": ["--url", CLOSED_URL], "recommend": ["--url", CLOSED_URL,
                 "--formation", "soft"]}  # fmt: skip
-    given_flags = {a for a in argv if a.startswith("--")}
+    given_flags = {RENAMED.get(command, {}).get(a, a) for a in argv if a.startswith("--")}
     extra = defaults[command]
     for i in range(0, len(extra), 2):
         if extra[i] not in given_flags and not (
@@ -159,7 +186,7 @@ def test_every_command_line_ends_in_a_status_and_a_message_not_a_traceback(argv)
 
 def test_the_issue_crashes_are_one_line_messages() -> None:
     cases = [
-        ["simulate", "--duration", "0.3", "--string-json",
+        ["simulate", "--duration", "0.3", "--string",
          json.dumps({**LUMPED, "grade": "S135"})],
         ["submit", "simulate", "--url", CLOSED_URL],
         ["recommend", "--formation", "soft", "--url", CLOSED_URL],
@@ -224,3 +251,20 @@ def test_every_body_is_accepted_or_refused_naming_the_field(service, data) -> No
     if r.status_code == 422:
         message = r.json()["message"]
         assert ": " in message and "np.float64" not in message, message
+
+
+# A section's bounds each hold, yet pi (D^4 - d^4) / 32 of a hair-thin tube underflows to 0:
+# the string's element had no stiffness and its construction divided by zero (the
+# ZeroDivisionError a negative-mode schemathesis run once drew, reproduced here by hand).
+THIN = {"kind": "geometry", "drive_inertia_kg_m2": 930.0, "bit_inertia_kg_m2": 0.5,
+        "bit": {"radius_m": 0.108, "damping_nms_per_rad": 50.0}, "drive_damping_nms_per_rad": 425.0,
+        "sections": [{"label": "dp", "length_m": 3000.0, "outer_diameter_m": 1e-100,
+                      "inner_diameter_m": 0.0, "n_elements": 3}]}  # fmt: skip
+
+
+def test_a_section_too_thin_to_have_a_stiffness_is_refused_by_name(service) -> None:
+    code, _, err = run(["simulate", "--duration", "0.3", "--string", json.dumps(THIN)])
+    assert code == 2 and "dp.outer_diameter_m = 1e-100 is invalid" in err, err
+    r = service.client.post("/v1/simulations", json={"string": THIN, "duration_s": 1})
+    assert r.status_code == 422, r.text
+    assert "outer_diameter_m" in r.text and "torsional stiffness" in r.text

@@ -13,8 +13,7 @@ from mcap.reader import make_reader
 from service.jobs.coordinate.kinds import serial_run
 from service.jobs.work.job import JobSpec, run_id_for
 from service.jobs.work.tasks import run_job
-
-from .test_jobs import BASE, job, submit
+from tests.service.helpers import BASE, job, submit
 
 SIM = {**BASE, "duration_s": 20, "sample_hz": 10}
 

@@ -10,7 +10,7 @@ names only these paths, stays the same for every client (it is cached and replay
 
 The overlay: Lichtblick opens repeated ``ds.url`` files as one source, merging topics by
 name. A calibration's run (the best fit) is opened with its measurement, cut to the window
-it was fitted on, as a second archive on ``/measured/*`` topics
+it was fitted on (a hindcast's with the record window it replayed: :mod:`..measured_jobs`), as a second archive on ``/measured/*`` topics
 (:mod:`service.measured.overlay`), with a layout that plots each measured series against
 the simulated one (:func:`service.archive.layout.overlay_layout`). The measurement starts
 at the run's warm-up (``warmup_s``): the simulated time the calibration compared it with.
@@ -30,25 +30,19 @@ from fastapi import APIRouter, Header, HTTPException, Request, status
 from fastapi.responses import FileResponse, RedirectResponse, Response
 
 from simcore.results.figures import measured_figures
-from simcore.units import rpm_to_rad_s
 
 from ...archive.layout import overlay_layout
 from ...archive.writer import save_archive_bytes
 from ...config import Settings
 from ...db import store
-from ...jobs.work.calibration import read_window
 from ...measured.archive import measured_run
 from ...measured.overlay import overlay_archive, overlay_paths
-from ...schemas.calibrations import CalibrationRequest
 from ...schemas.errors import NOT_FOUND
 from ..deps import StateDep
 from ..file_response import file_or_not_modified
-from ..run_links import (
-    MEASURED_KINDS,
-    measured_file,
-    measured_url,
-    overlay_layout_url,
-)
+from ..measured_jobs import has_measurement as job_has_measurement
+from ..measured_jobs import measured_window
+from ..run_links import ESTIMATE_KINDS, measured_file, measured_url, overlay_layout_url
 from ..state import AppState
 from .runs import (
     _MCAP_RESPONSES,
@@ -58,6 +52,7 @@ from .runs import (
     _stored_string,
     archive_file,
     archive_url,
+    estimate_layout_of,
     layout_url,
 )
 
@@ -82,8 +77,12 @@ def viewer_location(request: Request, settings: Settings, files: list[str], layo
     return f"{viewer}{'&' if '?' in viewer else '?'}{query}"
 
 
+def is_estimate(state: AppState, row: dict[str, Any]) -> bool:
+    return bool(row["archive_path"]) and store.job_kind(state.db, row["job_id"]) in ESTIMATE_KINDS
+
+
 def has_measurement(state: AppState, row: dict[str, Any]) -> bool:
-    return bool(row["archive_path"]) and store.job_kind(state.db, row["job_id"]) in MEASURED_KINDS
+    return bool(row["archive_path"]) and job_has_measurement(state.db, row["job_id"])
 
 
 def measured_files(state: AppState, row: dict[str, Any]) -> tuple[Path, dict[str, str]]:
@@ -96,7 +95,8 @@ def measured_files(state: AppState, row: dict[str, Any]) -> tuple[Path, dict[str
     if not has_measurement(state, row):
         raise HTTPException(
             status.HTTP_404_NOT_FOUND,
-            f"run {row['id']} has no measurement: only a calibration's run is fitted to one",
+            f"run {row['id']} has no measurement: only a calibration's run (fitted to one)"
+            " and a hindcast's (driven by one) have one",
         )
     mcap = measured_file(state.settings.data_dir, row["id"], ".mcap")
     paths_file = measured_file(state.settings.data_dir, row["id"], ".json")
@@ -104,13 +104,11 @@ def measured_files(state: AppState, row: dict[str, Any]) -> tuple[Path, dict[str
         if not (mcap.is_file() and paths_file.is_file()):
             job = store.get_job(state.db, row["job_id"])
             assert job is not None  # a run's job is removed only with its runs
-            req = CalibrationRequest.of_stored(job["spec"])
-            series = read_window(req)
-            figures = measured_figures(
-                series, stick_threshold_rad_s=rpm_to_rad_s(req.stick_threshold_rpm)
-            )
+            window = measured_window(job["kind"], job["spec"])
+            series = window.series
+            figures = measured_figures(series, stick_threshold_rad_s=window.stick_threshold_rad_s)
             run = measured_run(series, figures)
-            start_ns = int(job["epoch_ns"]) + round(req.warmup_s * 1e9)
+            start_ns = int(job["epoch_ns"]) + round(window.warmup_s * 1e9)
             data = overlay_archive(run, run_id=row["id"], epoch_ns=start_ns)
             mcap.parent.mkdir(parents=True, exist_ok=True)
             save_archive_bytes(data, mcap.parent, run_id=row["id"])
@@ -131,10 +129,15 @@ def open_in_viewer(run_id: str, request: Request, state: StateDep) -> RedirectRe
 @router.get("/{run_id}/overlay", status_code=307, response_class=RedirectResponse,
             responses={**_REDIRECT, **NOT_FOUND})  # fmt: skip
 def open_overlay(run_id: str, request: Request, state: StateDep) -> RedirectResponse:
-    """Open a calibration's run together with its measurement in Lichtblick, each measured
-    series plotted against the simulated one (307 to the viewer)."""
+    """Open a calibration's or a hindcast's run with its measurement in Lichtblick, each
+    measured series plotted against the simulated one; an estimate's run (its archive holds
+    the measurement) with the estimate, its band and the measured signals on the same axes
+    (307 to the viewer)."""
     row = _run(state, run_id)
     archive_file(state, row)
+    if is_estimate(state, row):
+        return RedirectResponse(viewer_location(request, state.settings, [archive_url(run_id)],
+                                                overlay_layout_url(run_id)), 307)  # fmt: skip
     measured_files(state, row)  # made now: the viewer's first reads find it
     files = [archive_url(run_id), measured_url(run_id)]
     return RedirectResponse(
@@ -154,7 +157,7 @@ def get_measured_mcap(
     byte_range: Annotated[str | None, _RANGE_HEADER] = None,
     if_none_match: Annotated[str | None, Header(alias="If-None-Match", max_length=1000)] = None,
 ) -> Response:
-    """A calibration's run: the measurement it was fitted to, as an MCAP archive on
+    """A calibration's or a hindcast's run: the measurement it was compared with, as an MCAP archive on
     `/measured/string` and `/measured/events`, its time 0 at the run's warm-up (`HEAD`,
     `ETag`, `Range` as the run's archive)."""
     _same_run(run_id, name_id)
@@ -168,6 +171,8 @@ def get_overlay_layout(run_id: str, name_id: str, state: StateDep) -> dict[str, 
     """The overlay's Lichtblick layout: each measured series against the simulated one."""
     _same_run(run_id, name_id)
     row = _run(state, run_id)
+    if is_estimate(state, row):
+        return estimate_layout_of(row)
     _, paths = measured_files(state, row)
     return overlay_layout(_stored_string(row["string_spec"]), paths,
                           rop=row["formation_spec"].get("rop") is not None)  # fmt: skip

@@ -1,6 +1,8 @@
 // The dashboard: reads the API as any client does; mutating requests carry the bearer token
 // when the server asks for one (GET routes need none, so every page reads without it).
 import { stackedPlot } from "./plot.js";
+import { setupHindcast } from "./hindcast.js";
+import { startLive } from "./live.js";
 
 const TOKEN_KEY = "stickslip-token";
 const state = {
@@ -425,11 +427,13 @@ async function start() {
   });
   $("#optimise-form").addEventListener("submit", submitOptimisation);
   $("#measure-form").addEventListener("submit", submitMeasurement);
+  setupHindcast({ token: () => state.token, tokenRequired: state.config.token_required, unit, toDisplay });
   await loadFormations();
   const jobs = await loadJobs();
   const done = jobs.find((j) => j.status === "succeeded");
   if (done) await selectJob(done.id);
   else await loadRuns();
+  await startLive(state.config);
   document.body.dataset.ready = "true";
 }
 

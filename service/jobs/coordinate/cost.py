@@ -48,6 +48,7 @@ from ...convert import case_of, optimisation_of
 from ...measured.options import parse_window
 from ...schemas.calibrations import CalibrationRequest
 from ...schemas.estimates import EstimateRequest
+from ...schemas.hindcast import HindcastRequest
 from ...schemas.optimisations import OptimisationRequest
 from ...schemas.simulations import SimulationRequest
 
@@ -158,6 +159,20 @@ def calibration_cost(req: CalibrationRequest) -> JobCost:
     runs *= 1 + req.bootstrap_windows  # each window is a calibration (of a shorter record)
     case = case_from_model(req.model, req.warmup_s + window_s)
     return _cost([case], None, runs, 1, 1, 1000.0)
+
+
+def hindcast_cost(req: HindcastRequest) -> JobCost:
+    """One run over the warm-up and the window (closed by the route to the span it read;
+    10 s, as a calibration's, while open), plus a step per point of the replayed inputs."""
+    from simcore.studies.calibrate_hindcast import INPUT_HZ, INPUTS
+
+    span = 10.0 if req.window_span_s is None else req.window_span_s
+    case = case_from_model(req.model, req.warmup_s + span)
+    cost = _cost([case], req.method, 1, 1, 1, req.sample_hz)
+    # every point of the replayed inputs' schedules ends an integration interval
+    extra = span * INPUT_HZ * len(INPUTS)
+    return replace(cost, steps=cost.steps + extra,
+                   element_steps=cost.element_steps + extra * cost.elements * IMPLICIT_STEP_COST)  # fmt: skip
 
 
 def estimate_cost(req: EstimateRequest) -> JobCost:

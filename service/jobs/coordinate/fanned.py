@@ -6,6 +6,7 @@ that puts its batches of simulations on the workers. Named in the table of kinds
 from __future__ import annotations
 
 from simcore import OutputOptions, run_request
+from simcore.results.plain import json_safe
 
 from ...convert import optimisation_of
 from ...schemas.optimisations import OptimisationRequest
@@ -13,7 +14,6 @@ from ..work.calibration import calibrate_job, calibration_outcome
 from ..work.job import JobSpec, TaskOutcome, run_id_for
 from ..work.optimisation import cell_row
 from ..work.phases import ARCHIVED, share
-from ..work.rows import clean
 from .chunk_map import ChunkMap
 
 
@@ -41,7 +41,7 @@ def run_fanned_optimisation(job: JobSpec, cells: ChunkMap) -> TaskOutcome:
         cell_row(job, i, c, run_id_for(job.job_id, i) if i in archived else None, request)
         for i, c in enumerate(result.cells)
     ]
-    body = clean(result.to_dict())
+    body = json_safe(result.to_dict())
     body["run_ids"] = [r.run_id for r in runs]
     body["execution"] = cells.control.execution()
     return TaskOutcome(job.job_id, ok=True, result=body, runs=runs, cells=rows)

@@ -22,6 +22,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import Any, cast
 
+from simcore.results.plain import json_safe
 from simcore.results.result import SimulationResult
 from simcore.spec.model_plain import case_from_model, model_to_dict
 from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
@@ -37,7 +38,6 @@ from .job import JobCancelled, JobSpec, RunOutcome, TaskOutcome
 from .limits import StopWatch
 from .outcomes import Channel, outcome_of_run, raise_if_cancelled
 from .phases import ARCHIVED, SIMULATED, Phase, share
-from .rows import clean
 
 
 def read_window(req: CalibrationRequest, limits: UploadLimits | None = None) -> Any:
@@ -79,7 +79,10 @@ def calibrate_job(
         local_nfev=req.local_nfev,
         seed=req.seed,
         warmup_s=req.warmup_s,
-        stick_threshold_rad_s=rpm_to_rad_s(req.stick_threshold_rpm),
+        stick_threshold_rad_s=None
+        if req.stick_threshold_rpm is None
+        else rpm_to_rad_s(req.stick_threshold_rpm),
+        bit_torque_sensor=req.bit_torque_sensor,
         bootstrap_windows=req.bootstrap_windows,
         replay_inputs=req.replay_inputs,
     )
@@ -93,7 +96,7 @@ def calibration_outcome(
     job: JobSpec, req: CalibrationRequest, series: Any, cal: Calibration, runs: list[RunOutcome],
     **extra: object,
 ) -> TaskOutcome:  # fmt: skip
-    body = clean(cal.to_dict())
+    body = json_safe(cal.to_dict())
     named = replace(cal.case, formation=replace(cal.case.formation, name=req.name))
     body["model"] = model_to_dict(named)
     body["name"] = req.name

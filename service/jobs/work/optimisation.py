@@ -7,6 +7,7 @@ from typing import Any
 
 from simcore import OptimisationRequest as CoreRequest
 from simcore import OutputOptions, SweepCell, model_version, run_request
+from simcore.results.plain import json_safe
 
 from ...convert import optimisation_of
 from ...schemas.optimisations import OptimisationRequest
@@ -14,13 +15,12 @@ from .job import JobSpec, TaskOutcome, run_id_for
 from .limits import StopWatch
 from .outcomes import outcome_of_run
 from .phases import ARCHIVED, SIMULATED, Phase, share
-from .rows import clean
 
 
 def cell_row(
     job: JobSpec, index: int, cell: SweepCell, run_id: str | None, request: CoreRequest
 ) -> dict[str, Any]:
-    d = clean(cell.to_dict())
+    d = json_safe(cell.to_dict())
     torque = cell.control == "torque"
     return {
         "job_id": job.job_id,
@@ -78,6 +78,6 @@ def run_optimisation(job: JobSpec, channel: Any, watch: StopWatch) -> TaskOutcom
         cell_row(job, i, c, run_id_for(job.job_id, i) if i < len(runs) else None, request)
         for i, c in enumerate(result.cells)
     ]
-    body = clean(result.to_dict())
+    body = json_safe(result.to_dict())
     body["run_ids"] = [r.run_id for r in runs]
     return TaskOutcome(job.job_id, ok=True, result=body, runs=runs, cells=cells)

@@ -1,19 +1,23 @@
-"""The simulation as one task: one run, archived when sampled."""
+"""The simulation as one task: one run, archived when sampled (a hindcast, a run driven by
+a record's inputs, is a simulation job too: :mod:`.hindcast`)."""
 
 from __future__ import annotations
 
 from simcore import OutputOptions, simulate
+from simcore.results.plain import json_safe
 
 from ...convert import case_of
 from ...schemas.simulations import SimulationRequest
+from .hindcast import is_hindcast, run_hindcast_job
 from .job import JobSpec, TaskOutcome
 from .limits import StopWatch
 from .outcomes import Channel, outcome_of_run
 from .phases import ARCHIVED, SIMULATED, Phase, share
-from .rows import clean
 
 
 def run_simulation(job: JobSpec, channel: Channel | None, watch: StopWatch) -> TaskOutcome:
+    if is_hindcast(job.spec):  # driven by a record's inputs (POST /v1/simulations/hindcast)
+        return run_hindcast_job(job, channel, watch)
     req = SimulationRequest.model_validate(job.spec)
     watch.check()
     # the compiled loop reads the watch's flag: a cancel or the deadline stops it mid-run
@@ -36,6 +40,6 @@ def run_simulation(job: JobSpec, channel: Channel | None, watch: StopWatch) -> T
         progress=archived,
     )  # fmt: skip
     watch.check()
-    body = clean(result.to_dict())
+    body = json_safe(result.to_dict())
     body["run_id"] = run.run_id
     return TaskOutcome(job.job_id, ok=True, result=body, runs=[run])
