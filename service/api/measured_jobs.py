@@ -6,7 +6,7 @@ the record's window as a second archive (:mod:`service.api.routes.run_views`), i
 sample at the run's warm-up: the simulated time the two were compared at.
 
 To add a kind: a reader below and its row in :data:`MEASURED_WINDOWS`, and its condition
-in :data:`_MEASURED_SQL` when only some jobs of that kind have one.
+in :func:`service.db.store.has_measurement` when only some jobs of that kind have one.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from typing import Any
 from simcore.results.measured import MeasuredSeries
 from simcore.units import rpm_to_rad_s
 
-from ..db import Database
+from ..db import Database, store
 
 
 @dataclass(frozen=True)
@@ -31,7 +31,7 @@ class MeasuredWindow:
 
 
 def _calibration(spec: dict[str, Any]) -> MeasuredWindow:
-    from ..jobs.calibration_task import read_window
+    from ..jobs.work.calibration import read_window
     from ..schemas.calibrations import CalibrationRequest
 
     req = CalibrationRequest.of_stored(spec)
@@ -41,7 +41,7 @@ def _calibration(spec: dict[str, Any]) -> MeasuredWindow:
 
 
 def _hindcast(spec: dict[str, Any]) -> MeasuredWindow:
-    from ..jobs.hindcast_task import read_hindcast_window, threshold_of
+    from ..jobs.work.hindcast import read_hindcast_window, threshold_of
     from ..schemas.hindcast import HindcastRequest
 
     req = HindcastRequest.model_validate(spec)
@@ -53,19 +53,11 @@ MEASURED_WINDOWS: dict[str, Callable[[dict[str, Any]], MeasuredWindow]] = {
     "calibration": _calibration,
     "simulation": _hindcast,  # only a hindcast's spec holds a measurement (the SQL below)
 }
-# whether a job's runs have one, asked of the database: the spec (its file in base64) is
-# not loaded for it
-_MEASURED_SQL = """
-SELECT kind = 'calibration' OR (kind = 'simulation' AND json_exists(spec, '$.measurement'))
-    AS measured
-FROM jobs WHERE id = ?
-"""
 
 
 def has_measurement(db: Database, job_id: str) -> bool:
     """Whether the runs of job ``job_id`` have a measurement (a calibration's, a hindcast's)."""
-    row = db.row(_MEASURED_SQL, [job_id])
-    return bool(row and row["measured"])
+    return store.has_measurement(db, job_id)
 
 
 def measured_window(kind: str, spec: dict[str, Any]) -> MeasuredWindow:

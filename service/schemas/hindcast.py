@@ -80,7 +80,7 @@ class HindcastRequest(Strict):
     @property
     def window_span_s(self) -> float | None:
         """The window's length [s], None while either end is open."""
-        from ..cli.measure_cmd import parse_window
+        from ..measured.options import parse_window
 
         lo, hi = parse_window(self.window)
         for end in (lo, hi):
@@ -94,7 +94,7 @@ class HindcastRequest(Strict):
 
     @property
     def formation(self) -> CustomFormation:
-        """The model's formation (what :func:`service.jobs.submit.accept` records)."""
+        """The model's formation (what :func:`service.jobs.coordinate.submit.accept` records)."""
         f = self.model.get("formation")
         if not isinstance(f, dict):
             raise FieldError("model.formation", "model.formation must be an object")

@@ -16,8 +16,7 @@ from typing import Any
 
 import anyio
 
-from .. import store
-from ..db import Database
+from ..db import Database, store
 from .archive import PART, StreamArchive, recover
 from .design import Designer
 from .run_row import stream_run_row

@@ -20,7 +20,7 @@ from typing import Any
 import lasio
 import numpy as np
 
-from service.jobs.model import run_id_for
+from service.jobs.work.job import run_id_for
 from simcore import OutputOptions, SimulationCase, simulate
 from simcore.results.figures import measured_from_result
 from simcore.results.measured import MeasuredSeries

@@ -15,8 +15,8 @@ from collections.abc import Iterator
 import pytest
 
 from bench import cluster
-from service.jobs.chunks import chunk_bounds
-from service.jobs.executors import LocalExecutor
+from service.jobs.coordinate.executors import LocalExecutor
+from service.jobs.work.chunks import chunk_bounds
 from tests.service.helpers import (
     FANNED_OPT,
     cancelled_cleanly,

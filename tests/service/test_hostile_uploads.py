@@ -15,8 +15,8 @@ import psutil
 import pytest
 
 from bench import hostile_files as hostile
-from service.jobs.upload_pool import FOLDER_PREFIX, read_in_process
 from service.measured.limits import UploadLimits, UploadTooLarge
+from service.measured.upload_pool import FOLDER_PREFIX, read_in_process
 from tests.service.helpers import calibration_request
 
 URL = "/v1/measurements/figures"

@@ -152,6 +152,6 @@ async def create_hindcast(
 
 
 def _window(req: HindcastRequest) -> tuple[float | None, float | None]:
-    from ...cli.measure_cmd import parse_window
+    from ...measured.options import parse_window
 
     return parse_window(req.window)

@@ -13,8 +13,8 @@ from simcore.results.severity import DEFAULT_WINDOW_S
 from simcore.results.threshold import STICK_THRESHOLD_RPM
 from simcore.units import kn_to_n, n_to_kn, rad_s_to_rpm, rpm_to_rad_s
 
-from ...cli.measure_cmd import parse_window
 from ...measured import DEFAULT_NULLS, parse_map
+from ...measured.options import parse_window
 from ...measured.upload import MeasureOptions
 from ...schemas.errors import FULL, INVALID, TOO_LARGE, UNAUTHORIZED
 from ...schemas.measurements import Format, MeasurementOut

@@ -31,10 +31,10 @@ from fastapi.responses import FileResponse, RedirectResponse, Response
 
 from simcore.results.figures import measured_figures
 
-from ... import store
 from ...archive.layout import overlay_layout
 from ...archive.writer import save_archive_bytes
 from ...config import Settings
+from ...db import store
 from ...measured.archive import measured_run
 from ...measured.overlay import overlay_archive, overlay_paths
 from ...schemas.errors import NOT_FOUND

@@ -17,10 +17,10 @@ from fastapi.responses import FileResponse, Response
 
 from simcore import Bit, DrillString
 
-from ... import store
 from ...archive.layout import suggested_layout
 from ...archive.writer import archive_filename
-from ...jobs.runner import remove_archives
+from ...db import store
+from ...jobs.coordinate.removal import remove_archives
 from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
 from ...schemas.runs import RunDetail, RunList, RunOut
 from ...streams.layout import stream_layout

@@ -7,7 +7,7 @@ The one place in the kernel that mirrors :data:`simcore.spec.friction_curve.FRIC
 Adding a curve, in the kernel: its branch here and nothing else (its three numbers travel
 in the flat model's curve slots, :func:`.solve.pack_model`); the files outside the kernel
 are listed in :mod:`simcore.spec.friction_curve`. Not the contact model (hybrid or Karnopp
-band), which is :data:`simcore.physics.friction.FRICTION_LAWS`.
+band), which is :data:`simcore.spec.friction_law.FRICTION_LAWS`.
 
 The exponential, the default, is the first test made: a case on it pays one comparison for
 the table (and one for the viscous term).

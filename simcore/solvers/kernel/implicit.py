@@ -8,7 +8,7 @@ term zero); an interval after a mode switch starts with the last accepted step s
 trial step whose stages found no solution shrinks by a quarter; and the stop flag is read
 after every step, not every 1024: an implicit step of a 1,000-element chain costs about
 0.1 ms (1024 of them a tenth of a second), and a load beside its stage solves costs nothing.
-The per-element damping to the wall (:attr:`simcore.physics.model.ChainModel.wall_damping`)
+The per-element damping to the wall (:attr:`simcore.physics.chain.ChainModel.wall_damping`)
 that this path adds travels after the explicit kernel's flat model.
 """
 

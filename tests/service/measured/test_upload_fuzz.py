@@ -26,9 +26,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from bench import hostile_files as hostile
-from service.jobs.upload_pool import FOLDER_PREFIX, UploadPool
 from service.measured.limits import UploadLimits, UploadTooLarge
 from service.measured.upload import MeasureOptions
+from service.measured.upload_pool import FOLDER_PREFIX, UploadPool
 from simcore.errors import ParameterError
 
 LIMITS = UploadLimits(max_rows=20_000, max_columns=50, max_values=200_000,
