@@ -54,7 +54,8 @@ def test_batches_in_ndjson_and_csv_are_counted_and_estimated(service, surface) -
         assert r.status_code == 200, r.text
         sent += 50
         if a == 0:  # designed off the loop: the first 50 wait for it, then run with the next
-            assert r.json()["waiting"] == 50 and designed(c, sid)["counts"]["waiting"] == 50
+            # batch, or at once where the design ends while a request has the loop running
+            assert r.json()["waiting"] == 50 and designed(c, sid)["counts"]["waiting"] in (0, 50)
     # a batch that repeats 5 samples already used, with 3 rows out of order and a repeat
     rows = ndjson(surface, 595, 610).splitlines()
     new = rows[5:]
