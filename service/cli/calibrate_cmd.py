@@ -19,13 +19,13 @@ from pathlib import Path
 from typing import Any
 
 from service.measured import default_map, parse_map, read_measured
+from service.schemas.calibrations import calibration_options
 from simcore.errors import ParameterError
 from simcore.results.threshold import STICK_THRESHOLD_RPM
-from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
+from simcore.studies.calibrate import Calibration, calibrate
 from simcore.studies.calibrate_equations import EQUATIONS
 from simcore.studies.calibrate_params import FITTABLE
 from simcore.studies.calibrate_sensor import BIT_TORQUE_SENSORS
-from simcore.units import rpm_to_rad_s
 
 from .measure_cmd import parse_window
 from .simulate_cmd import add_case_arguments, case_from_args
@@ -110,15 +110,13 @@ def run(args: argparse.Namespace) -> int:
     read = read_measured(args.file, columns, header=args.header, drop_empty=not args.map)
     series = read.window(*parse_window(args.window))
     template = case_from_args(args)
-    options = CalibrationOptions(
+    options = calibration_options(
         popsize=args.popsize,
         maxiter=args.maxiter,
         local_nfev=args.local_nfev,
         seed=args.seed,
         warmup_s=args.warmup,
-        stick_threshold_rad_s=None
-        if args.stick_threshold_rpm is None
-        else rpm_to_rad_s(args.stick_threshold_rpm),
+        stick_threshold_rpm=args.stick_threshold_rpm,
         bit_torque_sensor=args.bit_torque_sensor,
         equations=None
         if args.equations is None

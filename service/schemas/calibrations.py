@@ -9,7 +9,9 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Field, model_validator
 
+from simcore.studies.calibrate import CalibrationOptions
 from simcore.studies.calibrate_params import FITTABLE
+from simcore.units import rpm_to_rad_s
 
 from .common import CustomFormation, FieldError, Name, Strict, check_model_names
 from .inputs import ModelDict
@@ -126,3 +128,12 @@ class CalibrationRequest(Strict):
         if not isinstance(f, dict):
             raise FieldError("model.formation", "model.formation must be an object")
         return CustomFormation.model_validate(f)
+
+
+def calibration_options(
+    *, stick_threshold_rpm: float | None, **settings: Any
+) -> CalibrationOptions:
+    """The core's options from a request's or the CLI's settings: the one conversion of the
+    stick threshold from r/min (None: the record's own, measure's rule)."""
+    threshold = None if stick_threshold_rpm is None else rpm_to_rad_s(stick_threshold_rpm)
+    return CalibrationOptions(stick_threshold_rad_s=threshold, **settings)

@@ -25,14 +25,13 @@ from typing import Any, cast
 from simcore.results.plain import json_safe
 from simcore.results.result import SimulationResult
 from simcore.spec.model_plain import case_from_model, model_to_dict
-from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
-from simcore.units import rpm_to_rad_s
+from simcore.studies.calibrate import Calibration, calibrate
 
 from ...config import Settings
 from ...measured.limits import UploadLimits
 from ...measured.options import parse_window
 from ...measured.upload_pool import read_measurement
-from ...schemas.calibrations import CalibrationRequest
+from ...schemas.calibrations import CalibrationRequest, calibration_options
 from .chunks import chunk_should_stop, keep_run
 from .job import JobCancelled, JobSpec, RunOutcome, TaskOutcome
 from .limits import StopWatch
@@ -73,15 +72,13 @@ def calibrate_job(
     without its spec: the measurement's bytes need not travel with that run)."""
     req = CalibrationRequest.of_stored(job.spec)
     series = read_window(req)
-    options = CalibrationOptions(
+    options = calibration_options(
         popsize=req.popsize,
         maxiter=req.maxiter,
         local_nfev=req.local_nfev,
         seed=req.seed,
         warmup_s=req.warmup_s,
-        stick_threshold_rad_s=None
-        if req.stick_threshold_rpm is None
-        else rpm_to_rad_s(req.stick_threshold_rpm),
+        stick_threshold_rpm=req.stick_threshold_rpm,
         bit_torque_sensor=req.bit_torque_sensor,
         bootstrap_windows=req.bootstrap_windows,
         replay_inputs=req.replay_inputs,
