@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import json
+import multiprocessing as mp
 import os
 import sys
 import tempfile
@@ -39,6 +40,7 @@ from .service_process import ServiceProcess, free_port, tree_cpu_s
 
 TARGET_P99_S = 0.5
 RETRY_S = 0.05
+VALID_LAG_S = 0.1  # a run whose client sent its batches later than this (p99) is not valid
 
 
 def _case() -> SimulationCase:
@@ -60,129 +62,276 @@ def _lines(case: SimulationCase, hz: float, duration_s: float) -> tuple[np.ndarr
                for a, b, c in zip(t, w, q, strict=True)]  # fmt: skip
 
 
-class One:
-    """One stream's client: a poster and an SSE reader."""
+def _percentiles(xs: list[float]) -> tuple[float, float, float]:
+    """p50, p99 and max in ms (nan when empty)."""
+    if not xs:
+        return (float("nan"),) * 3
+    a = np.asarray(xs)
+    return (1e3 * float(np.percentile(a, 50)), 1e3 * float(np.percentile(a, 99)),
+            1e3 * float(a.max()))  # fmt: skip
 
-    def __init__(self, sid: str) -> None:
-        self.sid = sid
-        self.posted_at: dict[float, float] = {}  # sample time -> client clock at its POST
+
+class _Conn:
+    """One keep-alive HTTP/1.1 connection, raw: an httpx request costs the client about a
+    millisecond of CPU, and 500 POSTs a second from one process then fall behind their
+    schedule on a shared two-core machine (the previous client's 10 s took 48-424 s)."""
+
+    def __init__(self, host: str, port: int) -> None:
+        self.host, self.port = host, port
+        self.r: asyncio.StreamReader | None = None
+        self.w: asyncio.StreamWriter | None = None
+
+    async def open(self) -> None:
+        self.r, self.w = await asyncio.open_connection(self.host, self.port)
+
+    def write(self, method: str, path: str, body: bytes = b"", ctype: str = "") -> None:
+        assert self.w is not None
+        head = f"{method} {path} HTTP/1.1\r\nHost: {self.host}\r\n"
+        if ctype:
+            head += f"Content-Type: {ctype}\r\n"
+        if body or method != "GET":
+            head += f"Content-Length: {len(body)}\r\n"
+        self.w.write(head.encode() + b"\r\n" + body)
+
+    async def head(self) -> tuple[int, dict[str, str]]:
+        assert self.r is not None
+        lines = (await self.r.readuntil(b"\r\n\r\n")).decode("latin-1").split("\r\n")
+        heads = dict((k.strip().lower(), v.strip()) for k, v in
+                     (x.split(":", 1) for x in lines[1:] if ":" in x))  # fmt: skip
+        return int(lines[0].split()[1]), heads
+
+    async def request(self, method: str, path: str, body: bytes, ctype: str) -> int:
+        self.write(method, path, body, ctype)
+        status, heads = await self.head()
+        assert self.r is not None
+        await self.r.readexactly(int(heads.get("content-length", "0")))
+        return status
+
+    async def chunks(self) -> Any:
+        """The body of a chunked answer, chunk by chunk (one SSE event each: the server
+        yields them whole)."""
+        assert self.r is not None
+        while True:
+            size = int((await self.r.readline()).strip() or b"0", 16)
+            if size == 0:
+                return
+            data = await self.r.readexactly(size + 2)
+            yield data[:-2]
+
+    def close(self) -> None:
+        if self.w is not None:
+            self.w.close()
+
+
+class One:
+    """One stream's client: a poster on its own keep-alive connection, an SSE reader."""
+
+    def __init__(self, sid: str, size: int, hz: float) -> None:
+        self.sid, self.size, self.hz = sid, size, hz
+        self.due: dict[int, float] = {}  # batch index -> when it was due (wall clock)
+        self.posted: dict[int, float] = {}  # batch index -> when its POST was written
+        self.lag: list[float] = []  # how late each batch was sent against its schedule
         self.server_lat: list[float] = []
         self.steady_lat: list[float] = []  # after the first second (the filter's design)
-        self.client_lat: list[float] = []
+        self.client_lat: list[float] = []  # POST written -> estimate read
+        self.due_lat: list[float] = []  # batch due -> estimate read (the client's lag in it)
         self.estimated = 0
         self.sent = 0
         self.refused = 0
         self.ready = asyncio.Event()
-        self.done = asyncio.Event()
 
-    async def read(self, c: httpx.AsyncClient) -> None:
-        async with c.stream("GET", f"/v1/streams/{self.sid}/events", timeout=None) as r:
-            kind = None
-            async for line in r.aiter_lines():
-                if line.startswith("event: "):
-                    kind = line[7:]
-                elif line.startswith("data: ") and kind:
-                    if kind == "stream":
-                        self.ready.set()
-                    elif kind == "estimate":
-                        now = time.time()
-                        d = json.loads(line[6:])
-                        self.estimated += len(d["t_s"])
-                        lat = d["sent_at_s"] - d["received_at_s"]
-                        for t in d["t_s"]:
-                            self.server_lat.append(lat)
-                            if t >= 1.0:
-                                self.steady_lat.append(lat)
-                            at = self.posted_at.pop(round(t, 6), None)
-                            if at is not None:
-                                self.client_lat.append(now - at)
-                    elif kind == "closed":
-                        self.done.set()
-                        return
+    async def read(self, c: _Conn) -> None:
+        c.write("GET", f"/v1/streams/{self.sid}/events")
+        status, _ = await c.head()
+        if status != 200:
+            raise RuntimeError(f"events of {self.sid}: {status}")
+        buf = b""
+        async for chunk in c.chunks():
+            buf += chunk
+            while b"\n\n" in buf:
+                raw, buf = buf.split(b"\n\n", 1)
+                if self._event(raw.decode(), time.time()):
+                    return
 
-    async def post(self, c: httpx.AsyncClient, t: np.ndarray, lines: list[str], hz: float,
-                   start: float) -> None:  # fmt: skip
-        size = max(int(hz / 10), 1)
-        for k, a in enumerate(range(0, len(lines), size)):
-            await asyncio.sleep(max(0.0, start + k * size / hz - time.monotonic()))
-            body = "\n".join(lines[a : a + size])
+    def _event(self, raw: str, now: float) -> bool:
+        kind = data = None
+        for line in raw.split("\n"):
+            if line.startswith("event: "):
+                kind = line[7:]
+            elif line.startswith("data: "):
+                data = line[6:]
+        if kind == "stream":
+            self.ready.set()
+        elif kind == "estimate" and data is not None:
+            d = json.loads(data)
+            lat = d["sent_at_s"] - d["received_at_s"]
+            for t in d["t_s"]:
+                self.estimated += 1
+                self.server_lat.append(lat)
+                if t >= 1.0:
+                    self.steady_lat.append(lat)
+                k = int(round(t * self.hz)) // self.size
+                if k in self.posted:
+                    self.client_lat.append(now - self.posted[k])
+                    self.due_lat.append(now - self.due[k])
+        return kind == "closed"
+
+    async def post(self, c: _Conn, lines: list[str], start: float) -> None:
+        for k, a in enumerate(range(0, len(lines), self.size)):
+            due = start + k * self.size / self.hz
+            await asyncio.sleep(max(0.0, due - time.time()))
+            body = "\n".join(lines[a : a + self.size]).encode()
+            self.due[k] = due
             while True:
                 now = time.time()
-                for tt in t[a : a + size]:
-                    self.posted_at[round(float(tt), 6)] = now
-                r = await c.post(f"/v1/streams/{self.sid}/samples", content=body,
-                                 headers={"content-type": "application/x-ndjson"})  # fmt: skip
-                if r.status_code == 503:  # refused while busy: nothing was taken, send again
+                self.posted[k] = now
+                self.lag.append(now - due)
+                status = await c.request("POST", f"/v1/streams/{self.sid}/samples", body,
+                                         "application/x-ndjson")  # fmt: skip
+                if status == 503:  # refused while busy: nothing was taken, send again
                     self.refused += 1
                     await asyncio.sleep(RETRY_S)
                     continue
-                r.raise_for_status()
+                if status != 200:
+                    raise RuntimeError(f"samples of {self.sid}: {status}")
                 break
-            self.sent += len(lines[a : a + size])
+            self.sent += len(lines[a : a + self.size])
 
 
-async def _run(url: str, n: int, hz: float, duration_s: float, case: SimulationCase,
-               pid: int) -> dict[str, Any]:  # fmt: skip
-    t, lines = _lines(case, hz, duration_s)
-    limits = httpx.Limits(max_connections=4 * n + 10, max_keepalive_connections=4 * n + 10)
-    async with httpx.AsyncClient(base_url=url, timeout=60.0, limits=limits) as c:
-        body = {"model": model_to_dict(case), "sample_hz": hz, "archive": True}
-        ones = []
+async def _client(port: int, sids: list[str], offsets: list[float], lines: list[str],
+                  hz: float, ready: Any, go: Any, posted: Any) -> dict[str, Any]:  # fmt: skip
+    """One client process's streams: SSE readers connected, then (told the start time) the
+    posts on schedule, then the readers until each stream's ``closed``."""
+    size = max(int(hz / 10), 1)
+    ones = [One(sid, size, hz) for sid in sids]
+    readers, posters = [], []
+    for o in ones:
+        rc, pc = _Conn("127.0.0.1", port), _Conn("127.0.0.1", port)
+        await rc.open()
+        await pc.open()
+        readers.append(asyncio.create_task(o.read(rc)))
+        posters.append(pc)
+    await asyncio.wait_for(asyncio.gather(*(o.ready.wait() for o in ones)), 120)
+    ready.put(len(ones))
+    start = await asyncio.get_running_loop().run_in_executor(None, go.get)
+    cpu0 = time.process_time()
+    await asyncio.gather(*(o.post(pc, lines, start + off)
+                           for o, pc, off in zip(ones, posters, offsets, strict=True)))  # fmt: skip
+    cpu = time.process_time() - cpu0
+    posted.put(1)
+    await asyncio.wait_for(asyncio.gather(*readers), 120)
+    for pc in posters:
+        pc.close()
+    out: dict[str, Any] = {"cpu_s": cpu, "sent": 0, "estimated": 0, "refused": 0}
+    for key in ("lag", "server_lat", "steady_lat", "client_lat", "due_lat"):
+        out[key] = [x for o in ones for x in getattr(o, key)]
+    for key in ("sent", "estimated", "refused"):
+        out[key] = sum(getattr(o, key) for o in ones)
+    return out
+
+
+def _client_process(port: int, sids: list[str], offsets: list[float], lines: list[str],
+                    hz: float, ready: Any, go: Any, posted: Any, results: Any) -> None:  # fmt: skip
+    results.put(asyncio.run(_client(port, sids, offsets, lines, hz, ready, go, posted)))
+
+
+def _run(url: str, n: int, hz: float, duration_s: float, case: SimulationCase, pid: int,
+         processes: int) -> dict[str, Any]:  # fmt: skip
+    """``n`` streams over ``processes`` client processes (each one asyncio loop)."""
+    _, lines = _lines(case, hz, duration_s)
+    port = int(url.rsplit(":", 1)[1])
+    body = {"model": model_to_dict(case), "sample_hz": hz, "archive": True}
+    with httpx.Client(base_url=url, timeout=60.0) as c:
+        sids = []
         for _ in range(n):
-            r = await c.post("/v1/streams", json=body)
+            r = c.post("/v1/streams", json=body)
             r.raise_for_status()
-            ones.append(One(r.json()["id"]))
-        readers = [asyncio.create_task(o.read(c)) for o in ones]
-        await asyncio.wait_for(asyncio.gather(*(o.ready.wait() for o in ones)), 60)
-        cpu0, wall0 = tree_cpu_s(pid), time.monotonic()
-        start = time.monotonic() + 0.2
+            sids.append(r.json()["id"])
+        ctx = mp.get_context("spawn")
+        ready, go, posted, results = ctx.Queue(), ctx.Queue(), ctx.Queue(), ctx.Queue()
+        k = max(1, min(processes, n))
         # the streams' batches spread over the 0.1 s period, as independent rigs' would be
-        await asyncio.gather(*(o.post(c, t, lines, hz, start + 0.1 * i / n)
-                               for i, o in enumerate(ones)))  # fmt: skip
-        wall, cpu = time.monotonic() - wall0, tree_cpu_s(pid) - cpu0
+        offsets = [0.1 * i / n for i in range(n)]
+        procs = [ctx.Process(target=_client_process, daemon=True,
+                             args=(port, sids[j::k], offsets[j::k], lines, hz, ready, go,
+                                   posted, results)) for j in range(k)]  # fmt: skip
+        for p in procs:
+            p.start()
+        for _ in procs:
+            ready.get(timeout=180)
+        start = time.time() + 0.5
+        for _ in procs:
+            go.put(start)
+        cpu0, wall0 = tree_cpu_s(pid), time.time()
+        for _ in procs:
+            posted.get(timeout=duration_s * 20 + 120)
+        wall, cpu = time.time() - wall0, tree_cpu_s(pid) - cpu0
         counts = []
-        for o in ones:
-            counts.append((await c.get(f"/v1/streams/{o.sid}")).json()["counts"])
-            await c.delete(f"/v1/streams/{o.sid}")
-        await asyncio.wait_for(asyncio.gather(*readers), 60)
-    sent = sum(o.sent for o in ones)
+        for sid in sids:
+            counts.append(c.get(f"/v1/streams/{sid}").json()["counts"])
+            c.delete(f"/v1/streams/{sid}")
+        parts = [results.get(timeout=120) for _ in procs]
+        for p in procs:
+            p.join(10)
+    got = {key: [x for part in parts for x in part[key]] for key in
+           ("lag", "server_lat", "steady_lat", "client_lat", "due_lat")}  # fmt: skip
+    sent = sum(p["sent"] for p in parts)
     received = sum(k["received"] for k in counts)
     used = sum(k["used"] for k in counts)
     accounted = sum(k["used"] + k["repeated"] + k["late"] + k["incomplete"] + k["waiting"]
                     for k in counts)  # fmt: skip
-    estimated = sum(o.estimated for o in ones)
-    server = np.concatenate([o.server_lat for o in ones])
-    client = np.concatenate([o.client_lat for o in ones])
-    steady = np.concatenate([o.steady_lat for o in ones])
-    return {
+    estimated = sum(p["estimated"] for p in parts)
+    out: dict[str, Any] = {
         "streams": n,
+        "processes": k,
         "sent": sent,
+        "expected": n * len(lines),
         "received": received,
         "used": used,
         "accounted": accounted,
         "estimated_by_sse": estimated,
-        "all_accounted": sent == received == accounted and estimated == used,
-        "refused_503": sum(o.refused for o in ones),
-        "server_p50_ms": 1e3 * float(np.percentile(server, 50)),
-        "server_p99_ms": 1e3 * float(np.percentile(server, 99)),
-        "steady_p99_ms": 1e3 * float(np.percentile(steady, 99)),
-        "client_p50_ms": 1e3 * float(np.percentile(client, 50)),
-        "client_p99_ms": 1e3 * float(np.percentile(client, 99)),
+        "all_accounted": n * len(lines) == sent == received == accounted and estimated == used,
+        "refused_503": sum(p["refused"] for p in parts),
         "cpu_us_per_sample": 1e6 * cpu / max(used, 1),
         "cpu_share": cpu / wall,
+        "client_cpu_share": sum(p["cpu_s"] for p in parts) / wall,
         "wall_s": wall,
+        "schedule_s": duration_s,
     }
+    for key, name in (("lag", "lag"), ("server_lat", "server"), ("steady_lat", "steady"),
+                      ("client_lat", "client"), ("due_lat", "due")):  # fmt: skip
+        out[f"{name}_p50_ms"], out[f"{name}_p99_ms"], out[f"{name}_max_ms"] = _percentiles(got[key])
+    # valid: every batch sent within 100 ms of its due time at p99 (one batch period)
+    out["client_kept_time"] = out["lag_p99_ms"] < 1e3 * VALID_LAG_S
+    return out
+
+
+def _median(runs: list[dict[str, Any]]) -> dict[str, Any]:
+    """Each figure's median over the runs (counts and flags: the first run's, all checked)."""
+    out = dict(runs[0])
+    for key, v in runs[0].items():
+        if isinstance(v, float):
+            out[key] = float(np.median([r[key] for r in runs]))
+    out["all_accounted"] = all(r["all_accounted"] for r in runs)
+    out["client_kept_time"] = all(r["client_kept_time"] for r in runs)
+    return out
 
 
 def _print(label: str, r: dict[str, Any]) -> None:
-    print(f"{label}: {r['streams']} streams, {r['sent']} samples sent, {r['received']} received,"
+    print(f"{label}: {r['streams']} streams over {r['processes']} client processes,"
+          f" {r['expected']} samples due, {r['sent']} sent, {r['received']} received,"
           f" {r['used']} used, {r['accounted']} accounted, {r['estimated_by_sse']} estimates by"
           f" SSE (all accounted: {r['all_accounted']}); {r['refused_503']} batches refused 503"
           f" and resent")  # fmt: skip
+    print(f"  client lag (batch sent - due): p50 {r['lag_p50_ms']:.1f} ms, p99"
+          f" {r['lag_p99_ms']:.1f} ms, max {r['lag_max_ms']:.0f} ms; {r['wall_s']:.1f} s to send"
+          f" {r['schedule_s']:.1f} s of samples; kept time: {r['client_kept_time']}"
+          f" (client CPU {100 * r['client_cpu_share']:.0f} % of a core)")  # fmt: skip
     print(f"  arrival -> estimate out (server): p50 {r['server_p50_ms']:.1f} ms, p99"
           f" {r['server_p99_ms']:.1f} ms (after each stream's first second: p99"
           f" {r['steady_p99_ms']:.1f} ms); POST -> estimate at the client: p50"
-          f" {r['client_p50_ms']:.1f} ms, p99 {r['client_p99_ms']:.1f} ms")  # fmt: skip
+          f" {r['client_p50_ms']:.1f} ms, p99 {r['client_p99_ms']:.1f} ms; due -> estimate:"
+          f" p99 {r['due_p99_ms']:.1f} ms")  # fmt: skip
     print(f"  server CPU {r['cpu_us_per_sample']:.0f} us per sample, {100 * r['cpu_share']:.0f} %"
           f" of a core over {r['wall_s']:.1f} s")  # fmt: skip
 
@@ -204,6 +353,8 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--hz", type=float, default=100.0)
     p.add_argument("--duration-s", type=float, default=20.0)
     p.add_argument("--baseline-s", type=float, default=8.0)
+    p.add_argument("--runs", type=int, default=3, help="load runs on the same server (medians)")
+    p.add_argument("--processes", type=int, default=2, help="client processes (asyncio each)")
     p.add_argument("--server-log", type=Path, default=None, help="keep the server's output here")
     args = p.parse_args(argv or [])
     case = _case()
@@ -215,17 +366,28 @@ def main(argv: list[str] | None = None) -> None:
         srv.start()
         try:
             print(f"load average before: {os.getloadavg()}")
-            base = asyncio.run(_run(srv.url, 1, args.hz, args.baseline_s, case, srv.pid))
+            base = _run(srv.url, 1, args.hz, args.baseline_s, case, srv.pid, 1)
             _print("baseline", base)
-            full = asyncio.run(_run(srv.url, args.streams, args.hz, args.duration_s, case,
-                                    srv.pid))  # fmt: skip
-            _print("load", full)
+            runs = []
+            for i in range(args.runs):
+                full = _run(srv.url, args.streams, args.hz, args.duration_s, case, srv.pid,
+                            args.processes)  # fmt: skip
+                _print(f"load, run {i + 1} (load average {os.getloadavg()[0]:.1f})", full)
+                runs.append(full)
+            full = _median(runs)
+            _print(f"load, median of {len(runs)} runs", full)
             _ratios(full, base)
             print(f"load average after: {os.getloadavg()}")
-            ok = full["all_accounted"] and full["server_p99_ms"] < 1e3 * TARGET_P99_S
-            print(f"target p99 < {1e3 * TARGET_P99_S:.0f} ms (server) and every sample"
-                  f" accounted for: {'met' if ok else 'NOT met'}; client p99"
-                  f" {full['client_p99_ms']:.0f} ms")  # fmt: skip
+            ok = (
+                all(r["all_accounted"] for r in runs) and full["server_p99_ms"] < 1e3 * TARGET_P99_S
+            )
+            valid = all(r["client_kept_time"] for r in runs)
+            print(
+                f"target p99 < {1e3 * TARGET_P99_S:.0f} ms (server, median run) and every sample"
+                f" accounted for: {'met' if ok else 'NOT met'}; client p99"
+                f" {full['client_p99_ms']:.0f} ms;"
+                f" {'valid: the client kept time' if valid else 'NOT valid: the client lagged'}"
+            )
         finally:
             srv.stop()
 
