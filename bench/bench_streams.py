@@ -356,8 +356,13 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--runs", type=int, default=3, help="load runs on the same server (medians)")
     p.add_argument("--processes", type=int, default=2, help="client processes (asyncio each)")
     p.add_argument("--server-log", type=Path, default=None, help="keep the server's output here")
+    p.add_argument("--url", default=None, help="a server already running (e.g. under cProfile)")
+    p.add_argument("--server-pid", type=int, default=0, help="with --url: its process, for CPU")
     args = p.parse_args(argv or [])
     case = _case()
+    if args.url:
+        _load(args, case, args.url, args.server_pid)
+        return
     with tempfile.TemporaryDirectory() as tmp:
         srv = ServiceProcess(
             Path(tmp) / "data", free_port(), log=args.server_log or Path(tmp) / "server.log"
@@ -365,31 +370,33 @@ def main(argv: list[str] | None = None) -> None:
         srv.migrate()
         srv.start()
         try:
-            print(f"load average before: {os.getloadavg()}")
-            base = _run(srv.url, 1, args.hz, args.baseline_s, case, srv.pid, 1)
-            _print("baseline", base)
-            runs = []
-            for i in range(args.runs):
-                full = _run(srv.url, args.streams, args.hz, args.duration_s, case, srv.pid,
-                            args.processes)  # fmt: skip
-                _print(f"load, run {i + 1} (load average {os.getloadavg()[0]:.1f})", full)
-                runs.append(full)
-            full = _median(runs)
-            _print(f"load, median of {len(runs)} runs", full)
-            _ratios(full, base)
-            print(f"load average after: {os.getloadavg()}")
-            ok = (
-                all(r["all_accounted"] for r in runs) and full["server_p99_ms"] < 1e3 * TARGET_P99_S
-            )
-            valid = all(r["client_kept_time"] for r in runs)
-            print(
-                f"target p99 < {1e3 * TARGET_P99_S:.0f} ms (server, median run) and every sample"
-                f" accounted for: {'met' if ok else 'NOT met'}; client p99"
-                f" {full['client_p99_ms']:.0f} ms;"
-                f" {'valid: the client kept time' if valid else 'NOT valid: the client lagged'}"
-            )
+            _load(args, case, srv.url, srv.pid)
         finally:
             srv.stop()
+
+
+def _load(args: argparse.Namespace, case: SimulationCase, url: str, pid: int) -> None:
+    print(f"load average before: {os.getloadavg()}")
+    base = _run(url, 1, args.hz, args.baseline_s, case, pid, 1)
+    _print("baseline", base)
+    runs = []
+    for i in range(args.runs):
+        full = _run(url, args.streams, args.hz, args.duration_s, case, pid,
+                    args.processes)  # fmt: skip
+        _print(f"load, run {i + 1} (load average {os.getloadavg()[0]:.1f})", full)
+        runs.append(full)
+    full = _median(runs)
+    _print(f"load, median of {len(runs)} runs", full)
+    _ratios(full, base)
+    print(f"load average after: {os.getloadavg()}")
+    ok = all(r["all_accounted"] for r in runs) and full["server_p99_ms"] < 1e3 * TARGET_P99_S
+    valid = all(r["client_kept_time"] for r in runs)
+    print(
+        f"target p99 < {1e3 * TARGET_P99_S:.0f} ms (server, median run) and every sample"
+        f" accounted for: {'met' if ok else 'NOT met'}; client p99"
+        f" {full['client_p99_ms']:.0f} ms;"
+        f" {'valid: the client kept time' if valid else 'NOT valid: the client lagged'}"
+    )
 
 
 if __name__ == "__main__":

@@ -178,8 +178,13 @@ async def _events(stream: Stream) -> AsyncIterator[str]:
                     return
                 yield ": keep-alive\n\n"
                 continue
-            yield _sse(event)
-            if event["event"] == "closed":
+            # what queued meanwhile goes in the same write: one send per event was the
+            # loop's cost when 50 streams' estimates came together
+            events = [event]
+            while events[-1]["event"] != "closed" and not q.empty():
+                events.append(q.get_nowait())
+            yield "".join(_sse(e) for e in events)
+            if events[-1]["event"] == "closed":
                 return
     finally:
         stream.unsubscribe(q)
