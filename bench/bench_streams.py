@@ -389,13 +389,20 @@ def _load(args: argparse.Namespace, case: SimulationCase, url: str, pid: int) ->
     _print(f"load, median of {len(runs)} runs", full)
     _ratios(full, base)
     print(f"load average after: {os.getloadavg()}")
-    ok = all(r["all_accounted"] for r in runs) and full["server_p99_ms"] < 1e3 * TARGET_P99_S
+    # the server's own clock starts when the route runs, after the request waited in its
+    # loop: the POST -> estimate time at the client is the one that sees that wait
+    ok = all(r["all_accounted"] for r in runs) and full["client_p99_ms"] < 1e3 * TARGET_P99_S
     valid = all(r["client_kept_time"] for r in runs)
     print(
-        f"target p99 < {1e3 * TARGET_P99_S:.0f} ms (server, median run) and every sample"
-        f" accounted for: {'met' if ok else 'NOT met'}; client p99"
-        f" {full['client_p99_ms']:.0f} ms;"
-        f" {'valid: the client kept time' if valid else 'NOT valid: the client lagged'}"
+        f"target p99 < {1e3 * TARGET_P99_S:.0f} ms (POST -> estimate, median run) and every"
+        f" sample accounted for: {'met' if ok and valid else 'NOT met'}; server-side p99"
+        f" {full['server_p99_ms']:.0f} ms; "
+        + (
+            "valid: the client kept time"
+            if valid
+            else "NOT valid: batches sent late (each"
+            " stream waits for its answer: a server behind makes the client late)"
+        )
     )
 
 
