@@ -134,6 +134,7 @@ class One:
         self.server_lat: list[float] = []
         self.steady_lat: list[float] = []  # after the first second (the filter's design)
         self.client_lat: list[float] = []  # POST written -> estimate read
+        self.client_steady: list[float] = []  # the same after the first second
         self.due_lat: list[float] = []  # batch due -> estimate read (the client's lag in it)
         self.estimated = 0
         self.sent = 0
@@ -173,6 +174,8 @@ class One:
                 k = int(round(t * self.hz)) // self.size
                 if k in self.posted:
                     self.client_lat.append(now - self.posted[k])
+                    if t >= 1.0:
+                        self.client_steady.append(now - self.posted[k])
                     self.due_lat.append(now - self.due[k])
         return kind == "closed"
 
@@ -223,7 +226,7 @@ async def _client(port: int, sids: list[str], offsets: list[float], lines: list[
     for pc in posters:
         pc.close()
     out: dict[str, Any] = {"cpu_s": cpu, "sent": 0, "estimated": 0, "refused": 0}
-    for key in ("lag", "server_lat", "steady_lat", "client_lat", "due_lat"):
+    for key in ("lag", "server_lat", "steady_lat", "client_lat", "client_steady", "due_lat"):
         out[key] = [x for o in ones for x in getattr(o, key)]
     for key in ("sent", "estimated", "refused"):
         out[key] = sum(getattr(o, key) for o in ones)
@@ -274,7 +277,7 @@ def _run(url: str, n: int, hz: float, duration_s: float, case: SimulationCase, p
         for p in procs:
             p.join(10)
     got = {key: [x for part in parts for x in part[key]] for key in
-           ("lag", "server_lat", "steady_lat", "client_lat", "due_lat")}  # fmt: skip
+           ("lag", "server_lat", "steady_lat", "client_lat", "client_steady", "due_lat")}  # fmt: skip
     sent = sum(p["sent"] for p in parts)
     received = sum(k["received"] for k in counts)
     used = sum(k["used"] for k in counts)
@@ -298,8 +301,9 @@ def _run(url: str, n: int, hz: float, duration_s: float, case: SimulationCase, p
         "wall_s": wall,
         "schedule_s": duration_s,
     }
-    for key, name in (("lag", "lag"), ("server_lat", "server"), ("steady_lat", "steady"),
-                      ("client_lat", "client"), ("due_lat", "due")):  # fmt: skip
+    names = {"lag": "lag", "server_lat": "server", "steady_lat": "steady", "client_lat": "client",
+             "client_steady": "client_steady", "due_lat": "due"}  # fmt: skip
+    for key, name in names.items():
         out[f"{name}_p50_ms"], out[f"{name}_p99_ms"], out[f"{name}_max_ms"] = _percentiles(got[key])
     # valid: every batch sent within 100 ms of its due time at p99 (one batch period)
     out["client_kept_time"] = out["lag_p99_ms"] < 1e3 * VALID_LAG_S
@@ -330,7 +334,8 @@ def _print(label: str, r: dict[str, Any]) -> None:
     print(f"  arrival -> estimate out (server): p50 {r['server_p50_ms']:.1f} ms, p99"
           f" {r['server_p99_ms']:.1f} ms (after each stream's first second: p99"
           f" {r['steady_p99_ms']:.1f} ms); POST -> estimate at the client: p50"
-          f" {r['client_p50_ms']:.1f} ms, p99 {r['client_p99_ms']:.1f} ms; due -> estimate:"
+          f" {r['client_p50_ms']:.1f} ms, p99 {r['client_p99_ms']:.1f} ms (after the first second"
+        f" {r['client_steady_p99_ms']:.1f} ms); due -> estimate:"
           f" p99 {r['due_p99_ms']:.1f} ms")  # fmt: skip
     print(f"  server CPU {r['cpu_us_per_sample']:.0f} us per sample, {100 * r['cpu_share']:.0f} %"
           f" of a core over {r['wall_s']:.1f} s")  # fmt: skip
