@@ -311,12 +311,14 @@ def _run(url: str, n: int, hz: float, duration_s: float, case: SimulationCase, p
 
 
 def _median(runs: list[dict[str, Any]]) -> dict[str, Any]:
-    """Each figure's median over the runs (counts and flags: the first run's, all checked)."""
+    """Each figure's median over the runs (counts: the first run's, the 503s summed over the
+    runs; the flags all checked)."""
     out = dict(runs[0])
     for key, v in runs[0].items():
         if isinstance(v, float):
             out[key] = float(np.median([r[key] for r in runs]))
     out["all_accounted"] = all(r["all_accounted"] for r in runs)
+    out["refused_503"] = sum(r["refused_503"] for r in runs)
     out["client_kept_time"] = all(r["client_kept_time"] for r in runs)
     return out
 
