@@ -3,16 +3,22 @@
 ``--streams`` streams (default 50) at ``--hz`` (100) each, for ``--duration-s`` (20), every
 stream posting a batch of ``hz / 10`` samples every 0.1 s (NDJSON) and reading its events by
 SSE, against one ``stickslip serve``; first a single stream alone (the baseline, measured in
-the same run). Reported:
+the same run), then ``--runs`` (3) load runs and their medians. The load comes from
+``--processes`` (2) client processes, one asyncio loop each, raw keep-alive HTTP per stream.
+Reported:
 
-* every sample accounted for: the samples sent, the server's counts (received, used,
+* every sample accounted for: the samples due and sent, the server's counts (received, used,
   repeated, late, incomplete, waiting) and the estimates the SSE brought back;
+* the client's lag (each batch written against when it was due): a run is valid only if
+  its p99 is under ``VALID_LAG_S``;
 * latency of a sample from its arrival at the server to its estimate leaving it (the event's
-  own ``received_at_s`` and ``sent_at_s``, the server's clock), and from the client's POST
-  to the client's receipt of its estimate (both clocks the same machine's): p50 and p99;
-* CPU of the server process per sample; the load average (the machine is shared).
-The samples are the surface signals of the drive-case rig simulated into stick-slip.
-"""
+  own ``received_at_s`` and ``sent_at_s``, the server's clock: it starts when the route
+  runs, after any wait in the loop), and from the client's POST to the client's receipt of
+  its estimate (both clocks the same machine's; the target is judged on this one): p50 and
+  p99, also after each stream's first second (its filter's design);
+* CPU of the server process per sample, the client's CPU; the load average (the machine is
+  shared).
+The samples are the surface signals of the drive-case rig simulated into stick-slip."""
 
 from __future__ import annotations
 
