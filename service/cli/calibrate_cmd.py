@@ -1,8 +1,8 @@
 """``stickslip calibrate FILE --map ... --window A:B --fit mu_s,mu_c,...``: fit the model.
 
 The template (structure, first guess and every value not fitted) is given as for
-``stickslip simulate`` (``--model-json`` or the string, formation and drive options). The
-result's ``model`` runs unchanged with ``stickslip simulate --model-json``. ``--workers N``
+``stickslip simulate`` (``--model`` or the string, formation and drive options). The
+result's ``model`` runs unchanged with ``stickslip simulate --model``. ``--workers N``
 runs each generation's simulations in N processes (simcore gets the pool's ``map``).
 """
 

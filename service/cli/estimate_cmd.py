@@ -1,4 +1,4 @@
-"""``stickslip estimate FILE --model NAME|--model-json M --map ...``: the bit's speed, torque
+"""``stickslip estimate FILE --model NAME|JSON --map ...``: the bit's speed, torque
 on bit and twist estimated from the surface signals (top speed, surface torque), with a band.
 
 The model's string is what the estimator uses (:mod:`simcore.estimate`; the method is chosen
@@ -16,14 +16,12 @@ import re
 import sys
 import time
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
 from service.measured import default_map, parse_map, read_measured
 from service.measured.options import parse_window, with_motor_line
 from service.schemas.estimates import estimate_options
-from service.schemas.inputs import MODEL, read
 from simcore.errors import ParameterError
 from simcore.estimate import Estimate, estimate
 from simcore.estimate.options import METHOD_NAMES
@@ -32,6 +30,9 @@ from simcore.results.threshold import STICK_THRESHOLD_RPM
 from simcore.spec.drillstring import DrillString
 from simcore.spec.model_plain import model_from_dict
 from simcore.units import RAD_S_PER_RPM
+
+from .model_option import HELP as MODEL_HELP
+from .model_option import model_plain
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -42,11 +43,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--map", action="append", default=[], metavar="SIGNAL=COLUMN:UNIT",
                    help="as for `stickslip measure`; needs top_speed and surface_torque (or "
                    "--motor-line); bit_speed/bit_torque, if mapped, are compared")  # fmt: skip
-    model = p.add_mutually_exclusive_group(required=True)
-    model.add_argument("--model", metavar="NAME", help="a calibrated model stored by name "
-                       "(a succeeded calibration job's name) in --data-dir's database")  # fmt: skip
-    model.add_argument("--model-json", metavar="M", help="a model {string, formation, drive, "
-                       "wob_n} as JSON text or a .json file (a calibration's output too)")  # fmt: skip
+    p.add_argument("--model", required=True, metavar="NAME|JSON", help=MODEL_HELP)
     p.add_argument("--data-dir", default=None, help="the service's data dir (default ./data)")
     p.add_argument("--motor-line", metavar="A:B", help="no surface torque recorded: take it "
                    "from the motor's line T = A (B - w_top) [A in N m s/rad, B in rad/s]")  # fmt: skip
@@ -73,40 +70,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def _model_json(text: str) -> Any:
-    path = Path(text)
-    if not text.lstrip().startswith("{") and path.suffix == ".json":
-        if not path.is_file():
-            raise ParameterError("model_json", text, "a JSON object or an existing .json file")
-        text = path.read_text()
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise ParameterError("model_json", text[:60], f"valid JSON ({exc.msg})") from None
-    if isinstance(data, dict) and "model" in data and "string" not in data:
-        data = data["model"]  # a calibration's whole output
-    # through the API's model schema, as every JSON option of the CLI (unknown keys named)
-    return read(MODEL, "model", data).plain()
-
-
 def model_string(args: argparse.Namespace) -> DrillString:
-    if args.model_json:
-        return model_from_dict(_model_json(args.model_json))[0]
-    from service.config import Settings
-    from service.db import Database
-    from service.db.models import stored_model
-
-    settings = Settings() if args.data_dir is None else Settings(data_dir=Path(args.data_dir))
-    if not settings.db_path.is_file():
-        raise ParameterError("model", args.model, f"a stored model: no database {settings.db_path}")
-    db = Database(settings.db_path, read_only=True)
-    try:
-        found = stored_model(db, args.model)
-    finally:
-        db.close()
-    if found is None:
-        raise ParameterError("model", args.model, "the name of a succeeded calibration")
-    return model_from_dict(found["model"])[0]
+    return model_from_dict(model_plain(args.model, args.data_dir))[0]
 
 
 def _positive(name: str, value: float | None, unit: str) -> None:

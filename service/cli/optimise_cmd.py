@@ -44,8 +44,9 @@ from simcore.units import kn_to_n, knm_to_nm, n_to_kn, nm_to_knm, rad_s_to_rpm, 
 from ..convert import formation_of
 from ..schemas.inputs import FORMATION, read_json
 from . import CliError
+from .model_option import HELP as MODEL_HELP
 from .paper_output import format_comparison
-from .simulate_cmd import is_json, model_from_json, string_from
+from .simulate_cmd import is_json, model_case, string_from
 from .spellings import UNITS_HELP
 
 
@@ -59,15 +60,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--formation",
         metavar="NAME|JSON",
         help="formation: a preset (soft, medium_hard, hard, wang2023_base) or the API's object;"
-        " or --model-json",
+        " or --model",
     )
-    p.add_argument(
-        "--model-json",
-        metavar="JSON",
-        help="a whole model {string, formation, drive, wob_n}, as `stickslip calibrate` prints "
-        "it (instead of --formation and --string; give the grid): a speed grid keeps the "
-        "model's PI gains",
-    )
+    p.add_argument("--model", metavar="NAME|JSON", help=f"{MODEL_HELP} (instead of"
+                   " --formation and --string; give the grid): a speed grid keeps the model's"
+                   " PI gains")  # fmt: skip
     p.add_argument(
         "--string",
         metavar="NAME|JSON",
@@ -232,15 +229,15 @@ def _positive(field: str, value: float | None, unit: str, *, zero_ok: bool = Fal
 
 
 def _template(args: argparse.Namespace) -> tuple[SimulationCase | None, DrillString, Formation]:
-    """The model given (``--model-json``), or None, and the string and formation to use."""
-    if args.model_json:
+    """The model given (``--model``), or None, and the string and formation to use."""
+    if args.model:
         for name in ("formation", "string"):
             if getattr(args, name) is not None:
-                raise ParameterError(name, getattr(args, name), "not given with --model-json")
-        model = model_from_json(args.model_json, args.duration)
+                raise ParameterError(name, getattr(args, name), "not given with --model")
+        model = model_case(args.model, args.duration, getattr(args, "data_dir", None))
         return model, model.string, model.formation
     if args.formation is None:
-        raise CliError("--formation or --model-json is required")
+        raise CliError("--formation or --model is required")
     if is_json(args.formation):
         formation = formation_of(read_json(FORMATION, "formation", "--formation", args.formation))
         return None, string_from(args.string, formation.name, None), formation

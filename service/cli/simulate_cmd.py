@@ -34,7 +34,7 @@ from simcore.units import kn_to_n, n_to_kn, rad_s_to_rpm, rpm_to_rad_s
 
 from ..advice import case_warnings
 from ..convert import formation_of, string_of
-from ..schemas.inputs import CURVE, FORMATION, MODEL, STRING, read_json
+from ..schemas.inputs import CURVE, FORMATION, STRING, read_json
 from .drive_args import (
     DRIVE_OPTIONS,
     add_drive_arguments,
@@ -42,6 +42,8 @@ from .drive_args import (
     drive_text,
     wob_schedule_from_args,
 )
+from .model_option import HELP as MODEL_HELP
+from .model_option import model_plain
 from .spellings import UNITS_HELP
 
 
@@ -97,10 +99,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def add_case_arguments(p: argparse.ArgumentParser) -> None:
     """The model's options (string, formation, drive, WOB), shared with ``calibrate``."""
     p.add_argument(
-        "--model-json",
-        metavar="JSON",
-        help="a whole model {string, formation, drive, wob_n}, as `stickslip calibrate` prints "
-        "it (instead of the options below)",
+        "--model", metavar="NAME|JSON", help=f"{MODEL_HELP} (instead of the options below)"
     )
     p.add_argument(
         "--string",
@@ -150,21 +149,20 @@ def string_from(text: str | None, formation: str, preset_formation: str | None) 
     return string_preset(text or default_string_for(preset_formation))
 
 
-def model_from_json(text: str, duration_s: float) -> SimulationCase:
-    """``--model-json``: the API's model object (:class:`service.schemas.inputs.ModelIn`)."""
-    model = read_json(MODEL, "model", "--model-json", text)
-    return case_from_model(model.plain(), duration_s)
+def model_case(text: str, duration_s: float, data_dir: str | None = None) -> SimulationCase:
+    """``--model``: a stored model's name or the API's model object (:mod:`.model_option`)."""
+    return case_from_model(model_plain(text, data_dir), duration_s)
 
 
 def case_from_args(args: argparse.Namespace) -> SimulationCase:
     """The case the options describe; the JSON options read through the API's schemas
     (:mod:`service.schemas.inputs`), so both refuse the same keys the same way."""
-    if args.model_json:
+    if args.model:
         given = [n for n in CASE_OPTIONS if getattr(args, n) is not None]
         if given or args.wob is not None:
             name = given[0] if given else "wob"
-            raise ParameterError(name, getattr(args, name), "not given with --model-json")
-        return model_from_json(args.model_json, args.duration)
+            raise ParameterError(name, getattr(args, name), "not given with --model")
+        return model_case(args.model, args.duration, getattr(args, "data_dir", None))
     formation_name = args.formation if not is_json(args.formation) else None
     if is_json(args.formation):
         formation_spec = read_json(FORMATION, "formation", "--formation", args.formation)

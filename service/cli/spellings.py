@@ -37,6 +37,7 @@ _CASE = {
     "--no-load-speed": "--no-load-speed-rad-s",
     "--torque-limit": "--torque-limit-nm",
     "--torque-lower-limit": "--torque-lower-limit-nm",
+    "--model-json": "--model",
 }
 RENAMED: dict[str, dict[str, str]] = {
     "simulate": _CASE,
@@ -50,7 +51,9 @@ RENAMED: dict[str, dict[str, str]] = {
         "--min-wob": "--min-wob-kn",
         "--max-wob": "--max-wob-kn",
         "--max-bit-speed": "--max-bit-speed-rad-s",
+        "--model-json": "--model",
     },
+    "estimate": {"--model-json": "--model"},
     "case-study": {"--preset": "--string"},
     "submit": {
         "--torque": "--torque-nm",

@@ -114,8 +114,8 @@ def test_the_cli_names_a_bad_curve_field() -> None:
     )
     kind = stickslip("simulate", "--friction-curve", json.dumps({"kind": "coulomb"}))
     assert kind.returncode == 2 and "friction_curve.kind: 'coulomb' is not a kind" in kind.stderr
-    model = stickslip("simulate", "--model-json", "{}", "--friction-curve", json.dumps(GAUSS))
-    assert model.returncode == 2 and "not given with --model-json" in model.stderr
+    model = stickslip("simulate", "--model", "{}", "--friction-curve", json.dumps(GAUSS))
+    assert model.returncode == 2 and "not given with --model" in model.stderr
 
 
 def test_an_optimisation_takes_a_formation_with_its_curve(service) -> None:

@@ -66,7 +66,7 @@ def test_a_calibrated_model_is_optimised_by_name_and_inline_and_recommended_for(
     assert np.asarray(run.bit_speed_rad_s)[run.t_s > 10.0].min() > 0.1
 
     # the CLI on the same model and grid chooses the same point
-    code = main(["optimise", "--model-json", json.dumps(stored["model"]), "--speed-rad-s", "1:3:0.5",
+    code = main(["optimise", "--model", json.dumps(stored["model"]), "--speed-rad-s", "1:3:0.5",
                  "--wob-n", "500:600:100", "--duration", "20", "--current", "1.5,0.5",
                  "--workers", "1", "--json"])  # fmt: skip
     assert code == 0
@@ -91,12 +91,12 @@ def test_the_cli_refuses_a_model_with_a_formation_or_a_speed_grid_on_a_torque_dr
 ) -> None:
     model = json.dumps(CALIBRATION_TEMPLATE)
     grid = ["--speed-rad-s", "1:2:1", "--wob-n", "500"]
-    assert main(["optimise", "--model-json", model, "--formation", "soft", *grid]) == 2
+    assert main(["optimise", "--model", model, "--formation", "soft", *grid]) == 2
     assert "formation" in capsys.readouterr().err
     torque = json.dumps(
         {**CALIBRATION_TEMPLATE, "drive": {"kind": "constant_torque", "torque_nm": 7.0}}
     )
-    assert main(["optimise", "--model-json", torque, *grid]) == 2
+    assert main(["optimise", "--model", torque, *grid]) == 2
     assert "--speed" in capsys.readouterr().err
 
 

@@ -37,7 +37,7 @@ MAP = "time=t:s,top_speed=rpm:rpm,surface_torque=tq:N m,bit_speed=bit_rpm:rpm"
 
 def test_json_is_si_and_compares_with_the_bit_speed(rig_csv, capsys, tmp_path) -> None:
     path, model = rig_csv
-    assert main(["estimate", str(path), "--model-json", model, "--map", MAP, "--json",
+    assert main(["estimate", str(path), "--model", model, "--map", MAP, "--json",
                  "--archive", str(tmp_path)]) == 0  # fmt: skip
     out = json.loads(capsys.readouterr().out)
     assert out["method"] == "kalman"
@@ -56,7 +56,7 @@ def test_json_is_si_and_compares_with_the_bit_speed(rig_csv, capsys, tmp_path) -
 
 def test_text_is_in_drillers_units(rig_csv, capsys) -> None:
     path, model = rig_csv
-    assert main(["estimate", str(path), "--model-json", model, "--map", MAP]) == 0
+    assert main(["estimate", str(path), "--model", model, "--map", MAP]) == 0
     text = capsys.readouterr().out
     assert "r/min" in text and " N m" in text and "correlation" in text  # a rig: N m
 
@@ -64,7 +64,7 @@ def test_text_is_in_drillers_units(rig_csv, capsys) -> None:
 def test_a_record_without_surface_torque_is_refused_by_name(rig_csv, capsys) -> None:
     path, model = rig_csv
     code = main(
-        ["estimate", str(path), "--model-json", model, "--map", "time=t:s,top_speed=rpm:rpm"]
+        ["estimate", str(path), "--model", model, "--map", "time=t:s,top_speed=rpm:rpm"]
     )
     err = capsys.readouterr().err
     assert code == 2 and "surface_torque" in err and "Traceback" not in err
@@ -73,7 +73,7 @@ def test_a_record_without_surface_torque_is_refused_by_name(rig_csv, capsys) -> 
 def test_a_motor_line_gives_the_surface_torque(rig_csv, capsys) -> None:
     path, model = rig_csv
     # the rig's own motor line: T = 10 (1 - w / 3) = (10/3) (3 - w)
-    assert main(["estimate", str(path), "--model-json", model, "--json", "--map",
+    assert main(["estimate", str(path), "--model", model, "--json", "--map",
                  "time=t:s,top_speed=rpm:rpm,bit_speed=bit_rpm:rpm",
                  "--motor-line", f"{10 / 3}:3"]) == 0  # fmt: skip
     out = json.loads(capsys.readouterr().out)

@@ -17,7 +17,7 @@ from tests.service.helpers import stickslip
 
 def test_a_record_is_replayed_and_archived_beside_the_run(tmp_path) -> None:  # noqa: ANN001
     csv = ufrj_rig_csv()
-    out = stickslip("simulate", "--model-json", json.dumps(MODEL), "--inputs", str(csv),
+    out = stickslip("simulate", "--model", json.dumps(MODEL), "--inputs", str(csv),
                     "--map", UFRJ_MAP, "--window", "8:10", "--warmup", "1",
                     "--sample-hz", "500", "--stick-threshold-rpm", "2", "--json",
                     "--archive", str(tmp_path))  # fmt: skip
@@ -64,7 +64,7 @@ def test_inputs_without_any_the_model_can_take_are_refused() -> None:
     model = {**MODEL, "drive": {"kind": "motor_line", "stall_torque_nm": 3.84,
                                 "no_load_speed_rad_s": 18.3}}  # fmt: skip
     bit_only = "time=Time_Sample_175_complete:s,bit_speed=Bit_Speed_Sample_175_complete:rpm"
-    out = stickslip("simulate", "--model-json", json.dumps(model), "--inputs", str(csv),
+    out = stickslip("simulate", "--model", json.dumps(model), "--inputs", str(csv),
                     "--map", bit_only, "--window", "8:9")  # fmt: skip
     assert out.returncode == 2 and "inputs" in out.stderr and "Traceback" not in out.stderr
 
@@ -73,7 +73,7 @@ def test_without_a_stick_threshold_the_records_own_is_used() -> None:
     """No --stick-threshold-rpm: the record's rule (3 x its bit speed's noise floor, at
     least 1 r/min) for record and run alike, as `stickslip measure` states it."""
     csv = ufrj_rig_csv()
-    out = stickslip("simulate", "--model-json", json.dumps(MODEL), "--inputs", str(csv),
+    out = stickslip("simulate", "--model", json.dumps(MODEL), "--inputs", str(csv),
                     "--map", UFRJ_MAP, "--window", "8:9", "--warmup", "1", "--json")  # fmt: skip
     assert out.returncode == 0, out.stderr
     hind = json.loads(out.stdout)["hindcast"]
