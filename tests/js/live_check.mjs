@@ -46,10 +46,12 @@ try {
     await api(`/v1/streams/${opened.id}/samples`, { method: "POST", headers: { "content-type": "application/x-ndjson" }, body });
     await new Promise((r) => setTimeout(r, 100));
   }
-  await page.waitForFunction(() => {
+  // every sample's estimate drawn (the last batch's may still be on its way when the posts end)
+  const total = batches.reduce((n, b) => n + b.split("\n").filter((l) => l.trim()).length, 0);
+  await page.waitForFunction((want) => {
     const p = document.querySelector('#live-plot path.series[data-series="bit speed"]');
-    return p && Number(p.dataset.points) >= 1000;
-  }, null, { timeout: 60000 });
+    return p && Number(p.dataset.points) >= want;
+  }, total, { timeout: 60000 });
   out.series = await page.$$eval("#live-plot path.series", (paths) => paths.map((p) => ({
     name: p.dataset.series, points: Number(p.dataset.points), pathLength: p.getTotalLength(),
   })));

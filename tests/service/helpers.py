@@ -323,7 +323,7 @@ HINDCAST_RIG = {
                           "stiffness_nm_per_rad": [10.0], "damping_nms_per_rad": [0.05],
                           "drive_damping_nms_per_rad": 0.1, "bit_radius_m": 0.02,
                           "bit_damping_nms_per_rad": 0.5}},
-    "formation": {"name": "rig", "mu_c": 0.5, "mu_s": 0.8, "stribeck_gamma_s_per_rad": 0.9},
+    "formation": {"name": "rig-replayed", "mu_c": 0.5, "mu_s": 0.8, "stribeck_gamma_s_per_rad": 0.9},
     "drive": {"kind": "imposed_speed", "speed_rad_s": 1.5},
     "wob_n": 500.0,
 }  # fmt: skip

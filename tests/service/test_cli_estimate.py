@@ -63,9 +63,7 @@ def test_text_is_in_drillers_units(rig_csv, capsys) -> None:
 
 def test_a_record_without_surface_torque_is_refused_by_name(rig_csv, capsys) -> None:
     path, model = rig_csv
-    code = main(
-        ["estimate", str(path), "--model", model, "--map", "time=t:s,top_speed=rpm:rpm"]
-    )
+    code = main(["estimate", str(path), "--model", model, "--map", "time=t:s,top_speed=rpm:rpm"])
     err = capsys.readouterr().err
     assert code == 2 and "surface_torque" in err and "Traceback" not in err
 

@@ -13,7 +13,8 @@ def test_an_unknown_query_parameter_is_422_naming_it(service) -> None:
     assert r.status_code == 422, r.text
     body = r.json()
     assert body["detail"][0]["loc"] == ["query", "windw"]
-    assert body["message"].startswith("query.windw: unknown parameter (this route takes")
+    assert body["message"].startswith("query.windw: unknown parameter")  # a close name may follow
+    assert "(this route takes" in body["message"]
     r = service.client.get("/v1/formations/soft/recommendation", params={"stratgy": "max_rop"})
     assert r.status_code == 422 and "did you mean strategy?" in r.json()["message"], r.text
     # the known ones still pass

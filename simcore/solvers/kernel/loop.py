@@ -103,7 +103,6 @@ def make_run(method: ModuleType):
     ``STOP_EVERY`` steps.
     """
 
-    @owning
     def run(
         fp,
         y0,
@@ -288,4 +287,9 @@ def make_run(method: ModuleType):
         )  # fmt: skip
         return ev_t, ev_k, rows, y, stats, floats
 
-    return run
+    # numba's disk cache names a function's index by its qualified name and line: both
+    # methods' closures are this one ``run``, and where their argument types coincide a
+    # process would load the other method's machine code from the shared index (a cold
+    # suite did: SystemError, "descr is NULL"); a name per method gives each its own index
+    run.__qualname__ = f"make_run.<locals>.run_{method.__name__.rsplit('.', 1)[-1]}"
+    return owning(run)
