@@ -25,7 +25,7 @@ from simcore.spec.schedule import DESCRIBED_POINTS, Schedule
 from simcore.units import knm_to_nm, nm_to_knm, rad_s_to_rpm, rpm_to_rad_s, unit_named
 
 PI_GAINS = ("kp_nms_per_rad", "ki_nm_per_rad", "torque_limit_nm", "torque_lower_limit_nm")
-# every option of this module, for the --model-json exclusivity check
+# every option of this module, for the --model exclusivity check
 DRIVE_OPTIONS = ("drive", "torque", "torque_knm", "speed", "speed_rpm", "stall_torque",
                  "stall_torque_knm", "no_load_speed", "no_load_speed_rpm", "torque_limit_knm",
                  "torque_lower_limit_knm", "set_point_schedule", "set_point_unit",

@@ -1,5 +1,5 @@
 """``stickslip calibrate`` on a CSV a rig would write (r/min, N m), then the fitted model
-run by ``stickslip simulate --model-json`` as printed."""
+run by ``stickslip simulate --model`` as printed."""
 
 from __future__ import annotations
 
@@ -45,7 +45,7 @@ def test_calibrate_a_csv_in_two_processes_and_simulate_the_fitted_model(tmp_path
         assert row["value"] == pytest.approx(TRUE[name], rel=0.05), name
     assert sorted(p.name for p in (tmp_path / "runs").iterdir()) == [
         "run-calibrated-rig.mcap", "run-measured-rig.mcap"]  # fmt: skip
-    sim = stickslip("simulate", "--model-json", json.dumps(cal["model"]), "--duration", "10",
+    sim = stickslip("simulate", "--model", json.dumps(cal["model"]), "--duration", "10",
                     "--sample-hz", "1000", "--json")  # fmt: skip
     assert sim.returncode == 0, sim.stderr
     run = json.loads(sim.stdout)
@@ -60,7 +60,7 @@ def test_calibrate_a_csv_in_two_processes_and_simulate_the_fitted_model(tmp_path
         (["--fit", "mu_q"], "fit"),
         (["--fit", "mu_s", "--bounds", "mu_s=0.9"], "bounds"),
         (["--fit", "mu_s", "--workers", "0"], "workers"),
-        (["--fit", "mu_s", "--model-json", "{}", "--wob-n", "3"], "wob"),
+        (["--fit", "mu_s", "--model", "{}", "--wob-n", "3"], "wob"),
     ],
 )
 def test_bad_options_are_refused_naming_the_field(

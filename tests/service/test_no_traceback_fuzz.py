@@ -152,7 +152,7 @@ def command_lines(draw: st.DrawFn) -> list[str]:
     extra = defaults[command]
     for i in range(0, len(extra), 2):
         if extra[i] not in given_flags and not (
-            extra[i] == "--formation" and "--model-json" in given_flags
+            extra[i] == "--formation" and "--model" in given_flags
         ):
             argv += extra[i : i + 2]
     return argv
