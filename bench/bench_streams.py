@@ -1,19 +1,22 @@
 """Live streams against one server on loopback: ``python -m bench streams``.
 
 ``--streams`` streams (default 50) at ``--hz`` (100) each, for ``--duration-s`` (20), every
-stream posting a batch of ``hz / 10`` samples every 0.1 s (NDJSON) and reading its events by
-SSE, against one ``stickslip serve``; first a single stream alone (the baseline, measured in
-the same run), then ``--runs`` (3) load runs and their medians. The load comes from
-``--processes`` (2) client processes, one asyncio loop each, raw keep-alive HTTP per stream.
-Reported:
+stream sending a batch of ``hz / 10`` samples every 0.1 s (NDJSON), against one ``stickslip
+serve``; first a single stream alone (the baseline, measured in the same run), then
+``--runs`` (3) load runs and their medians. The load comes from ``--processes`` (2) client
+processes, one asyncio loop each. ``--transport ws`` (the default: a rig's client streams
+for hours and keeps one connection open) sends each stream's batches over its WebSocket and
+reads its estimates back on it; ``--transport http`` POSTs them on a raw keep-alive
+connection per stream and reads the events by SSE. Reported:
 
 * every sample accounted for: the samples due and sent, the server's counts (received, used,
-  repeated, late, incomplete, waiting) and the estimates the SSE brought back;
+  repeated, late, incomplete, waiting) and the estimates that came back (and over the
+  WebSocket, every batch's ``accepted``);
 * the client's lag (each batch written against when it was due): a run is valid only if
   its p99 is under ``VALID_LAG_S``;
 * latency of a sample from its arrival at the server to its estimate leaving it (the event's
   own ``received_at_s`` and ``sent_at_s``, the server's clock: it starts when the route
-  runs, after any wait in the loop), and from the client's POST to the client's receipt of
+  runs, after any wait in the loop), and from the client's send to the client's receipt of
   its estimate (both clocks the same machine's; the target is judged on this one): p50 and
   p99, also after each stream's first second (its filter's design);
 * CPU of the server process per sample, the client's CPU; the load average (the machine is
@@ -44,8 +47,14 @@ from simcore.units import RAD_S_PER_RPM
 
 from .service_process import ServiceProcess, free_port, tree_cpu_s
 
+try:  # websockets >= 13: the asyncio implementation; before, the legacy one's the same call
+    from websockets.asyncio.client import connect as ws_connect
+except ImportError:  # pragma: no cover
+    from websockets import connect as ws_connect  # type: ignore[no-redef,unused-ignore]
+
 TARGET_P99_S = 0.5
 RETRY_S = 0.05
+TRANSPORTS = ("ws", "http")
 VALID_LAG_S = 0.1  # a run whose client sent its batches later than this (p99) is not valid
 
 
@@ -130,21 +139,24 @@ class _Conn:
 
 
 class One:
-    """One stream's client: a poster on its own keep-alive connection, an SSE reader."""
+    """One stream's client: a poster on its own keep-alive connection and an SSE reader, or
+    a sender and a reader on one WebSocket."""
 
     def __init__(self, sid: str, size: int, hz: float) -> None:
         self.sid, self.size, self.hz = sid, size, hz
         self.due: dict[int, float] = {}  # batch index -> when it was due (wall clock)
-        self.posted: dict[int, float] = {}  # batch index -> when its POST was written
+        self.posted: dict[int, float] = {}  # batch index -> when it was written
         self.lag: list[float] = []  # how late each batch was sent against its schedule
         self.server_lat: list[float] = []
         self.steady_lat: list[float] = []  # after the first second (the filter's design)
-        self.client_lat: list[float] = []  # POST written -> estimate read
+        self.client_lat: list[float] = []  # batch written -> estimate read
         self.client_steady: list[float] = []  # the same after the first second
         self.due_lat: list[float] = []  # batch due -> estimate read (the client's lag in it)
         self.estimated = 0
         self.sent = 0
         self.refused = 0
+        self.accepted = 0  # batches answered over the WebSocket
+        self.batches = 0  # batches sent over it
         self.ready = asyncio.Event()
 
     async def read(self, c: _Conn) -> None:
@@ -170,20 +182,23 @@ class One:
         if kind == "stream":
             self.ready.set()
         elif kind == "estimate" and data is not None:
-            d = json.loads(data)
-            lat = d["sent_at_s"] - d["received_at_s"]
-            for t in d["t_s"]:
-                self.estimated += 1
-                self.server_lat.append(lat)
-                if t >= 1.0:
-                    self.steady_lat.append(lat)
-                k = int(round(t * self.hz)) // self.size
-                if k in self.posted:
-                    self.client_lat.append(now - self.posted[k])
-                    if t >= 1.0:
-                        self.client_steady.append(now - self.posted[k])
-                    self.due_lat.append(now - self.due[k])
+            self._estimate(json.loads(data), now)
         return kind == "closed"
+
+    def _estimate(self, d: dict[str, Any], now: float) -> None:
+        """One estimate event: the latencies of its samples, each against its batch."""
+        lat = d["sent_at_s"] - d["received_at_s"]
+        for t in d["t_s"]:
+            self.estimated += 1
+            self.server_lat.append(lat)
+            if t >= 1.0:
+                self.steady_lat.append(lat)
+            k = int(round(t * self.hz)) // self.size
+            if k in self.posted:
+                self.client_lat.append(now - self.posted[k])
+                if t >= 1.0:
+                    self.client_steady.append(now - self.posted[k])
+                self.due_lat.append(now - self.due[k])
 
     async def post(self, c: _Conn, lines: list[str], start: float) -> None:
         for k, a in enumerate(range(0, len(lines), self.size)):
@@ -206,46 +221,96 @@ class One:
                 break
             self.sent += len(lines[a : a + self.size])
 
+    async def ws_send(self, ws: Any, lines: list[str], start: float) -> None:
+        """The same batches on schedule over the stream's WebSocket, without waiting for
+        each one's answer (its ``accepted`` comes back on the same socket, in order): a
+        socket's own flow control is the only thing that holds the client back."""
+        for k, a in enumerate(range(0, len(lines), self.size)):
+            due = start + k * self.size / self.hz
+            await asyncio.sleep(max(0.0, due - time.time()))
+            body = "\n".join(lines[a : a + self.size])
+            self.due[k] = due
+            now = time.time()
+            self.posted[k] = now
+            self.lag.append(now - due)
+            await ws.send(body)
+            self.sent += len(lines[a : a + self.size])
+            self.batches += 1
+        # every batch answered before the stream is closed (by another connection): what the
+        # server had not read yet would otherwise be cut off, not counted
+        while self.accepted < self.batches:
+            await asyncio.sleep(0.01)
+
+    async def ws_read(self, ws: Any) -> None:
+        """The socket's events until ``closed``: estimates as the SSE's, batches' counts."""
+        async for raw in ws:
+            now = time.time()
+            e = json.loads(raw)
+            kind = e["event"]
+            if kind == "estimate":
+                self._estimate(e["data"], now)
+            elif kind == "accepted":
+                self.accepted += 1
+            elif kind == "error":
+                raise RuntimeError(f"stream {self.sid}: {e['data']}")
+            elif kind == "closed":
+                return
+
 
 async def _client(port: int, sids: list[str], offsets: list[float], lines: list[str],
-                  hz: float, ready: Any, go: Any, posted: Any) -> dict[str, Any]:  # fmt: skip
+                  hz: float, ready: Any, go: Any, posted: Any,
+                  transport: str = "http") -> dict[str, Any]:  # fmt: skip
     """One client process's streams: SSE readers connected, then (told the start time) the
     posts on schedule, then the readers until each stream's ``closed``."""
     size = max(int(hz / 10), 1)
     ones = [One(sid, size, hz) for sid in sids]
-    readers, posters = [], []
+    readers: list[asyncio.Task[None]] = []
+    senders: list[Any] = []  # per stream its POST connection or its WebSocket
     for o in ones:
+        if transport == "ws":
+            ws = await ws_connect(f"ws://127.0.0.1:{port}/v1/streams/{o.sid}/ws",
+                                  compression=None)  # fmt: skip
+            readers.append(asyncio.create_task(o.ws_read(ws)))
+            senders.append(ws)
+            o.ready.set()  # open: its events come on it from now
+            continue
         rc, pc = _Conn("127.0.0.1", port), _Conn("127.0.0.1", port)
         await rc.open()
         await pc.open()
         readers.append(asyncio.create_task(o.read(rc)))
-        posters.append(pc)
+        senders.append(pc)
     await asyncio.wait_for(asyncio.gather(*(o.ready.wait() for o in ones)), 120)
     ready.put(len(ones))
     start = await asyncio.get_running_loop().run_in_executor(None, go.get)
     cpu0 = time.process_time()
-    await asyncio.gather(*(o.post(pc, lines, start + off)
-                           for o, pc, off in zip(ones, posters, offsets, strict=True)))  # fmt: skip
+    send = One.ws_send if transport == "ws" else One.post
+    await asyncio.gather(*(send(o, c, lines, start + off)
+                           for o, c, off in zip(ones, senders, offsets, strict=True)))  # fmt: skip
     cpu = time.process_time() - cpu0
     posted.put(1)
     await asyncio.wait_for(asyncio.gather(*readers), 120)
-    for pc in posters:
-        pc.close()
-    out: dict[str, Any] = {"cpu_s": cpu, "sent": 0, "estimated": 0, "refused": 0}
+    for c in senders:
+        if transport == "ws":
+            await c.close()
+        else:
+            c.close()
+    out: dict[str, Any] = {"cpu_s": cpu}
     for key in ("lag", "server_lat", "steady_lat", "client_lat", "client_steady", "due_lat"):
         out[key] = [x for o in ones for x in getattr(o, key)]
-    for key in ("sent", "estimated", "refused"):
+    for key in ("sent", "estimated", "refused", "accepted"):
         out[key] = sum(getattr(o, key) for o in ones)
     return out
 
 
 def _client_process(port: int, sids: list[str], offsets: list[float], lines: list[str],
-                    hz: float, ready: Any, go: Any, posted: Any, results: Any) -> None:  # fmt: skip
-    results.put(asyncio.run(_client(port, sids, offsets, lines, hz, ready, go, posted)))
+                    hz: float, ready: Any, go: Any, posted: Any, results: Any,
+                    transport: str) -> None:  # fmt: skip
+    results.put(asyncio.run(_client(port, sids, offsets, lines, hz, ready, go, posted,
+                                    transport)))  # fmt: skip
 
 
 def _run(url: str, n: int, hz: float, duration_s: float, case: SimulationCase, pid: int,
-         processes: int) -> dict[str, Any]:  # fmt: skip
+         processes: int, transport: str = "ws") -> dict[str, Any]:  # fmt: skip
     """``n`` streams over ``processes`` client processes (each one asyncio loop)."""
     _, lines = _lines(case, hz, duration_s)
     port = int(url.rsplit(":", 1)[1])
@@ -263,7 +328,8 @@ def _run(url: str, n: int, hz: float, duration_s: float, case: SimulationCase, p
         offsets = [0.1 * i / n for i in range(n)]
         procs = [ctx.Process(target=_client_process, daemon=True,
                              args=(port, sids[j::k], offsets[j::k], lines, hz, ready, go,
-                                   posted, results)) for j in range(k)]  # fmt: skip
+                                   posted, results, transport))
+                 for j in range(k)]  # fmt: skip
         for p in procs:
             p.start()
         for _ in procs:
@@ -299,7 +365,13 @@ def _run(url: str, n: int, hz: float, duration_s: float, case: SimulationCase, p
         "used": used,
         "accounted": accounted,
         "estimated_by_sse": estimated,
-        "all_accounted": n * len(lines) == sent == received == accounted and estimated == used,
+        "all_accounted": n * len(lines) == sent == received == accounted
+        and estimated == used
+        and (
+            transport != "ws"
+            or sum(p["accepted"] for p in parts) == sum(k["batches"] for k in counts)
+        ),
+        "transport": transport,
         "refused_503": sum(p["refused"] for p in parts),
         "cpu_us_per_sample": 1e6 * cpu / max(used, 1),
         "cpu_share": cpu / wall,
@@ -333,7 +405,7 @@ def _print(label: str, r: dict[str, Any]) -> None:
     print(f"{label}: {r['streams']} streams over {r['processes']} client processes,"
           f" {r['expected']} samples due, {r['sent']} sent, {r['received']} received,"
           f" {r['used']} used, {r['accounted']} accounted, {r['estimated_by_sse']} estimates by"
-          f" SSE (all accounted: {r['all_accounted']}); {r['refused_503']} batches refused 503"
+          f" {'WebSocket' if r['transport'] == 'ws' else 'SSE'} (all accounted: {r['all_accounted']}); {r['refused_503']} batches refused 503"
           f" and resent")  # fmt: skip
     print(f"  client lag (batch sent - due): p50 {r['lag_p50_ms']:.1f} ms, p99"
           f" {r['lag_p99_ms']:.1f} ms, max {r['lag_max_ms']:.0f} ms; {r['wall_s']:.1f} s to send"
@@ -341,7 +413,7 @@ def _print(label: str, r: dict[str, Any]) -> None:
           f" (client CPU {100 * r['client_cpu_share']:.0f} % of a core)")  # fmt: skip
     print(f"  arrival -> estimate out (server): p50 {r['server_p50_ms']:.1f} ms, p99"
           f" {r['server_p99_ms']:.1f} ms (after each stream's first second: p99"
-          f" {r['steady_p99_ms']:.1f} ms); POST -> estimate at the client: p50"
+          f" {r['steady_p99_ms']:.1f} ms); sent -> estimate at the client: p50"
           f" {r['client_p50_ms']:.1f} ms, p99 {r['client_p99_ms']:.1f} ms (after the first second"
         f" {r['client_steady_p99_ms']:.1f} ms); due -> estimate:"
           f" p99 {r['due_p99_ms']:.1f} ms")  # fmt: skip
@@ -368,6 +440,13 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--baseline-s", type=float, default=8.0)
     p.add_argument("--runs", type=int, default=3, help="load runs on the same server (medians)")
     p.add_argument("--processes", type=int, default=2, help="client processes (asyncio each)")
+    p.add_argument(
+        "--transport",
+        choices=TRANSPORTS,
+        default="ws",
+        help="batches over one WebSocket per stream (estimates back on it; a rig's"
+        " client keeps one open) or POSTs on a keep-alive connection, events by SSE",
+    )
     p.add_argument("--server-log", type=Path, default=None, help="keep the server's output here")
     p.add_argument("--url", default=None, help="a server already running (e.g. under cProfile)")
     p.add_argument("--server-pid", type=int, default=0, help="with --url: its process, for CPU")
@@ -390,12 +469,13 @@ def main(argv: list[str] | None = None) -> None:
 
 def _load(args: argparse.Namespace, case: SimulationCase, url: str, pid: int) -> None:
     print(f"load average before: {os.getloadavg()}")
-    base = _run(url, 1, args.hz, args.baseline_s, case, pid, 1)
+    print(f"transport: {args.transport}")
+    base = _run(url, 1, args.hz, args.baseline_s, case, pid, 1, args.transport)
     _print("baseline", base)
     runs = []
     for i in range(args.runs):
         full = _run(url, args.streams, args.hz, args.duration_s, case, pid,
-                    args.processes)  # fmt: skip
+                    args.processes, args.transport)  # fmt: skip
         _print(f"load, run {i + 1} (load average {os.getloadavg()[0]:.1f})", full)
         runs.append(full)
     full = _median(runs)
@@ -403,11 +483,11 @@ def _load(args: argparse.Namespace, case: SimulationCase, url: str, pid: int) ->
     _ratios(full, base)
     print(f"load average after: {os.getloadavg()}")
     # the server's own clock starts when the route runs, after the request waited in its
-    # loop: the POST -> estimate time at the client is the one that sees that wait
+    # loop: the sent -> estimate time at the client is the one that sees that wait
     ok = all(r["all_accounted"] for r in runs) and full["client_p99_ms"] < 1e3 * TARGET_P99_S
     valid = all(r["client_kept_time"] for r in runs)
     print(
-        f"target p99 < {1e3 * TARGET_P99_S:.0f} ms (POST -> estimate, median run) and every"
+        f"target p99 < {1e3 * TARGET_P99_S:.0f} ms (sent -> estimate, median run) and every"
         f" sample accounted for: {'met' if ok and valid else 'NOT met'}; server-side p99"
         f" {full['server_p99_ms']:.0f} ms; "
         + (
