@@ -21,6 +21,7 @@ import os
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 from mcap.exceptions import McapError
 from mcap.reader import NonSeekingReader
 from mcap.writer import CompressionType, Writer
@@ -64,8 +65,11 @@ class ArchiveWriter:
         self.messages = 0
 
     def write(self, topic: str, t_s: float, data: dict[str, Any]) -> None:
+        self.write_bytes(topic, t_s, json.dumps(data).encode())
+
+    def write_bytes(self, topic: str, t_s: float, data: bytes) -> None:
         ns = max(int(round(t_s * 1e9)), 0)
-        self.writer.add_message(self.channel[topic], ns, json.dumps(data).encode(), ns)
+        self.writer.add_message(self.channel[topic], ns, data, ns)
         self.messages += 1
 
     def flush(self) -> None:
@@ -76,6 +80,19 @@ class ArchiveWriter:
     def finish(self) -> None:
         self.writer.finish()
         self.file.close()
+
+
+def _messages(fields: dict[str, str], columns: tuple[np.ndarray, ...]) -> list[tuple[float, bytes]]:
+    """Per row its time and its JSON message, the bytes ``json.dumps`` of the row's dict
+    would give (keys in ``fields``' order): finite floats are written by ``float.__repr__``
+    as json does, so one format string per row does it at a fraction of a dict and a dumps
+    each (the archive's messages were a third of a batch's time in the loop)."""
+    rows = np.column_stack(columns) if len(columns[0]) else np.empty((0, len(columns)))
+    values = rows.tolist()
+    if not np.all(np.isfinite(rows)):  # NaN, Infinity: json's own spelling
+        return [(r[0], json.dumps(dict(zip(fields, r, strict=True))).encode()) for r in values]
+    template = "{{" + ", ".join(f'"{k}": {{!r}}' for k in fields) + "}}"
+    return [(r[0], template.format(*r).encode()) for r in values]
 
 
 class StreamArchive:
@@ -89,16 +106,13 @@ class StreamArchive:
         self.out = ArchiveWriter(self.path, chunk_bytes, metadata)
 
     def add(self, batch: Batch, out: OnlineBatch) -> None:
-        for t, w, tq in zip(batch.t_s, batch.top_speed_rad_s, batch.surface_torque_nm,
-                            strict=True):  # fmt: skip
-            self.out.write("/surface", float(t), {"t_s": float(t), "top_speed_rad_s": float(w),
-                                                  "surface_torque_nm": float(tq)})  # fmt: skip
-        std = out.std["bit_speed"]
-        for t, w, tb in zip(out.t_s, out.values["bit_speed"], out.values["bit_torque"],
-                            strict=True):  # fmt: skip
-            self.out.write("/estimate", float(t), {"t_s": float(t), "bit_speed_rad_s": float(w),
-                                                   "bit_speed_std_rad_s": std,
-                                                   "bit_torque_nm": float(tb)})  # fmt: skip
+        surface = (batch.t_s, batch.top_speed_rad_s, batch.surface_torque_nm)
+        std = float(out.std["bit_speed"])
+        estimate = (out.t_s, out.values["bit_speed"], np.full(len(out.t_s), std),
+                    out.values["bit_torque"])  # fmt: skip
+        for topic, columns in (("/surface", surface), ("/estimate", estimate)):
+            for t, data in _messages(CHANNELS[topic], columns):
+                self.out.write_bytes(topic, t, data)
         for e in out.events:
             self.out.write("/events", e.t_s, e.to_dict())
         if out.ssi is not None and len(out.t_s):

@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -68,6 +69,8 @@ def _rows_csv(text: str) -> list[list[float]]:
 
 
 def _number(value: object, line: int, column: str) -> float:
+    if type(value) is float and not math.isinf(value):  # nearly every value: JSON's own
+        return value
     if value is None:
         return float("nan")
     try:
@@ -76,7 +79,7 @@ def _number(value: object, line: int, column: str) -> float:
         raise ParameterError(
             f"samples[line {line}].{column}", str(value)[:40], "a number"
         ) from None
-    if isinstance(value, bool) or np.isinf(x):
+    if isinstance(value, bool) or math.isinf(x):
         raise ParameterError(f"samples[line {line}].{column}", str(value)[:40], "a finite number")
     return x
 
@@ -110,6 +113,8 @@ def parse_batch(text: str, content_type: str, units: dict[str, Unit], max_rows: 
     tq = to_si(a_ok[:, 2], units["surface_torque"])
     if len(np.unique(t)) == 1:  # one time (tidy_log needs two): its first row
         return Batch(t[:1], w[:1], tq[:1], len(a), len(t) - 1, 0, int(len(a) - len(t)))
+    if np.all(np.diff(t) > 0):  # in order, no time twice (a rig's batch): tidying keeps it all
+        return Batch(t, w, tq, len(a), 0, 0, int(len(a) - len(t)))
     log = tidy_log(t, {"top_speed": w, "surface_torque": tq})
     q = log.quality
     return Batch(
