@@ -1,0 +1,71 @@
+"""The stream's fast paths give what the general ones give: a batch in order parsed as
+tidying would leave it, the archive's messages the bytes ``json.dumps`` writes."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from service.streams import body
+from service.streams.archive import CHANNELS, _messages
+from simcore.results.log import tidy_log
+from simcore.results.measured import MAP_SIGNALS
+from simcore.units import unit_named
+
+UNITS = {
+    k: unit_named(v, "time" if k == "time" else MAP_SIGNALS[k][1], k)
+    for k, v in {"time": "s", "top_speed": "rpm", "surface_torque": "N m"}.items()
+}
+
+
+def _ndjson(t: list[float]) -> str:
+    rng = np.random.default_rng(3)
+    return "\n".join(
+        json.dumps({"t": x, "top_speed": float(60 + rng.normal()), "surface_torque": 4e3 + i})
+        for i, x in enumerate(t)
+    )
+
+
+def test_a_batch_in_order_is_what_tidying_gives() -> None:
+    text = _ndjson([0.01 * i for i in range(10)])
+    fast = body.parse_batch(text, "application/x-ndjson", UNITS, 100)
+    log = tidy_log(fast.t_s, {"top_speed": fast.top_speed_rad_s,
+                              "surface_torque": fast.surface_torque_nm})  # fmt: skip
+    np.testing.assert_array_equal(fast.t_s, log.t_s)
+    np.testing.assert_array_equal(fast.top_speed_rad_s, log.values["top_speed"])
+    np.testing.assert_array_equal(fast.surface_torque_nm, log.values["surface_torque"])
+    assert (log.quality.repeated_timestamps, log.quality.out_of_order) == (0, 0)
+    assert (fast.rows, fast.repeated, fast.out_of_order, fast.incomplete) == (10, 0, 0, 0)
+    first = json.loads(text.split("\n")[0])
+    assert fast.top_speed_rad_s[0] == pytest.approx(first["top_speed"] * 2 * np.pi / 60, 1e-15)
+
+
+def test_a_batch_out_of_order_is_still_tidied() -> None:
+    text = _ndjson([0.0, 0.02, 0.01, 0.02, 0.03])
+    b = body.parse_batch(text, "application/x-ndjson", UNITS, 100)
+    np.testing.assert_array_equal(b.t_s, [0.0, 0.01, 0.02, 0.03])
+    assert (b.rows, b.repeated, b.out_of_order) == (5, 1, 1)
+    assert b.surface_torque_nm[2] == 4e3 + 1  # the first of the repeated time's rows
+
+
+@pytest.mark.parametrize("bad", ["Infinity", "-Infinity", "true"])
+def test_a_value_that_is_not_a_finite_number_is_refused(bad: str) -> None:
+    text = f'{{"t": 0.0, "top_speed": {bad}, "surface_torque": 1.0}}'
+    with pytest.raises(body.ParameterError, match="top_speed"):
+        body.parse_batch(text, "application/x-ndjson", UNITS, 100)
+
+
+@pytest.mark.parametrize(
+    "column", [[0.01, 1 / 3, 1e-7, 5e-324, 1e22, -0.0, 12345678.9], [0.5, float("nan"), 1.0]]
+)
+def test_archive_messages_are_the_bytes_json_dumps_gives(column: list[float]) -> None:
+    fields = CHANNELS["/surface"]
+    cols = (np.array(column), np.array(column) * 7.1, np.array(column) - 3.0)
+    got = _messages(fields, cols)
+    assert len(got) == len(column)
+    for (t, data), row in zip(got, zip(*cols, strict=True), strict=True):
+        want = json.dumps(dict(zip(fields, (float(x) for x in row), strict=True))).encode()
+        assert data == want
+        assert t == float(row[0]) or np.isnan(t)
