@@ -25,7 +25,7 @@ from simcore.estimate import Estimate
 from simcore.results.measured import MeasuredSeries
 from simcore.units import RAD_S_PER_RPM
 
-from .layout import _path, _plot, _split
+from .layout import _path, _plot, _split, layout_document
 from .writer import _atomic_write
 
 TOPIC_SURFACE = "/estimate/surface"
@@ -158,14 +158,7 @@ def estimate_layout(measured: tuple[str, ...] | list[str]) -> dict[str, Any]:
             _path(f"{TOPIC_SURFACE}.{surface[0]}", surface_colour, f"{surface[1]} [{unit}]"),
         ]  # fmt: skip
         plots[key] = _plot(f"{label}: estimated (band) against measured", paths, unit)
-    return {
-        "configById": plots,
-        "globalVariables": {},
-        "userNodes": {},
-        "linkedGlobalVariables": [],
-        "playbackConfig": {"speed": 1},
-        "layout": _split(SPEED_PLOT, TORQUE_PLOT, "column", 50),
-    }
+    return layout_document(plots, _split(SPEED_PLOT, TORQUE_PLOT, "column", 50))
 
 
 def _finite(v: float) -> float | None:

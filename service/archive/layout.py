@@ -296,18 +296,27 @@ def _assemble(
             "m/h",
         )
         below_3d = _split("Plot!rop", "RosOut!events", "column", 65)
+    return layout_document(
+        config_by_id,
+        _split(
+            _split("Plot!speed", "Plot!torque", "column", 50),
+            _split("3D!string", below_3d, "column", 55 if rop else 70),
+            "row",
+            55,
+        ),
+    )
+
+
+def layout_document(config_by_id: dict[str, Any], layout: dict[str, Any]) -> dict[str, Any]:
+    """A Lichtblick layout file: its panels by id and how they are split, with the empty
+    variables and the playback speed every layout of the product has."""
     return {
         "configById": config_by_id,
         "globalVariables": {},
         "userNodes": {},
         "linkedGlobalVariables": [],
         "playbackConfig": {"speed": 1},
-        "layout": _split(
-            _split("Plot!speed", "Plot!torque", "column", 50),
-            _split("3D!string", below_3d, "column", 55 if rop else 70),
-            "row",
-            55,
-        ),
+        "layout": layout,
     }
 
 

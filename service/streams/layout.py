@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..archive.layout import _PALETTE, _path, _plot, _split
+from ..archive.layout import _PALETTE, _path, _plot, _split, layout_document
 
 
 def stream_layout() -> dict[str, Any]:
@@ -26,13 +26,7 @@ def stream_layout() -> dict[str, Any]:
             _path("/events.stick_fraction", _PALETTE[0], "stick fraction"),
         ], "1"),
     }  # fmt: skip
-    return {
-        "configById": config_by_id,
-        "globalVariables": {},
-        "userNodes": {},
-        "linkedGlobalVariables": [],
-        "playbackConfig": {"speed": 1},
-        "layout": _split(
-            _split("Plot!speed", "Plot!torque", "column", 50), "Plot!severity", "column", 70
-        ),  # fmt: skip
-    }
+    return layout_document(
+        config_by_id,
+        _split(_split("Plot!speed", "Plot!torque", "column", 50), "Plot!severity", "column", 70),
+    )
