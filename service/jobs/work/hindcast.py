@@ -25,8 +25,7 @@ from ...measured.upload_pool import read_measurement
 from ...schemas.hindcast import HindcastRequest
 from .job import JobSpec, TaskOutcome
 from .limits import StopWatch
-from .outcomes import Channel, outcome_of_run
-from .phases import ARCHIVED, SIMULATED, Phase, share
+from .outcomes import Channel, one_run_outcome
 
 MEASURED_POINTS = 2000
 
@@ -58,21 +57,9 @@ def run_hindcast_job(job: JobSpec, channel: Channel | None, watch: StopWatch) ->
     h = run_hindcast(case_from_model(req.model, 1.0), series, warmup_s=req.warmup_s,
                      sample_hz=req.sample_hz, stick_threshold_rad_s=threshold_of(req),
                      method=req.method, stop=watch.flag)  # fmt: skip
-    watch.check()
-    if channel is not None:
-        channel.report(SIMULATED, Phase.archiving)
-
-    def archived(fraction: float) -> None:
-        if channel is not None:
-            channel.report(share(fraction, SIMULATED, ARCHIVED), Phase.archiving)
-
-    run = outcome_of_run(
-        h.result, job=job, cell_index=0, sample_hz=req.sample_hz,
-        should_stop=watch.should_stop, progress=archived,
-    )  # fmt: skip
-    watch.check()
-    body = json_safe(h.result.to_dict())
-    body["run_id"] = run.run_id
+    run, body = one_run_outcome(
+        h.result, job=job, sample_hz=req.sample_hz, channel=channel, watch=watch
+    )
     body["hindcast"] = json_safe(
         {**h.to_dict(), "source": series.source,
          "measured_series": overlay_series(series, req.warmup_s, MEASURED_POINTS)}

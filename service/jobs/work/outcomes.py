@@ -8,11 +8,14 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from .job import JobCancelled, JobSpec, RunOutcome, run_id_for
-from .phases import Phase
+from .phases import ARCHIVED, SIMULATED, Phase, share
 from .rows import run_row
+
+if TYPE_CHECKING:
+    from .limits import StopWatch
 
 # how often a task asks its channel while archiving: on Dask each question is a round trip
 # to the scheduler, and an archive asks between every chunk
@@ -103,3 +106,28 @@ def placed_outcome(
         else:
             return RunOutcome(run_id, cell_index, row, written=str(path), written_bytes=len(data))
     return RunOutcome(run_id=run_id, cell_index=cell_index, row=row, archive=data)
+
+
+def one_run_outcome(
+    result: Any, *, job: JobSpec, sample_hz: float, channel: Channel | None, watch: StopWatch
+) -> tuple[RunOutcome, dict[str, Any]]:
+    """A one-run job's run archived, its progress from simulated to archived, and the job's
+    result body (the result with the run's id): a simulation's and a hindcast's tail."""
+    from simcore.results.plain import json_safe
+
+    watch.check()
+    if channel is not None:
+        channel.report(SIMULATED, Phase.archiving)
+
+    def archived(fraction: float) -> None:
+        if channel is not None:
+            channel.report(share(fraction, SIMULATED, ARCHIVED), Phase.archiving)
+
+    run = outcome_of_run(
+        result, job=job, cell_index=0, sample_hz=sample_hz, should_stop=watch.should_stop,
+        progress=archived,
+    )  # fmt: skip
+    watch.check()
+    body = json_safe(result.to_dict())
+    body["run_id"] = run.run_id
+    return run, body
