@@ -113,6 +113,9 @@ def test_an_estimate_job_stores_its_run_with_the_archive_and_an_overlay(service,
     assert run["job_id"] == jid and run["regime"] == result["figures"]["bit"]["regime"]
     assert run["stick_fraction"] == result["figures"]["bit"]["stick_fraction"]
     assert run["measured_mcap_url"] is None  # the measurement is in the run's own archive
+    assert j["run_ids"] == [run_id]
+    listed = service.client.get("/v1/runs", params={"job": jid}).json()["runs"]
+    assert [r["id"] for r in listed] == [run_id] and listed[0]["regime"] == run["regime"]
     archive_dir = service.state.settings.data_dir / "archive"
     assert not list(archive_dir.glob(".*.tmp"))  # written under a temporary name, renamed
     data = service.client.get(run["mcap_url"]).content
