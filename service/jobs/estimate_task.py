@@ -16,6 +16,8 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 import simcore
 from simcore.estimate import Estimate, EstimateOptions, estimate
 from simcore.results.measured import MeasuredSeries
@@ -105,7 +107,9 @@ def estimate_run(
     from ..archive.estimate_archive import estimate_archive
 
     run_id = run_id_for(job.job_id, 0)
-    wob = None if series.wob_n is None else float(series.wob_n.mean())
+    logged = np.asarray(series.wob_n if series.wob_n is not None else [], dtype=np.float64)
+    logged = logged[np.isfinite(logged)]
+    wob = float(logged.mean()) if len(logged) else None  # no WOB logged: the model's
     row = estimate_row(est, model, run_id=run_id, job_id=job.job_id, wob_n=wob)
     data = estimate_archive(est, series, epoch_ns=job.epoch_ns)
     return placed_outcome(job, run_id, 0, row, data)
