@@ -10,6 +10,9 @@ the top speed and that torque only, is then held to the measured bit speed: stic
 within 0.03, oscillation period within 5 %, correlation at least 0.8. The NOTE
 warns that the period between stick events is not the oscillation's on this record (not
 every cycle sticks), so the period compared is the oscillation's (both by measure's code).
+
+The acceptance proper takes the model calibrated on 0.5-7.5 s (the second test): the
+calibration of tests/validation/test_ufrj_calibration.py, as it is, run once per session.
 """
 
 from __future__ import annotations
