@@ -17,7 +17,16 @@ Everything here is a pure function of ``(y, model)``; the arrays work for one st
 ``(n,)`` or many states ``(m, n)`` at once (rows, the samples' own layout: the elements
 stay contiguous, so a long chain's series are computed in one pass over memory).
 
-See docs/model.md sections 1 and 2.
+Under the LuGre law (``SolverOptions(friction="lugre")``, :attr:`ChainModel.bristles`) the
+bit has no stick mode: the state ends with the bristle deflection ``z`` [rad] and the
+bit-rock torque is
+
+    T_f = -R_b W (sigma0 z + sigma1 dz/dt + mu_v w_b) - c_b w_b,
+    dz/dt = w_b - sigma0 |w_b| z / g(|w_b|),
+
+``g`` the friction curve without its viscous term ``mu_v`` (:func:`lugre_friction`).
+
+See docs/model.md sections 1 and 2 and its LuGre section.
 """
 
 from __future__ import annotations
@@ -27,9 +36,11 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import ParameterError
 from ..spec.case import SLIP, STICK, SimulationCase
 from ..spec.drive import IMPOSED_SPEED, drive_torque
 from ..spec.friction_curve import curve_coefficient
+from ..spec.friction_law import LAWS_WITH_BRISTLES
 from .conditions import (
     NORMAL_TORQUE,
     ROP_COEFFICIENT,
@@ -74,10 +85,26 @@ class ChainModel:
     wall_damping: np.ndarray | None = None
     # the set point's and the WOB's schedules as the quantities they move (.conditions)
     tracks: tuple[Track, ...] = ()
+    # the LuGre law's (sigma0 [1/rad], sigma1 [s/rad]), per unit normal torque; None: the
+    # hybrid law's bit (locked in stick), no bristle state
+    bristles: tuple[float, float] | None = None
 
     @classmethod
-    def from_case(cls, case: SimulationCase) -> ChainModel:
+    def from_case(cls, case: SimulationCase, friction: str = "hybrid") -> ChainModel:
+        """The model of ``case`` under the friction law ``friction`` (a
+        :data:`simcore.spec.friction_law.FRICTION_LAWS` name; only ``lugre`` changes it).
+
+        Raises:
+            ParameterError: ``lugre`` on a formation without bristles.
+        """
         m = cls._constant(case)
+        if friction in LAWS_WITH_BRISTLES:
+            b = case.formation.bristles
+            if b is None:
+                raise ParameterError(
+                    "formation.bristles", None, f"given for solver.friction = {friction!r}"
+                )
+            m = replace(m, bristles=(float(b.stiffness_per_rad), float(b.damping_s_per_rad)))
         tracks: list[Track] = []
         sched = case.drive.schedule
         if sched is not None:
@@ -128,6 +155,11 @@ class ChainModel:
 
     @property
     def n_states(self) -> int:
+        return 2 * self.n + self.n_drive_states + (1 if self.bristles else 0)
+
+    @property
+    def bristle_index(self) -> int:
+        """Where the bristle deflection ``z`` sits in the state (after the drive's states)."""
         return 2 * self.n + self.n_drive_states
 
     @property
@@ -215,6 +247,29 @@ def slip_friction(
     return -direction * normal * mu - m.bit_damping * np.asarray(w_bit)
 
 
+def lugre_friction(
+    w_bit: np.ndarray | float,
+    z: np.ndarray | float,
+    m: ChainModel,
+    at: Conditions | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(T_f, dz/dt)`` of the LuGre law (module docstring) at bit speed(s) ``w_bit`` and
+    bristle deflection(s) ``z``. ``g`` is the curve without its viscous term, which acts
+    on ``w_b`` directly: in steady sliding ``T_f = -R_b W mu(|w_b|) sgn(w_b)``, the curve."""
+    assert m.bristles is not None  # the callers select this law by m.bristles
+    sigma0, sigma1 = m.bristles
+    normal = m.normal_torque if at is None else at.normal_torque
+    w = np.asarray(w_bit, dtype=np.float64)
+    x = np.abs(w)
+    p = np.array(m.curve_params, dtype=np.float64)
+    viscous = float(p[2])
+    p[2] = 0.0
+    g = curve_coefficient(m.curve_code, p, m.mu_c, m.mu_s, x)
+    dz = w - sigma0 * x * np.asarray(z) / g
+    tf = -normal * (sigma0 * np.asarray(z) + sigma1 * dz + viscous * w) - m.bit_damping * w
+    return np.asarray(tf), np.asarray(dz)
+
+
 def accelerations(
     y: np.ndarray,
     m: ChainModel,
@@ -245,7 +300,10 @@ def accelerations(
         acc -= (m.wall_damping / m.inertia) * w
     if m.drive_code == IMPOSED_SPEED:  # the drive element follows its set speed
         acc[..., 0] = (0.0 if at is None else at.set_rate) + 0.0 * w[..., 0]
-    if np.ndim(mode) == 0:  # one mode: the slip law only where it acts
+    if m.bristles is not None:  # LuGre: no stick mode, the bristle carries the bit
+        tf = lugre_friction(w[..., -1], y[..., m.bristle_index], m, at)[0]
+        acc[..., -1] = (tau[..., -1] + tf) / m.inertia[-1]
+    elif np.ndim(mode) == 0:  # one mode: the slip law only where it acts
         acc[..., -1] = 0.0 if mode == STICK else _bit_slip_acc(tau, w, direction, m, at)
     else:
         acc[..., -1] = np.where(
@@ -276,6 +334,9 @@ def derivatives(
     parts = [dphi, acc]
     if m.n_drive_states:
         parts.append(np.asarray(dz)[..., None])
+    if m.bristles is not None:
+        zdot = lugre_friction(y[..., 2 * n - 1], y[..., m.bristle_index], m, at)[1]
+        parts.append(np.asarray(zdot)[..., None])
     return np.concatenate(parts, axis=-1)
 
 
@@ -288,6 +349,8 @@ def bit_friction(
     at: Conditions | None = None,
 ) -> np.ndarray:
     """The bit-rock torque actually acting: ``-T_e`` in stick, the slip law in slip."""
+    if m.bristles is not None:
+        return lugre_friction(y[..., 2 * m.n - 1], y[..., m.bristle_index], m, at)[0]
     te = (link_torques(y, m) if tau is None else tau)[..., -1]
     slip = slip_friction(y[..., 2 * m.n - 1], direction, m, at)
     return np.where(np.asarray(mode) == SLIP, slip, -te)
@@ -338,7 +401,10 @@ def power_terms(
     if m.wall_damping is not None:
         p_damp = p_damp + np.sum(m.wall_damping * w**2, axis=-1)
     last = w[..., -1]
-    p_fric = 0.0 * last if mode == STICK else -slip_friction(last, direction, m, at) * last
+    if m.bristles is not None:  # what the bristles take in: dissipated, or stored in z
+        p_fric = -lugre_friction(last, y[..., m.bristle_index], m, at)[0] * last
+    else:
+        p_fric = 0.0 * last if mode == STICK else -slip_friction(last, direction, m, at) * last
     return np.stack([p_drive, p_damp, p_fric])
 
 
@@ -350,4 +416,28 @@ def initial_vector(case: SimulationCase, m: ChainModel) -> np.ndarray:
     ).astype(np.float64)
     if m.drive_code == IMPOSED_SPEED:  # a kinematic drive starts at its set speed
         y[m.n] = float(m.conditions(0.0).set_point)
+    if m.bristles is not None:
+        y = np.append(y, initial_bristle(y, m))
     return y
+
+
+def initial_bristle(y: np.ndarray, m: ChainModel) -> float:
+    """The bristle deflection at t = 0: a turning bit's steady sliding one
+    ``g(|w_b|) sgn(w_b) / sigma0``; a bit at rest the presliding spring that holds the
+    torque reaching it, ``T_e / (R_b W sigma0)``, no more than the static ``mu_s / sigma0``
+    (0 off bottom, where the bristle carries nothing)."""
+    assert m.bristles is not None
+    sigma0 = m.bristles[0]
+    n = m.n
+    w_bit = float(y[2 * n - 1])
+    if w_bit != 0.0:
+        p = np.array(m.curve_params, dtype=np.float64)
+        p[2] = 0.0
+        g = float(curve_coefficient(m.curve_code, p, m.mu_c, m.mu_s, abs(w_bit)))
+        return float(np.copysign(g / sigma0, w_bit))
+    normal = float(m.conditions(0.0).normal_torque)
+    if normal <= 0.0:
+        return 0.0
+    te = float(link_torques(y[: 2 * n], m)[-1]) if n > 1 else 0.0
+    z = te / (normal * sigma0)
+    return float(np.clip(z, -m.mu_s / sigma0, m.mu_s / sigma0))

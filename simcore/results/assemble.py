@@ -20,7 +20,7 @@ from ..physics.chain import (
 )
 from ..physics.lookahead import breaks_away_later
 from ..spec.case import SLIP, SimulationCase
-from ..spec.codes import EVENT_SLIP
+from ..spec.codes import EVENT_SLIP, EVENT_STICK
 from ..spec.options import OutputOptions, SolverOptions
 from .metrics import agreeing, classify, cycles_stuck, period_s, ssi, window_start, window_stats
 from .raw import RawRun
@@ -64,6 +64,34 @@ def build_series(raw: RawRun, m: ChainModel) -> Series:
     )
 
 
+def threshold_events(
+    raw: RawRun, t_end: float, output: OutputOptions, n: int
+) -> tuple[np.ndarray, np.ndarray, int]:
+    """``(event_t, event_kind, final_mode)`` of a run under a law without a stick mode
+    (LuGre: the bit preslides at a speed near zero, never exactly 0): its sticks and
+    break-aways where the sampled bit speed crosses the stick threshold, as a measured
+    run's (:func:`simcore.results.threshold.stuck_intervals`; the threshold chosen on the
+    default settled window). Without samples, the run's own (no events)."""
+    t = raw.sample_t
+    if len(t) < 2:
+        return raw.event_t, raw.event_kind, raw.final_mode
+    w = raw.sample_y[:, 2 * n - 1]
+    late = t >= (1.0 - output.settled_fraction) * t_end - 1e-12
+    if np.count_nonzero(late) < 2:
+        late = np.ones(len(t), dtype=bool)
+    threshold = stick_threshold(t[late], w[late], output.stick_threshold_rad_s).rad_s
+    stuck = stuck_intervals(t, w, threshold)
+    ev = [(float(a), EVENT_STICK) for a in stuck[:, 0] if a > 0.0]
+    ev += [(float(b), EVENT_SLIP) for b in stuck[:, 1] if b < t[-1]]
+    ev.sort()
+    final_mode = 0 if len(stuck) and stuck[-1, 1] >= t[-1] else raw.final_mode
+    return (
+        np.array([e for e, _ in ev], dtype=np.float64),
+        np.array([k for _, k in ev], dtype=np.int8),
+        final_mode,
+    )
+
+
 def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOptions) -> Summary:
     t_end = case.duration_s
     # after the run the schedules' last values hold: what the chain is left with
@@ -71,16 +99,19 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
     # a run stopped on request is not followed on: its caller no longer wants it, and the
     # look-ahead of a long chain costs seconds
     stopped = raw.status is Status.STOPPED
+    event_t, event_kind, final_mode = raw.event_t, raw.event_kind, raw.final_mode
+    if m.bristles is not None:  # no located switches: the threshold's, as a measurement's
+        event_t, event_kind, final_mode = threshold_events(raw, t_end, output, m.n)
     stuck_for_good = (
         raw.final_mode != SLIP and not stopped and not breaks_away_later(raw.final_y, m)
     )
     verdict = classify(
-        raw.event_t, raw.event_kind, t_end, raw.final_mode, stuck_for_good, output.settled_fraction
+        event_t, event_kind, t_end, final_mode, stuck_for_good, output.settled_fraction
     )
     regime, ended = verdict.regime, verdict.stick_slip_ended_s
     t_w = window_start(raw.segments, verdict.settled_after_s)
     stats = window_stats(raw.segments, t_w, t_end)
-    slips = raw.event_t[raw.event_kind == EVENT_SLIP]
+    slips = event_t[event_kind == EVENT_SLIP]
     has_rop = case.formation.rop is not None
     n = m.n
     threshold, extra, osc, noise, rule, stuck_cycles = 0.0, 0.0, None, None, None, None
@@ -99,7 +130,7 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
     if osc is not None:
         period = osc.period_s
     elif len(raw.sample_t) < 2:  # no series: the exact break-aways are all there is
-        period = period_s(raw.event_t, raw.event_kind, t_w)
+        period = period_s(event_t, event_kind, t_w)
     else:
         period = None
     length = t_end - t_w
@@ -175,7 +206,7 @@ def assemble(
     wall_time_s: float,
     cpu_time_s: float,
 ) -> SimulationResult:
-    m = ChainModel.from_case(case)
+    m = ChainModel.from_case(case, solver.friction)  # LuGre: its bristle state and torque
     n = m.n
     events = events_of(raw)
     fy = raw.final_y
@@ -193,7 +224,7 @@ def assemble(
         final=FinalState(
             angle_rad=tuple(float(v) for v in fy[:n]),
             speed_rad_s=tuple(float(v) for v in fy[n : 2 * n]),
-            drive_state=tuple(float(v) for v in fy[2 * n :]),
+            drive_state=tuple(float(v) for v in fy[2 * n : 2 * n + m.n_drive_states]),
             mode=int(raw.final_mode),
             link_torque_nm=tuple(float(v) for v in link_torques(fy, m)),
         ),

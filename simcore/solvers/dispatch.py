@@ -15,6 +15,7 @@ from ..spec.case import SimulationCase
 from ..spec.friction_law import FRICTION_LAWS
 from ..spec.options import OutputOptions, SolverOptions
 from .band import solve_karnopp_band
+from .lugre_reference import solve_lugre_reference
 from .reference import solve_reference
 
 Integrator = Callable[[SimulationCase, SolverOptions, OutputOptions], RawRun]
@@ -26,6 +27,7 @@ Integrator = Callable[[SimulationCase, SolverOptions, OutputOptions], RawRun]
 SOLVERS: dict[tuple[str, str], Integrator] = {
     ("reference", "hybrid"): solve_reference,
     ("reference", "karnopp_band"): solve_karnopp_band,
+    ("reference", "lugre"): solve_lugre_reference,
 }
 INTEGRATORS: dict[str, Integrator] = {"reference": solve_reference}
 # integrators that read simulate's ``stop`` flag, passed to them as a fourth argument
@@ -87,7 +89,11 @@ def resolve_method(
     law = FRICTION_LAWS[solver.friction]
     if method in (None, AUTO) and case is not None:
         available = {n for n in law.integrators if (n, law.name) in SOLVERS}
-        return "reference" if solver.energy_audit else choose(case, solver, available)
+        if solver.energy_audit:
+            return "reference"
+        if not law.chosen_by_cost:  # the row's order: its first integrator available
+            return next(n for n in law.integrators if n in available)
+        return choose(case, solver, available)
     name = default_method() if method in (None, AUTO) else str(method)
     if name not in INTEGRATORS:
         raise ParameterError("method", name, f"one of {sorted([*INTEGRATORS, AUTO])}")

@@ -81,6 +81,10 @@ BOUNDS: dict[str, Bound] = {
     "formation.curve.stribeck_speed_rad_s": Bound(0.0, 1000.0, "rad/s", lo_open=True),
     "formation.curve.shape_exponent": Bound(1.0, 10.0),
     "formation.curve.viscous_s_per_rad": Bound(0.0, 10.0, "s/rad"),
+    # the LuGre law's bristles, per unit normal torque (simcore.spec.friction_law.Bristles):
+    # above 1e8 the deflection mu / sigma0 falls below the default atol
+    "formation.bristles.stiffness_per_rad": Bound(0.0, 1.0e8, "1/rad", lo_open=True),
+    "formation.bristles.damping_s_per_rad": Bound(0.0, 1.0e3, "s/rad"),
     "formation.rop.drillability_k_r": Bound(0.0, math.inf, lo_open=True),
     "formation.rop.threshold_wob_kn": Bound(0.0, math.inf, "kN"),
     "formation.rop.rotary_exponent": Bound(0.0, 3.0, lo_open=True),

@@ -16,6 +16,7 @@ from .friction_curve import (
     curve_coefficient,
     curve_slope,
 )
+from .friction_law import Bristles
 
 
 @dataclass(frozen=True)
@@ -69,6 +70,8 @@ class Formation:
         curve: how ``mu`` falls from ``mu_s`` to ``mu_c`` with speed, one of
             :data:`simcore.spec.friction_curve.FRICTION_CURVES` (default: Wang et al.'s
             exponential, gamma 0.9 s/rad).
+        bristles: the LuGre law's bristles (:class:`simcore.spec.friction_law.Bristles`),
+            read only by ``SolverOptions(friction="lugre")``; None: the formation has none.
     """
 
     name: str
@@ -77,6 +80,7 @@ class Formation:
     stribeck_gamma_s_per_rad: InitVar[float | None] = None
     rop: RopParameters | None = None
     curve: Curve = StribeckCurve()
+    bristles: Bristles | None = None
 
     def __post_init__(self, stribeck_gamma_s_per_rad: float | None) -> None:
         check("formation.mu_c", self.mu_c)
@@ -95,6 +99,8 @@ class Formation:
             check("formation.stribeck_gamma_s_per_rad", stribeck_gamma_s_per_rad)
             curve = replace(self.curve, gamma_s_per_rad=float(stribeck_gamma_s_per_rad))
             object.__setattr__(self, "curve", curve)
+        if self.bristles is not None and not isinstance(self.bristles, Bristles):
+            raise ParameterError("formation.bristles", self.bristles, "a Bristles or None")
 
     def friction_coefficient(self, speed_rad_s: Any) -> Any:
         """``mu(w)`` of a bit slipping forward at ``w >= 0`` (vectorised)."""
@@ -116,4 +122,6 @@ class Formation:
         else:
             out["curve"] = c.to_dict()
         out["rop"] = self.rop.to_dict() if self.rop else None
+        if self.bristles is not None:  # absent: not written (stored formations keep their keys)
+            out["bristles"] = self.bristles.to_dict()
         return out

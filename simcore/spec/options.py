@@ -10,7 +10,7 @@ from ..errors import ParameterError, check_range
 from .bounds import MAX_SAMPLE_HZ, check
 from .friction_law import FRICTION_LAWS
 
-FrictionModel = Literal["hybrid", "karnopp_band"]
+FrictionModel = Literal["hybrid", "karnopp_band", "lugre"]
 MAX_SAMPLED_VALUES = 200_000_000
 
 
@@ -22,7 +22,8 @@ class SolverOptions:
         rtol, atol: error tolerances of the adaptive Dormand-Prince 5(4) pair.
         friction: ``"hybrid"`` (bit locked in stick, switching at located events; the
             default, independent of any boundary layer) or ``"karnopp_band"`` (the paper's
-            literal Karnopp law with a velocity band ``band_dv_rad_s``; for comparison).
+            literal Karnopp law with a velocity band ``band_dv_rad_s``; for comparison) or
+            ``"lugre"`` (a bristle with memory, no events; needs ``formation.bristles``).
         band_dv_rad_s: ``D_v`` of the Karnopp band (ignored by the hybrid solver).
         max_step_s: cap on the step size.
         energy_audit: also integrate drive work and dissipated energy (reference path).

@@ -15,7 +15,8 @@ any number of sections top to bottom (each with ``n_elements`` or ``element_leng
 of :class:`Formation` with an optional ``rop`` object of :class:`RopParameters` fields and
 an optional ``curve`` object ``{"kind": ..., ...}`` of
 :data:`simcore.spec.friction_curve.FRICTION_CURVES` (without one, ``stribeck_gamma_s_per_rad``
-sets the default Stribeck curve's gamma, as before the curve table).
+sets the default Stribeck curve's gamma, as before the curve table) and an optional
+``bristles`` object ``{"stiffness_per_rad", "damping_s_per_rad"}`` (the LuGre law's).
 Unknown keys are refused with the field named.
 """
 
@@ -31,6 +32,7 @@ from .damping import damping_from_dict
 from .drillstring import Bit, DrillString
 from .formation import Formation, RopParameters
 from .friction_curve import curve_from_dict
+from .friction_law import Bristles
 from .geometry import Section, from_geometry, from_sections
 from .presets import formation_preset, string_preset
 
@@ -132,6 +134,8 @@ def formation_from_dict(data: Mapping[str, Any]) -> Formation:
     rop = body.pop("rop", None)
     body.setdefault("name", "custom")
     rop_obj = _call(RopParameters, "formation.rop", rop) if rop is not None else None
+    if body.get("bristles") is not None:
+        body["bristles"] = _call(Bristles, "formation.bristles", body["bristles"])
     if "curve" in body:
         if "stribeck_gamma_s_per_rad" in body:
             raise ParameterError(

@@ -1,0 +1,113 @@
+"""The reference path of the LuGre law: scipy's Radau on the chain with its bristle state.
+
+LuGre (Canudas de Wit et al. 1995; docs/model.md, the LuGre section) is smooth: the bit has
+no stick mode and no events, a "stuck" bit is one presliding on its bristles at a speed
+near zero. So the run is one interval per piece of the schedules, each integrated as one
+``solve_ivp(method="Radau")`` call would be (stepped by hand so that ``max_steps`` holds
+within an interval, as :mod:`.stepped_ivp` does for RK45). Radau (implicit, L-stable,
+order 5) because the bristle's relaxation rate ``sigma0 |w_b| / g`` reaches 1e4-1e6 1/s in
+slip, which holds an explicit method to microsecond steps.
+
+The bristle deflection ``z`` is the last state (:attr:`simcore.physics.chain.ChainModel.
+bristle_index`); with the energy audit its three sums follow it.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from scipy.integrate import Radau
+from scipy.integrate._ivp.common import OdeSolution
+
+from ..physics.chain import ChainModel, derivatives, initial_vector, power_terms
+from ..physics.conditions import next_breakpoint
+from ..results.raw import RawRun, sample_times, split_times
+from ..results.result import Status
+from ..results.segments import SegmentBuilder
+from ..spec.case import SLIP, SimulationCase
+from ..spec.options import OutputOptions, SolverOptions
+from .reference import _enter_piece
+
+
+def solve_lugre_reference(
+    case: SimulationCase, solver: SolverOptions, output: OutputOptions
+) -> RawRun:
+    """Integrate ``case`` under the LuGre law with scipy's Radau; see the module docstring.
+
+    Raises:
+        ParameterError: a formation without bristles (``formation.bristles``).
+    """
+    m = ChainModel.from_case(case, "lugre")
+    ns = m.n_states
+    audit = solver.energy_audit
+    y = initial_vector(case, m)
+    if audit:
+        y = np.concatenate([y, np.zeros(3)])
+    piece = _enter_piece(m, 0.0, y)
+    t_end = case.duration_s
+    builder = SegmentBuilder(
+        m, split_times(t_end, output.settled_fraction), sample_times(t_end, output.sample_hz), ns
+    )
+    steps = nfev = 0
+    status, message = Status.SUCCESS, "reached the end of the run"
+    t = 0.0
+    while t < t_end:
+        t_bound = next_breakpoint(m.tracks, t, t_end)
+
+        def rhs(_t: float, yy: np.ndarray, p: Any = piece) -> np.ndarray:
+            at = None if p is None else p.at(_t)
+            d = derivatives(yy[:ns], m, SLIP, 1.0, at)
+            if audit:
+                return np.concatenate([d, power_terms(yy[:ns], m, SLIP, 1.0, at)])
+            return d
+
+        rk = Radau(
+            rhs, t, y, t_bound, rtol=solver.rtol, atol=solver.atol, max_step=solver.max_step_s
+        )
+        ts: list[float] = [t]
+        pieces: list[Any] = []
+        while rk.status == "running":
+            if steps + len(pieces) >= solver.max_steps:
+                status, message = Status.MAX_STEPS, f"more than {solver.max_steps} steps"
+                break
+            failure = rk.step()
+            if rk.status == "failed":
+                status, message = Status.FAILED, f"Radau failed at t = {rk.t:.6g} s: {failure}"
+                break
+            ts.append(float(rk.t))
+            pieces.append(rk.dense_output())
+        steps += len(pieces)
+        nfev += int(rk.nfev)
+        y = rk.y.copy()
+        reached = ts[-1]
+        if pieces:
+            last = status is not Status.SUCCESS or t_bound >= t_end
+            builder.add(OdeSolution(ts, pieces), t, reached, SLIP, 1.0, last=last)
+        if status is not Status.SUCCESS:
+            t = reached
+            break
+        t = t_bound
+        if t < t_end:  # a schedule's breakpoint: its next piece starts here
+            piece = _enter_piece(m, t, y)
+
+    w_bit = y[2 * m.n - 1]
+    return RawRun(
+        event_t=np.empty(0, dtype=np.float64),
+        event_kind=np.empty(0, dtype=np.int8),
+        segments=builder.segments(),
+        sample_t=builder.sample_t(),
+        sample_y=builder.sample_y(),
+        sample_mode=builder.sample_mode(),
+        sample_direction=builder.sample_direction(),
+        final_y=y[:ns].copy(),
+        final_mode=SLIP,
+        final_direction=1.0 if w_bit >= 0.0 else -1.0,
+        steps=steps,
+        rejected_steps=None,
+        rhs_evaluations=nfev,
+        reversals=0,
+        status=status,
+        message=message,
+        energy=y[ns:].copy() if audit else None,
+    )
