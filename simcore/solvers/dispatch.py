@@ -47,8 +47,8 @@ def _load_kernel() -> None:
         return
     try:
         from .kernel.implicit_lookahead import fast_lookahead
-        from .kernel.implicit_solve import solve_implicit
-        from .kernel.solve import solve_kernel
+        from .kernel.implicit_solve import solve_implicit, solve_implicit_lugre
+        from .kernel.solve import solve_kernel, solve_kernel_lugre
     except ModuleNotFoundError as exc:  # no numba: the reference path stays the default
         if exc.name != "numba":
             raise
@@ -59,6 +59,8 @@ def _load_kernel() -> None:
     STOPPABLE.add("kernel")
     register_integrator("implicit", solve_implicit)
     STOPPABLE.add("implicit")
+    register_integrator("kernel", solve_kernel_lugre, "lugre")
+    register_integrator("implicit", solve_implicit_lugre, "lugre")
     register_fast_lookahead(fast_lookahead)
 
 

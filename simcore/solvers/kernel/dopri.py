@@ -29,7 +29,7 @@ from numba import njit
 from ...spec.codes import STICK
 from ...spec.drive import CONSTANT_TORQUE, IMPOSED_SPEED, MOTOR_LINE, SPEED_PI
 from ._jit import borrowing
-from .friction_curve import friction_curve
+from .friction_curve import friction_curve, lugre_law
 
 # scalar slots of fp
 F_DRIVE_DAMPING = 0
@@ -39,6 +39,11 @@ F_MU_C = 3
 F_MU_S = 4
 F_CURVE_RATE = 5  # the friction curve's encode(): rate (Stribeck's gamma, or 1 / v_s) ...
 F_STATIC_LIMIT = 6
+# the LuGre law (simcore.spec.friction_law.Bristles): 1 with a bristle state (the last
+# state, after the drive's), 0 for the hybrid law; its sigma0 [1/rad] and sigma1 [s/rad]
+F_BRISTLES = 7
+F_SIGMA0 = 8
+F_SIGMA1 = 9
 F_ROP_COEFFICIENT = 11
 F_ROP_EXPONENT = 12
 F_DRIVE_CODE = 13
@@ -48,7 +53,7 @@ F_ZERO_CROSSING = 16  # a slip ends at s w_b = -this (simcore.physics.chain.ZERO
 F_CURVE_CODE = 17  # ... the curve's code (simcore.spec.friction_curve.FRICTION_CURVES),
 F_CURVE_SHAPE = 18  # its shape exponent
 F_CURVE_VISCOUS = 19  # and its viscous term mu_v [s/rad]
-F_DRIVE_P0 = 20  # 20..24: the drive's five numbers (simcore.spec.drive encode()); 7..10 unused
+F_DRIVE_P0 = 20  # 20..24: the drive's five numbers (simcore.spec.drive encode()); 10 unused
 F_SCHEDULES = 25  # where the schedules' tracks start in fp (0: none)
 F_PIECE_T0 = 26  # the start of the schedules' current linear piece
 F_SET_RATE = 27  # d/dt of the set point fp[F_DRIVE_P0] on the piece
@@ -221,6 +226,27 @@ def rhs(fp, mode, s, t, y, out, row):
     if mode == STICK:
         out[row, n - 1] = 0.0
         out[row, 2 * n - 1] = 0.0
+    elif fp[F_BRISTLES] != 0.0:  # LuGre: the bristle deflection is the last state
+        wb = y[2 * n - 1]
+        nt = fp[F_NORMAL_TORQUE] + fp[F_NORMAL_RATE] * (t - fp[F_PIECE_T0])  # normal_torque_at
+        iz = 2 * n + int(fp[F_N_DRIVE_STATES])
+        tf, zdot = lugre_law(
+            fp[F_CURVE_CODE],
+            fp[F_MU_C],
+            fp[F_MU_S],
+            fp[F_CURVE_RATE],
+            fp[F_CURVE_SHAPE],
+            fp[F_CURVE_VISCOUS],
+            fp[F_SIGMA0],
+            fp[F_SIGMA1],
+            nt,
+            fp[F_BIT_DAMPING],
+            wb,
+            y[iz],
+        )
+        out[row, iz] = zdot
+        out[row, n - 1] = wb
+        out[row, 2 * n - 1] = (tau_prev + tf) / fp[oj + n - 1]
     else:
         wb = y[2 * n - 1]
         nt = fp[F_NORMAL_TORQUE] + fp[F_NORMAL_RATE] * (t - fp[F_PIECE_T0])  # normal_torque_at

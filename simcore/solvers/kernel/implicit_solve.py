@@ -23,9 +23,11 @@ def pack_implicit(m: ChainModel) -> np.ndarray:
 
 
 @lru_cache(maxsize=64)
-def packed_implicit_case(case: SimulationCase) -> tuple[int, np.ndarray, np.ndarray]:
+def packed_implicit_case(
+    case: SimulationCase, friction: str = "hybrid"
+) -> tuple[int, np.ndarray, np.ndarray]:
     """``(n_states, flat model, initial state)``, read-only (see :func:`.solve.packed_case`)."""
-    m = ChainModel.from_case(case)
+    m = ChainModel.from_case(case, friction)
     return m.n_states, _read_only(pack_implicit(m)), _read_only(initial_vector(case, m))
 
 
@@ -41,3 +43,17 @@ def solve_implicit(
     """
     flag = NEVER_STOP if stop is None else stop
     return run_packed(run_implicit, *packed_implicit_case(case), case, solver, output, flag)
+
+
+def solve_implicit_lugre(
+    case: SimulationCase,
+    solver: SolverOptions,
+    output: OutputOptions,
+    stop: np.ndarray | None = None,
+) -> RawRun:
+    """:func:`solve_implicit` under the LuGre law: the bristle one more state, solved in
+    each stage in closed form from the bit's speed (:func:`.sdirk.bristle_law`), so the
+    stage's Newton iteration stays 2 x 2 and the bristle's stiffness costs no small steps."""
+    flag = NEVER_STOP if stop is None else stop
+    packed = packed_implicit_case(case, "lugre")
+    return run_packed(run_implicit, *packed, case, solver, output, flag)

@@ -26,6 +26,7 @@ from ...spec.codes import EVENT_SLIP, EVENT_STICK, SLIP, STICK
 from ...units import RAD_S_PER_RPM
 from ._jit import borrowing, owning
 from .dopri import (
+    F_BRISTLES,
     F_N,
     F_PIECE_T0,
     F_ROP_COEFFICIENT,
@@ -153,9 +154,10 @@ def open_row(acc, a, phi):
 @borrowing
 def initial_mode(fp, y, ev_t, ev_k):
     """``(mode, s, n_events)`` at the start: a turning bit slips its way; a bit at rest
-    slips at once (an event at t = 0) if the torque on it reaches the static limit."""
+    slips at once (an event at t = 0) if the torque on it reaches the static limit. Under
+    the LuGre law the bit is never locked: it starts (and stays) in slip, no event."""
     ib = 2 * int(fp[F_N]) - 1
-    if y[ib] != 0.0:
+    if y[ib] != 0.0 or fp[F_BRISTLES] != 0.0:
         return SLIP, math.copysign(1.0, y[ib]), 0
     torque = bit_torque(fp, y)
     if abs(torque) >= static_limit_at(fp, 0.0):

@@ -41,7 +41,7 @@ import numpy as np
 
 from ...spec.codes import STICK
 from ._jit import owning
-from .dopri import F_N, F_N_DRIVE_STATES, MAX_FACTOR, MIN_FACTOR, SAFETY
+from .dopri import F_BRISTLES, F_N, F_N_DRIVE_STATES, MAX_FACTOR, MIN_FACTOR, SAFETY
 from .interval import (
     N_ACC,
     N_ROW,
@@ -120,7 +120,7 @@ def make_run(method: ModuleType):
     ):
         flag = np.zeros(1, dtype=np.int8) if stop is None else stop
         n = int(fp[F_N])
-        ns = 2 * n + int(fp[F_N_DRIVE_STATES])
+        ns = 2 * n + int(fp[F_N_DRIVE_STATES]) + int(fp[F_BRISTLES])
         ia = n - 1  # bit angle
         n_splits = splits.shape[0]
         n_samples = sample_y.shape[0]

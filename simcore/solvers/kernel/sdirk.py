@@ -39,16 +39,26 @@ from ...spec.drive import CONSTANT_TORQUE, IMPOSED_SPEED, MOTOR_LINE, SPEED_PI
 from ._jit import borrowing
 from .dopri import (
     F_BIT_DAMPING,
+    F_BRISTLES,
+    F_CURVE_CODE,
+    F_CURVE_RATE,
+    F_CURVE_SHAPE,
+    F_CURVE_VISCOUS,
     F_DRIVE_CODE,
     F_DRIVE_P0,
     F_HEADER,
+    F_MU_C,
+    F_MU_S,
     F_N,
     F_N_DRIVE_STATES,
     F_SET_RATE,
+    F_SIGMA0,
+    F_SIGMA1,
     bit_friction_coefficient,
     normal_torque_at,
     set_point_at,
 )
+from .friction_curve import lugre_stage
 
 GAMMA = 0.25
 # A (lower triangle, diagonal GAMMA), c, and the error weights b - b_hat
@@ -160,6 +170,27 @@ def bit_law(fp, s, wb, t):
 
 
 @borrowing
+def bristle_law(fp, wb, zb, hg, t):
+    """The LuGre law in a stage (:func:`.friction_curve.lugre_stage`) at ``t``: ``(T_f,
+    d T_f / d w_b, Z)`` from the stage base's bristle deflection ``zb``."""
+    return lugre_stage(
+        fp[F_CURVE_CODE],
+        fp[F_MU_C],
+        fp[F_MU_S],
+        fp[F_CURVE_RATE],
+        fp[F_CURVE_SHAPE],
+        fp[F_CURVE_VISCOUS],
+        fp[F_SIGMA0],
+        fp[F_SIGMA1],
+        normal_torque_at(fp, t),
+        fp[F_BIT_DAMPING],
+        wb,
+        zb,
+        hg,
+    )
+
+
+@borrowing
 def stage(fp, mode, s, tc, hg, dd, ml, u0, ub, base, y_guess, r, w, out):
     """Solve one stage at time ``tc`` from its base ``base = y_n + h sum_j a_ij K_j``;
     ``out`` = stage value.
@@ -180,6 +211,11 @@ def stage(fp, mode, s, tc, hg, dd, ml, u0, ub, base, y_guess, r, w, out):
     wk = base[n] + hg * fp[F_SET_RATE]  # an imposed speed's stage value
     slip = mode != STICK
     zb = base[2 * n] if int(fp[F_N_DRIVE_STATES]) > 0 else 0.0
+    # LuGre: the bristle's stage value follows from the bit's speed in closed form
+    bristle = fp[F_BRISTLES] != 0.0
+    iz = 2 * n + int(fp[F_N_DRIVE_STATES])
+    zbr = base[iz] if bristle else 0.0
+    zs = 0.0
     # r = M W_b / hg - K Phi_b
     for i in range(n):
         v = fp[oj + i] * base[n + i] / hg
@@ -209,7 +245,9 @@ def stage(fp, mode, s, tc, hg, dd, ml, u0, ub, base, y_guess, r, w, out):
             tm, dtm, z = drive_implicit(fp, x0, zb, hg, sp)
         else:
             tm = 0.0  # already in r
-        if slip:
+        if bristle:
+            tf, dtf, zs = bristle_law(fp, wb, zbr, hg, tc)
+        elif slip:
             tf, dtf = bit_law(fp, s, wb, tc)
         f1 = x0 - w[0] - u0[0] * tm - ub[0] * tf
         f2 = wb - w[n - 1] - u0[n - 1] * tm - ub[n - 1] * tf
@@ -246,7 +284,10 @@ def stage(fp, mode, s, tc, hg, dd, ml, u0, ub, base, y_guess, r, w, out):
         tm = x0
     elif pi_drive:
         tm, dtm, z = drive_implicit(fp, x0, zb, hg, sp)
-    if slip:
+    if bristle:
+        tf, dtf, zs = bristle_law(fp, wb, zbr, hg, tc)
+        out[iz] = zs
+    elif slip:
         tf, dtf = bit_law(fp, s, wb, tc)
     for i in range(n):
         wi = w[i] + u0[i] * tm + ub[i] * tf

@@ -17,6 +17,7 @@ from ...spec.case import SimulationCase
 from ...spec.drive import N_DRIVE_NUMBERS
 from ...spec.options import OutputOptions, SolverOptions
 from .dopri import (
+    F_BRISTLES,
     F_CURVE_CODE,
     F_CURVE_SHAPE,
     F_CURVE_VISCOUS,
@@ -28,6 +29,8 @@ from .dopri import (
     F_ROP_RATE,
     F_SCHEDULES,
     F_SET_RATE,
+    F_SIGMA0,
+    F_SIGMA1,
     F_STATIC_LIMIT,
     F_STATIC_RATE,
     F_ZERO_CROSSING,
@@ -70,11 +73,14 @@ def cached_sample_times(duration_s: float, sample_hz: float) -> np.ndarray:
 
 
 @lru_cache(maxsize=256)
-def packed_case(case: SimulationCase) -> tuple[int, np.ndarray, np.ndarray]:
-    """``(n_states, flat model, initial state)`` of a case; a sweep's repeats and a service
-    worker's re-runs ask for the same few cases again. The arrays are read-only: a write to
-    one would change every later run of an equal case (it once turned stick-slip smooth)."""
-    m = ChainModel.from_case(case)
+def packed_case(
+    case: SimulationCase, friction: str = "hybrid"
+) -> tuple[int, np.ndarray, np.ndarray]:
+    """``(n_states, flat model, initial state)`` of a case under the friction law
+    ``friction``; a sweep's repeats and a service worker's re-runs ask for the same few
+    cases again. The arrays are read-only: a write to one would change every later run of
+    an equal case (it once turned stick-slip smooth)."""
+    m = ChainModel.from_case(case, friction)
     if m.wall_damping is not None:
         from ...errors import ParameterError
 
@@ -129,6 +135,10 @@ def pack_model(m: ChainModel, ground: np.ndarray | None = None) -> np.ndarray:
     fp[F_ZERO_CROSSING] = float(getattr(chain_module, "ZERO_CROSSING_RAD_S", 0.0))
     fp[F_CURVE_CODE] = float(m.curve_code)
     fp[F_CURVE_SHAPE], fp[F_CURVE_VISCOUS] = (float(v) for v in m.curve_params[1:3])
+    if m.bristles is not None:
+        fp[F_BRISTLES] = 1.0
+        fp[F_SIGMA0], fp[F_SIGMA1] = m.bristles
+        fp[F_ZERO_CROSSING] = np.inf  # a bit on bristles never stops into stick: no events
     end = F_HEADER + 3 * n - 2
     fp[F_HEADER : F_HEADER + n] = m.inertia
     fp[F_HEADER + n : F_HEADER + 2 * n - 1] = m.stiffness
@@ -217,6 +227,19 @@ def solve_kernel(
     return run_packed(
         run_hybrid, *packed_case(case), case, solver, output, NEVER_STOP if stop is None else stop
     )
+
+
+def solve_kernel_lugre(
+    case: SimulationCase,
+    solver: SolverOptions,
+    output: OutputOptions,
+    stop: np.ndarray | None = None,
+) -> RawRun:
+    """:func:`solve_kernel` under the LuGre law: the same loop, the bristle one more state,
+    never an event. Explicit, so held to steps of about ``3.3 / (sigma0 |w_b| / g)`` in
+    slip: for a stiff bristle :func:`.implicit_solve.solve_implicit_lugre` is cheaper."""
+    flag = NEVER_STOP if stop is None else stop
+    return run_packed(run_hybrid, *packed_case(case, "lugre"), case, solver, output, flag)
 
 
 def run_packed(
