@@ -14,6 +14,7 @@ bristle_index`); with the energy audit its three sums follow it.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -28,6 +29,26 @@ from ..results.segments import SegmentBuilder
 from ..spec.case import SLIP, SimulationCase
 from ..spec.options import OutputOptions, SolverOptions
 from .reference import _enter_piece
+
+
+def _state_jacobian(
+    rhs: Callable[[float, np.ndarray], np.ndarray], ns: int
+) -> Callable[[float, np.ndarray], np.ndarray]:
+    """A forward-difference Jacobian over the chain's ``ns`` states only: the energy audit's
+    sums enter no derivative, and scipy's own estimate, widening its step on their zero
+    columns without end, overflows."""
+
+    def jac(t: float, yy: np.ndarray) -> np.ndarray:
+        f0 = rhs(t, yy)
+        out = np.zeros((len(yy), len(yy)))
+        for i in range(ns):
+            h = 1.5e-8 * max(1.0, abs(float(yy[i])))
+            y1 = yy.copy()
+            y1[i] += h
+            out[:, i] = (rhs(t, y1) - f0) / h
+        return out
+
+    return jac
 
 
 def solve_lugre_reference(
@@ -63,7 +84,14 @@ def solve_lugre_reference(
             return d
 
         rk = Radau(
-            rhs, t, y, t_bound, rtol=solver.rtol, atol=solver.atol, max_step=solver.max_step_s
+            rhs,
+            t,
+            y,
+            t_bound,
+            rtol=solver.rtol,
+            atol=solver.atol,
+            max_step=solver.max_step_s,
+            jac=_state_jacobian(rhs, ns) if audit else None,
         )
         ts: list[float] = [t]
         pieces: list[Any] = []
