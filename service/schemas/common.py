@@ -275,6 +275,18 @@ class GeneralisedStribeckCurveIn(Viscous):
 CurveIn = Annotated[StribeckCurveIn | GeneralisedStribeckCurveIn, Field(discriminator="kind")]
 
 
+class BristlesIn(Strict):
+    """The LuGre law's bristles per unit normal torque R_b W (simcore.spec.friction_law.Bristles;
+    read only by a run with solver friction "lugre")."""
+
+    stiffness_per_rad: float = Field(
+        **core("formation.bristles.stiffness_per_rad"), description="sigma0 [1/rad]"
+    )
+    damping_s_per_rad: float = Field(
+        **core("formation.bristles.damping_s_per_rad"), description="sigma1 [s/rad]"
+    )
+
+
 class CustomFormation(Strict):
     """A formation of your own: friction (levels and curve) and, optionally, ROP coefficients."""
 
@@ -295,6 +307,9 @@ class CustomFormation(Strict):
         None, description="the friction curve mu(w) (simcore.spec.friction_curve)"
     )
     rop: RopIn | None = None
+    bristles: BristlesIn | None = Field(
+        None, description="the LuGre law's bristles (Canudas de Wit et al. 1995)"
+    )
 
     @model_validator(mode="after")
     def _one_curve(self) -> CustomFormation:

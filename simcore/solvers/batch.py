@@ -256,7 +256,7 @@ def _run_kernel(
     from .kernel.solve import cached_split_times, pack_model
 
     total = len(cases)
-    models = [ChainModel.from_case(c) for c in cases]
+    models = [ChainModel.from_case(c, solver.friction) for c in cases]  # LuGre: its bristle
     fps = [pack_model(m) for m in models]
     y0s = [initial_vector(c, m) for c, m in zip(cases, models, strict=True)]
     t_end = np.array([float(c.duration_s) for c in cases])
