@@ -289,3 +289,51 @@ def test_friction_work_exceeds_the_bristles_stored_energy() -> None:
     assert e.friction_loss_j >= stored - 1e-9
     balance = e.kinetic_change_j + e.elastic_change_j + e.damping_loss_j + e.friction_loss_j
     assert balance == pytest.approx(e.drive_work_j, rel=1e-5)
+
+
+# -- the implicit stage's bristle -----------------------------------------------------------
+
+
+@pytest.mark.parametrize("curve", ["stribeck", "gauss"])
+def test_the_stages_bristle_solves_its_equation_and_its_slope_is_the_difference(
+    curve: str,
+) -> None:
+    """:func:`sdirk.bristle_law`: ``Z`` solves the stage's ``Z = zb + hg dz/dt(wb, Z)`` and
+    the slope the Newton iteration uses is the finite difference of ``T_f(wb)``."""
+    from simcore.solvers.kernel.sdirk import bristle_law
+    from simcore.solvers.kernel.solve import pack_model
+
+    case = sliding_case(1.0)
+    if curve == "stribeck":
+        f = Formation("s", mu_c=0.4, mu_s=0.6, bristles=Bristles(2e3, 0.5))
+        case = replace(case, formation=f)
+    m = ChainModel.from_case(case, "lugre")
+    fp = pack_model(m)
+    from simcore.physics.chain import lugre_friction
+
+    for hg in (1e-5, 1e-3):
+        for wb in (-2.0, -0.3, 1e-4, 0.2, 0.7, 3.0):
+            zb = 0.5 * float(m.mu_s) / 2e3 * (1.0 if wb > 0 else -0.3)
+            tf, slope, zs = bristle_law(fp, wb, zb, hg, 0.0)
+            tf_ref, zdot = lugre_friction(wb, zs, m)
+            assert zs == pytest.approx(zb + hg * float(zdot), rel=1e-12, abs=1e-18)
+            assert tf == pytest.approx(float(tf_ref), rel=1e-9)
+            d = 1e-7 * max(1.0, abs(wb))
+            fd = (
+                bristle_law(fp, wb + d, zb, hg, 0.0)[0] - bristle_law(fp, wb - d, zb, hg, 0.0)[0]
+            ) / (2 * d)
+            assert slope == pytest.approx(fd, rel=1e-5), (hg, wb, slope, fd)
+
+
+def test_the_three_paths_agree_under_a_wob_schedule() -> None:
+    """The normalised bristle under a WOB that steps down and ramps up: the normal torque
+    moves, z does not jump."""
+    base = with_bristles(rig_case(duration_s=6.0), 1e3, 0.2)
+    sched = Schedule((0.0, 2.0, 2.0, 4.0), (500.0, 500.0, 350.0, 550.0), "wob_n")
+    case = replace(base, wob_schedule=sched)
+    out = OutputOptions(sample_hz=200.0)
+    runs = {m: simulate(case, solver=LUGRE, output=out, method=m) for m in (*COMPILED, "reference")}
+    ref = runs["reference"].series.speed_rad_s[:, -1]
+    for m in COMPILED:
+        assert runs[m].status.value == "success"
+        np.testing.assert_allclose(runs[m].series.speed_rad_s[:, -1], ref, atol=2e-3)
