@@ -81,6 +81,15 @@ def test_lugre_without_bristles_names_formation_bristles(method: str) -> None:
         simulate(rig_case(duration_s=1.0), solver=LUGRE, method=method)
 
 
+def test_the_options_literal_is_the_tables_laws() -> None:
+    """``FrictionModel`` is written out for the type checker: it must name the table's rows."""
+    import typing
+
+    from simcore.spec.options import FrictionModel
+
+    assert set(typing.get_args(FrictionModel)) == set(FRICTION_LAWS)
+
+
 def test_the_table_prefers_the_implicit_path_and_auto_takes_it() -> None:
     assert FRICTION_LAWS["lugre"].integrators[0] == "implicit"
     case = with_bristles(rig_case(duration_s=1.0), 1e3, 0.2)
