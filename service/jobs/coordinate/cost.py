@@ -29,6 +29,10 @@ in the units that drive it:
   at the end of each run (up to ``MAX_GRID_POINTS`` evaluations of every mode,
   :mod:`simcore.physics.lookahead`);
 * ``sampled_values``: numbers kept in archives (samples x channels of every archived run).
+
+An estimate simulates nothing: its one run is the record's window estimated sample by
+sample, so its cost is counted from that window's samples, read (through the capped upload
+pool, as the job itself reads it) before the job is queued.
 """
 
 from __future__ import annotations
@@ -80,9 +84,11 @@ class JobCost:
     element_steps: float
     sampled_values: float
     grid_field: str = "torque_nm"  # the request field that sets the number of cells
+    span_field: str = "duration_s"  # the request field that sets the steps and samples
+    rate_field: str = "sample_hz"  # the request field that sets the archived samples
 
     def to_dict(self) -> dict[str, float | int]:
-        return {k: getattr(self, k) for k in self.__dataclass_fields__ if k != "grid_field"}
+        return {k: getattr(self, k) for k in self.__dataclass_fields__ if not k.endswith("_field")}
 
 
 def steps_per_second(string: DrillString) -> float:
@@ -175,11 +181,50 @@ def hindcast_cost(req: HindcastRequest) -> JobCost:
                    element_steps=cost.element_steps + extra * cost.elements * IMPLICIT_STEP_COST)  # fmt: skip
 
 
+# What an estimate keeps per sample: in its archive the surface signals (2), the bit speed,
+# torque on bit and twist each with its band's two edges (9) and the measured downhole
+# signals (2) (service/archive/estimate_archive.py); as many again in the job's result when
+# it asks for the series.
+ESTIMATE_CHANNELS = 13
+
+
+def estimate_samples(req: EstimateRequest) -> int:
+    """The samples of the record's window the estimate will run over, read as the job reads
+    them, under the upload limits (in the capped upload pool when the process has one).
+
+    Raises:
+        UploadTooLarge: the file passes an upload limit (413).
+        ParameterError: a bad file, map or window (422).
+    """
+    from ...measured.upload_pool import read_measurement
+
+    m = req.measurement
+    series = read_measurement(
+        m.data(), f"measurement.{m.format}", Settings().upload_limits,
+        map=tuple(m.map), sample_hz=m.sample_hz, header=m.header,
+        window=parse_window(req.window), drop_empty=not m.map,
+    )  # fmt: skip
+    return len(series.t_s)
+
+
 def estimate_cost(req: EstimateRequest) -> JobCost:
-    """No simulation: the string's elements are what a budget bounds (the wave inversion
-    is linear in them, the Kalman smoother is used on short chains only)."""
+    """One run, the estimate over the window's samples: each is one pass over the string's
+    elements (the wave inversion is linear in them, the Kalman smoother is used on short
+    chains only), and is kept in the run's archive (and in the result with ``series``)."""
     n = model_from_dict(req.model)[0].n_elements if isinstance(req.model, dict) else 2
-    return JobCost(elements=n, runs=0, cells=1, steps=0.0, element_steps=0.0, sampled_values=0.0)
+    samples = estimate_samples(req)
+    kept = samples * ESTIMATE_CHANNELS * (2 if req.series else 1)
+    return JobCost(elements=n, runs=1, cells=1, steps=float(samples),
+                   element_steps=float(samples * n), sampled_values=float(kept),
+                   span_field="window", rate_field="window")  # fmt: skip
+
+
+# what to change, by the request field a budget names
+ADVICE = {
+    "duration_s": "shorten duration_s or use fewer elements",
+    "sample_hz": "lower sample_hz (0 keeps no series) or shorten duration_s",
+    "window": "estimate a shorter window of the record (window A:B [s])",
+}
 
 
 def check_budget(cost: JobCost, settings: Settings) -> None:
@@ -189,12 +234,12 @@ def check_budget(cost: JobCost, settings: Settings) -> None:
          "STICKSLIP_MAX_STRING_ELEMENTS", "use a string of fewer elements"),
         (cost.grid_field, cost.cells, settings.max_job_cells, "grid cells",
          "STICKSLIP_MAX_JOB_CELLS", "use a smaller grid"),
-        ("duration_s", cost.element_steps, settings.max_job_element_steps,
+        (cost.span_field, cost.element_steps, settings.max_job_element_steps,
          "element-steps (integration steps x elements, estimated)",
-         "STICKSLIP_MAX_JOB_ELEMENT_STEPS", "shorten duration_s or use fewer elements"),
-        ("sample_hz", cost.sampled_values, settings.max_job_sampled_values,
+         "STICKSLIP_MAX_JOB_ELEMENT_STEPS", ADVICE[cost.span_field]),
+        (cost.rate_field, cost.sampled_values, settings.max_job_sampled_values,
          "archived values (samples x channels)", "STICKSLIP_MAX_JOB_SAMPLED_VALUES",
-         "lower sample_hz (0 keeps no series) or shorten duration_s"),
+         ADVICE[cost.rate_field]),
     )  # fmt: skip
     for field, value, budget, what, env, advice in limits:
         if value > budget:

@@ -54,8 +54,10 @@ def accept(
     if cost is None:  # a route's mistake, not the client's
         raise TypeError(f"a {kind} job is not accepted as a {type(request).__name__}")
     if settings is not None:
-        check_budget(cost(request), settings)
-        check_capacity(db, settings, archives=float(getattr(request, "sample_hz", 0)) > 0)
+        estimated = cost(request)
+        check_budget(estimated, settings)
+        # a job keeping samples writes archives (an estimate's and a calibration's run too)
+        check_capacity(db, settings, archives=estimated.sampled_values > 0)
     spec = request.model_dump(mode="json", exclude_none=True)
     return store.insert_job(
         db,
