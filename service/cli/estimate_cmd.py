@@ -21,7 +21,7 @@ import numpy as np
 
 from service.measured import default_map, parse_map, read_measured
 from service.measured.options import parse_window, with_motor_line
-from service.schemas.estimates import estimate_options
+from service.schemas.estimates import STATIC_TORQUE_HELP, estimate_options
 from simcore.errors import ParameterError
 from simcore.estimate import Estimate, estimate
 from simcore.estimate.options import METHOD_NAMES
@@ -61,6 +61,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--window", metavar="A:B", help="only A <= t <= B [s]")
     p.add_argument("--stick-threshold-rpm", type=float, default=STICK_THRESHOLD_RPM,
                    metavar="RPM")  # fmt: skip
+    static = p.add_mutually_exclusive_group()
+    static.add_argument("--static-torque-knm", type=float, metavar="KN_M",
+                        help=f"{STATIC_TORQUE_HELP} [kN m]")  # fmt: skip
+    static.add_argument("--static-torque-nm", type=float, metavar="N_M",
+                        help="--static-torque-knm in N m (a laboratory rig's torques)")  # fmt: skip
     header = p.add_mutually_exclusive_group()
     header.add_argument("--header", dest="header", action="store_true", default=None)
     header.add_argument("--no-header", dest="header", action="store_false")
@@ -97,6 +102,8 @@ def run(args: argparse.Namespace) -> int:
         cutoff_hz=args.cutoff_hz,
         band_sigma=args.band_sigma,
         stick_threshold_rpm=args.stick_threshold_rpm,
+        static_torque_nm=args.static_torque_nm,
+        static_torque_knm=args.static_torque_knm,
     )
     est = estimate(string, series, options=options)
     out = est.to_dict()

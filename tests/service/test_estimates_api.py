@@ -175,3 +175,24 @@ def test_an_estimate_over_the_archive_budget_is_refused_before_it_runs(
     assert svc.client.post("/v1/estimates", json=body(csv_b64, window="15:20")).status_code == 202
     r = svc.client.post("/v1/estimates", json=body(csv_b64, window="15:20", series=True))
     assert r.status_code == 422 and "1.3e+04 archived values" in r.text
+
+
+def test_the_static_capacity_in_either_unit_reaches_the_job_and_is_bounded_by_name(
+    service, csv_b64
+) -> None:
+    from service.jobs.work.estimate import options_of
+    from service.schemas.estimates import EstimateRequest
+    from tests.service.helpers import field_of
+
+    for extra in ({"static_torque_knm": 0.0025}, {"static_torque_nm": 2.5}):
+        req = EstimateRequest.model_validate(body(csv_b64, **extra))
+        assert options_of(req).static_torque_nm == pytest.approx(2.5)
+    assert options_of(EstimateRequest.model_validate(body(csv_b64))).static_torque_nm is None
+    for extra, field in (
+        ({"static_torque_knm": -1}, "body.static_torque_knm"),
+        ({"static_torque_knm": 2000}, "body.static_torque_knm"),  # over 1000 kN m
+        ({"static_torque_nm": 0}, "body.static_torque_nm"),
+        ({"static_torque_nm": 1.0, "static_torque_knm": 0.001}, "body.static_torque_knm"),
+    ):
+        r = service.client.post("/v1/estimates", json=body(csv_b64, **extra))
+        assert field_of(r) == field, (extra, r.text)

@@ -56,6 +56,8 @@ def options_of(req: EstimateRequest) -> EstimateOptions:
         cutoff_hz=req.cutoff_hz,
         band_sigma=req.band_sigma,
         stick_threshold_rpm=req.stick_threshold_rpm,
+        static_torque_nm=req.static_torque_nm,
+        static_torque_knm=req.static_torque_knm,
     )
 
 
