@@ -3,6 +3,7 @@
 import { stackedPlot } from "./plot.js";
 import { setupHindcast } from "./hindcast.js";
 import { startLive } from "./live.js";
+import { overlayLinkText } from "./overlay.js";
 
 const TOKEN_KEY = "stickslip-token";
 const state = {
@@ -294,12 +295,15 @@ function viewerLink(run) {
   return run.viewer_url ?? `/v1/runs/${run.id}/viewer`;
 }
 
-// A calibration's run opens with its measurement too (overlay_viewer_url, in the run's detail).
+// A calibration's, a hindcast's or an estimate's run opens with its measurement too
+// (overlay_viewer_url, in the run's detail), worded by the kind of job that made it.
 async function addOverlayLink(run) {
   const detail = await getJson(`/v1/runs/${run.id}`);
   if (!detail.overlay_viewer_url || $("#run-links").dataset.run !== run.id) return; // another run shown since
+  const { kind } = await getJson(`/v1/jobs/${detail.job_id}`);
+  if ($("#run-links").dataset.run !== run.id) return;
   $("#run-links").append(" · ", node("a", { href: detail.overlay_viewer_url, target: "_blank", rel: "noopener", class: "overlay-link" },
-    "open with its measurement (measured against simulated)"));
+    overlayLinkText(kind)));
 }
 
 function runRow(run) {

@@ -3,6 +3,7 @@
 // bit speed, top speed and torques, measured against simulated, on the run's clock (the
 // record's first sample at the run's warm-up). The run's overlay_viewer_url opens both in
 // the shipped Lichtblick. Set up by app.js with the page's token and units.
+import { overlayLinkText } from "./overlay.js";
 import { stackedPlot } from "./plot.js";
 
 const FORMATS = { csv: "csv", txt: "csv", tsv: "csv", las: "las", parquet: "parquet", mat: "mat", mcap: "mcap" };
@@ -117,7 +118,7 @@ export function setupHindcast(page) {
     if (run.measured_mcap_url) links.push(" · ", node("a", { href: run.measured_mcap_url }, "record MCAP"));
     if (run.overlay_viewer_url) {
       links.push(" · ", node("a", { href: run.overlay_viewer_url, target: "_blank", rel: "noopener", class: "overlay-link" },
-        "open in Lichtblick (measured over simulated)"));
+        overlayLinkText("simulation")));
     }
     $("#hindcast-links").replaceChildren(...links);
   }
