@@ -9,6 +9,13 @@ directly); written with the official ``mcap`` writer, chunked and indexed:
   ``bit_torque_knm`` with its band, ``twist_rad`` with its band;
 * ``/estimate/measured``: ``bit_speed_rpm``, ``bit_torque_knm`` measured (only those present);
 * ``/estimate/figures``: one message, the estimate's figures and comparisons (SI).
+
+A record faster than the viewer plots (:mod:`.display`: above 50 Hz) is written in bins of
+20 ms: each column the bin's mean, but the band's edges its lowest low and highest high,
+and beside each other column its bin's lowest and highest value (``bit_speed_min_rpm``,
+``bit_speed_max_rpm``: a measured stop shorter than a bin still reaches zero); the
+``stickslip.display`` metadata record says so. The full-rate estimate is the job's result
+with ``series`` (``stickslip estimate --json``); its figures are computed at full rate.
 """
 
 from __future__ import annotations
@@ -25,6 +32,7 @@ from simcore.estimate import Estimate
 from simcore.results.measured import MeasuredSeries
 from simcore.units import RAD_S_PER_RPM
 
+from .display import METADATA_NAME, Bins, display_bins, envelope_name
 from .layout import _path, _plot, _split, layout_document
 from .writer import _atomic_write
 
@@ -81,16 +89,45 @@ def estimate_tables(est: Estimate, series: MeasuredSeries) -> dict[str, dict[str
     return tables
 
 
+def display_tables(
+    est: Estimate, series: MeasuredSeries
+) -> tuple[np.ndarray, dict[str, dict[str, np.ndarray]], Bins | None]:
+    """The times and columns the archive holds: :func:`estimate_tables`'s, in bins with
+    their envelope when the estimate is faster than the viewer plots (bins None: as is)."""
+    tables = estimate_tables(est, series)
+    bins = display_bins(est.t_s)
+    if bins is None:
+        return est.t_s, tables, None
+    shown: dict[str, dict[str, np.ndarray]] = {}
+    for topic, cols in tables.items():
+        out: dict[str, np.ndarray] = {}
+        for name, x in cols.items():
+            if "_lo_" in name:  # the band stays a bound of every sample in the bin
+                out[name] = bins.low(x)
+            elif "_hi_" in name:
+                out[name] = bins.high(x)
+            else:
+                low, high = envelope_name(name)
+                out[name], out[low], out[high] = bins.mean(x), bins.low(x), bins.high(x)
+        shown[topic] = out
+    return bins.first(est.t_s), shown, bins
+
+
 def estimate_archive(est: Estimate, series: MeasuredSeries, *, epoch_ns: int) -> bytes:
     """The MCAP bytes of ``est`` (and the downhole signals ``series`` holds); the record's
     time ``t`` is at ``epoch_ns + t - t0`` (ns), ``t0`` the estimate's first time."""
     if not 0 <= int(epoch_ns) < 2**62:
         raise ValueError(f"epoch_ns must be in [0, 2**62), got {epoch_ns!r}")
-    tables = estimate_tables(est, series)
-    stamps = int(epoch_ns) + np.round((est.t_s - est.t_s[0]) * 1e9).astype(np.int64)
+    times, tables, bins = display_tables(est, series)
+    stamps = int(epoch_ns) + np.round((times - est.t_s[0]) * 1e9).astype(np.int64)
     fh = io.BytesIO()
     writer = Writer(fh, compression=CompressionType.ZSTD)
     writer.start(profile="", library="stickslip")
+    if bins is not None:
+        writer.add_metadata(METADATA_NAME, bins.metadata(
+            full_rate="the job's result with series: true (stickslip estimate --json); the"
+            " figures and comparisons (/estimate/figures) are the full-rate estimate's",
+        ))  # fmt: skip
     channels: dict[str, int] = {}
     for topic, cols in tables.items():
         sid = writer.register_schema(
@@ -133,12 +170,15 @@ def save_estimate_archive(
     return _atomic_write(out_dir / f"estimate-{run_id}.mcap", lambda f: f.write(data))
 
 
-def estimate_layout(measured: tuple[str, ...] | list[str]) -> dict[str, Any]:
+def estimate_layout(
+    measured: tuple[str, ...] | list[str], *, enveloped: bool = False
+) -> dict[str, Any]:
     """The viewer layout of an estimate's archive: the estimated bit speed with its band,
     the top speed and (where the record has it) the measured bit speed on one plot; the
     torque on bit with its band, the surface torque and any measured torque on bit on the
     other. ``measured``: the downhole signals the record holds (``bit_speed``,
-    ``bit_torque``)."""
+    ``bit_torque``); ``enveloped``: the archive is in bins (:func:`display_tables`), each
+    measured signal is drawn with its bins' lowest and highest value too."""
     unknown = sorted(set(measured) - set(MEASURED))
     if unknown:
         raise ValueError(f"unknown measured signals {unknown}; known: {sorted(MEASURED)}")
@@ -151,6 +191,12 @@ def estimate_layout(measured: tuple[str, ...] | list[str]) -> dict[str, Any]:
         if quantity in measured:  # first, thin: the viewer draws the first series on top
             paths.append(_path(f"{TOPIC_MEASURED}.{stem}", measured_colour,
                                f"{label}, measured [{unit}]"))  # fmt: skip
+            if enveloped:
+                low, high = envelope_name(stem)
+                paths += [_path(f"{TOPIC_MEASURED}.{low}", measured_colour,
+                                f"measured, lowest per bin [{unit}]", line_size=0.75),
+                          _path(f"{TOPIC_MEASURED}.{high}", measured_colour,
+                                f"measured, highest per bin [{unit}]", line_size=0.75)]  # fmt: skip
         paths += [
             _path(f"{TOPIC_BIT}.{stem}", colour, f"{label}, estimated [{unit}]", line_size=3),
             _path(f"{TOPIC_BIT}.{base}_lo_{suffix}", band_colour, f"band, low [{unit}]", line_size=1),

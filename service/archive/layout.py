@@ -214,6 +214,8 @@ OVERLAID = {
     "surface_torque": (lambda n: STRING.path("motor_torque_nm"), "surface torque", "N m"),
     "bit_torque": (lambda n: STRING.path(f"link_torque_nm[{n - 2}]"), "torque on bit", "N m"),
 }
+# a measured quantity's envelope, for a record shown in bins (service/archive/display.py)
+ENVELOPE_KEYS = frozenset(f"{q}_{e}" for q in OVERLAID for e in ("min", "max"))
 # (simulated, measured) colours of a plot's first and second pair: four hues at least 50
 # degrees apart, so each series is told from the others (and found in a screenshot)
 PAIR_COLOURS = [("#4e98e2", "#9b6cf0"), ("#f5774d", "#5cd6a9")]
@@ -229,7 +231,9 @@ def overlay_layout(
 
     Args:
         string: the simulated run's drill string (its element count and depth scale).
-        measured: quantity of :data:`OVERLAID` -> the measured series' message path.
+        measured: quantity of :data:`OVERLAID` -> the measured series' message path; for
+            a record shown in bins (:mod:`.display`) also ``<quantity>_min`` and
+            ``<quantity>_max`` -> its envelope's paths, drawn thin in the measured colour.
         rop: whether the simulated run has an ROP field.
 
     Raises:
@@ -238,24 +242,30 @@ def overlay_layout(
     names = [str(n) for n in string.element_names()]
     if len(names) < 2:
         raise ValueError(f"a string has at least 2 elements, got {len(names)}")
-    unknown = sorted(set(measured) - set(OVERLAID))
+    unknown = sorted(set(measured) - set(OVERLAID) - ENVELOPE_KEYS)
     if unknown:
         raise ValueError(f"unknown measured quantities {unknown}; known: {sorted(OVERLAID)}")
-    if not measured:
+    if not set(measured) & set(OVERLAID):
         raise ValueError("an overlay needs a measured speed or torque")
     depth_scale = max((abs(float(d)) for d in string.element_depths_m()), default=1.0) or 1.0
     panels: dict[str, list[dict[str, Any]]] = {"rad/s": [], "N m": []}
+    pairs = {"rad/s": 0, "N m": 0}
     for quantity, (simulated, label, unit) in OVERLAID.items():
         if quantity not in measured:
             continue
-        sim_colour, measured_colour = PAIR_COLOURS[len(panels[unit]) // 2]
+        sim_colour, measured_colour = PAIR_COLOURS[pairs[unit]]
+        pairs[unit] += 1
         # the measurement first, thin: the viewer draws the first series on top, so where
         # the two agree the wider simulated line still shows on both sides of it
-        panels[unit] += [
-            _path(measured[quantity], measured_colour, f"{label}, measured [{unit}]"),
-            _path(simulated(len(names)), sim_colour, f"{label}, simulated [{unit}]",
-                  line_size=3),
-        ]  # fmt: skip
+        panels[unit].append(
+            _path(measured[quantity], measured_colour, f"{label}, measured [{unit}]")
+        )
+        panels[unit] += [_path(measured[f"{quantity}_{e}"], measured_colour,
+                               f"{label}, measured {word} per bin [{unit}]", line_size=0.75)
+                         for e, word in (("min", "lowest"), ("max", "highest"))
+                         if f"{quantity}_{e}" in measured]  # fmt: skip
+        panels[unit].append(_path(simulated(len(names)), sim_colour,
+                                  f"{label}, simulated [{unit}]", line_size=3))  # fmt: skip
     for unit, paths in panels.items():  # nothing of this unit measured: the simulation's
         if not paths:
             alone = [(q, s) for q, s in OVERLAID.items() if s[2] == unit]

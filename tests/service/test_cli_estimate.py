@@ -51,7 +51,8 @@ def test_json_is_si_and_compares_with_the_bit_speed(rig_csv, capsys, tmp_path) -
         topics = {ch.topic for ch in reader.get_summary().channels.values()}
         assert {"/estimate/surface", "/estimate/bit", "/estimate/measured"} <= topics
         bits = [json.loads(m.data) for _, ch, m in reader.iter_messages(topics=["/estimate/bit"])]
-    assert len(bits) == out["samples"]
+    # 100 Hz: shown in 20 ms bins (service/archive/display.py), 2 samples each
+    assert len(bits) == (out["samples"] + 1) // 2
     assert all(b["bit_speed_lo_rpm"] <= b["bit_speed_rpm"] <= b["bit_speed_hi_rpm"] for b in bits)
 
 

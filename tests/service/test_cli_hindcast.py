@@ -38,25 +38,29 @@ def test_a_record_is_replayed_and_archived_beside_the_run(tmp_path) -> None:  # 
         reader = make_reader(f)
         summary = reader.get_summary()
         assert summary is not None
+        # the 1 kHz record in 20 ms bins with their envelope (service/archive/display.py)
         assert sorted(c.topic for c in summary.channels.values()) == [
-            "/measured/events", "/measured/string"]  # fmt: skip
+            "/measured/envelope", "/measured/events", "/measured/string"]  # fmt: skip
         meas = [m for _, _, m in reader.iter_messages(topics=["/measured/string"],
                                                       log_time_order=True)]  # fmt: skip
     assert meas[0].log_time - sim[0].log_time == 1_000_000_000
-    assert len(meas) == 2001  # 8-10 s of the 1 kHz record
+    assert len(meas) == 101  # 8-10 s of the 1 kHz record: 100 bins of 20 samples, and one
+    first_bin = [float(r[UFRJ_BIT_SPEED]) for r in _rows_from(csv, 8.0, 20)]
     assert json.loads(meas[0].data)["speed_rad_s"][1] == pytest.approx(
-        float(_row_at(csv, 8.0)[UFRJ_BIT_SPEED]) * math.pi / 30, rel=1e-4, abs=1e-3
+        sum(first_bin) / 20 * math.pi / 30, rel=1e-4, abs=1e-3
     )
     layout = json.loads(Path(paths["layout"]).read_text(encoding="utf-8"))
     plotted = [p["value"] for p in layout["configById"]["Plot!speed"]["paths"]]
-    assert [p.split(".")[0] for p in plotted] == ["/measured/string", "/string"] * 2, plotted
+    assert [p.split(".")[0] for p in plotted] == [
+        "/measured/string", "/measured/envelope", "/measured/envelope", "/string"] * 2, plotted  # fmt: skip
 
 
-def _row_at(path, t_s: float) -> dict:  # noqa: ANN001
+def _rows_from(path, t_s: float, n: int) -> list[dict]:  # noqa: ANN001
     import csv as csv_module
 
     with open(path, encoding="utf-8") as f:
-        return next(r for r in csv_module.DictReader(f) if float(r[UFRJ_TIME]) >= t_s - 1e-9)
+        rows = [r for r in csv_module.DictReader(f) if float(r[UFRJ_TIME]) >= t_s - 1e-9]
+    return rows[:n]
 
 
 def test_inputs_without_any_the_model_can_take_are_refused() -> None:

@@ -98,6 +98,7 @@ def test_an_estimate_job_stores_its_run_with_the_archive_and_an_overlay(service,
 
     from mcap.reader import make_reader
 
+    from service.archive.display import display_bins
     from simcore.units import RAD_S_PER_RPM
 
     jid = submit(service, "/v1/estimates", body(csv_b64, series=True))
@@ -121,20 +122,28 @@ def test_an_estimate_job_stores_its_run_with_the_archive_and_an_overlay(service,
         got.setdefault(channel.topic, []).append(json.loads(message.data))
     assert set(got) == {"/estimate/surface", "/estimate/bit", "/estimate/measured",
                         "/estimate/figures"}  # fmt: skip
-    n = result["samples"]
+    # 100 Hz, faster than the viewer's bins (service/archive/display.py): 20 ms bins, the
+    # estimate each bin's mean, its band the bin's extremes; the result keeps the full rate
+    assert len(result["series"]["bit_speed"]) == result["samples"]
+    bins = display_bins(np.asarray(result["series"]["t_s"]))
+    assert bins is not None
+    n = len(bins.starts)
     assert all(
         len(got[t]) == n for t in ("/estimate/surface", "/estimate/bit", "/estimate/measured")
     )
     rpm = np.array([m["bit_speed_rpm"] for m in got["/estimate/bit"]])
     lo = np.array([m["bit_speed_lo_rpm"] for m in got["/estimate/bit"]])
     hi = np.array([m["bit_speed_hi_rpm"] for m in got["/estimate/bit"]])
-    np.testing.assert_allclose(rpm * RAD_S_PER_RPM, result["series"]["bit_speed"], rtol=1e-12)
+    full = np.asarray(result["series"]["bit_speed"])
+    np.testing.assert_allclose(rpm * RAD_S_PER_RPM, bins.mean(full), rtol=1e-12)
     assert np.all(lo <= rpm) and np.all(rpm <= hi)
     # the measured bit speed is the record's own (simulated truth, written to 8 digits)
     m = measured_from_result(simulate(CASE, output=OutputOptions(sample_hz=100.0))).window(15, 30)
     truth = np.interp(result["series"]["t_s"], m.t_s, m.bit_speed_rad_s) / RAD_S_PER_RPM
     measured = np.array([x["bit_speed_rpm"] for x in got["/estimate/measured"]])
-    np.testing.assert_allclose(measured, truth, rtol=1e-6, atol=1e-6)
+    np.testing.assert_allclose(measured, bins.mean(truth), rtol=1e-6, atol=1e-6)
+    lowest = np.array([x["bit_speed_min_rpm"] for x in got["/estimate/measured"]])
+    np.testing.assert_allclose(lowest, bins.low(truth), rtol=1e-6, atol=1e-6)
     (figures,) = got["/estimate/figures"]
     assert figures["figures"] == result["figures"]
     # the overlay: the one archive, with the layout that plots estimate, band and measurement
@@ -144,7 +153,8 @@ def test_an_estimate_job_stores_its_run_with_the_archive_and_an_overlay(service,
     assert [urlsplit(u).path for u in query["ds.url"]] == [run["mcap_url"]]
     layout = service.client.get(urlsplit(query["layoutUrl"][0]).path).json()
     speed = [p["value"] for p in layout["configById"]["Plot!estimate_speed"]["paths"]]
-    assert speed == ["/estimate/measured.bit_speed_rpm", "/estimate/bit.bit_speed_rpm",
+    assert speed == ["/estimate/measured.bit_speed_rpm", "/estimate/measured.bit_speed_min_rpm",
+                     "/estimate/measured.bit_speed_max_rpm", "/estimate/bit.bit_speed_rpm",
                      "/estimate/bit.bit_speed_lo_rpm", "/estimate/bit.bit_speed_hi_rpm",
                      "/estimate/surface.top_speed_rpm"]  # fmt: skip
     fields = {t: set(got[t][0]) for t in got}

@@ -9,9 +9,11 @@ import io
 import json
 
 import httpx
+import numpy as np
 import pytest
 from mcap.reader import make_reader
 
+from service.archive.display import display_bins
 from service.archive.messages import Resolution
 from tests.real_data import UFRJ_BIT_SPEED, UFRJ_MAP, UFRJ_TIME, UFRJ_TOP_SPEED, ufrj_rig_csv
 from tests.service.helpers import CALIBRATION_MAP as RIG_MAP
@@ -72,16 +74,24 @@ def test_the_ufrj_record_replayed_through_the_api(make_service) -> None:  # noqa
                                                      log_time_order=True)]  # fmt: skip
     # side by side on one clock: the record's first sample at the run's 1 s
     assert meas_rows[0].log_time - sim_rows[0].log_time == 1_000_000_000
-    assert len(meas_rows) == len(rows)
+    # a 1 kHz record is shown in 20 ms bins (service/archive/display.py): each the bin's
+    # mean at its first sample, the bin's lowest and highest on /measured/envelope
+    bins = display_bins(np.array([float(r[UFRJ_TIME]) for r in rows]))
+    assert bins is not None and len(meas_rows) == len(bins.starts)
+    top_rec = bins.mean(np.array([float(r[UFRJ_TOP_SPEED]) for r in rows]) * RPM)
+    bit = np.array([float(r[UFRJ_BIT_SPEED]) for r in rows]) * RPM
+    envelope = [json.loads(m.data) for _, _, m in meas.iter_messages(
+        topics=["/measured/envelope"], log_time_order=True)]  # fmt: skip
+    assert len(envelope) == len(meas_rows)
     speed = 0.5 * RESOLUTION.step("speed_rad_s") + 1e-6
-    for k in (0, len(rows) // 2, len(rows) - 1):
+    for k in (0, len(meas_rows) // 2, len(meas_rows) - 1):
         got = json.loads(meas_rows[k].data)
-        assert got["speed_rad_s"][0] == pytest.approx(float(rows[k][UFRJ_TOP_SPEED]) * RPM,
-                                                      rel=1e-6, abs=speed)  # fmt: skip
-        assert got["speed_rad_s"][1] == pytest.approx(float(rows[k][UFRJ_BIT_SPEED]) * RPM,
-                                                      rel=1e-6, abs=speed)  # fmt: skip
+        assert got["speed_rad_s"][0] == pytest.approx(top_rec[k], rel=1e-6, abs=speed)
+        assert got["speed_rad_s"][1] == pytest.approx(bins.mean(bit)[k], rel=1e-6, abs=speed)
+        assert envelope[k]["bit_speed_min_rad_s"] == pytest.approx(bins.low(bit)[k], rel=1e-9)
+        assert envelope[k]["bit_speed_max_rad_s"] == pytest.approx(bins.high(bit)[k], rel=1e-9)
     # the simulated top speed at the record's midpoint is the record's (imposed)
-    mid = meas_rows[len(rows) // 2]
+    mid = meas_rows[len(meas_rows) // 2]
     at = min(sim_rows, key=lambda m: abs(m.log_time - mid.log_time))
     measured_top = json.loads(mid.data)["speed_rad_s"][0]
     assert json.loads(at.data)["speed_rad_s"][0] == pytest.approx(measured_top, rel=0.05)

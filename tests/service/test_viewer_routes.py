@@ -16,10 +16,12 @@ import json
 import re
 
 import httpx
+import numpy as np
 import pytest
 from mcap.reader import make_reader
 
 from service.api.routes.viewer import FILES, IMMUTABLE, REVALIDATE
+from service.archive.display import display_bins
 from service.archive.layout import panel_topics
 from service.archive.messages import Resolution
 from service.config import Settings
@@ -192,34 +194,45 @@ def test_a_calibrations_run_opens_with_its_measurement(service) -> None:
     meas = make_reader(io.BytesIO(meas_bytes))
     summary = meas.get_summary()
     assert summary is not None
+    # faster than the viewer plots: in 20 ms bins with their envelope (archive/display.py)
     assert sorted(c.topic for c in summary.channels.values()) == [
-        "/measured/events", "/measured/string"]  # fmt: skip
+        "/measured/envelope", "/measured/events", "/measured/string"]  # fmt: skip
     assert {s.name for s in summary.schemas.values()} >= {"stickslip.MeasuredStringState"}
     # every topic the layout reads is in one of the two files, the measured ones in the second
     sim_summary = sim.get_summary()
     assert sim_summary is not None
     sim_topics = {c.topic for c in sim_summary.channels.values()}
-    assert panel_topics(layout) <= sim_topics | {"/measured/string"}
+    assert panel_topics(layout) <= sim_topics | {"/measured/string", "/measured/envelope"}
     for pid in ("Plot!speed", "Plot!torque"):
         paths = [p["value"] for p in layout["configById"][pid]["paths"]]
-        assert [p.split(".")[0] for p in paths] == ["/measured/string", "/string"] * 2, paths
+        assert [p.split(".")[0] for p in paths] == [
+            "/measured/string", "/measured/envelope", "/measured/envelope", "/string"] * 2, paths  # fmt: skip
 
-    # The measurement's time 0 is the simulated run's 1.5 s (its warm-up); its samples are
-    # the CSV's rows from 6 s, as given.
+    # The measurement's time 0 is the simulated run's 1.5 s (its warm-up); its bins are the
+    # CSV's rows from 6 s, 20 ms each: the mean at the bin's first row, its extremes beside.
     sim_start = min(m.log_time for _, _, m in sim.iter_messages(topics=["/string"]))
     rows = [m for _, _, m in meas.iter_messages(topics=["/measured/string"], log_time_order=True)]
+    envelope = [json.loads(m.data) for _, _, m in meas.iter_messages(
+        topics=["/measured/envelope"], log_time_order=True)]  # fmt: skip
     assert rows[0].log_time - sim_start == 1_500_000_000
     raw = base64.b64decode(body["measurement"]["data_base64"]).decode()
-    table = [r for r in csv.DictReader(io.StringIO(raw)) if float(r["t"]) >= 6.0 - 1e-9]
+    table = [r for r in csv.DictReader(io.StringIO(raw))
+             if 6.0 - 1e-9 <= float(r["t"]) <= 10.0 + 1e-9]  # fmt: skip
+    bins = display_bins(np.array([float(r["t"]) for r in table]))
+    assert bins is not None and len(rows) == len(envelope) == len(bins.starts)
+    bit = np.array([float(r["bit"]) for r in table])
+    tq = bins.mean(np.array([float(r["tq"]) for r in table]))
     for k in (0, 1, len(rows) // 2, len(rows) - 1):
         got = json.loads(rows[k].data)
         t_ns = rows[k].log_time - rows[0].log_time
-        assert t_ns == pytest.approx((float(table[k]["t"]) - 6.0) * 1e9, abs=2e3)
-        # as the CSV says, to the archive's resolution (half a step, and the CSV's 6 digits)
+        first = table[int(bins.starts[k])]
+        assert t_ns == pytest.approx((float(first["t"]) - 6.0) * 1e9, abs=2e3)
+        # the bin's mean, to the archive's resolution (half a step, and the CSV's 6 digits)
         speed, torque = (0.5 * RESOLUTION.step(q) + 1e-6 for q in ("speed_rad_s", "torque_nm"))
-        assert got["speed_rad_s"][1] == pytest.approx(float(table[k]["bit"]), rel=1e-6, abs=speed)
-        assert got["motor_torque_nm"] == pytest.approx(float(table[k]["tq"]), rel=1e-6, abs=torque)
-    assert len(rows) == len(table)
+        assert got["speed_rad_s"][1] == pytest.approx(bins.mean(bit)[k], rel=1e-6, abs=speed)
+        assert got["motor_torque_nm"] == pytest.approx(tq[k], rel=1e-6, abs=torque)
+        assert envelope[k]["bit_speed_min_rad_s"] == pytest.approx(bins.low(bit)[k])
+        assert envelope[k]["bit_speed_max_rad_s"] == pytest.approx(bins.high(bit)[k])
 
     # served as the run's archive is (Range, ETag); made once, removed with its run
     part = service.client.get(run["measured_mcap_url"], headers={"Range": "bytes=0-7"})
