@@ -46,8 +46,10 @@ from simcore.results.figures import measured_figures
 from simcore.results.measured import MeasuredSeries
 from simcore.spec.model_plain import model_to_dict
 from simcore.studies.lab_rig import measure, rig_case
+from tests.real_data import UFRJ_MAP, UFRJ_RIG_CSV, UFRJ_TIME
 from tests.service.helpers import HINDCAST_LOG_MAP as LOG_MAP
 from tests.service.helpers import HINDCAST_RIG as RIG_TRUE
+from tests.service.helpers import UFRJ_HINDCAST_MODEL as UFRJ_MODEL
 from tests.service.helpers import calibration_request
 from tests.service.helpers import hindcast_rig_csv as logged_rig_csv
 
@@ -458,6 +460,54 @@ def test_a_hindcasts_run_opens_with_its_record_in_lichtblick(
     # top and bit speed, measured and simulated; the torque on bit, measured and simulated
     assert len(case["plots"]["Plot!speed"]) == 4 and len(case["plots"]["Plot!torque"]) >= 2
     assert "/measured/string" in case["topics"] and "/string" in case["topics"]
+    (seen,) = _view([case], tmp_path)
+    problems = _problems(case, seen)
+    assert not problems, json.dumps(problems, indent=1)
+
+
+def _record_at_1_khz() -> tuple[str, bytes, dict[str, Any], list[str]]:
+    """(name, CSV bytes, model, map) of a 1 kHz record: 8-12 s of the UFRJ rig's record
+    where tests/real_data.py finds it (cut there: the request body limit), else the
+    synthetic rig's log at 1 kHz (5-10 s)."""
+    if UFRJ_RIG_CSV.is_file():
+        lines = UFRJ_RIG_CSV.read_text(encoding="utf-8").splitlines(keepends=True)
+        column = lines[0].strip().split(",").index(UFRJ_TIME)
+        rows = [r for r in lines[1:] if 8.0 - 1e-9 <= float(r.split(",")[column]) <= 12.0 + 1e-9]
+        cut = "".join([lines[0], *rows]).encode()
+        return "hindcast_ufrj_1khz", cut, UFRJ_MODEL, UFRJ_MAP.split(",")
+    return "hindcast_1khz", logged_rig_csv(1000.0), RIG_TRUE, LOG_MAP
+
+
+# The overlay of a 1 kHz record: the record goes to the viewer in 20 ms bins with their
+# lowest and highest value (service/archive/display.py), so no topic passes the viewer's
+# 60 Hz and no alert is raised; each measured series, its envelope and the simulated one
+# drawn. The run's own archive is at 50 Hz (its sample_hz).
+def test_a_hindcast_of_a_1_khz_record_opens_without_an_alert_in_lichtblick(
+    service_url: str, tmp_path: Path
+) -> None:
+    name, record, model, columns = _record_at_1_khz()
+    params = [("model", json.dumps(model)), ("warmup_s", "1"), ("sample_hz", "50"),
+              *(("map", m) for m in columns)]  # fmt: skip
+    with httpx.Client(base_url=service_url, timeout=30) as c:
+        r = c.post("/v1/simulations/hindcast", params=params, content=record,
+                   headers={"Content-Type": "text/csv"})  # fmt: skip
+        assert r.status_code == 202, r.text
+        deadline = time.monotonic() + 240
+        while (job := c.get(f"/v1/jobs/{r.json()['id']}").json())["status"] in (
+            "queued",
+            "running",
+        ):
+            assert time.monotonic() < deadline, job
+            time.sleep(0.2)
+        assert job["status"] == "succeeded", job["error"]
+        run = c.get(f"/v1/runs/{job['run_ids'][0]}").json()
+        target = httpx.URL(c.get(run["overlay_viewer_url"]).headers["location"])
+        layout = httpx.get(target.params["layoutUrl"]).json()
+    case = _case_of(name, f"{service_url}{run['overlay_viewer_url']}", layout,
+                    scene=[SCENE_COLOURS[-1]], origins=[service_url])  # fmt: skip
+    speed = [p["value"] for p in layout["configById"]["Plot!speed"]["paths"]]
+    assert "/measured/envelope.bit_speed_min_rad_s" in speed, speed
+    assert "/measured/envelope" in case["topics"] and "/measured/string" in case["topics"]
     (seen,) = _view([case], tmp_path)
     problems = _problems(case, seen)
     assert not problems, json.dumps(problems, indent=1)
