@@ -81,12 +81,18 @@ def record_rate_hz(t_s: np.ndarray) -> float:
     return (len(t) - 1) / span if span > 0 else 0.0
 
 
+def binned(rate_hz: float, display_hz: float = DISPLAY_HZ) -> bool:
+    """Whether a record at ``rate_hz`` is shown in bins (a record logged at the bins' own
+    rate, its times rounded in a file, is not)."""
+    return rate_hz > display_hz * (1.0 + 1e-6)
+
+
 def display_bins(t_s: np.ndarray, *, display_hz: float = DISPLAY_HZ) -> Bins | None:
     """The bins of ``t_s`` (sorted), or None when it is no faster than ``display_hz`` (it
     is shown as it is)."""
     t = np.asarray(t_s, dtype=np.float64)
     rate = record_rate_hz(t)
-    if rate <= display_hz:
+    if not binned(rate, display_hz):
         return None
     k = np.floor((t - t[0]) * display_hz + 1e-9).astype(np.int64)
     starts = np.flatnonzero(np.diff(k, prepend=k[0] - 1) != 0)

@@ -245,11 +245,11 @@ def get_run_layout(run_id: str, state: StateDep) -> dict[str, Any]:
 
 def estimate_layout_of(row: dict[str, Any]) -> dict[str, Any]:
     """An estimate's run's layout: the measured signals are those its result compares."""
-    from ...archive.display import DISPLAY_HZ
+    from ...archive.display import binned
     from ...archive.estimate_archive import estimate_layout
 
     return estimate_layout([c["signal"] for c in row["result"].get("comparisons") or ()],
-                           enveloped=float(row["sample_hz"]) > DISPLAY_HZ)  # fmt: skip
+                           enveloped=binned(float(row["sample_hz"])))  # fmt: skip
 
 
 def _stored_string(spec: dict[str, Any]) -> DrillString:
