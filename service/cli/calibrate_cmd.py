@@ -22,6 +22,7 @@ from service.measured import default_map, parse_map, read_measured
 from service.schemas.calibrations import calibration_options
 from simcore.errors import ParameterError
 from simcore.results.threshold import STICK_THRESHOLD_RPM
+from simcore.spec.friction_law import FRICTION_LAWS
 from simcore.studies.calibrate import Calibration, calibrate
 from simcore.studies.calibrate_equations import EQUATIONS
 from simcore.studies.calibrate_params import FITTABLE
@@ -74,6 +75,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--bit-torque-sensor", choices=sorted(BIT_TORQUE_SENSORS),
                    default="above_bit", help="where the record's torque on bit was read: "
                    "the string above the bit, or the contact below the bit's inertia")  # fmt: skip
+    p.add_argument("--friction-law", choices=sorted(FRICTION_LAWS), default="hybrid",
+                   help="the bit's friction law in every run; lugre (friction with memory) "
+                   "makes bristle_stiffness and bristle_damping fittable, from a first guess "
+                   "where the template's formation has no bristles")  # fmt: skip
     p.add_argument("--equations", metavar="E,...", help="the equations of motion the linear "
                    f"stage may use, of {','.join(EQUATIONS)} (default: all; the rest goes to "
                    "the search)")  # fmt: skip
@@ -118,6 +123,7 @@ def run(args: argparse.Namespace) -> int:
         warmup_s=args.warmup,
         stick_threshold_rpm=args.stick_threshold_rpm,
         bit_torque_sensor=args.bit_torque_sensor,
+        friction_law=args.friction_law,
         equations=None
         if args.equations is None
         else tuple(e.strip() for e in args.equations.split(",") if e.strip()),
@@ -171,7 +177,8 @@ def format_calibration(cal: Calibration) -> str:
     figure against the data's spread, and the parameters the data cannot tell apart."""
     lines = [cal.verdict,
              f"calibrated on {cal.window_s[0]:g} .. {cal.window_s[1]:g} s, "
-             f"{cal.evaluations} simulations, loss {_fmt(cal.loss)}"]  # fmt: skip
+             f"{cal.evaluations} simulations, loss {_fmt(cal.loss)}, friction law "
+             f"{cal.friction_law}"]  # fmt: skip
     for f in cal.fitted:
         windows = "" if cal.windows is None else f", windows +- {_fmt(f.window_std)}"
         lines.append(f"{f.name:16s} {_fmt(f.value):>10s} +- {_fmt(f.std):<10s} {f.unit:10s} "

@@ -9,6 +9,8 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Field, model_validator
 
+from simcore.spec.friction_law import FRICTION_LAWS
+from simcore.spec.options import SolverOptions
 from simcore.studies.calibrate import CalibrationOptions
 from simcore.studies.calibrate_params import FITTABLE
 from simcore.units import rpm_to_rad_s
@@ -18,6 +20,7 @@ from .inputs import ModelDict
 from .measurements import Format
 
 MAX_MEASUREMENT_BYTES = 32 * 1024 * 1024
+FrictionLawName = Literal[tuple(FRICTION_LAWS)]  # type: ignore[valid-type]
 REMOVED_WORKERS = (
     "not a field any more: a calibration job spreads its simulations over every worker of "
     "the service (STICKSLIP_WORKERS processes, or the Dask cluster's workers); remove it"
@@ -76,6 +79,13 @@ class CalibrationRequest(Strict):
         None, ge=0, le=1000, description="a fixed stick threshold (default: measure's rule)"
     )
     bit_torque_sensor: Literal["above_bit", "at_contact"] = "above_bit"
+    friction_law: FrictionLawName = Field(
+        "hybrid",
+        description="the bit's friction law in every run (simcore.spec.friction_law): "
+        f"{'; '.join(f'{k}: {v.summary}' for k, v in FRICTION_LAWS.items())}. With lugre, "
+        "bristle_stiffness and bristle_damping can be fitted; a template without "
+        "formation.bristles starts from a first guess, said in the result's notes",
+    )
     replay_inputs: bool = Field(
         False,
         description="drive every run with the measurement's WOB and, with an imposed_speed "
@@ -131,9 +141,11 @@ class CalibrationRequest(Strict):
 
 
 def calibration_options(
-    *, stick_threshold_rpm: float | None, **settings: Any
+    *, stick_threshold_rpm: float | None, friction_law: str = "hybrid", **settings: Any
 ) -> CalibrationOptions:
     """The core's options from a request's or the CLI's settings: the one conversion of the
-    stick threshold from r/min (None: the record's own, measure's rule)."""
+    stick threshold from r/min (None: the record's own, measure's rule), the friction law
+    into the runs' solver options."""
     threshold = None if stick_threshold_rpm is None else rpm_to_rad_s(stick_threshold_rpm)
-    return CalibrationOptions(stick_threshold_rad_s=threshold, **settings)
+    solver = SolverOptions(friction=friction_law)  # type: ignore[arg-type]
+    return CalibrationOptions(stick_threshold_rad_s=threshold, solver=solver, **settings)

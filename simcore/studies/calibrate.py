@@ -42,7 +42,7 @@ from .calibrate_equations import EQUATIONS, LinearFit, linear_fit
 from .calibrate_hindcast import hindcast_case, replayed
 from .calibrate_linear import correlation_of
 from .calibrate_loss import FAILED, Objective, Target
-from .calibrate_params import FITTABLE, apply, check_fit, resolve_bounds
+from .calibrate_params import FITTABLE, apply, check_fit, resolve_bounds, with_first_bristles
 from .calibrate_quality import FitQuality, assess
 from .calibrate_sensor import check_sensor, measured_from_run
 from .calibrate_windows import WindowSpread, split_windows, spread
@@ -73,7 +73,11 @@ class CalibrationOptions:
         equations: the equations of motion the linear stage may use
             (:data:`simcore.studies.calibrate_equations.EQUATIONS` names); None: every one.
             A parameter none of them gives is fitted by the search.
-        solver: integration settings of every run.
+        solver: integration settings of every run, its friction law among them
+            (``SolverOptions.friction``: ``lugre`` fits with friction with memory; the
+            bristles' ``bristle_stiffness``, ``bristle_damping`` are then fittable, and a
+            template without bristles starts from
+            :func:`~simcore.studies.calibrate_params.first_bristles`, said in the notes).
         bootstrap_windows: repeat the calibration on this many contiguous windows of the
             record for a data-driven std (:mod:`simcore.studies.calibrate_windows`); 0: no.
         replay_inputs: drive every run with the record's measured WOB and, with an
@@ -167,6 +171,9 @@ class Calibration:
     failed_candidates: int = 0
     notes: tuple[str, ...] = ()
     stick_threshold_rad_s: float | None = None  # the one applied (fixed, or the measure rule)
+    # the friction law the fit ran (SolverOptions.friction): the model's bristles are
+    # that law's, so run ``case`` with it
+    friction_law: str = "hybrid"
 
     @property
     def verdict(self) -> str:
@@ -184,6 +191,7 @@ class Calibration:
             "failed_candidates": self.failed_candidates,
             "notes": list(self.notes),
             "stick_threshold_rad_s": self.stick_threshold_rad_s,
+            "friction_law": self.friction_law,
             "model": model_to_dict(self.case),
             "fitted": {f.name: f.to_dict() for f in self.fitted},
             "comparison": self.comparison,
@@ -335,13 +343,15 @@ def calibrate(
             be simulated is a penalty.
     """
     opts = options or CalibrationOptions()
+    law = opts.solver.friction
+    template, first_note = with_first_bristles(template, law)
     original = template
     # the bit speed is compared sample by sample only where the top's motion is replayed:
     # under its own drive the model's cycles keep their own phase
     waveform = opts.replay_inputs and "top_speed" in replayed(measured, template)
     if opts.replay_inputs:
         template = hindcast_case(template, measured, warmup_s=opts.warmup_s)
-    names = check_fit(fit, template)
+    names = check_fit(fit, template, law)
     ranges = dict(zip(names, resolve_bounds(names, template, bounds or {}), strict=True))
     threshold = calibration_threshold(measured, opts.stick_threshold_rad_s)
     lin = linear_fit(template, measured, names, threshold, ranges,
@@ -352,6 +362,8 @@ def calibrate(
     for n, why in lin.handed_over.items():
         reasons.setdefault(why, []).append(n)
     notes = [f"{', '.join(ns)}: {why}; fitted by the search instead" for why, ns in reasons.items()]
+    if first_note is not None:
+        notes.insert(0, first_note)
     target = Target.of(measured, threshold)
     obj = Objective(case, rest, tuple(ranges[n] for n in rest), target, opts.warmup_s, opts.solver,
                     sensor=opts.bit_torque_sensor, waveform=waveform)  # fmt: skip
@@ -378,7 +390,7 @@ def calibrate(
             )
         r0, jac = _jacobian(obj, x, books)
         evaluations += 1 + len(x)
-        std = _search_std(jac, r0, np.array([hi - lo for lo, hi in obj.bounds]))
+        std = _search_std(jac, r0, obj.widths_at(x))
         correlation.update(_search_correlation(jac, rest))
         for n, xi in zip(rest, x, strict=True):
             if xi <= 1e-3 or xi >= 1 - 1e-3:
@@ -417,7 +429,7 @@ def calibrate(
         progress(1.0)
     return Calibration(
         case, fitted, comparison, loss, evaluations, lin, window, best, spread_, kept,
-        quality, correlation, books.failed, tuple(notes), threshold,
+        quality, correlation, books.failed, tuple(notes), threshold, law,
     )  # fmt: skip
 
 

@@ -33,7 +33,7 @@ from ..results.threshold import oscillation_period_s, stuck_intervals
 from ..solvers.dispatch import simulate
 from ..spec.case import SimulationCase
 from ..spec.options import MAX_SAMPLE_HZ, OutputOptions, SolverOptions
-from .calibrate_params import apply
+from .calibrate_params import FITTABLE, apply
 from .calibrate_sensor import measured_from_run
 
 LOG = logging.getLogger("simcore.calibrate")
@@ -132,6 +132,12 @@ class Target:
         return np.asarray(out)
 
 
+def _mapped(name: str, x: float, lo: float, hi: float) -> float:
+    if FITTABLE[name].log_scale:
+        return float(lo * (hi / lo) ** x)
+    return lo + x * (hi - lo)
+
+
 @dataclass(frozen=True)
 class Objective:
     """Residuals of normalised parameters ``x`` in [0, 1]^p (mapped onto ``bounds``)."""
@@ -171,11 +177,20 @@ class Objective:
 
     def values_of(self, x: np.ndarray) -> dict[str, float]:
         """The parameters at ``x``, each inside its bounds (clipped after the mapping too:
-        ``lo + 1.0 * (hi - lo)`` can round past ``hi``, a value the model refuses)."""
+        ``lo + 1.0 * (hi - lo)`` can round past ``hi``, a value the model refuses); a
+        parameter of :attr:`Fittable.log_scale` mapped along its logarithm."""
         return {
-            n: min(max(lo + float(np.clip(xi, 0.0, 1.0)) * (hi - lo), lo), hi)
+            n: min(max(_mapped(n, float(np.clip(xi, 0.0, 1.0)), lo, hi), lo), hi)
             for n, xi, (lo, hi) in zip(self.names, x, self.bounds, strict=True)
         }
+
+    def widths_at(self, x: np.ndarray) -> np.ndarray:
+        """``d value / d x`` per parameter at ``x`` (a std in ``x`` times it is the value's)."""
+        out = []
+        for n, xi, (lo, hi) in zip(self.names, x, self.bounds, strict=True):
+            v = _mapped(n, float(np.clip(xi, 0.0, 1.0)), lo, hi)
+            out.append(v * np.log(hi / lo) if FITTABLE[n].log_scale else hi - lo)
+        return np.asarray(out, dtype=np.float64)
 
     def case_of(self, x: np.ndarray) -> SimulationCase:
         case = apply(self.template, self.values_of(x))

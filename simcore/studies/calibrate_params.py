@@ -3,8 +3,9 @@
 Each :class:`Fittable` names a number of a :class:`SimulationCase` (friction levels and the
 friction curve's parameters, :mod:`simcore.spec.friction_curve`, damping, stiffness,
 inertia, drive: a PI loop's gains and limit, a motor line's stall torque and no-load
-speed), its unit, its physical limits (a row of :data:`simcore.spec.bounds.BOUNDS`) and its
-default search range around the template's value. On a chain longer than two inertias, ``stiffness`` and
+speed; the LuGre law's bristles, :class:`simcore.spec.friction_law.Bristles`), its unit, its
+physical limits (a row of :data:`simcore.spec.bounds.BOUNDS`) and its default search range
+around the template's value (or one the physics gives, as the bristles' are). On a chain longer than two inertias, ``stiffness`` and
 ``link_damping`` scale every link in proportion (the value is the top link's): a surface
 measurement sees the string as a whole, not link by link.
 """
@@ -43,6 +44,11 @@ class Fittable:
             3, an inertia, a stiffness, a gain or a curve's shape to a factor of 10.
         zero_hi: where the template's value is 0 (no damping, no viscous term), the default
             range is ``[0, zero_hi(template)]``; None: a 0 has no default range.
+        default_range: the default range from the template's physics, in place of the
+            spread (the bristles': a presliding angle, a damping ratio).
+        log_scale: the search moves along ``log(value)`` (a range of decades).
+        law: the friction law (:data:`simcore.spec.friction_law.FRICTION_LAWS`) whose
+            parameter it is; None: a parameter of every law.
     """
 
     name: str
@@ -52,6 +58,9 @@ class Fittable:
     field: str
     spread: float = 3.0
     zero_hi: Callable[[SimulationCase], float] | None = None
+    default_range: Callable[[SimulationCase], tuple[float, float]] | None = None
+    log_scale: bool = False
+    law: str | None = None
 
     @property
     def limits(self) -> tuple[float, float]:
@@ -158,6 +167,22 @@ def _drive(field: str, kinds: tuple[type, ...]) -> tuple[Callable, Callable]:
     return get, lambda c, v: replace(c, drive=replace(c.drive, **{field: float(v)}))
 
 
+def _bristles(field: str) -> tuple[Callable, Callable]:
+    """A parameter of the formation's bristles (the LuGre law's; a template with that law and
+    none gets :func:`first_bristles` before the fit)."""
+
+    def get(c: SimulationCase) -> float:
+        if c.formation.bristles is None:
+            raise ParameterError("fit", field, "bristles on the template's formation (lugre's)")
+        return float(getattr(c.formation.bristles, field))
+
+    def set_(c: SimulationCase, v: float) -> SimulationCase:
+        bristles = replace(c.formation.bristles, **{field: float(v)})  # type: ignore[type-var]
+        return replace(c, formation=replace(c.formation, bristles=bristles))
+
+    return get, set_
+
+
 def _row(name: str, unit: str, pair: tuple[Callable, Callable], field: str, **kw: Any) -> Fittable:
     return Fittable(name, unit, pair[0], pair[1], field, **kw)
 
@@ -172,6 +197,50 @@ def _critical(c: SimulationCase) -> float:
 def _viscous_hi(c: SimulationCase) -> float:
     """A viscous friction term as large as the whole static level at 10 rad/s."""
     return max(c.formation.mu_s, 1e-3) / 10.0
+
+
+# The bristles' physics (normalised LuGre: dz/dt = w - sigma0 |w| z / mu(w), T = R W (sigma0 z
+# + sigma1 dz/dt)). In steady slip z = mu / sigma0, so mu_s / sigma0 is the presliding angle
+# at break-away: the bit turns that far on the bristles before it breaks loose. The default
+# range runs from a contact stiffer than a 1 kHz speed record resolves (0.1 mrad) to one
+# whose give is a fair part of a stick-slip cycle's twist (0.1 rad; the UFRJ rig twists ~0.7);
+# three decades, so searched on a log scale.
+PRESLIDING_RAD = (1e-4, 1e-1)
+FIRST_PRESLIDING_RAD = 1e-3  # a template with the law and no bristles: their first guess
+# The bristle's damping sigma1 by its damping ratio on the bit's inertia: the bristle is a
+# torsional spring R W sigma0 on J_b, critically damped at sigma1 = 2 sqrt(sigma0 J_b / (R W)).
+# Up to twice critical by default (more only slows the presliding, which the record cannot
+# resolve); the first guess lightly damped.
+MAX_BRISTLE_DAMPING_RATIO = 2.0
+FIRST_BRISTLE_DAMPING_RATIO = 0.1
+
+
+def _bit_load_nm(c: SimulationCase) -> float:
+    """``R W`` [N m]: the bit-rock torque per unit friction coefficient (at least 1 N of WOB,
+    so that an off-bottom template still has a scale)."""
+    return c.string.bit.radius_m * max(c.wob_n, 1.0)
+
+
+def critical_bristle_damping(c: SimulationCase, stiffness_per_rad: float) -> float:
+    """``sigma1`` [s/rad] at damping ratio 1 of the bristle ``stiffness_per_rad`` on the bit."""
+    return 2.0 * float(np.sqrt(stiffness_per_rad * c.string.inertia_kg_m2[-1] / _bit_load_nm(c)))
+
+
+def _presliding_range(c: SimulationCase) -> tuple[float, float]:
+    mu_s = max(c.formation.mu_s, 1e-6)
+    return mu_s / PRESLIDING_RAD[1], mu_s / PRESLIDING_RAD[0]
+
+
+def _bristle_damping_range(c: SimulationCase) -> tuple[float, float]:
+    sigma0 = FITTABLE["bristle_stiffness"].get(c)
+    return 0.0, MAX_BRISTLE_DAMPING_RATIO * critical_bristle_damping(c, sigma0)
+
+
+def first_bristles(c: SimulationCase) -> tuple[float, float]:
+    """``(sigma0, sigma1)`` of a template with the LuGre law and no bristles: a presliding
+    angle of :data:`FIRST_PRESLIDING_RAD`, damping ratio :data:`FIRST_BRISTLE_DAMPING_RATIO`."""
+    sigma0 = max(c.formation.mu_s, 1e-6) / FIRST_PRESLIDING_RAD
+    return sigma0, FIRST_BRISTLE_DAMPING_RATIO * critical_bristle_damping(c, sigma0)
 
 
 OPEN_MARGIN = 1e-9
@@ -270,17 +339,61 @@ FITTABLE: dict[str, Fittable] = {
             "drive.no_load_speed_rad_s",
             spread=2.0,
         ),  # fmt: skip
+        _row(
+            "bristle_stiffness",
+            "1/rad",
+            _bristles("stiffness_per_rad"),
+            "formation.bristles.stiffness_per_rad",
+            default_range=_presliding_range,
+            log_scale=True,
+            law="lugre",
+        ),  # fmt: skip
+        _row(
+            "bristle_damping",
+            "s/rad",
+            _bristles("damping_s_per_rad"),
+            "formation.bristles.damping_s_per_rad",
+            default_range=_bristle_damping_range,
+            law="lugre",
+        ),  # fmt: skip
     )
 }
 
 
-def check_fit(names: Sequence[str], template: SimulationCase) -> tuple[str, ...]:
-    """The fitted names, each known and readable on the template, none twice."""
+def with_first_bristles(template: SimulationCase, law: str) -> tuple[SimulationCase, str | None]:
+    """The template ready for ``law``: a law with bristles (a row of :data:`FITTABLE` of
+    that law on ``formation.bristles``) and a formation without them gets
+    :func:`first_bristles`, and the note saying so; anything else comes back unchanged."""
+    has = any(f.law == law and f.field.startswith("formation.bristles.") for f in FITTABLE.values())
+    if not has or template.formation.bristles is not None:
+        return template, None
+    from ..spec.friction_law import Bristles
+
+    sigma0, sigma1 = first_bristles(template)
+    bristles = Bristles(stiffness_per_rad=sigma0, damping_s_per_rad=sigma1)
+    case = replace(template, formation=replace(template.formation, bristles=bristles))
+    return case, (
+        f"bristles: none on the template's formation; started from stiffness {sigma0:.4g} 1/rad "
+        f"(presliding angle {FIRST_PRESLIDING_RAD:g} rad at break-away) and damping "
+        f"{sigma1:.4g} s/rad (damping ratio {FIRST_BRISTLE_DAMPING_RATIO:g} on the bit)"
+    )
+
+
+def check_fit(
+    names: Sequence[str], template: SimulationCase, friction_law: str = "hybrid"
+) -> tuple[str, ...]:
+    """The fitted names, each known, a parameter of ``friction_law`` (or of every law) and
+    readable on the template, none twice."""
     if not names:
         raise ParameterError("fit", "", f"at least one of {sorted(FITTABLE)}")
     for name in names:
         if name not in FITTABLE:
             raise ParameterError("fit", name, f"one of {sorted(FITTABLE)}")
+        law = FITTABLE[name].law
+        if law is not None and law != friction_law:
+            raise ParameterError(
+                "fit", name, f"a parameter of the friction law in use ({friction_law}): {law}'s"
+            )
         try:
             FITTABLE[name].get(template)
         except ParameterError as exc:  # named by the fitted name, not the field behind it
@@ -291,11 +404,14 @@ def check_fit(names: Sequence[str], template: SimulationCase) -> tuple[str, ...]
 
 
 def default_bounds(name: str, template: SimulationCase) -> tuple[float, float]:
-    """The row's spread either side of the template's value (``[0, zero_hi]`` for a 0),
-    inside its physical limits."""
+    """The row's spread either side of the template's value (``[0, zero_hi]`` for a 0), or
+    its physical range (:attr:`Fittable.default_range`), inside its physical limits."""
     f = FITTABLE[name]
     v = f.get(template)
     lo, hi = f.limits
+    if f.default_range is not None:
+        a, b = f.default_range(template)
+        return max(lo, a), min(hi, b)
     if v <= 0:
         if f.zero_hi is None or lo > 0:
             raise ParameterError(
@@ -329,6 +445,9 @@ def resolve_bounds(
                 f"overlapping the physical range {BOUNDS[f.field].text()}",
                 f.unit,
             )
+        if f.log_scale and lo <= 0:
+            raise ParameterError(f"bounds.{name}", f"{lo:g}:{hi:g}", "lo > 0 (searched on a log "
+                                 "scale)", f.unit)  # fmt: skip
         out.append((lo, hi))
     return tuple(out)
 

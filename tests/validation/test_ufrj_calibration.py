@@ -25,7 +25,7 @@ import pytest
 from simcore.results.figures import measured_from_result
 from simcore.solvers.dispatch import simulate
 from simcore.spec.drive import ImposedSpeedDrive
-from simcore.spec.options import OutputOptions
+from simcore.spec.options import OutputOptions, SolverOptions
 from simcore.studies.calibrate_equations import linear_fit
 from simcore.studies.calibrate_hindcast import hindcast_case
 from simcore.studies.calibrate_params import FITTABLE
@@ -38,6 +38,7 @@ from tests.validation.ufrj_calib import (
     calibration,
     first_guess,
     record,
+    solver,
 )
 
 WARMUP_S = 3.0
@@ -45,26 +46,32 @@ WARMUP_S = 3.0
 NOTE_STIFFNESS, NOTE_BIT_INERTIA = 3.2, 0.003
 
 
-def _run(case, warmup_s: float = WARMUP_S):  # noqa: ANN001, ANN202
-    run = simulate(case, output=OutputOptions(sample_hz=1000.0, stick_threshold_rad_s=THRESHOLD))
+def _run(case, warmup_s: float = WARMUP_S, solver: SolverOptions | None = None):  # noqa: ANN001, ANN202
+    output = OutputOptions(sample_hz=1000.0, stick_threshold_rad_s=THRESHOLD)
+    run = simulate(case, solver=solver or SolverOptions(), output=output)
     return measured_from_result(run).window(warmup_s, None)
 
 
-def replayed(model, window: tuple[float, float]) -> dict[str, float | None]:  # noqa: ANN001
+def replayed(
+    model,
+    window: tuple[float, float],
+    solver: SolverOptions | None = None,  # noqa: ANN001
+) -> dict[str, float | None]:
     """The window's figures of ``model`` replaying the window's measured top speed and WOB,
-    and the bit speed's waveform correlation with the measured."""
+    and the bit speed's waveform correlation with the measured (``solver``: the route's
+    friction law)."""
     import numpy as np
 
     series = record().window(*window)
     imposed = replace(model, drive=ImposedSpeedDrive(speed_rad_s=1.0), initial=None)
-    sim = _run(hindcast_case(imposed, series, warmup_s=WARMUP_S))
+    sim = _run(hindcast_case(imposed, series, warmup_s=WARMUP_S), solver=solver)
     out = window_figures(sim, THRESHOLD, None)
     w_sim = np.interp(series.t_s - series.t_s[0] + WARMUP_S, sim.t_s, sim.bit_speed_rad_s)
     out["waveform_correlation"] = float(np.corrcoef(series.bit_speed_rad_s, w_sim)[0, 1])
     return out
 
 
-def at_operating_point(model, window: tuple[float, float]):  # noqa: ANN001, ANN201
+def at_operating_point(model, window: tuple[float, float], solver=None):  # noqa: ANN001, ANN201
     """The motor-driven ``model`` at the window's WOB (replayed), its motor's no-load speed
     (the voltage) set so that the simulated top speed's mean is the window's (a secant)."""
     series = record().window(*window)
@@ -74,7 +81,7 @@ def at_operating_point(model, window: tuple[float, float]):  # noqa: ANN001, ANN
 
     def miss(w_nl: float) -> float:
         case = replace(base, drive=replace(base.drive, no_load_speed_rad_s=w_nl))
-        return float(_run(case).top_speed_rad_s.mean()) - target
+        return float(_run(case, solver=solver).top_speed_rad_s.mean()) - target
 
     a, b = base.drive.no_load_speed_rad_s, base.drive.no_load_speed_rad_s + 1.0
     fa, fb = miss(a), miss(b)
@@ -86,8 +93,13 @@ def at_operating_point(model, window: tuple[float, float]):  # noqa: ANN001, ANN
     return replace(base, drive=replace(base.drive, no_load_speed_rad_s=b))
 
 
-def motor_driven(model, window: tuple[float, float]) -> dict[str, float | None]:  # noqa: ANN001
-    return window_figures(_run(at_operating_point(model, window)), THRESHOLD, None)
+def motor_driven(
+    model,
+    window: tuple[float, float],
+    solver: SolverOptions | None = None,  # noqa: ANN001
+) -> dict[str, float | None]:
+    case = at_operating_point(model, window, solver)
+    return window_figures(_run(case, solver=solver), THRESHOLD, None)
 
 
 def measured(window: tuple[float, float]) -> dict[str, float | None]:
@@ -178,5 +190,5 @@ if __name__ == "__main__":  # the table of docs/validation.md
         print("notes:", *cal.notes, sep="\n  ")
         run = motor_driven if route.startswith("motor_line") else replayed
         for w in WINDOWS:
-            print(w, "first guess", _cell(run(first_guess(route), w)))
-            print(w, "calibrated ", _cell(run(cal.case, w)))
+            print(w, "first guess", _cell(run(first_guess(route), w, solver(route))))
+            print(w, "calibrated ", _cell(run(cal.case, w, solver(route))))

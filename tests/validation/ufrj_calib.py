@@ -17,7 +17,15 @@ as NOTE.md describes it. Routes:
 * ``motor_line``: the ``hindcast``'s string driven by NOTE.md's DC motor line (3.84 N m
   stall, 18.3 rad/s no-load), the top inertia and the friction curve fitted by the search
   (WOB replayed); ``motor_line_with_motor``: the motor line's stall torque and no-load
-  speed fitted too, with the friction levels.
+  speed fitted too, with the friction levels;
+* ``hindcast_lugre``, ``motor_line_lugre``: the same two routes with the LuGre law
+  (friction with memory, ``SolverOptions(friction="lugre")``, C. Canudas de Wit, H. Olsson,
+  K.J. Astrom, P. Lischinsky, IEEE Trans. Automatic Control 40(3) (1995) 419-425): the
+  bristles' stiffness and damping fitted by the search from their first guess; the motor
+  line on ``hindcast_lugre``'s string and bristles.
+
+``solver(route)`` is the route's :class:`~simcore.spec.options.SolverOptions` (its friction
+law): run the route's cases with it.
 
 ``calibrated_case(route)`` is the calibrated :class:`~simcore.spec.case.SimulationCase`
 (cached per process); skipped with the reason where the record is absent.
@@ -33,7 +41,9 @@ from simcore.results.measured import MeasuredSeries
 from simcore.spec.case import SimulationCase
 from simcore.spec.drive import ImposedSpeedDrive, MotorLineDrive
 from simcore.spec.model_plain import case_from_model
+from simcore.spec.options import SolverOptions
 from simcore.studies.calibrate import Calibration, CalibrationOptions, calibrate
+from simcore.studies.calibrate_params import with_first_bristles
 from simcore.units import rpm_to_rad_s
 from tests.real_data import UFRJ_MAP, ufrj_rig_csv
 
@@ -61,6 +71,8 @@ BUDGET = {"popsize": 5, "maxiter": 5, "local_nfev": 6, "warmup_s": 1.0,
           "stick_threshold_rad_s": THRESHOLD, "replay_inputs": True}  # fmt: skip
 SEARCHED = ("mu_s", "mu_c", "stribeck_speed", "shape_exponent", "bit_inertia", "stiffness",
             "link_damping")  # fmt: skip
+BRISTLES = ("bristle_stiffness", "bristle_damping")
+LUGRE = SolverOptions(friction="lugre")  # type: ignore[arg-type]
 
 
 class Route(NamedTuple):
@@ -78,16 +90,39 @@ ROUTES: dict[str, Route] = {
     "hindcast_shaft_equation": Route(
         IMPOSED, (*SHAFT, *CURVE), CURVE_BOUNDS,
         CalibrationOptions(**BUDGET, bit_torque_sensor="at_contact", equations=("shaft",))),
+    # the hindcast with friction with memory: the bristles searched with the shaft
+    "hindcast_lugre": Route(
+        IMPOSED, (*SEARCHED, *BRISTLES), {},
+        CalibrationOptions(**BUDGET, equations=("bit",), solver=LUGRE)),
 }  # fmt: skip
-# per motor-line route: what the search fits, in which ranges
-MOTOR_ROUTES: dict[str, tuple[tuple[str, ...], dict[str, tuple[float, float]]]] = {
-    "motor_line": (("drive_inertia", *CURVE), {"drive_inertia": (1e-6, 0.03), **CURVE_BOUNDS}),
+
+
+class MotorRoute(NamedTuple):
+    fit: tuple[str, ...]
+    bounds: dict[str, tuple[float, float]]
+    base: str = "hindcast"  # the route whose string and friction the motor line drives
+
+
+# per motor-line route: what the search fits, in which ranges, on which route's string
+MOTOR_ROUTES: dict[str, MotorRoute] = {
+    "motor_line": MotorRoute(("drive_inertia", *CURVE),
+                             {"drive_inertia": (1e-6, 0.03), **CURVE_BOUNDS}),
     # the motor's own line too (a rig's motor is rarely known better than its shaft)
-    "motor_line_with_motor": (
+    "motor_line_with_motor": MotorRoute(
         ("drive_inertia", "stall_torque", "no_load_speed", "mu_s", "mu_c"),
         {"drive_inertia": (1e-6, 0.03), "stall_torque": (1.5, 10.0),
          "no_load_speed": (10.0, 30.0), "mu_s": (0.03, 0.15), "mu_c": (0.0, 0.08)}),
+    # the LuGre hindcast's string and bristles under the motor line
+    "motor_line_lugre": MotorRoute(("drive_inertia", *CURVE),
+                                   {"drive_inertia": (1e-6, 0.03), **CURVE_BOUNDS},
+                                   base="hindcast_lugre"),
 }  # fmt: skip
+
+
+def solver(route: str = "hindcast") -> SolverOptions:
+    """The solver options (the friction law) ``route`` calibrated with and runs with."""
+    base = MOTOR_ROUTES[route].base if route in MOTOR_ROUTES else route
+    return ROUTES[base].options.solver
 
 
 @cache
@@ -98,29 +133,32 @@ def record() -> MeasuredSeries:
 
 
 def first_guess(route: str = "hindcast") -> SimulationCase:
+    """The template as NOTE.md describes the rig (a law with bristles: their first guess,
+    as the calibration starts from)."""
     model = TEMPLATE if route in MOTOR_ROUTES else ROUTES[route].model
-    return case_from_model(model, 1.0)
+    return with_first_bristles(case_from_model(model, 1.0), solver(route).friction)[0]
 
 
 @cache
 def calibration(route: str = "hindcast") -> Calibration:
     """The calibration of ``route`` (see the module docstring) on 0.5-7.5 s."""
     if route in MOTOR_ROUTES:
-        return _motor_line(*MOTOR_ROUTES[route])
+        return _motor_line(MOTOR_ROUTES[route])
     r = ROUTES[route]
     return calibrate(first_guess(route), record().window(*FIT_WINDOW), fit=list(r.fit),
                      bounds=r.bounds, options=r.options)  # fmt: skip
 
 
-def _motor_line(fit: tuple[str, ...], bounds: dict[str, tuple[float, float]]) -> Calibration:
-    """The hindcast's string under NOTE.md's motor line, its top inertia and friction curve
-    fitted by the search (the motor's own figures: no top speed imposed, WOB replayed)."""
-    hind = calibration("hindcast").case
+def _motor_line(route: MotorRoute) -> Calibration:
+    """The base hindcast's string under NOTE.md's motor line, its top inertia and friction
+    curve fitted by the search (the motor's own figures: no top speed imposed, WOB
+    replayed)."""
+    hind = calibration(route.base).case
     template = replace(hind, drive=MotorLineDrive(stall_torque_nm=3.84, no_load_speed_rad_s=18.3),
                        initial=None, wob_schedule=None)  # fmt: skip
-    options = replace(ROUTES["hindcast"].options, equations=())
-    return calibrate(template, record().window(*FIT_WINDOW), fit=list(fit), bounds=bounds,
-                     options=options)  # fmt: skip
+    options = replace(ROUTES[route.base].options, equations=())
+    return calibrate(template, record().window(*FIT_WINDOW), fit=list(route.fit),
+                     bounds=route.bounds, options=options)  # fmt: skip
 
 
 def calibrated_case(route: str = "hindcast") -> SimulationCase:

@@ -80,6 +80,7 @@ def calibrate_job(
         warmup_s=req.warmup_s,
         stick_threshold_rpm=req.stick_threshold_rpm,
         bit_torque_sensor=req.bit_torque_sensor,
+        friction_law=req.friction_law,
         bootstrap_windows=req.bootstrap_windows,
         replay_inputs=req.replay_inputs,
     )
