@@ -46,7 +46,8 @@ class Fittable:
             range is ``[0, zero_hi(template)]``; None: a 0 has no default range.
         default_range: the default range from the template's physics, in place of the
             spread (the bristles': a presliding angle, a damping ratio).
-        log_scale: the search moves along ``log(value)`` (a range of decades).
+        log_scale: the search moves along ``log(value)`` (a range of decades; its physical
+            lower limit must be open, so that every range is above 0).
         law: the friction law (:data:`simcore.spec.friction_law.FRICTION_LAWS`) whose
             parameter it is; None: a parameter of every law.
     """
@@ -445,9 +446,6 @@ def resolve_bounds(
                 f"overlapping the physical range {BOUNDS[f.field].text()}",
                 f.unit,
             )
-        if f.log_scale and lo <= 0:
-            raise ParameterError(f"bounds.{name}", f"{lo:g}:{hi:g}", "lo > 0 (searched on a log "
-                                 "scale)", f.unit)  # fmt: skip
         out.append((lo, hi))
     return tuple(out)
 

@@ -10,7 +10,7 @@ import pytest
 from service.jobs.coordinate.kinds import serial_run
 from service.jobs.work.job import JobSpec, run_id_for
 from service.jobs.work.tasks import run_job
-from service.schemas.calibrations import CalibrationRequest
+from service.schemas.calibrations import CalibrationRequest, calibration_options
 from simcore.studies.lab_rig import TRUE
 from tests.service.helpers import (
     CALIBRATION_MAP,
@@ -54,6 +54,8 @@ def test_a_calibration_job_and_a_simulation_of_its_model(service) -> None:
         # a JSON list, refused for its values (lo >= hi), not for being a list
         ({"bounds": {"mu_s": [0.9, 0.1]}}, "bounds.mu_s", "lo < hi"),
         ({"bounds": {"mu_s": [0.1, 0.5, 0.9]}}, "bounds.mu_s", "at most 2"),
+        ({"friction_law": "stribeck"}, "friction_law", "lugre"),
+        ({"fit": ["bristle_stiffness"]}, "fit", "lugre"),  # the default law has no bristles
         ({"model": {**CALIBRATION_TEMPLATE, "wob_n": -1.0}}, "wob_n", "wob_n"),
         ({"model": {**CALIBRATION_TEMPLATE, "string": {"lumped": {**CALIBRATION_TEMPLATE["string"]["lumped"],  # type: ignore[dict-item]
                                                       "name": "$\\undefinedmacro{$"}}}},
@@ -77,6 +79,17 @@ def test_bounds_given_as_json_lists_are_taken(service) -> None:
     assert r.status_code == 202, r.text
     req = CalibrationRequest.model_validate(body)
     assert req.bound_pairs == {"mu_s": (0.5, 0.8)}
+
+
+def test_a_lugre_calibration_fitting_the_bristles_is_accepted(service) -> None:
+    """The template has no bristles: accepted (the calibration starts from a first guess),
+    and the job's runs get the law."""
+    body = calibration_request(fit=["bristle_stiffness"], friction_law="lugre")
+    r = service.client.post("/v1/calibrations", json=body)
+    assert r.status_code == 202, r.text
+    req = CalibrationRequest.model_validate(body)
+    options = calibration_options(stick_threshold_rpm=None, friction_law=req.friction_law)
+    assert options.solver.friction == "lugre"
 
 
 def test_a_calibration_task_stops_at_the_next_generation_once_cancelled() -> None:

@@ -61,6 +61,8 @@ def test_calibrate_a_csv_in_two_processes_and_simulate_the_fitted_model(tmp_path
         (["--fit", "mu_s", "--bounds", "mu_s=0.9"], "bounds"),
         (["--fit", "mu_s", "--workers", "0"], "workers"),
         (["--fit", "mu_s", "--model", "{}", "--wob-n", "3"], "wob"),
+        (["--fit", "mu_s", "--friction-law", "stribeck"], "argument --friction-law"),
+        (["--fit", "bristle_stiffness"], "fit"),  # the default law has no bristles
     ],
 )
 def test_bad_options_are_refused_naming_the_field(

@@ -13,6 +13,7 @@ import pytest
 from simcore import Bit, DrillString, ParameterError
 from simcore.spec.drive import ConstantTorqueDrive, MotorLineDrive
 from simcore.spec.friction_curve import FRICTION_CURVES, GeneralisedStribeckCurve
+from simcore.spec.friction_law import Bristles
 from simcore.spec.model_plain import case_from_model, model_from_dict, model_to_dict
 from simcore.studies.calibrate import CalibrationOptions, calibrate, figures_dict
 from simcore.studies.calibrate_equations import linear_fit
@@ -122,7 +123,10 @@ def test_every_fittable_parameter_reads_and_sets_its_value() -> None:
         stiffness_nm_per_rad=[10.0, 10.0, 10.0], damping_nms_per_rad=[0.05] * 3,
         drive_damping_nms_per_rad=0.1, bit=Bit(radius_m=0.02, damping_nms_per_rad=0.5)),
         initial=None)  # fmt: skip
+    bristles = Bristles(stiffness_per_rad=100.0, damping_s_per_rad=0.01)
+    lugre = replace(stribeck, formation=replace(stribeck.formation, bristles=bristles))
     cases = {"stribeck_speed": generalised, "shape_exponent": generalised,
+             "bristle_stiffness": lugre, "bristle_damping": lugre,
              "stall_torque": motor, "no_load_speed": motor, "string_inertia": four,
              "torque": replace(stribeck, drive=ConstantTorqueDrive(torque_nm=5.0), initial=None)}  # fmt: skip
     for name, f in FITTABLE.items():
