@@ -28,6 +28,7 @@ from ..spec.drive import (
     SpeedControlledDrive,
 )
 from ..spec.friction_curve import CURVES, GeneralisedStribeckCurve, StribeckCurve
+from ..spec.friction_law import LAWS_WITH_BRISTLES, Bristles
 
 
 @dataclass(frozen=True)
@@ -362,14 +363,11 @@ FITTABLE: dict[str, Fittable] = {
 
 
 def with_first_bristles(template: SimulationCase, law: str) -> tuple[SimulationCase, str | None]:
-    """The template ready for ``law``: a law with bristles (a row of :data:`FITTABLE` of
-    that law on ``formation.bristles``) and a formation without them gets
-    :func:`first_bristles`, and the note saying so; anything else comes back unchanged."""
-    has = any(f.law == law and f.field.startswith("formation.bristles.") for f in FITTABLE.values())
-    if not has or template.formation.bristles is not None:
+    """The template ready for ``law``: a law with bristles
+    (:data:`~simcore.spec.friction_law.LAWS_WITH_BRISTLES`) and a formation without them
+    gets :func:`first_bristles`, and the note saying so; anything else comes back unchanged."""
+    if law not in LAWS_WITH_BRISTLES or template.formation.bristles is not None:
         return template, None
-    from ..spec.friction_law import Bristles
-
     sigma0, sigma1 = first_bristles(template)
     bristles = Bristles(stiffness_per_rad=sigma0, damping_s_per_rad=sigma1)
     case = replace(template, formation=replace(template.formation, bristles=bristles))
