@@ -11,6 +11,7 @@ import pytest
 
 from simcore import ParameterError
 from simcore.results.figures import measured_from_result
+from simcore.results.measured import MeasuredSeries
 from simcore.solvers.dispatch import simulate
 from simcore.spec.friction_law import Bristles
 from simcore.spec.options import OutputOptions, SolverOptions
@@ -26,7 +27,7 @@ from simcore.studies.calibrate_params import (
     resolve_bounds,
     with_first_bristles,
 )
-from simcore.studies.lab_rig import measure, rig_case
+from simcore.studies.lab_rig import rig_case
 
 LUGRE = SolverOptions(friction="lugre")
 WINDOW = (6.0, 10.0)
@@ -77,8 +78,8 @@ def test_the_bristles_are_refused_under_a_law_without_them_naming_the_field() ->
 
 def test_the_stiffness_is_searched_on_a_log_scale() -> None:
     case = bristled()
-    series = measure(case, WINDOW)
-    target = Target.of(series, 0.05)
+    t = np.linspace(0.0, 4.0, 2001)  # a window of 4 cycles is all a target needs here
+    target = Target.of(MeasuredSeries(t, bit_speed_rad_s=1.5 + np.sin(2 * np.pi * t)), 0.05)
     names = ("bristle_stiffness", "mu_s")
     bounds = ((1.0, 1e4), (0.5, 1.0))
     obj = Objective(case, names, bounds, target, 1.0, LUGRE)
@@ -92,17 +93,21 @@ def test_the_stiffness_is_searched_on_a_log_scale() -> None:
 
 @pytest.mark.slow
 def test_a_lugre_calibration_recovers_the_bristle_stiffness_of_its_own_record() -> None:
-    """A record made with known bristles (presliding angle 20 mrad: it shows in the
-    cycle), the template without bristles: the fit starts from the first guess (1 mrad),
-    says so, and lands within 10 % of the truth with the figures reproduced."""
-    truth = bristled(stiffness_per_rad=40.0, damping_s_per_rad=0.01)
+    """A record made with soft bristles (presliding angle 20 mrad: the bit creeps in
+    stick), the template without bristles: the fit starts from the first guess (1 mrad),
+    says so, and lands within 10 % of the truth with the figures reproduced. (The truth's
+    damping is the first guess's, the one value not fitted.)"""
+    guess = with_first_bristles(rig_case(), "lugre")[0]
+    assert guess.formation.bristles is not None
+    truth = bristled(40.0, guess.formation.bristles.damping_s_per_rad)
     run = simulate(replace(truth, duration_s=WINDOW[1]), solver=LUGRE,
                    output=OutputOptions(sample_hz=500.0))  # fmt: skip
     record = measured_from_result(run).window(*WINDOW)
-    options = CalibrationOptions(popsize=4, maxiter=4, local_nfev=6, warmup_s=3.0, solver=LUGRE)
+    options = CalibrationOptions(popsize=4, maxiter=4, local_nfev=6, solver=LUGRE)
     cal = calibrate(rig_case(), record, fit=["bristle_stiffness"], options=options)
     assert cal.friction_law == "lugre" and cal.to_dict()["friction_law"] == "lugre"
     assert cal.notes and cal.notes[0].startswith("bristles: none on the template")
     assert cal.values["bristle_stiffness"] == pytest.approx(40.0, rel=0.10)
     m, s = cal.comparison["measured"], cal.comparison["simulated"]
-    assert s["period_s"] == pytest.approx(m["period_s"], rel=0.05)
+    assert s["period_s"] == pytest.approx(m["period_s"], rel=0.02)
+    assert s["stick_fraction"] == pytest.approx(m["stick_fraction"], abs=0.01)
