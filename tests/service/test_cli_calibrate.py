@@ -61,7 +61,6 @@ def test_calibrate_a_csv_in_two_processes_and_simulate_the_fitted_model(tmp_path
         (["--fit", "mu_s", "--bounds", "mu_s=0.9"], "bounds"),
         (["--fit", "mu_s", "--workers", "0"], "workers"),
         (["--fit", "mu_s", "--model", "{}", "--wob-n", "3"], "wob"),
-        (["--fit", "mu_s", "--friction-law", "stribeck"], "argument --friction-law"),
         (["--fit", "bristle_stiffness"], "fit"),  # the default law has no bristles
     ],
 )
@@ -72,6 +71,17 @@ def test_bad_options_are_refused_naming_the_field(
     code = main(["calibrate", str(csv), "--map", MAP, "--window", "6:10", *extra])
     assert code == 2
     assert f"error: {field}" in capsys.readouterr().err
+
+
+def test_an_unknown_friction_law_is_exit_2_naming_the_option(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    csv = write_csv(tmp_path / "rig.csv")
+    with pytest.raises(SystemExit) as out:
+        main(["calibrate", str(csv), "--map", MAP, "--fit", "mu_s", "--friction-law", "stribeck"])
+    assert out.value.code == 2
+    err = capsys.readouterr().err
+    assert "--friction-law" in err and "lugre" in err  # the choices, from the law table
 
 
 def test_calibrate_with_windows_prints_their_std(tmp_path: Path, capsys) -> None:
