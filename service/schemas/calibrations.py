@@ -79,7 +79,7 @@ class CalibrationRequest(Strict):
         None, ge=0, le=1000, description="a fixed stick threshold (default: measure's rule)"
     )
     bit_torque_sensor: Literal["above_bit", "at_contact"] = "above_bit"
-    friction_law: FrictionLawName = Field(
+    friction_law: FrictionLawName = Field(  # type: ignore[valid-type]
         "hybrid",
         description="the bit's friction law in every run (simcore.spec.friction_law): "
         f"{'; '.join(f'{k}: {v.summary}' for k, v in FRICTION_LAWS.items())}. With lugre, "

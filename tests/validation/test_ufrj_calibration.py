@@ -11,7 +11,8 @@ What holds (docs/validation.md, "Calibration on the UFRJ rig"): the shaft is ide
 by its equation of motion (stiffness and bit inertia near NOTE.md's, their ratio closer);
 the hindcast, its search holding the bit speed to the record's sample by sample, gets a
 shaft of the same frequency, follows the measured cycles and meets the figures on every
-window; the motor line, on that string and friction, is checked in the docs' table.
+window, with a static curve and with LuGre's bristles on it (``hindcast_lugre``); the motor
+line, on that string and friction, is checked in the docs' table.
 """
 
 from __future__ import annotations
@@ -122,11 +123,16 @@ def test_the_shaft_is_identified(window: tuple[float, float]) -> None:
     assert j > 10 * fit.std["bit_inertia"]
 
 
+# the routes that meet the acceptance: a static curve, and LuGre's bristles on it
+MET = ("hindcast", "hindcast_lugre")
+
+
 @pytest.mark.slow
-def test_the_calibrated_window_is_reproduced() -> None:
+@pytest.mark.parametrize("route", MET)
+def test_the_calibrated_window_is_reproduced(route: str) -> None:
     """Period and stick fraction, the bit speed followed cycle by cycle, and a shaft off
     its search range's edges with the bit's frequency on it near NOTE.md's."""
-    cal = calibration("hindcast")
+    cal = calibration(route)
     q = cal.quality
     assert q is not None
     period, stick = q.figure("period_s"), q.figure("stick_fraction")
@@ -139,16 +145,17 @@ def test_the_calibrated_window_is_reproduced() -> None:
 
 
 @pytest.mark.slow
-def test_the_other_windows_are_predicted() -> None:
-    model = calibration("hindcast").case
+@pytest.mark.parametrize("route", MET)
+def test_the_other_windows_are_predicted(route: str) -> None:
+    model, law = calibration(route).case, solver(route)
     # 8-11 s oscillates without sticking: the prediction oscillates at the measured frequency
     # (the spectrum's first peak; its peak spacing skips a cycle now and then, so the period
     # rule, which asks peaks and autocorrelation to agree, may give none) and never sticks
-    smooth, seen = replayed(model, (8.0, 11.0)), measured((8.0, 11.0))
+    smooth, seen = replayed(model, (8.0, 11.0), law), measured((8.0, 11.0))
     assert seen["stick_fraction"] == 0.0 and smooth["stick_fraction"] == 0.0
     peak = smooth["spectrum_peak_1_hz"]
     assert peak is not None and peak == pytest.approx(seen["spectrum_peak_1_hz"], rel=0.05)
-    m, p = measured((12.0, 27.8)), replayed(model, (12.0, 27.8))
+    m, p = measured((12.0, 27.8)), replayed(model, (12.0, 27.8), law)
     assert p["period_s"] == pytest.approx(m["period_s"], rel=0.15)
     assert p["stick_fraction"] == pytest.approx(m["stick_fraction"], abs=0.04)
 

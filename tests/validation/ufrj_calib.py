@@ -116,6 +116,10 @@ MOTOR_ROUTES: dict[str, MotorRoute] = {
     "motor_line_lugre": MotorRoute(("drive_inertia", *CURVE),
                                    {"drive_inertia": (1e-6, 0.03), **CURVE_BOUNDS},
                                    base="hindcast_lugre"),
+    # and the bristles refitted under the motor line
+    "motor_line_lugre_bristles": MotorRoute(
+        ("drive_inertia", *CURVE, *BRISTLES),
+        {"drive_inertia": (1e-6, 0.03), **CURVE_BOUNDS}, base="hindcast_lugre"),
 }  # fmt: skip
 
 
