@@ -22,7 +22,10 @@ as NOTE.md describes it. Routes:
   (friction with memory, ``SolverOptions(friction="lugre")``, C. Canudas de Wit, H. Olsson,
   K.J. Astrom, P. Lischinsky, IEEE Trans. Automatic Control 40(3) (1995) 419-425): the
   bristles' stiffness and damping fitted by the search from their first guess; the motor
-  line on ``hindcast_lugre``'s string and bristles.
+  line on ``hindcast_lugre``'s string and bristles (``motor_line_lugre_bristles``: the
+  bristles refitted under it too); ``hindcast_searched``, ``hindcast_lugre_searched``: the
+  curve searched (with the shaft, and the bristles) instead of taken from the bit's
+  equation.
 
 ``solver(route)`` is the route's :class:`~simcore.spec.options.SolverOptions` (its friction
 law): run the route's cases with it.
@@ -94,6 +97,13 @@ ROUTES: dict[str, Route] = {
     "hindcast_lugre": Route(
         IMPOSED, (*SEARCHED, *BRISTLES), {},
         CalibrationOptions(**BUDGET, equations=("bit",), solver=LUGRE)),
+    # the curve searched too, not taken from the bit's equation: with a static curve, and
+    # with the bristles
+    "hindcast_searched": Route(
+        IMPOSED, SEARCHED, CURVE_BOUNDS, CalibrationOptions(**BUDGET, equations=())),
+    "hindcast_lugre_searched": Route(
+        IMPOSED, (*SEARCHED, *BRISTLES), CURVE_BOUNDS,
+        CalibrationOptions(**BUDGET, equations=(), solver=LUGRE)),
 }  # fmt: skip
 
 
@@ -116,6 +126,13 @@ MOTOR_ROUTES: dict[str, MotorRoute] = {
     "motor_line_lugre": MotorRoute(("drive_inertia", *CURVE),
                                    {"drive_inertia": (1e-6, 0.03), **CURVE_BOUNDS},
                                    base="hindcast_lugre"),
+    # on the hindcasts whose curve was searched
+    "motor_line_searched": MotorRoute(("drive_inertia", *CURVE),
+                                      {"drive_inertia": (1e-6, 0.03), **CURVE_BOUNDS},
+                                      base="hindcast_searched"),
+    "motor_line_lugre_searched": MotorRoute(("drive_inertia", *CURVE),
+                                            {"drive_inertia": (1e-6, 0.03), **CURVE_BOUNDS},
+                                            base="hindcast_lugre_searched"),
     # and the bristles refitted under the motor line
     "motor_line_lugre_bristles": MotorRoute(
         ("drive_inertia", *CURVE, *BRISTLES),
