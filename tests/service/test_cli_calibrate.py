@@ -73,6 +73,24 @@ def test_bad_options_are_refused_naming_the_field(
     assert f"error: {field}" in capsys.readouterr().err
 
 
+def test_calibrate_with_the_lugre_law_fits_the_bristles_from_a_first_guess(tmp_path: Path) -> None:
+    """The template has no bristles: the result says where they started, holds the fitted
+    ones in its model and names the law the model is to be run with."""
+    csv = write_csv(tmp_path / "rig.csv")
+    out = stickslip("calibrate", str(csv), "--map", MAP, "--window", "6:10", *TEMPLATE,
+                    "--fit", "bristle_stiffness", "--friction-law", "lugre", "--popsize", "2",
+                    "--maxiter", "1", "--local-nfev", "0", "--json")  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    cal = json.loads(out.stdout)
+    assert cal["friction_law"] == "lugre"
+    assert cal["notes"][0].startswith("bristles: none on the template's formation")
+    row = cal["fitted"]["bristle_stiffness"]
+    lo, hi = row["bounds"]
+    assert (lo, hi) == pytest.approx((0.65 / 0.1, 0.65 / 1e-4))  # presliding 0.1 .. 1e-4 rad
+    assert lo <= row["value"] <= hi
+    assert cal["model"]["formation"]["bristles"]["stiffness_per_rad"] == row["value"]
+
+
 def test_an_unknown_friction_law_is_exit_2_naming_the_option(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
