@@ -11,7 +11,8 @@ What holds (docs/validation.md, "Calibration on the UFRJ rig"): the shaft is ide
 by its equation of motion (stiffness and bit inertia near NOTE.md's, their ratio closer);
 the hindcast, its search holding the bit speed to the record's sample by sample, gets a
 shaft of the same frequency, follows the measured cycles and meets the figures on every
-window; the motor line, on that string and friction, is checked in the docs' table.
+window, with a static curve and with LuGre's bristles on it (``hindcast_lugre``); the motor
+line, on that string and friction, is checked in the docs' table.
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ import pytest
 from simcore.results.figures import measured_from_result
 from simcore.solvers.dispatch import simulate
 from simcore.spec.drive import ImposedSpeedDrive
-from simcore.spec.options import OutputOptions
+from simcore.spec.options import OutputOptions, SolverOptions
 from simcore.studies.calibrate_equations import linear_fit
 from simcore.studies.calibrate_hindcast import hindcast_case
 from simcore.studies.calibrate_params import FITTABLE
@@ -38,6 +39,7 @@ from tests.validation.ufrj_calib import (
     calibration,
     first_guess,
     record,
+    solver,
 )
 
 WARMUP_S = 3.0
@@ -45,26 +47,32 @@ WARMUP_S = 3.0
 NOTE_STIFFNESS, NOTE_BIT_INERTIA = 3.2, 0.003
 
 
-def _run(case, warmup_s: float = WARMUP_S):  # noqa: ANN001, ANN202
-    run = simulate(case, output=OutputOptions(sample_hz=1000.0, stick_threshold_rad_s=THRESHOLD))
+def _run(case, warmup_s: float = WARMUP_S, solver: SolverOptions | None = None):  # noqa: ANN001, ANN202
+    output = OutputOptions(sample_hz=1000.0, stick_threshold_rad_s=THRESHOLD)
+    run = simulate(case, solver=solver or SolverOptions(), output=output)
     return measured_from_result(run).window(warmup_s, None)
 
 
-def replayed(model, window: tuple[float, float]) -> dict[str, float | None]:  # noqa: ANN001
+def replayed(
+    model,
+    window: tuple[float, float],
+    solver: SolverOptions | None = None,  # noqa: ANN001
+) -> dict[str, float | None]:
     """The window's figures of ``model`` replaying the window's measured top speed and WOB,
-    and the bit speed's waveform correlation with the measured."""
+    and the bit speed's waveform correlation with the measured (``solver``: the route's
+    friction law)."""
     import numpy as np
 
     series = record().window(*window)
     imposed = replace(model, drive=ImposedSpeedDrive(speed_rad_s=1.0), initial=None)
-    sim = _run(hindcast_case(imposed, series, warmup_s=WARMUP_S))
+    sim = _run(hindcast_case(imposed, series, warmup_s=WARMUP_S), solver=solver)
     out = window_figures(sim, THRESHOLD, None)
     w_sim = np.interp(series.t_s - series.t_s[0] + WARMUP_S, sim.t_s, sim.bit_speed_rad_s)
     out["waveform_correlation"] = float(np.corrcoef(series.bit_speed_rad_s, w_sim)[0, 1])
     return out
 
 
-def at_operating_point(model, window: tuple[float, float]):  # noqa: ANN001, ANN201
+def at_operating_point(model, window: tuple[float, float], solver=None):  # noqa: ANN001, ANN201
     """The motor-driven ``model`` at the window's WOB (replayed), its motor's no-load speed
     (the voltage) set so that the simulated top speed's mean is the window's (a secant)."""
     series = record().window(*window)
@@ -74,7 +82,7 @@ def at_operating_point(model, window: tuple[float, float]):  # noqa: ANN001, ANN
 
     def miss(w_nl: float) -> float:
         case = replace(base, drive=replace(base.drive, no_load_speed_rad_s=w_nl))
-        return float(_run(case).top_speed_rad_s.mean()) - target
+        return float(_run(case, solver=solver).top_speed_rad_s.mean()) - target
 
     a, b = base.drive.no_load_speed_rad_s, base.drive.no_load_speed_rad_s + 1.0
     fa, fb = miss(a), miss(b)
@@ -86,8 +94,13 @@ def at_operating_point(model, window: tuple[float, float]):  # noqa: ANN001, ANN
     return replace(base, drive=replace(base.drive, no_load_speed_rad_s=b))
 
 
-def motor_driven(model, window: tuple[float, float]) -> dict[str, float | None]:  # noqa: ANN001
-    return window_figures(_run(at_operating_point(model, window)), THRESHOLD, None)
+def motor_driven(
+    model,
+    window: tuple[float, float],
+    solver: SolverOptions | None = None,  # noqa: ANN001
+) -> dict[str, float | None]:
+    case = at_operating_point(model, window, solver)
+    return window_figures(_run(case, solver=solver), THRESHOLD, None)
 
 
 def measured(window: tuple[float, float]) -> dict[str, float | None]:
@@ -110,11 +123,16 @@ def test_the_shaft_is_identified(window: tuple[float, float]) -> None:
     assert j > 10 * fit.std["bit_inertia"]
 
 
+# the routes that meet the acceptance: a static curve, and LuGre's bristles on it
+MET = ("hindcast", "hindcast_lugre")
+
+
 @pytest.mark.slow
-def test_the_calibrated_window_is_reproduced() -> None:
+@pytest.mark.parametrize("route", MET)
+def test_the_calibrated_window_is_reproduced(route: str) -> None:
     """Period and stick fraction, the bit speed followed cycle by cycle, and a shaft off
     its search range's edges with the bit's frequency on it near NOTE.md's."""
-    cal = calibration("hindcast")
+    cal = calibration(route)
     q = cal.quality
     assert q is not None
     period, stick = q.figure("period_s"), q.figure("stick_fraction")
@@ -127,16 +145,17 @@ def test_the_calibrated_window_is_reproduced() -> None:
 
 
 @pytest.mark.slow
-def test_the_other_windows_are_predicted() -> None:
-    model = calibration("hindcast").case
+@pytest.mark.parametrize("route", MET)
+def test_the_other_windows_are_predicted(route: str) -> None:
+    model, law = calibration(route).case, solver(route)
     # 8-11 s oscillates without sticking: the prediction oscillates at the measured frequency
     # (the spectrum's first peak; its peak spacing skips a cycle now and then, so the period
     # rule, which asks peaks and autocorrelation to agree, may give none) and never sticks
-    smooth, seen = replayed(model, (8.0, 11.0)), measured((8.0, 11.0))
+    smooth, seen = replayed(model, (8.0, 11.0), law), measured((8.0, 11.0))
     assert seen["stick_fraction"] == 0.0 and smooth["stick_fraction"] == 0.0
     peak = smooth["spectrum_peak_1_hz"]
     assert peak is not None and peak == pytest.approx(seen["spectrum_peak_1_hz"], rel=0.05)
-    m, p = measured((12.0, 27.8)), replayed(model, (12.0, 27.8))
+    m, p = measured((12.0, 27.8)), replayed(model, (12.0, 27.8), law)
     assert p["period_s"] == pytest.approx(m["period_s"], rel=0.15)
     assert p["stick_fraction"] == pytest.approx(m["stick_fraction"], abs=0.04)
 
@@ -178,5 +197,5 @@ if __name__ == "__main__":  # the table of docs/validation.md
         print("notes:", *cal.notes, sep="\n  ")
         run = motor_driven if route.startswith("motor_line") else replayed
         for w in WINDOWS:
-            print(w, "first guess", _cell(run(first_guess(route), w)))
-            print(w, "calibrated ", _cell(run(cal.case, w)))
+            print(w, "first guess", _cell(run(first_guess(route), w, solver(route))))
+            print(w, "calibrated ", _cell(run(cal.case, w, solver(route))))
