@@ -12,6 +12,8 @@ from __future__ import annotations
 import csv
 import io
 import json
+import json.decoder
+import json.scanner
 import math
 from dataclasses import dataclass
 
@@ -37,14 +39,35 @@ class Batch:
     incomplete: int  # rows without a time or a signal: not used
 
 
+# json.loads(line) without its Python wrapper (decode, raw_decode): the C scanner and the
+# same whitespace rule, what a line costs being most of a batch's parsing
+_SCAN = json.scanner.make_scanner(json.JSONDecoder())
+_SPACE = json.decoder.WHITESPACE.match
+
+
+def _loads(line: str) -> object:
+    """``json.loads(line)``: one JSON value, JSON's whitespace around it.
+
+    Raises:
+        ValueError: anything else (json.JSONDecodeError is one).
+    """
+    try:
+        obj, end = _SCAN(line, _SPACE(line, 0).end())
+    except StopIteration:
+        raise ValueError("not a JSON value") from None
+    if _SPACE(line, end).end() != len(line):
+        raise ValueError("more than one JSON value")
+    return obj
+
+
 def _rows_ndjson(text: str) -> list[list[float]]:
     out = []
     for i, line in enumerate(text.splitlines(), start=1):
         if not line.strip():
             continue
         try:
-            obj = json.loads(line)
-        except json.JSONDecodeError:
+            obj = _loads(line)
+        except ValueError:
             raise ParameterError(f"samples[line {i}]", line[:40], "a JSON object") from None
         if not isinstance(obj, dict):
             raise ParameterError(f"samples[line {i}]", line[:40], "a JSON object")
@@ -111,10 +134,10 @@ def parse_batch(text: str, content_type: str, units: dict[str, Unit], max_rows: 
     t = to_si(a_ok[:, 0], units["time"])
     w = to_si(a_ok[:, 1], units["top_speed"])
     tq = to_si(a_ok[:, 2], units["surface_torque"])
-    if len(np.unique(t)) == 1:  # one time (tidy_log needs two): its first row
-        return Batch(t[:1], w[:1], tq[:1], len(a), len(t) - 1, 0, int(len(a) - len(t)))
     if np.all(np.diff(t) > 0):  # in order, no time twice (a rig's batch): tidying keeps it all
         return Batch(t, w, tq, len(a), 0, 0, int(len(a) - len(t)))
+    if np.all(t == t[0]):  # one time (tidy_log needs two): its first row
+        return Batch(t[:1], w[:1], tq[:1], len(a), len(t) - 1, 0, int(len(a) - len(t)))
     log = tidy_log(t, {"top_speed": w, "surface_torque": tq})
     q = log.quality
     return Batch(

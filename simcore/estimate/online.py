@@ -301,28 +301,32 @@ def step(
     d = filt.design
     ad, cm, gain = d.ad, d.cm, d.gain
     k_of = np.rint((np.asarray(t_s, dtype=np.float64) - filt.t0_s) / filt.dt_s).astype(np.int64)
+    # each sample's measurement as one row: the same two floats np.array([w, tq]) would hold
+    y = np.column_stack([np.asarray(speed_rad_s, dtype=np.float64),
+                         np.asarray(torque_nm, dtype=np.float64)])  # fmt: skip
     x, k_next = state.x, state.k_next
     kept_t: list[float] = []
-    kept_x: list[np.ndarray | None] = []
-    late = missing = 0
+    xs = np.empty((len(k_of), len(state.x)))
+    n = late = missing = 0
     last_k = k_next - 1
-    for k, w, tq in zip(k_of, speed_rad_s, torque_nm, strict=True):
+    t0, dt = filt.t0_s, filt.dt_s
+    for i, k in enumerate(k_of.tolist()):
         if k <= last_k:
             late += 1
             continue
         if k > k_next:  # missing grid samples: predictions without a measurement
-            x = np.linalg.matrix_power(ad, int(k - k_next)) @ x
-            missing += int(k - k_next)
+            x = np.linalg.matrix_power(ad, k - k_next) @ x
+            missing += k - k_next
             kept_t.append(np.nan)  # marks the break for the stick rule
-            kept_x.append(None)
-        x = x + gain @ (np.array([w, tq]) - cm @ x)
-        kept_t.append(filt.t0_s + k * filt.dt_s)
-        kept_x.append(x)
+        x = x + gain @ (y[i] - cm @ x)
+        kept_t.append(t0 + k * dt)
+        xs[n] = x
+        n += 1
         x = ad @ x
-        k_next = int(k) + 1
-        last_k = int(k)
-    xs = np.array([v for v in kept_x if v is not None]).reshape(-1, len(state.x))
-    ts = np.array([v for v in kept_t if not np.isnan(v)])
+        k_next = k + 1
+        last_k = k
+    xs = xs[:n]
+    ts = np.array([v for v in kept_t if v == v]) if missing else np.array(kept_t)
     est = xs @ filt.rows.T
     w_est = est[:, 0]
     new_state, events = _detect(filt, state, kept_t, w_est)
@@ -375,30 +379,38 @@ def _detect(
     stuck, onset, end = state.stuck, state.onset_s, state.end_s
     t_prev, w_prev = state.last_t_s, state.last_w
     events: list[StickEvent] = []
+    # below_band is elementwise: one call over each sample and the one before it (the
+    # batch's first after the state's last) instead of a call per sample, which was most of
+    # a batch's time; a pair after a break is never read (t_prev is None there)
+    w_list = w.tolist()
+    lo_list = hi_list = w_list
+    if thr > 0.0 and w_list:
+        x0s, x1s = below_band(np.array([w_prev, *w_list[:-1]]), w, thr)
+        lo_list, hi_list = x0s.tolist(), x1s.tolist()
     i = 0
     for t in kept_t:
-        if np.isnan(t):  # a missing sample: no interval spans it; an open stick ends there
+        if t != t:  # NaN, a missing sample: no interval spans it; an open stick ends there
             if stuck and onset is not None and t_prev is not None:
                 stop = end if end is not None else t_prev
                 events.append(StickEvent(END, stop, stop - onset))
             stuck, onset, end, t_prev = False, None, None, None
             continue
-        wi = float(w[i])
-        i += 1
+        wi = w_list[i]
         if t_prev is not None and thr > 0.0:
-            x0, x1 = below_band(np.array([w_prev]), np.array([wi]), thr)
+            x0, x1 = lo_list[i], hi_list[i]  # the pair (w_prev, wi): a break resets t_prev
             h = t - t_prev
-            if x1[0] > x0[0]:  # part of this interval is below the threshold
+            if x1 > x0:  # part of this interval is below the threshold
                 if not stuck:
-                    stuck, onset = True, t_prev + float(x0[0]) * h
+                    stuck, onset = True, t_prev + x0 * h
                     events.append(StickEvent(ONSET, onset))
-                end = t_prev + float(x1[0]) * h if x1[0] < 1.0 else None
+                end = t_prev + x1 * h if x1 < 1.0 else None
             elif stuck and end is None:
                 end = t_prev  # rose above exactly at the sample (a flat or touching step)
             if stuck and end is not None and abs(wi) >= release and t > end:
                 assert onset is not None
                 events.append(StickEvent(END, end, end - onset))
                 stuck, onset, end = False, None, None
+        i += 1
         t_prev, w_prev = t, wi
     new = replace(
         state,
