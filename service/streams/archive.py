@@ -18,12 +18,14 @@ from __future__ import annotations
 
 import json
 import os
+import struct
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from mcap.exceptions import McapError
 from mcap.reader import NonSeekingReader
+from mcap.records import MessageIndex
 from mcap.writer import CompressionType, Writer
 
 from simcore.estimate.online import OnlineBatch
@@ -72,6 +74,20 @@ class ArchiveWriter:
         self.writer.add_message(self.channel[topic], ns, data, ns)
         self.messages += 1
 
+    def write_many(self, topic: str, messages: list[tuple[float, bytes]]) -> None:
+        """:meth:`write_bytes` of each, the same bytes in the file: the official writer's
+        ``add_message`` (its statistics, the chunk's message index, the record, a full chunk
+        closed) done in one loop, each record packed at once (``add_message`` was 6.4 us a
+        message, twenty a batch, in the loop every stream shares). Falls back to it when
+        the writer is not the one this was written against (mcap 1.x's internals)."""
+        fast = _FastMessages.of(self.writer)
+        if fast is None:
+            for t, data in messages:
+                self.write_bytes(topic, t, data)
+            return
+        fast.add(self.channel[topic], [(max(int(round(t * 1e9)), 0), d) for t, d in messages])
+        self.messages += len(messages)
+
     def flush(self) -> None:
         """Hand what the writer has written (whole chunks only: it holds an open chunk in
         memory) to the operating system, where a killed process cannot lose it."""
@@ -95,6 +111,62 @@ def _messages(fields: dict[str, str], columns: tuple[np.ndarray, ...]) -> list[t
     return [(r[0], template.format(*r).encode()) for r in values]
 
 
+_MESSAGE = struct.Struct("<BQHIQQ")  # opcode, record length, channel, sequence, log, publish
+
+
+class _FastMessages:
+    """Messages into an official writer's open chunk as its ``add_message`` puts them there
+    (mcap 1.x, ``writer.py``/``_chunk_builder.py``: the same fields in the same order)."""
+
+    def __init__(self, writer: Writer) -> None:
+        self.writer = writer
+        self.stats = writer._Writer__statistics  # type: ignore[attr-defined]
+        self.chunk_size = writer._Writer__chunk_size  # type: ignore[attr-defined]
+        self.finalize = writer._Writer__finalize_chunk  # type: ignore[attr-defined]
+
+    @classmethod
+    def of(cls, writer: Writer) -> _FastMessages | None:
+        fast = getattr(writer, "_stickslip_fast", False)
+        if fast is False:
+            try:
+                fast = cls(writer)
+                cb = writer._Writer__chunk_builder  # type: ignore[attr-defined]
+                if cb is None or not hasattr(cb.record_writer, "_buffer"):
+                    fast = None
+            except AttributeError:
+                fast = None
+            writer._stickslip_fast = fast  # type: ignore[attr-defined]
+        return fast
+
+    def add(self, channel_id: int, messages: list[tuple[int, bytes]]) -> None:
+        st, w = self.stats, self.writer
+        for ns, data in messages:
+            if st.message_count == 0:
+                st.message_start_time = ns
+            else:
+                st.message_start_time = min(ns, st.message_start_time)
+            st.message_end_time = max(ns, st.message_end_time)
+            st.channel_message_counts[channel_id] += 1
+            st.message_count += 1
+            cb = w._Writer__chunk_builder  # type: ignore[attr-defined]  # a new one per chunk
+            if cb.num_messages == 0:
+                cb.message_start_time = ns
+            else:
+                cb.message_start_time = min(cb.message_start_time, ns)
+            cb.message_end_time = max(cb.message_end_time, ns)
+            index = cb.message_indices.get(channel_id)
+            if not index:
+                index = cb.message_indices[channel_id] = MessageIndex(channel_id=channel_id,
+                                                                      records=[])  # fmt: skip
+            buf = cb.record_writer._buffer
+            index.records.append((ns, buf.tell()))
+            cb.num_messages += 1
+            buf.write(_MESSAGE.pack(0x05, 22 + len(data), channel_id, 0, ns, ns))
+            buf.write(data)
+            if buf.tell() > self.chunk_size:
+                self.finalize()
+
+
 class StreamArchive:
     """A live stream's archive: ``stream-<id>.mcap.part`` while written, then ``.mcap``."""
 
@@ -111,8 +183,7 @@ class StreamArchive:
         estimate = (out.t_s, out.values["bit_speed"], np.full(len(out.t_s), std),
                     out.values["bit_torque"])  # fmt: skip
         for topic, columns in (("/surface", surface), ("/estimate", estimate)):
-            for t, data in _messages(CHANNELS[topic], columns):
-                self.out.write_bytes(topic, t, data)
+            self.out.write_many(topic, _messages(CHANNELS[topic], columns))
         for e in out.events:
             self.out.write("/events", e.t_s, e.to_dict())
         if out.ssi is not None and len(out.t_s):

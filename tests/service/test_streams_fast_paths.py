@@ -69,3 +69,35 @@ def test_archive_messages_are_the_bytes_json_dumps_gives(column: list[float]) ->
         want = json.dumps(dict(zip(fields, (float(x) for x in row), strict=True))).encode()
         assert data == want
         assert t == float(row[0]) or np.isnan(t)
+
+
+def test_archive_messages_written_in_one_loop_are_the_official_writers_bytes(tmp_path) -> None:
+    """A batch's messages written at once give the file ``add_message`` one by one gives,
+    chunks closed at the same messages (a small chunk size closes many), read back whole."""
+    from mcap.reader import make_reader
+
+    from service.streams.archive import ArchiveWriter
+
+    rng = np.random.default_rng(5)
+    batches = [[(0.01 * (10 * b + i), json.dumps({"x": float(rng.normal())}).encode())
+                for i in range(int(rng.integers(0, 12)))] for b in range(300)]  # fmt: skip
+    files = []
+    for name, fast in (("one.mcap", False), ("many.mcap", True)):
+        out = ArchiveWriter(tmp_path / name, 2048, {"k": "v"})
+        for k, batch in enumerate(batches):
+            topic = "/surface" if k % 3 else "/estimate"
+            if fast:
+                out.write_many(topic, batch)
+            else:
+                for t, data in batch:
+                    out.write_bytes(topic, t, data)
+            out.flush()
+        assert out.messages == sum(len(b) for b in batches)
+        out.finish()
+        files.append((tmp_path / name).read_bytes())
+    assert files[0] == files[1]
+    with open(tmp_path / "many.mcap", "rb") as f:
+        reader = make_reader(f)
+        got = [m.data for _, _, m in reader.iter_messages(log_time_order=False)]
+        assert reader.get_summary().statistics.chunk_count > 10
+    assert got == [d for b in batches for _, d in b]
