@@ -139,32 +139,44 @@ class _FastMessages:
         return fast
 
     def add(self, channel_id: int, messages: list[tuple[int, bytes]]) -> None:
+        """The messages in order; the chunk closed after the message that takes it past its
+        size, as ``add_message`` closes it (each record's size is known beforehand: the
+        messages up to there go in at once)."""
         st, w = self.stats, self.writer
-        for ns, data in messages:
-            if st.message_count == 0:
-                st.message_start_time = ns
-            else:
-                st.message_start_time = min(ns, st.message_start_time)
-            st.message_end_time = max(ns, st.message_end_time)
-            st.channel_message_counts[channel_id] += 1
-            st.message_count += 1
-            cb = w._Writer__chunk_builder  # type: ignore[attr-defined]  # a new one per chunk
-            if cb.num_messages == 0:
-                cb.message_start_time = ns
-            else:
-                cb.message_start_time = min(cb.message_start_time, ns)
-            cb.message_end_time = max(cb.message_end_time, ns)
+        i = 0
+        while i < len(messages):
+            cb = w._Writer__chunk_builder  # type: ignore[attr-defined]
+            buf = cb.record_writer._buffer
+            at = buf.tell()
+            j, offsets = i, []
+            while j < len(messages):
+                offsets.append(at)
+                at += 31 + len(messages[j][1])  # opcode and length 9 bytes, the fields 22
+                j += 1
+                if at > self.chunk_size:
+                    break
+            part = messages[i:j]
+            times = [ns for ns, _ in part]
+            lo, hi = min(times), max(times)
+            st.message_start_time = lo if st.message_count == 0 else min(lo, st.message_start_time)
+            st.message_end_time = max(hi, st.message_end_time)
+            st.channel_message_counts[channel_id] += len(part)
+            st.message_count += len(part)
+            cb.message_start_time = lo if cb.num_messages == 0 else min(cb.message_start_time, lo)
+            cb.message_end_time = max(cb.message_end_time, hi)
             index = cb.message_indices.get(channel_id)
             if not index:
                 index = cb.message_indices[channel_id] = MessageIndex(channel_id=channel_id,
                                                                       records=[])  # fmt: skip
-            buf = cb.record_writer._buffer
-            index.records.append((ns, buf.tell()))
-            cb.num_messages += 1
-            buf.write(_MESSAGE.pack(0x05, 22 + len(data), channel_id, 0, ns, ns))
-            buf.write(data)
-            if buf.tell() > self.chunk_size:
+            index.records.extend(zip(times, offsets, strict=True))
+            cb.num_messages += len(part)
+            pack = _MESSAGE.pack
+            buf.write(
+                b"".join(pack(0x05, 22 + len(d), channel_id, 0, ns, ns) + d for ns, d in part)
+            )
+            if at > self.chunk_size:
                 self.finalize()
+            i = j
 
 
 class StreamArchive:

@@ -20,14 +20,22 @@ from collections import OrderedDict
 from concurrent.futures import Future, ThreadPoolExecutor
 from typing import Any
 
+import numpy as np
+
 from simcore.estimate import EstimateOptions
 from simcore.estimate.online import FilterPlan, OnlineFilter, OnlineState, filter_plan, open_filter
+from simcore.estimate.online_loop import filter_run
 from simcore.results.measured import MeasuredSeries
 from simcore.spec.drillstring import DrillString
 
 PLANS_KEPT = 64  # distinct models at once: a plan is a few small matrices
 
 PlanKey = tuple[DrillString, float, float]
+
+
+def _warm() -> None:
+    one = np.ones((1, 1))
+    filter_run(one, np.ones((2, 1)), np.ones((1, 2)), np.ones(1), np.ones((1, 2)), one.copy())
 
 
 class Designer:
@@ -41,6 +49,9 @@ class Designer:
         self.plan_hits = 0
         self.plan_misses = 0
         self.designs = 0
+        # the filter's compiled loop loaded (numba's disk cache, or compiled) here, not in
+        # the event loop at the first stream's first batch
+        self.pool.submit(_warm)
 
     def plan(self, string: DrillString, sample_hz: float, sensor_s: float) -> FilterPlan:
         key = (string, float(sample_hz), float(sensor_s))

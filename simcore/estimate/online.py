@@ -53,6 +53,7 @@ from .kalman import (
     steady_gain,
     unit_process_noise,
 )
+from .online_loop import filter_run
 from .options import MAX_LUMPED_ELEMENTS, EstimateOptions
 from .signals import SurfaceSignals, surface_signals
 
@@ -305,26 +306,19 @@ def step(
     y = np.column_stack([np.asarray(speed_rad_s, dtype=np.float64),
                          np.asarray(torque_nm, dtype=np.float64)])  # fmt: skip
     x, k_next = state.x, state.k_next
-    kept_t: list[float] = []
     xs = np.empty((len(k_of), len(state.x)))
-    n = late = missing = 0
-    last_k = k_next - 1
     t0, dt = filt.t0_s, filt.dt_s
-    for i, k in enumerate(k_of.tolist()):
-        if k <= last_k:
-            late += 1
-            continue
-        if k > k_next:  # missing grid samples: predictions without a measurement
-            x = np.linalg.matrix_power(ad, k - k_next) @ x
-            missing += k - k_next
-            kept_t.append(np.nan)  # marks the break for the stick rule
-        x = x + gain @ (y[i] - cm @ x)
-        kept_t.append(t0 + k * dt)
-        xs[n] = x
-        n += 1
-        x = ad @ x
-        k_next = k + 1
-        last_k = k
+    late = missing = 0
+    if len(k_of) and k_of[0] == k_next and np.all(np.diff(k_of) == 1):
+        # the usual batch, each sample the grid's next: the loop below compiled, the same
+        # products in the same order
+        c = np.ascontiguousarray
+        x = filter_run(c(ad), c(cm), c(gain), c(x), y, xs)
+        kept_t = (t0 + k_of * dt).tolist()
+        n = len(kept_t)
+        k_next = int(k_of[-1]) + 1
+    else:
+        x, kept_t, n, late, missing, k_next = _filter_loop(filt, x, k_next, k_of, y, xs)
     xs = xs[:n]
     ts = np.array([v for v in kept_t if v == v]) if missing else np.array(kept_t)
     est = xs @ filt.rows.T
@@ -358,6 +352,36 @@ def step(
         missing=missing,
     )
     return new_state, batch
+
+
+def _filter_loop(filt: OnlineFilter, x: np.ndarray, k_next: int, k_of: np.ndarray,
+                 y: np.ndarray, xs: np.ndarray) -> tuple[np.ndarray, list[float], int, int, int, int]:  # fmt: skip
+    """The recursion sample by sample through late ones (skipped) and missing ones
+    (predicted without a measurement, a NaN in the times marking the break): the filtered
+    states into ``xs``; returns the next prediction, the times, how many, late, missing and
+    the next grid index."""
+    d = filt.design
+    ad, cm, gain = d.ad, d.cm, d.gain
+    t0, dt = filt.t0_s, filt.dt_s
+    kept_t: list[float] = []
+    n = late = missing = 0
+    last_k = k_next - 1
+    for i, k in enumerate(k_of.tolist()):
+        if k <= last_k:
+            late += 1
+            continue
+        if k > k_next:  # missing grid samples: predictions without a measurement
+            x = np.linalg.matrix_power(ad, k - k_next) @ x
+            missing += k - k_next
+            kept_t.append(np.nan)  # marks the break for the stick rule
+        x = x + gain @ (y[i] - cm @ x)
+        kept_t.append(t0 + k * dt)
+        xs[n] = x
+        n += 1
+        x = ad @ x
+        k_next = k + 1
+        last_k = k
+    return x, kept_t, n, late, missing, k_next
 
 
 def _before_last_break(kept_t: list[float]) -> int:

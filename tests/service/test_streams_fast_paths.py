@@ -101,3 +101,28 @@ def test_archive_messages_written_in_one_loop_are_the_official_writers_bytes(tmp
         got = [m.data for _, _, m in reader.iter_messages(log_time_order=False)]
         assert reader.get_summary().statistics.chunk_count > 10
     assert got == [d for b in batches for _, d in b]
+
+
+def test_the_compiled_filter_run_is_the_sample_by_sample_loop_to_the_last_bit() -> None:
+    """A batch of consecutive grid samples goes through the compiled recursion; the same
+    batch through the general loop (the one that also takes late and missing samples)."""
+    from simcore import OutputOptions, SimulationCase, simulate
+    from simcore.estimate import EstimateOptions
+    from simcore.estimate.online import _filter_loop, open_filter, step
+    from simcore.results.figures import measured_from_result
+    from simcore.spec.drive import MotorLineDrive
+    from tests.simcore.drive_cases import STRIBECK, WOB, rig
+
+    case = SimulationCase(rig(), STRIBECK, MotorLineDrive(10.0, 3.0), WOB, 12.0)
+    m = measured_from_result(simulate(case, output=OutputOptions(sample_hz=100.0))).window(6, 12)
+    t, w, tq = m.t_s, np.asarray(m.top_speed_rad_s), np.asarray(m.surface_torque_nm)
+    filt, state = open_filter(rig(), 100.0, m.window(6, 6.4), EstimateOptions())
+    for start in range(0, 400, 10):
+        sl = slice(start, start + 10)
+        k_of = np.rint((t[sl] - filt.t0_s) / filt.dt_s).astype(np.int64)
+        ref = np.empty((10, len(state.x)))
+        x_ref, *_ = _filter_loop(filt, state.x, state.k_next, k_of,
+                                 np.column_stack([w[sl], tq[sl]]), ref)  # fmt: skip
+        state, out = step(filt, state, t[sl], w[sl], tq[sl])
+        np.testing.assert_array_equal(out.values["bit_speed"], (ref @ filt.rows.T)[:, 0])
+        np.testing.assert_array_equal(state.x, x_ref)
