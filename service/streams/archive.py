@@ -126,17 +126,17 @@ class _FastMessages:
 
     @classmethod
     def of(cls, writer: Writer) -> _FastMessages | None:
-        fast = getattr(writer, "_stickslip_fast", False)
-        if fast is False:
+        if not hasattr(writer, "_stickslip_fast"):  # looked at once per writer
+            fast: _FastMessages | None = None
             try:
-                fast = cls(writer)
                 cb = writer._Writer__chunk_builder  # type: ignore[attr-defined]
-                if cb is None or not hasattr(cb.record_writer, "_buffer"):
-                    fast = None
+                if cb is not None and hasattr(cb.record_writer, "_buffer"):
+                    fast = cls(writer)
             except AttributeError:
-                fast = None
+                pass
             writer._stickslip_fast = fast  # type: ignore[attr-defined]
-        return fast
+        found: _FastMessages | None = writer._stickslip_fast  # type: ignore[attr-defined]
+        return found
 
     def add(self, channel_id: int, messages: list[tuple[int, bytes]]) -> None:
         """The messages in order; the chunk closed after the message that takes it past its

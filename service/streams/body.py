@@ -41,8 +41,8 @@ class Batch:
 
 # json.loads(line) without its Python wrapper (decode, raw_decode): the C scanner and the
 # same whitespace rule, what a line costs being most of a batch's parsing
-_SCAN = json.scanner.make_scanner(json.JSONDecoder())
-_SPACE = json.decoder.WHITESPACE.match
+_SCAN = json.scanner.make_scanner(json.JSONDecoder())  # type: ignore[arg-type]  # typeshed
+_SPACE = json.decoder.WHITESPACE.match  # type: ignore[attr-defined]  # typeshed omits it
 
 
 def _loads(line: str) -> object:
