@@ -18,12 +18,14 @@ from __future__ import annotations
 
 import json
 import os
+import struct
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from mcap.exceptions import McapError
 from mcap.reader import NonSeekingReader
+from mcap.records import MessageIndex
 from mcap.writer import CompressionType, Writer
 
 from simcore.estimate.online import OnlineBatch
@@ -72,6 +74,20 @@ class ArchiveWriter:
         self.writer.add_message(self.channel[topic], ns, data, ns)
         self.messages += 1
 
+    def write_many(self, topic: str, messages: list[tuple[float, bytes]]) -> None:
+        """:meth:`write_bytes` of each, the same bytes in the file: the official writer's
+        ``add_message`` (its statistics, the chunk's message index, the record, a full chunk
+        closed) done in one loop, each record packed at once (``add_message`` was 6.4 us a
+        message, twenty a batch, in the loop every stream shares). Falls back to it when
+        the writer is not the one this was written against (mcap 1.x's internals)."""
+        fast = _FastMessages.of(self.writer)
+        if fast is None:
+            for t, data in messages:
+                self.write_bytes(topic, t, data)
+            return
+        fast.add(self.channel[topic], [(max(int(round(t * 1e9)), 0), d) for t, d in messages])
+        self.messages += len(messages)
+
     def flush(self) -> None:
         """Hand what the writer has written (whole chunks only: it holds an open chunk in
         memory) to the operating system, where a killed process cannot lose it."""
@@ -95,6 +111,74 @@ def _messages(fields: dict[str, str], columns: tuple[np.ndarray, ...]) -> list[t
     return [(r[0], template.format(*r).encode()) for r in values]
 
 
+_MESSAGE = struct.Struct("<BQHIQQ")  # opcode, record length, channel, sequence, log, publish
+
+
+class _FastMessages:
+    """Messages into an official writer's open chunk as its ``add_message`` puts them there
+    (mcap 1.x, ``writer.py``/``_chunk_builder.py``: the same fields in the same order)."""
+
+    def __init__(self, writer: Writer) -> None:
+        self.writer = writer
+        self.stats = writer._Writer__statistics  # type: ignore[attr-defined]
+        self.chunk_size = writer._Writer__chunk_size  # type: ignore[attr-defined]
+        self.finalize = writer._Writer__finalize_chunk  # type: ignore[attr-defined]
+
+    @classmethod
+    def of(cls, writer: Writer) -> _FastMessages | None:
+        if not hasattr(writer, "_stickslip_fast"):  # looked at once per writer
+            fast: _FastMessages | None = None
+            try:
+                cb = writer._Writer__chunk_builder  # type: ignore[attr-defined]
+                if cb is not None and hasattr(cb.record_writer, "_buffer"):
+                    fast = cls(writer)
+            except AttributeError:
+                pass
+            writer._stickslip_fast = fast  # type: ignore[attr-defined]
+        found: _FastMessages | None = writer._stickslip_fast  # type: ignore[attr-defined]
+        return found
+
+    def add(self, channel_id: int, messages: list[tuple[int, bytes]]) -> None:
+        """The messages in order; the chunk closed after the message that takes it past its
+        size, as ``add_message`` closes it (each record's size is known beforehand: the
+        messages up to there go in at once)."""
+        st, w = self.stats, self.writer
+        i = 0
+        while i < len(messages):
+            cb = w._Writer__chunk_builder  # type: ignore[attr-defined]
+            buf = cb.record_writer._buffer
+            at = buf.tell()
+            j, offsets = i, []
+            while j < len(messages):
+                offsets.append(at)
+                at += 31 + len(messages[j][1])  # opcode and length 9 bytes, the fields 22
+                j += 1
+                if at > self.chunk_size:
+                    break
+            part = messages[i:j]
+            times = [ns for ns, _ in part]
+            lo, hi = min(times), max(times)
+            st.message_start_time = lo if st.message_count == 0 else min(lo, st.message_start_time)
+            st.message_end_time = max(hi, st.message_end_time)
+            st.channel_message_counts[channel_id] += len(part)
+            st.message_count += len(part)
+            cb.message_start_time = lo if cb.num_messages == 0 else min(cb.message_start_time, lo)
+            cb.message_end_time = max(cb.message_end_time, hi)
+            index = cb.message_indices.get(channel_id)
+            if not index:
+                index = cb.message_indices[channel_id] = MessageIndex(channel_id=channel_id,
+                                                                      records=[])  # fmt: skip
+            index.records.extend(zip(times, offsets, strict=True))
+            cb.num_messages += len(part)
+            pack = _MESSAGE.pack
+            buf.write(
+                b"".join(pack(0x05, 22 + len(d), channel_id, 0, ns, ns) + d for ns, d in part)
+            )
+            if at > self.chunk_size:
+                self.finalize()
+            i = j
+
+
 class StreamArchive:
     """A live stream's archive: ``stream-<id>.mcap.part`` while written, then ``.mcap``."""
 
@@ -111,8 +195,7 @@ class StreamArchive:
         estimate = (out.t_s, out.values["bit_speed"], np.full(len(out.t_s), std),
                     out.values["bit_torque"])  # fmt: skip
         for topic, columns in (("/surface", surface), ("/estimate", estimate)):
-            for t, data in _messages(CHANNELS[topic], columns):
-                self.out.write_bytes(topic, t, data)
+            self.out.write_many(topic, _messages(CHANNELS[topic], columns))
         for e in out.events:
             self.out.write("/events", e.t_s, e.to_dict())
         if out.ssi is not None and len(out.t_s):
