@@ -30,6 +30,7 @@ import asyncio
 import json
 import multiprocessing as mp
 import os
+import queue
 import sys
 import tempfile
 import time
@@ -157,6 +158,7 @@ class One:
         self.refused = 0
         self.accepted = 0  # batches answered over the WebSocket
         self.batches = 0  # batches sent over it
+        self.reader_done = False  # the WebSocket's reader has ended (closed, or the socket lost)
         self.ready = asyncio.Event()
 
     async def read(self, c: _Conn) -> None:
@@ -238,11 +240,21 @@ class One:
             self.batches += 1
         # every batch answered before the stream is closed (by another connection): what the
         # server had not read yet would otherwise be cut off, not counted
-        while self.accepted < self.batches:
+        while self.accepted < self.batches and not self.reader_done:
             await asyncio.sleep(0.01)
+        if self.accepted < self.batches:  # the socket went before every batch was answered
+            raise RuntimeError(f"stream {self.sid}: its WebSocket closed with "
+                               f"{self.batches - self.accepted} of {self.batches} batches "
+                               "unanswered (the server fell that far behind)")  # fmt: skip
 
     async def ws_read(self, ws: Any) -> None:
         """The socket's events until ``closed``: estimates as the SSE's, batches' counts."""
+        try:
+            await self._ws_events(ws)
+        finally:
+            self.reader_done = True
+
+    async def _ws_events(self, ws: Any) -> None:
         async for raw in ws:
             now = time.time()
             e = json.loads(raw)
@@ -268,8 +280,11 @@ async def _client(port: int, sids: list[str], offsets: list[float], lines: list[
     senders: list[Any] = []  # per stream its POST connection or its WebSocket
     for o in ones:
         if transport == "ws":
+            # no keep-alive pings from the client: a server behind by more than their
+            # timeout would have the socket closed under the bench, which then measures
+            # nothing; a lost socket ends the run with an error (``ws_send``)
             ws = await ws_connect(f"ws://127.0.0.1:{port}/v1/streams/{o.sid}/ws",
-                                  compression=None)  # fmt: skip
+                                  compression=None, ping_interval=None)  # fmt: skip
             readers.append(asyncio.create_task(o.ws_read(ws)))
             senders.append(ws)
             o.ready.set()  # open: its events come on it from now
@@ -309,6 +324,21 @@ def _client_process(port: int, sids: list[str], offsets: list[float], lines: lis
                                     transport)))  # fmt: skip
 
 
+def _get(q: Any, procs: list[Any], timeout_s: float) -> Any:
+    """The next item of ``q``, waiting at most ``timeout_s``; a client process that died
+    (a lost socket, a refused stream) ends the wait at once, naming its exit code."""
+    end = time.time() + timeout_s
+    while True:
+        try:
+            return q.get(timeout=min(1.0, max(end - time.time(), 0.01)))
+        except queue.Empty:
+            dead = [p.exitcode for p in procs if p.exitcode not in (None, 0)]
+            if dead:
+                raise RuntimeError(f"a client process ended with exit code {dead[0]}") from None
+            if time.time() >= end:
+                raise
+
+
 def _run(url: str, n: int, hz: float, duration_s: float, case: SimulationCase, pid: int,
          processes: int, transport: str = "ws") -> dict[str, Any]:  # fmt: skip
     """``n`` streams over ``processes`` client processes (each one asyncio loop)."""
@@ -333,19 +363,19 @@ def _run(url: str, n: int, hz: float, duration_s: float, case: SimulationCase, p
         for p in procs:
             p.start()
         for _ in procs:
-            ready.get(timeout=180)
+            _get(ready, procs, 180)
         start = time.time() + 0.5
         for _ in procs:
             go.put(start)
         cpu0, wall0 = tree_cpu_s(pid), time.time()
         for _ in procs:
-            posted.get(timeout=duration_s * 20 + 120)
+            _get(posted, procs, duration_s * 20 + 120)
         wall, cpu = time.time() - wall0, tree_cpu_s(pid) - cpu0
         counts = []
         for sid in sids:
             counts.append(c.get(f"/v1/streams/{sid}").json()["counts"])
             c.delete(f"/v1/streams/{sid}")
-        parts = [results.get(timeout=120) for _ in procs]
+        parts = [_get(results, procs, 120) for _ in procs]
         for p in procs:
             p.join(10)
     got = {key: [x for part in parts for x in part[key]] for key in
