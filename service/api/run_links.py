@@ -9,9 +9,6 @@ from pathlib import Path
 from ..archive.writer import archive_filename
 
 MEASURED_DIR = "measured"  # under the data folder: derived files, made again when missing
-# the jobs whose run's own archive holds what it is compared with (an estimate's: the surface
-# signals, the estimate with its band and the measured downhole signals on one clock)
-ESTIMATE_KINDS = frozenset({"estimate"})
 
 
 def viewer_path(run_id: str) -> str:

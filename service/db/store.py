@@ -447,6 +447,7 @@ FROM jobs WHERE id = ?
 
 def has_measurement(db: Database, job_id: str) -> bool:
     """Whether the runs of job ``job_id`` have a measurement to open them with (a
-    calibration's, a hindcast's: :mod:`service.api.measured_jobs`)."""
+    calibration's, a hindcast's: the kinds with a ``measured`` reader in
+    :mod:`service.jobs.coordinate.kinds`)."""
     row = db.row(MEASURED_SQL, [job_id])
     return bool(row and row["measured"])

@@ -26,7 +26,6 @@ IdempotencyKey = Annotated[
 
 def submit(
     state: AppState,
-    kind: str,
     request: BaseModel,
     key: str | None,
     response: Response,
@@ -36,9 +35,8 @@ def submit(
     if cause is not None:  # refused before anything is written
         raise Refused(503, f"storage unavailable: {cause} under the server's data folder;"
                       " try again later", STORAGE_RETRY_AFTER_S)  # fmt: skip
-    job, _created = accept(
-        state.db, kind=kind, request=request, idempotency_key=key, settings=state.settings
-    )
+    # the job's kind is the table's for the request's schema (service.jobs.coordinate.kinds)
+    job, _created = accept(state.db, request=request, idempotency_key=key, settings=state.settings)
     state.runner.wake()
     response.headers["Location"] = f"/v1/jobs/{job['id']}"
     return JobAccepted(id=job["id"], status=job["status"], warnings=warnings or [])

@@ -35,4 +35,4 @@ def create_calibration(
     # read now, in the upload pool (capped): a file over a limit or unreadable is a 413 or
     # a 422 naming it, not a failed job (the job reads it again, under the same limits)
     read_window(request, state.settings.upload_limits)
-    return submit(state, "calibration", request, idempotency_key, response)
+    return submit(state, request, idempotency_key, response)

@@ -38,4 +38,4 @@ def create_estimate(
             )
         request = request.model_copy(update={"model": found["model"]})
     model_from_dict(request.model)  # type: ignore[arg-type]  # a ParameterError is a 422
-    return submit(state, "estimate", request, idempotency_key, response)
+    return submit(state, request, idempotency_key, response)

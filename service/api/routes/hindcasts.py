@@ -148,7 +148,7 @@ async def create_hindcast(
         raise _as_query(exc) from None
     template = case_from_model(req.model, 1.0)  # a ParameterError is a 422 here
     case = hindcast_case(template, series, warmup_s=req.warmup_s)  # no input it takes: 422
-    return submit(state, "simulation", req, idempotency_key, response, case_warnings(case))
+    return submit(state, req, idempotency_key, response, case_warnings(case))
 
 
 def _window(req: HindcastRequest) -> tuple[float | None, float | None]:

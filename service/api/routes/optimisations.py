@@ -35,4 +35,4 @@ def create_optimisation(
     ``"model": NAME`` the stored calibrated model is copied into the job."""
     request = with_stored_model(state.db, request)  # a ParameterError is a 422
     optimisation_of(request)  # a ParameterError here is a 422 before anything is stored
-    return submit(state, "optimisation", request, idempotency_key, response)
+    return submit(state, request, idempotency_key, response)

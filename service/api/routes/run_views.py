@@ -10,7 +10,8 @@ names only these paths, stays the same for every client (it is cached and replay
 
 The overlay: Lichtblick opens repeated ``ds.url`` files as one source, merging topics by
 name. A calibration's run (the best fit) is opened with its measurement, cut to the window
-it was fitted on (a hindcast's with the record window it replayed: :mod:`..measured_jobs`), as a second archive on ``/measured/*`` topics
+it was fitted on (a hindcast's with the record window it replayed: its kind's reader,
+:mod:`service.jobs.work.measured_window`), as a second archive on ``/measured/*`` topics
 (:mod:`service.measured.overlay`), with a layout that plots each measured series against
 the simulated one (:func:`service.archive.layout.overlay_layout`). The measurement starts
 at the run's warm-up (``warmup_s``): the simulated time the calibration compared it with.
@@ -35,14 +36,13 @@ from ...archive.layout import overlay_layout
 from ...archive.writer import save_archive_bytes
 from ...config import Settings
 from ...db import store
+from ...jobs.coordinate.kinds import measured_in_own_archive, measured_reader
 from ...measured.archive import measured_run
 from ...measured.overlay import overlay_archive, overlay_paths
 from ...schemas.errors import NOT_FOUND
 from ..deps import StateDep
 from ..file_response import file_or_not_modified
-from ..measured_jobs import has_measurement as job_has_measurement
-from ..measured_jobs import measured_window
-from ..run_links import ESTIMATE_KINDS, measured_file, measured_url, overlay_layout_url
+from ..run_links import measured_file, measured_url, overlay_layout_url
 from ..state import AppState
 from .runs import (
     _MCAP_RESPONSES,
@@ -78,11 +78,13 @@ def viewer_location(request: Request, settings: Settings, files: list[str], layo
 
 
 def is_estimate(state: AppState, row: dict[str, Any]) -> bool:
-    return bool(row["archive_path"]) and store.job_kind(state.db, row["job_id"]) in ESTIMATE_KINDS
+    return bool(row["archive_path"]) and measured_in_own_archive(
+        store.job_kind(state.db, row["job_id"])
+    )
 
 
 def has_measurement(state: AppState, row: dict[str, Any]) -> bool:
-    return bool(row["archive_path"]) and job_has_measurement(state.db, row["job_id"])
+    return bool(row["archive_path"]) and store.has_measurement(state.db, row["job_id"])
 
 
 def measured_files(state: AppState, row: dict[str, Any]) -> tuple[Path, dict[str, str]]:
@@ -104,7 +106,9 @@ def measured_files(state: AppState, row: dict[str, Any]) -> tuple[Path, dict[str
         if not (mcap.is_file() and paths_file.is_file()):
             job = store.get_job(state.db, row["job_id"])
             assert job is not None  # a run's job is removed only with its runs
-            window = measured_window(job["kind"], job["spec"])
+            reader = measured_reader(job["kind"])
+            assert reader is not None  # has_measurement: only a kind with a reader has one
+            window = reader(job["spec"])
             series = window.series
             figures = measured_figures(series, stick_threshold_rad_s=window.stick_threshold_rad_s)
             run = measured_run(series, figures)

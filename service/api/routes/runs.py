@@ -20,15 +20,15 @@ from simcore import Bit, DrillString
 from ...archive.layout import suggested_layout
 from ...archive.writer import archive_filename
 from ...db import store
+from ...jobs.coordinate.kinds import measured_in_own_archive
 from ...jobs.coordinate.removal import remove_archives
 from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
 from ...schemas.runs import RunDetail, RunList, RunOut
 from ...streams.layout import stream_layout
 from ..deps import Authorized, CacheDep, StateDep
 from ..file_response import file_or_not_modified
-from ..measured_jobs import has_measurement
 from ..replay import replayable
-from ..run_links import ESTIMATE_KINDS, measured_url, overlay_path, remove_measured, viewer_path
+from ..run_links import measured_url, overlay_path, remove_measured, viewer_path
 from ..state import AppState
 
 router = APIRouter(prefix="/v1/runs", tags=["runs"])
@@ -139,8 +139,8 @@ async def get_run(run_id: str, request: Request, state: StateDep, cache: CacheDe
         row = store.get_run(state.db, run_id)
         if row is None:
             return None
-        measured = has_measurement(state.db, row["job_id"])
-        estimate = store.job_kind(state.db, row["job_id"]) in ESTIMATE_KINDS
+        measured = store.has_measurement(state.db, row["job_id"])
+        estimate = measured_in_own_archive(store.job_kind(state.db, row["job_id"]))
         return (
             _out(row, detail=True, measured=measured, estimate=estimate).model_dump_json().encode()
         )
@@ -237,7 +237,7 @@ def get_run_layout(run_id: str, state: StateDep) -> dict[str, Any]:
     row = _run(state, run_id)
     if row.get("kind") == "stream":  # a stream's archive has its own topics
         return stream_layout()
-    if store.job_kind(state.db, row["job_id"]) in ESTIMATE_KINDS:
+    if measured_in_own_archive(store.job_kind(state.db, row["job_id"])):
         return estimate_layout_of(row)
     return suggested_layout(_stored_string(row["string_spec"]),
                             rop=row["formation_spec"].get("rop") is not None)  # fmt: skip

@@ -30,4 +30,4 @@ def create_simulation(
 ) -> JobAccepted:
     """Queue one run; every field defaults to the paper's base case."""
     case = case_of(request)  # a ParameterError here is a 422 before anything is stored
-    return submit(state, "simulation", request, idempotency_key, response, case_warnings(case))
+    return submit(state, request, idempotency_key, response, case_warnings(case))

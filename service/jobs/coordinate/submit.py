@@ -16,7 +16,7 @@ from ...db import Database, store
 from ..work.job import new_job_id
 from .capacity import check_capacity
 from .cost import check_budget
-from .kinds import KINDS
+from .kinds import kind_of
 
 
 def spec_hash(kind: str, spec: dict[str, Any]) -> str:
@@ -37,22 +37,23 @@ def formation_record(formation: Any) -> tuple[str, bool, dict[str, Any]]:
 def accept(
     db: Database,
     *,
-    kind: str,
     request: BaseModel,
     idempotency_key: str | None,
     settings: Settings | None = None,
 ) -> tuple[dict[str, Any], bool]:
-    """Store a validated request as a queued job. Returns ``(job, created)``.
+    """Store a validated request as a queued job of the kind its schema is accepted as
+    (:func:`.kinds.kind_of`). Returns ``(job, created)``.
 
     With ``settings`` the job's estimated cost must fit its budgets and the server must
     have room for it (the queue, the disk).
 
     Raises simcore.ParameterError (the physics refuses a value), OverBudget, Refused,
-    store.IdempotencyConflict, store.FormationConflict.
+    store.IdempotencyConflict, store.FormationConflict; TypeError, no kind is accepted as
+    the request's schema.
     """
-    cost = KINDS[kind].costs.get(type(request))
-    if cost is None:  # a route's mistake, not the client's
-        raise TypeError(f"a {kind} job is not accepted as a {type(request).__name__}")
+    entry = kind_of(request)
+    kind = entry.name.value
+    cost = entry.costs[type(request)]
     if settings is not None:
         check_budget(cost(request), settings)
         check_capacity(db, settings, archives=float(getattr(request, "sample_hz", 0)) > 0)
