@@ -38,7 +38,12 @@ def test_page_and_every_asset_it_loads_are_served(service) -> None:
             local = ref if ref.startswith("/") else "/dashboard/" + ref.removeprefix("./")
             if local not in seen:
                 todo.append(local)
-    assert {"/dashboard/app.js", "/dashboard/plot.js", "/dashboard/style.css"} <= seen
+    assert {
+        "/dashboard/app.js",
+        "/dashboard/dom.js",
+        "/dashboard/plot.js",
+        "/dashboard/style.css",
+    } <= seen
     assert service.client.get("/dashboard/nope.js").status_code == 404
 
 

@@ -1,5 +1,6 @@
 // The dashboard: reads the API as any client does; mutating requests carry the bearer token
 // when the server asks for one (GET routes need none, so every page reads without it).
+import { node } from "./dom.js";
 import { stackedPlot } from "./plot.js";
 import { setupHindcast } from "./hindcast.js";
 import { startLive } from "./live.js";
@@ -21,17 +22,6 @@ class ApiError extends Error {
 }
 
 const $ = (sel) => document.querySelector(sel);
-
-function node(tag, attrs = {}, ...children) {
-  const n = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === "class") n.className = v;
-    else if (k.startsWith("on")) n.addEventListener(k.slice(2), v);
-    else n.setAttribute(k, v);
-  }
-  for (const c of children) n.append(c instanceof Node ? c : document.createTextNode(String(c)));
-  return n;
-}
 
 async function api(path, { method = "GET", body } = {}) {
   const headers = {};

@@ -3,6 +3,7 @@
 // bit speed, top speed and torques, measured against simulated, on the run's clock (the
 // record's first sample at the run's warm-up). The run's overlay_viewer_url opens both in
 // the shipped Lichtblick. Set up by app.js with the page's token and units.
+import { node } from "./dom.js";
 import { stackedPlot } from "./plot.js";
 
 const FORMATS = { csv: "csv", txt: "csv", tsv: "csv", las: "las", parquet: "parquet", mat: "mat", mcap: "mcap" };
@@ -29,16 +30,6 @@ const STYLE = `
 #hindcast-plot .grid line { stroke: #eceff2; }
 #hindcast-plot .frame { fill: none; stroke: #9aa6b2; }
 #hindcast-model { display: block; width: 100%; font-family: monospace; }`;
-
-function node(tag, attrs = {}, ...children) {
-  const n = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === "class") n.className = v;
-    else n.setAttribute(k, v);
-  }
-  for (const c of children) n.append(c instanceof Node ? c : document.createTextNode(String(c)));
-  return n;
-}
 
 const num = (v, digits = 4) => (v === null || v === undefined ? "-" : Number(v.toPrecision(digits)).toString());
 

@@ -1,6 +1,7 @@
 // The live stream panel: a stream's surface signals, its estimated bit speed with its band,
 // the severity over its window and the advice, redrawn as the stream's events (SSE) come.
 // Its own module: app.js hands it the page's config (units) and index.html its section.
+import { node as h } from "./dom.js";
 import { stackedPlot } from "./plot.js";
 
 const WINDOW_S = 30; // the plot shows the stream's last 30 s
@@ -11,17 +12,6 @@ let config = null;
 let live = null; // the stream watched: its events' series and its source
 
 const $ = (sel) => document.querySelector(sel);
-
-function h(tag, attrs = {}, ...children) {
-  const n = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === "class") n.className = v;
-    else if (k.startsWith("on")) n.addEventListener(k.slice(2), v);
-    else n.setAttribute(k, v);
-  }
-  for (const c of children) n.append(c instanceof Node ? c : document.createTextNode(String(c)));
-  return n;
-}
 
 const unit = (kind) => config.units[kind].unit;
 const shown = (kind, si) => si * config.units[kind].per_si;
