@@ -2,20 +2,9 @@
 // record, type its column map and the model, press Replay, wait for the plot. Prints one
 // JSON object of what it saw: the plot's series (name, points, path length), the verdict,
 // the overlay link and where it redirects. Used by tests/e2e/test_dashboard_hindcast.py.
-import { chromium } from "playwright-core";
+import { base, checkDashboard } from "./dashboard_page.mjs";
 
-const base = process.env.BASE_URL;
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-  args: ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"],
-});
-const out = { consoleErrors: [], pageErrors: [] };
-try {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
-  page.on("console", (msg) => { if (msg.type() === "error") out.consoleErrors.push(msg.text()); });
-  page.on("pageerror", (err) => out.pageErrors.push(String(err)));
-  await page.goto(`${base}/`);
-  await page.waitForSelector("body[data-ready=true]", { timeout: 60000 });
+await checkDashboard(async (page, out) => {
   await page.setInputFiles("#hindcast-file", process.env.LOG_FILE);
   await page.fill("#hindcast-map", process.env.LOG_MAP);
   await page.fill("#hindcast-model", process.env.MODEL_JSON);
@@ -37,7 +26,4 @@ try {
   const opened = await page.request.get(`${base}${out.overlayHref}`, { maxRedirects: 0 });
   out.overlayStatus = opened.status();
   out.overlayLocation = opened.headers().location;
-} finally {
-  await browser.close();
-}
-console.log(JSON.stringify(out));
+});

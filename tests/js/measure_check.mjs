@@ -1,22 +1,12 @@
 // Drives the dashboard's "Measured log" panel in headless Chromium as a person would: choose
 // a file, type the column map, press Measure, read the tables. Prints one JSON object of
 // what it saw. Used by tests/e2e/test_dashboard_measure.py (which writes the file).
-import { chromium } from "playwright-core";
+import { checkDashboard } from "./dashboard_page.mjs";
 
-const base = process.env.BASE_URL;
 const file = process.env.LOG_FILE;
 const map = process.env.LOG_MAP;
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-  args: ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"],
-});
-const out = { consoleErrors: [], pageErrors: [] };
-try {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
-  page.on("console", (msg) => { if (msg.type() === "error") out.consoleErrors.push(msg.text()); });
-  page.on("pageerror", (err) => out.pageErrors.push(String(err)));
-  await page.goto(`${base}/`);
-  await page.waitForSelector("body[data-ready=true]", { timeout: 60000 });
+
+await checkDashboard(async (page, out) => {
   await page.setInputFiles("#measure-file", file);
   await page.fill("#measure-map", "time=#1,top_speed=#2:nonsense");
   await page.check("#measure-no-header");
@@ -30,7 +20,4 @@ try {
   out.quality = await page.textContent("#measure-quality");
   out.totals = await page.$$eval("#measure-totals tbody tr", (rows) => rows.map((r) => [...r.cells].map((c) => c.textContent)));
   out.intervals = await page.$$eval("#measure-intervals tbody tr", (rows) => rows.map((r) => [...r.cells].map((c) => c.textContent)));
-} finally {
-  await browser.close();
-}
-console.log(JSON.stringify(out));
+});
