@@ -5,20 +5,8 @@ from __future__ import annotations
 import time
 from typing import Any
 
-from simcore.results.result import SUMMARY_FIELDS
-
+from ..run_columns import SUMMARY_COLUMNS
 from .database import Database, dumps, loads
-
-# One column per summary field; the settled window (a pair) is stored as two columns.
-SUMMARY_COLUMNS: tuple[str, ...] = tuple(
-    c
-    for name in SUMMARY_FIELDS
-    for c in (
-        ("settled_window_start_s", "settled_window_end_s")
-        if name == "settled_window_s"
-        else (name,)
-    )
-)
 
 JOB_COLUMNS = (
     "id, kind, status, spec, spec_sha256, idempotency_key, epoch_ns, progress, error, result,"

@@ -18,21 +18,21 @@ from typing import Any
 
 import numpy as np
 
-import simcore
 from simcore.estimate import Estimate, EstimateOptions, estimate
 from simcore.results.measured import MeasuredSeries
-from simcore.results.plain import finite_or_none, json_safe
-from simcore.results.result import SUMMARY_FIELDS
+from simcore.results.plain import json_safe
 from simcore.spec.drillstring import DrillString
 from simcore.spec.model_plain import model_from_dict
 
 from ...measured import default_map, parse_map, read_measured
 from ...measured.options import parse_window, with_motor_line
+from ...run_columns import summary_columns
 from ...schemas.estimates import EstimateRequest, estimate_options
 from .job import JobSpec, RunOutcome, TaskOutcome, run_id_for
 from .limits import StopWatch
 from .outcomes import Channel, placed_outcome
 from .phases import ARCHIVED, SIMULATED, Phase
+from .rows import model_columns
 
 
 def read_window(req: EstimateRequest) -> Any:
@@ -68,8 +68,6 @@ def estimate_row(
     string, formation, drive, model_wob = model_from_dict(model)
     bit = est.figures.bit
     assert bit is not None  # an estimate always has a bit speed
-    summary = bit.to_dict()
-    is_torque = drive.control_unit == "N m"
     body = json_safe(est.to_dict())
     body["run_id"] = run_id
     return {
@@ -78,22 +76,12 @@ def estimate_row(
         "cell_index": 0,
         "status": "success",
         "message": f"estimate ({est.method}): {est.method_reason}",
-        **{k: json_safe(summary[k]) for k in SUMMARY_FIELDS if k != "settled_window_s"},
-        "settled_window_start_s": finite_or_none(float(bit.settled_window_s[0])),
-        "settled_window_end_s": finite_or_none(float(bit.settled_window_s[1])),
-        "drive_kind": drive.kind,
-        "torque_nm": drive.control_value if is_torque else None,
-        "speed_rad_s": None if is_torque else drive.control_value,
+        **summary_columns(bit),
+        **model_columns(string, formation, drive),
         "wob_n": float(model_wob if wob_n is None else wob_n),
         "duration_s": float(est.t_s[-1] - est.t_s[0]),
         "sample_hz": float((len(est.t_s) - 1) / (est.t_s[-1] - est.t_s[0])),
         "initial_state": None,
-        "formation": formation.name,
-        "formation_spec": json_safe(formation.to_dict()),
-        "string_name": string.name,
-        "string_spec": json_safe(string.to_dict()),
-        "drive": json_safe(drive.to_dict()),
-        "model_version": simcore.MODEL_VERSION,
         "archive_path": None,
         "archive_bytes": None,
         "result": body,

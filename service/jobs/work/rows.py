@@ -6,43 +6,51 @@ from typing import Any
 
 import simcore
 from simcore import SimulationResult
-from simcore.results.plain import finite_or_none, json_safe
-from simcore.results.result import SUMMARY_FIELDS
+from simcore.results.plain import json_safe
+from simcore.spec.drillstring import DrillString
+from simcore.spec.drive import Drive
+from simcore.spec.formation import Formation
+
+from ...run_columns import summary_columns
+
+
+def model_columns(string: DrillString, formation: Formation, drive: Drive) -> dict[str, Any]:
+    """What ran, as a row's columns: the drive with its set point (a torque, or a speed: a
+    set or no-load one), the formation and the string, each by name and in full, and the
+    model's version. A simulated run's and an estimate's row share them."""
+    is_torque = drive.control_unit == "N m"
+    return {
+        "drive_kind": drive.kind,
+        "torque_nm": drive.control_value if is_torque else None,
+        "speed_rad_s": None if is_torque else drive.control_value,
+        "formation": formation.name,
+        "formation_spec": json_safe(formation.to_dict()),
+        "string_name": string.name,
+        "string_spec": json_safe(string.to_dict()),
+        "drive": json_safe(drive.to_dict()),
+        "model_version": simcore.MODEL_VERSION,
+    }
 
 
 def run_row(
     result: SimulationResult, *, run_id: str, job_id: str, cell_index: int, sample_hz: float
 ) -> dict[str, Any]:
     case = result.case
-    summary = result.summary.to_dict()
-    drive = case.drive
-    is_torque = drive.control_unit == "N m"  # else a speed: a set or no-load speed
     body = json_safe(result.to_dict())
     body["run_id"] = run_id
-    row: dict[str, Any] = {
+    return {
         "id": run_id,
         "job_id": job_id,
         "cell_index": cell_index,
         "status": result.status.value,
         "message": result.message,
-        **{k: json_safe(summary[k]) for k in SUMMARY_FIELDS if k != "settled_window_s"},
-        "settled_window_start_s": finite_or_none(float(result.summary.settled_window_s[0])),
-        "settled_window_end_s": finite_or_none(float(result.summary.settled_window_s[1])),
-        "drive_kind": drive.kind,
-        "torque_nm": drive.control_value if is_torque else None,
-        "speed_rad_s": None if is_torque else drive.control_value,
+        **summary_columns(result.summary),
+        **model_columns(case.string, case.formation, case.drive),
         "wob_n": case.wob_n,
         "duration_s": case.duration_s,
         "sample_hz": sample_hz,
         "initial_state": case.initial_state.label,
-        "formation": case.formation.name,
-        "formation_spec": json_safe(case.formation.to_dict()),
-        "string_name": case.string.name,
-        "string_spec": json_safe(case.string.to_dict()),
-        "drive": json_safe(drive.to_dict()),
-        "model_version": simcore.MODEL_VERSION,
         "archive_path": None,
         "archive_bytes": None,
         "result": body,
     }
-    return row
