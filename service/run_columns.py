@@ -2,7 +2,7 @@
 :class:`simcore.Summary`, the settled window (a pair) as two.
 
 Every writer of a run row (a simulated run's, :mod:`service.jobs.work.rows`; an estimate's,
-:mod:`service.jobs.work.estimate`; a stream's) and the store's column list take them from
+:mod:`service.jobs.work.estimate`; a stream's) and the runs table's column list take them from
 here, so a field added to the summary is a column of every kind of run at once (its
 migration aside). It stands below the database and the streams so that all of them can.
 """

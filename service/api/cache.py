@@ -13,7 +13,7 @@ times a second made readers wait up to 150 ms when the answers were recomputed a
 count, one after the other, the largest pages first.
 An answer that was not prepared is computed once per version: readers who ask for it
 meanwhile wait for that computation rather than repeat it beside it.
-The functions computed are the routes' own (``service.recommend``, ``service.db.store``);
+The functions computed are the routes' own (``service.recommend``, ``service.db``);
 the cache only remembers what they returned.
 """
 

@@ -13,7 +13,7 @@ from fastapi.responses import JSONResponse
 
 from simcore import ParameterError
 
-from ..db import store
+from ..db import formations_table, jobs_table
 from ..jobs.coordinate.cost import OverBudget
 from ..measured.limits import UploadTooLarge
 from ..refused import Refused
@@ -72,7 +72,9 @@ async def on_parameter_error(request: Request, exc: ParameterError) -> JSONRespo
     return invalid([{"loc": loc, "msg": str(exc), "type": "parameter_error"}])
 
 
-async def on_idempotency_conflict(request: Request, exc: store.IdempotencyConflict) -> JSONResponse:
+async def on_idempotency_conflict(
+    request: Request, exc: jobs_table.IdempotencyConflict
+) -> JSONResponse:
     return invalid(
         [
             {
@@ -84,7 +86,9 @@ async def on_idempotency_conflict(request: Request, exc: store.IdempotencyConfli
     )
 
 
-async def on_formation_conflict(request: Request, exc: store.FormationConflict) -> JSONResponse:
+async def on_formation_conflict(
+    request: Request, exc: formations_table.FormationConflict
+) -> JSONResponse:
     return invalid(
         [
             {
@@ -152,5 +156,5 @@ def install(app: FastAPI) -> None:
     app.add_exception_handler(UploadTooLarge, on_upload_too_large)  # type: ignore[arg-type]
     app.add_exception_handler(RequestValidationError, on_validation_error)  # type: ignore[arg-type]
     app.add_exception_handler(ParameterError, on_parameter_error)  # type: ignore[arg-type]
-    app.add_exception_handler(store.IdempotencyConflict, on_idempotency_conflict)  # type: ignore[arg-type]
-    app.add_exception_handler(store.FormationConflict, on_formation_conflict)  # type: ignore[arg-type]
+    app.add_exception_handler(jobs_table.IdempotencyConflict, on_idempotency_conflict)  # type: ignore[arg-type]
+    app.add_exception_handler(formations_table.FormationConflict, on_formation_conflict)  # type: ignore[arg-type]

@@ -2,9 +2,14 @@
 
 * :mod:`.database`: the DuckDB database of the API process (one writer, concurrent
   readers, the commit generation the caches follow), :class:`Database`;
-* :mod:`.store`: the jobs, runs, optimisation cells and formations tables;
+* :mod:`.jobs_table`: a job stored, read, listed, asked whether its runs have a measurement;
+* :mod:`.job_states`: a job claimed, released, queued again, cancelled, finished (with its
+  runs and cells);
+* :mod:`.runs_table`: the runs' rows, and the archives they point to;
+* :mod:`.cells`: an optimisation's cells, and the cells recommendations are drawn from;
+* :mod:`.formations_table`: the formations the jobs name;
 * :mod:`.chunks`: the finished chunks of fanned-out jobs (the ledger's rows);
-* :mod:`.cells`: the cells recommendations are drawn from;
+* :mod:`.batch_insert`: many rows in few statements;
 * :mod:`.models`: the stored (calibrated) models, by name;
 * :mod:`.migrate`: the numbered migrations (``stickslip migrate``).
 

@@ -1,12 +1,37 @@
-"""SQL over the optimisation cells the recommendations are drawn from
-(:mod:`service.recommend`): the strings a formation has cells for, the newest job of a
-string, every current-model cell of it, a job's result."""
+"""SQL over the ``optimisation_cells`` table: an optimisation's cells written and read back
+in its order, and what the recommendations draw from them (:mod:`service.recommend`): the
+strings a formation has cells for, the newest job of a string, every current-model cell of
+it, a job's result."""
 
 from __future__ import annotations
 
 from typing import Any
 
-from .database import Database, loads
+from .batch_insert import insert_many
+from .database import Database, dumps, loads
+
+CELL_COLUMNS = (
+    "job_id", "cell_index", "run_id", "status", "formation", "drive_kind", "torque_nm", "speed_rad_s",
+    "wob_n", "regime", "stick_slip", "robust", "rop_mean_m_per_h", "ssi", "settled", "model_version",
+    "string_key", "string_name", "cell",
+)  # fmt: skip
+
+
+def insert_cells(conn: Any, cells: list[dict[str, Any]]) -> None:
+    """Write a job's cells in the transaction ``conn`` (a cell already stored is kept)."""
+    if cells:
+        insert_many(conn, "optimisation_cells", CELL_COLUMNS,
+                    [[dumps(c[k]) if k == "cell" else c[k] for k in CELL_COLUMNS]
+                     for c in cells])  # fmt: skip
+
+
+def cells_of(db: Database, job_id: str) -> list[dict[str, Any]]:
+    """An optimisation's stored cells (``SweepCell.to_dict()`` each), in the sweep's order."""
+    rows = db.rows(
+        "SELECT cell FROM optimisation_cells WHERE job_id = ? ORDER BY cell_index", [job_id]
+    )
+    return [loads(r["cell"]) for r in rows]
+
 
 STRINGS = """
 SELECT string_key, any_value(string_name) AS string_name, count(*) AS n_cells

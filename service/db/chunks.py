@@ -29,3 +29,10 @@ def save(db: Database, job_id: str, key: str, outcome: bytes, run_ids: list[str]
 def forget(db: Database, job_id: str) -> None:
     with db.transaction(changes="none") as conn:
         conn.execute("DELETE FROM job_chunks WHERE job_id = ?", [job_id])
+
+
+def run_ids(db: Database, job_id: str) -> set[str]:
+    """Run ids of the finished chunks kept for a job."""
+    rows = db.rows("SELECT DISTINCT unnest(run_ids) AS id FROM job_chunks WHERE job_id = ?",
+                   [job_id])  # fmt: skip
+    return {r["id"] for r in rows}

@@ -16,7 +16,7 @@ from typing import Any
 
 import anyio
 
-from ..db import Database, store
+from ..db import Database, runs_table
 from .archive import PART, StreamArchive, recover
 from .design import Designer
 from .run_row import stream_run_row
@@ -56,7 +56,7 @@ class StreamRegistry:
         self.recovered = recover(self.archive_folder, self.chunk_bytes)
         if self.db is None or not self.archive_folder.is_dir():
             return
-        known = store.stream_run_ids(self.db)
+        known = runs_table.stream_run_ids(self.db)
         for path in sorted(self.archive_folder.glob("stream-*.mcap")):
             sid = path.name.removeprefix("stream-").removesuffix(".mcap")
             if sid not in known and not path.name.endswith(PART):
@@ -71,7 +71,7 @@ class StreamRegistry:
             return None
         if row is None:
             return None
-        store.insert_stream_run(self.db, row)
+        runs_table.insert_stream_run(self.db, row)
         self.registered.append(row["id"])
         return str(row["id"])
 

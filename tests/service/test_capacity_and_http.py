@@ -10,7 +10,7 @@ from datetime import timedelta
 import httpx
 
 from service.api.middleware import ConcurrencyLimit
-from service.db import store
+from service.db import jobs_table, runs_table
 from tests.service.helpers import BASE, job, submit
 
 
@@ -65,9 +65,9 @@ def test_retention_prunes_old_runs_and_their_archives(make_service) -> None:
                      [timedelta(days=2), old_run])  # fmt: skip
     svc.state.runner._next_prune = 0.0
     svc.state.runner.step()
-    assert store.get_run(svc.state.db, old_run) is None
+    assert runs_table.get_run(svc.state.db, old_run) is None
     assert not (svc.settings.archive_dir / f"run-{old_run}.mcap").exists()
-    assert store.get_run(svc.state.db, new_run) is not None
+    assert runs_table.get_run(svc.state.db, new_run) is not None
     assert (svc.settings.archive_dir / f"run-{new_run}.mcap").is_file()
 
 
@@ -91,7 +91,7 @@ def test_a_claimed_job_not_yet_started_shows_queued(make_service) -> None:
     ids = [submit(svc, "/v1/simulations", {**BASE, "duration_s": 600, "wob_n": 90000 + i})
            for i in range(4)]  # fmt: skip
     svc.state.runner.step()
-    assert {store.get_job(svc.state.db, i)["status"] for i in ids} == {"running"}
+    assert {jobs_table.get_job(svc.state.db, i)["status"] for i in ids} == {"running"}
     shown = [job(svc, i)["status"] for i in ids]
     assert "queued" in shown  # two of them have no worker yet
     svc.drain()

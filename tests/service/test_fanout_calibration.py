@@ -19,7 +19,7 @@ import pytest
 from mcap.reader import make_reader
 
 from bench import cluster
-from service.db import store
+from service.db import job_states, jobs_table
 from service.jobs.coordinate.fanout import FanOut
 from service.jobs.work.calibration import read_window
 from service.jobs.work.job import JobSpec, run_id_for
@@ -180,8 +180,8 @@ def test_a_second_attempt_resumes_a_calibration_from_the_ledger(service) -> None
     first, and the second runs none of them again."""
     fanned: FanOut = service.state.executor
     jid = submit(service, "/v1/calibrations", surface_only())
-    assert store.claim(service.state.db, jid)  # running, as the runner would leave it
-    row = store.get_job(service.state.db, jid)
+    assert job_states.claim(service.state.db, jid)  # running, as the runner would leave it
+    row = jobs_table.get_job(service.state.db, jid)
     spec = JobSpec(job_id=jid, kind="calibration", spec=row["spec"], epoch_ns=row["epoch_ns"])
     first = fanned.submit(spec).result(timeout=120)
     assert first.ok, first.error

@@ -16,7 +16,7 @@ from fastapi.routing import APIRoute
 
 import service.api.routes as routes
 from service.cli.server_cmd import SUBMIT_BODIES, submit_path
-from service.db import store
+from service.db import jobs_table
 from service.jobs.coordinate.kinds import KINDS, kind_of
 from service.jobs.work.job import JobKind
 from service.schemas.hindcast import HindcastRequest
@@ -66,7 +66,7 @@ def test_each_schema_names_one_kind() -> None:
 def test_the_kinds_with_a_measurement_are_those_the_database_asks_for() -> None:
     """The database answers whether a job's runs have a measurement without loading its
     spec (SQL over the kind); every kind it names must have a reader, and only those."""
-    named = set(re.findall(r"kind = '(\w+)'", store.MEASURED_SQL))
+    named = set(re.findall(r"kind = '(\w+)'", jobs_table.MEASURED_SQL))
     assert named == {name for name, k in KINDS.items() if k.measured is not None}
 
 

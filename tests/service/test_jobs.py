@@ -11,7 +11,7 @@ from typing import Any
 
 from mcap.reader import make_reader
 
-from service.db import store
+from service.db import jobs_table, runs_table
 from service.jobs.work.job import run_id_for
 from tests.service.helpers import BASE, SMALL_OPT, FlagAfter, job, submit
 
@@ -175,7 +175,7 @@ def test_cancel_a_running_simulation_while_its_archive_is_built(
     assert time.monotonic() - cancelled_at < 1.5
     j = job(svc, jid)
     assert j["status"] == "cancelled" and j["run_ids"] == [] and j["attempts"] == 1
-    assert store.run_ids_of(svc.state.db, jid) == []
+    assert runs_table.run_ids_of(svc.state.db, jid) == []
     archive = svc.settings.archive_dir
     assert not archive.exists() or list(archive.iterdir()) == []
     quick = submit(svc, "/v1/simulations", {**BASE, "sample_hz": 0})
@@ -193,7 +193,7 @@ def test_restart_re_runs_interrupted_jobs_without_loss_or_duplicates(
     ids = [submit(first, "/v1/simulations", {**BASE, "wob_n": 90000 + i}) for i in range(3)]
     opt = submit(first, "/v1/optimisations", SMALL_OPT)
     first.state.runner.step()  # all four claimed: 'running' in the database
-    assert {store.get_job(first.state.db, i)["status"] for i in [*ids, opt]} == {"running"}
+    assert {jobs_table.get_job(first.state.db, i)["status"] for i in [*ids, opt]} == {"running"}
     # a crash after an archive was renamed but before its row was committed leaves a file
     orphan = first.settings.archive_dir / f"run-{run_id_for(ids[0], 0)}.mcap"
     orphan.parent.mkdir(parents=True, exist_ok=True)
@@ -275,7 +275,7 @@ def test_a_failing_task_records_its_error(service) -> None:
     j = job(service, jid)
     assert j["status"] == "failed" and "wob_n" in j["error"]
     assert j["progress"] == 1.0 and j["phase"] == "finished"  # over, not left at 0.999
-    assert store.run_ids_of(service.state.db, jid) == []
+    assert runs_table.run_ids_of(service.state.db, jid) == []
 
 
 PHASES = ["queued", "simulating", "archiving", "storing", "finished"]

@@ -11,7 +11,7 @@ from service.cli import main
 from service.config import Settings
 from service.db import Database
 from service.db.migrate import current_version, discover, head_version, migrate
-from service.db.store import RUN_COLUMNS
+from service.db.runs_table import RUN_COLUMNS
 
 MIGRATIONS = Settings().migrations_dir
 

@@ -18,7 +18,7 @@ import anyio
 from service.api.app import create_app
 from service.api.cache import ReadCache
 from service.config import Settings
-from service.db import Database, store
+from service.db import Database, jobs_table
 from service.jobs.work.job import run_id_for
 from tests.service.helpers import SMALL_OPT, submit
 
@@ -110,7 +110,7 @@ def test_a_job_reads_succeeded_only_once_its_results_are_served(make_service) ->
     drained.start()
     committed_not_reported = 0
     while True:
-        row = store.get_job(svc.state.db, second)  # the row first: committed before the view
+        row = jobs_table.get_job(svc.state.db, second)  # the row first: committed before the view
         view = svc.client.get(f"/v1/jobs/{second}").json()
         if view["status"] == "succeeded":
             break

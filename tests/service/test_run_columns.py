@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from service.db.store import RUN_COLUMNS
+from service.db.runs_table import RUN_COLUMNS
 from service.run_columns import SUMMARY_COLUMNS, summary_columns
 from simcore.results.result import SUMMARY_FIELDS, Summary
 

@@ -13,7 +13,7 @@ from simcore.spec.drive import MAX_DRIVE_TORQUE_NM
 from simcore.spec.presets import case_study_of
 from simcore.studies.selection import STRATEGIES, StrategyName
 
-from ...db import store
+from ...db import formations_table
 from ...recommend import AmbiguousString, NoneQualifies, count_points, recommend
 from ...schemas.errors import AMBIGUOUS, INVALID, NOT_FOUND
 from ...schemas.formations import (
@@ -32,7 +32,7 @@ router = APIRouter(prefix="/v1/formations", tags=["formations"])
 @router.get("", response_model=FormationList)
 async def list_formations(db: DbDep, cache: CacheDep) -> FormationList:
     """The presets and every custom formation seen in an accepted job."""
-    formations = await cache.aget("formations", lambda: store.formations(db))
+    formations = await cache.aget("formations", lambda: formations_table.formations(db))
     seen = {r["name"]: dict(r) for r in formations}
     out = []
     for name in presets.FORMATIONS:
@@ -140,7 +140,7 @@ async def get_recommendations(name: str, db: DbDep, cache: CacheDep) -> Recommen
 async def answer(name: str, db: Any, cache: Any, args: dict[str, Any]) -> RecommendationOut:
     """service.recommend's answer for ``name``; HTTPException 404/409 saying why not."""
     robust_only, target_rop_m_per_h = args["robust_only"], args["target_rop_m_per_h"]
-    formations = await cache.aget("formations", lambda: store.formations(db))
+    formations = await cache.aget("formations", lambda: formations_table.formations(db))
     known = name in presets.FORMATIONS or any(r["name"] == name for r in formations)
     if not known:
         raise HTTPException(

@@ -11,7 +11,7 @@ import anyio
 from fastapi import APIRouter, HTTPException, Request, status
 from fastapi.responses import Response, StreamingResponse
 
-from ...db import store
+from ...db import jobs_table, runs_table
 from ...jobs.work.phases import STORING_MAX, Phase
 from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
 from ...schemas.jobs import JobOut
@@ -32,7 +32,7 @@ def job_view(state: AppState, job_id: str) -> JobOut:
     live_phase = state.runner.phase(job_id)
     live_progress = state.runner.progress(job_id)
     waiting = state.runner.waiting(job_id)
-    job = store.get_job(state.db, job_id)
+    job = jobs_table.get_job(state.db, job_id)
     if job is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no job {job_id!r}")
     progress, status_ = job["progress"], job["status"]
@@ -56,7 +56,7 @@ def job_view(state: AppState, job_id: str) -> JobOut:
         phase=phase,
         error=job["error"],
         result=job["result"],
-        run_ids=store.run_ids_of(state.db, job_id),
+        run_ids=runs_table.run_ids_of(state.db, job_id),
         attempts=job["attempts"],
         interruptions=job["interruptions"],
         created_at=job["created_at"],

@@ -10,7 +10,7 @@ from typing import Annotated, Any
 
 from fastapi import APIRouter, HTTPException, Query, Response, status
 
-from ...db import store
+from ...db import cells, jobs_table
 from ...plots import MEDIA_TYPES, map_data, render_map
 from ...schemas.errors import ErrorBody
 from ...schemas.optimisation_list import OptimisationList, OptimisationSummary
@@ -37,7 +37,7 @@ def list_optimisations(
     offset: Annotated[int, Query(ge=0, le=10_000_000)] = 0,
 ) -> OptimisationList:
     """Optimisation jobs, newest first, with their progress and the URLs of their maps."""
-    rows = store.list_jobs(state.db, kind="optimisation", limit=limit, offset=offset)
+    rows = jobs_table.list_jobs(state.db, kind="optimisation", limit=limit, offset=offset)
     out = []
     for r in rows:
         progress = r["progress"]
@@ -61,7 +61,7 @@ def list_optimisations(
 
 
 def _map(state: AppState, job_id: str, fmt: str) -> Response:
-    job = store.get_job(state.db, job_id)
+    job = jobs_table.get_job(state.db, job_id)
     if job is None or job["kind"] != "optimisation":
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no optimisation job {job_id!r}")
     if job["status"] != "succeeded":
@@ -69,7 +69,7 @@ def _map(state: AppState, job_id: str, fmt: str) -> Response:
             status.HTTP_409_CONFLICT,
             f"optimisation {job_id} is {job['status']}: its map is drawn once it has succeeded",
         )
-    data = map_data(job["result"], store.cells_of(state.db, job_id) or None)
+    data = map_data(job["result"], cells.cells_of(state.db, job_id) or None)
     # a succeeded job's result never changes: caches may keep the picture
     return Response(render_map(data, fmt), media_type=MEDIA_TYPES[fmt],
                     headers={"Cache-Control": "public, max-age=86400"})  # fmt: skip

@@ -35,7 +35,7 @@ from simcore.results.figures import measured_figures
 from ...archive.layout import overlay_layout
 from ...archive.writer import save_archive_bytes
 from ...config import Settings
-from ...db import store
+from ...db import jobs_table
 from ...jobs.coordinate.kinds import measured_in_own_archive, measured_reader
 from ...measured.archive import measured_run
 from ...measured.overlay import overlay_archive, overlay_paths
@@ -79,12 +79,12 @@ def viewer_location(request: Request, settings: Settings, files: list[str], layo
 
 def is_estimate(state: AppState, row: dict[str, Any]) -> bool:
     return bool(row["archive_path"]) and measured_in_own_archive(
-        store.job_kind(state.db, row["job_id"])
+        jobs_table.job_kind(state.db, row["job_id"])
     )
 
 
 def has_measurement(state: AppState, row: dict[str, Any]) -> bool:
-    return bool(row["archive_path"]) and store.has_measurement(state.db, row["job_id"])
+    return bool(row["archive_path"]) and jobs_table.has_measurement(state.db, row["job_id"])
 
 
 def measured_files(state: AppState, row: dict[str, Any]) -> tuple[Path, dict[str, str]]:
@@ -104,7 +104,7 @@ def measured_files(state: AppState, row: dict[str, Any]) -> tuple[Path, dict[str
     paths_file = measured_file(state.settings.data_dir, row["id"], ".json")
     with _making:
         if not (mcap.is_file() and paths_file.is_file()):
-            job = store.get_job(state.db, row["job_id"])
+            job = jobs_table.get_job(state.db, row["job_id"])
             assert job is not None  # a run's job is removed only with its runs
             reader = measured_reader(job["kind"])
             assert reader is not None  # has_measurement: only a kind with a reader has one

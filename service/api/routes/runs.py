@@ -19,7 +19,7 @@ from simcore import Bit, DrillString
 
 from ...archive.layout import suggested_layout
 from ...archive.writer import archive_filename
-from ...db import store
+from ...db import jobs_table, runs_table
 from ...jobs.coordinate.kinds import measured_in_own_archive
 from ...jobs.coordinate.removal import remove_archives
 from ...schemas.errors import NOT_FOUND, UNAUTHORIZED
@@ -74,7 +74,7 @@ def _same_run(run_id: str, name_id: str) -> None:
 
 
 def _run(state: AppState, run_id: str) -> dict[str, Any]:
-    row = store.get_run(state.db, run_id)
+    row = runs_table.get_run(state.db, run_id)
     if row is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no run {run_id!r}")
     return row
@@ -100,7 +100,7 @@ async def list_runs(
     live stream's, recorded when it closed)."""
 
     def page() -> bytes:
-        rows = store.list_runs(
+        rows = runs_table.list_runs(
             state.db, formation=formation, regime=regime, job_id=job, limit=limit, offset=offset,
             kind=kind,
         )  # fmt: skip
@@ -124,9 +124,9 @@ async def list_runs(
 )
 def delete_run(run_id: str, state: StateDep) -> Response:
     """Delete a run and its archive (its optimisation cell keeps its summary)."""
-    if store.get_run(state.db, run_id) is None:
+    if runs_table.get_run(state.db, run_id) is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no run {run_id!r}")
-    remove_archives(state.settings.data_dir, store.delete_runs(state.db, run_id=run_id))
+    remove_archives(state.settings.data_dir, runs_table.delete_runs(state.db, run_id=run_id))
     remove_measured(state.settings.data_dir, run_id)
     return Response(status_code=status.HTTP_204_NO_CONTENT)
 
@@ -136,11 +136,11 @@ async def get_run(run_id: str, request: Request, state: StateDep, cache: CacheDe
     """One run: every summary field, the operating point, what ran, and the CLI-shaped result."""
 
     def one() -> bytes | None:
-        row = store.get_run(state.db, run_id)
+        row = runs_table.get_run(state.db, run_id)
         if row is None:
             return None
-        measured = store.has_measurement(state.db, row["job_id"])
-        estimate = measured_in_own_archive(store.job_kind(state.db, row["job_id"]))
+        measured = jobs_table.has_measurement(state.db, row["job_id"])
+        estimate = measured_in_own_archive(jobs_table.job_kind(state.db, row["job_id"]))
         return (
             _out(row, detail=True, measured=measured, estimate=estimate).model_dump_json().encode()
         )
@@ -237,7 +237,7 @@ def get_run_layout(run_id: str, state: StateDep) -> dict[str, Any]:
     row = _run(state, run_id)
     if row.get("kind") == "stream":  # a stream's archive has its own topics
         return stream_layout()
-    if measured_in_own_archive(store.job_kind(state.db, row["job_id"])):
+    if measured_in_own_archive(jobs_table.job_kind(state.db, row["job_id"])):
         return estimate_layout_of(row)
     return suggested_layout(_stored_string(row["string_spec"]),
                             rop=row["formation_spec"].get("rop") is not None)  # fmt: skip

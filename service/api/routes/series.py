@@ -7,7 +7,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, HTTPException, Query, status
 
-from ...db import store
+from ...db import runs_table
 from ...plots.run_series import SERIES, run_series
 from ...schemas.errors import NOT_FOUND
 from ...schemas.series import RunSeries, SeriesOut
@@ -32,7 +32,7 @@ def get_run_series(
     """Drive speed, bit speed, bit torque, motor torque and ROP (when the formation has an ROP
     model) against time (SI units), each sampled down to at most `max_points` by keeping
     every bucket's minimum and maximum."""
-    row = store.get_run(state.db, run_id)
+    row = runs_table.get_run(state.db, run_id)
     if row is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no run {run_id!r}")
     data = run_series(archive_file(state, row), max_points=max_points)

@@ -11,7 +11,7 @@ import shutil
 from pathlib import Path
 
 from ...config import Settings
-from ...db import Database, store
+from ...db import Database, jobs_table, runs_table
 from ...refused import Refused
 
 __all__ = ["QUEUE_RETRY_AFTER_S", "Refused", "check_capacity", "free_bytes"]
@@ -27,7 +27,7 @@ def free_bytes(path: Path) -> int:
 
 def check_capacity(db: Database, settings: Settings, *, archives: bool) -> None:
     """Raise Refused when one more job would not fit; ``archives``: it will write some."""
-    queued = store.count_queued(db)
+    queued = jobs_table.count_queued(db)
     if queued >= settings.max_queued_jobs:
         raise Refused(
             503,
@@ -44,7 +44,7 @@ def check_capacity(db: Database, settings: Settings, *, archives: bool) -> None:
             " space or delete runs (DELETE /v1/runs/{id})",
         )
     if archives and settings.archive_budget_bytes:
-        used = store.archive_bytes_total(db)
+        used = runs_table.archive_bytes_total(db)
         if used >= settings.archive_budget_bytes:
             raise Refused(
                 507,

@@ -14,7 +14,7 @@ import logging
 import time
 from concurrent.futures.process import BrokenProcessPool
 
-from ...db import store
+from ...db import job_states, jobs_table
 from ..work.job import JobSpec
 from .runner_state import InFlight, RunnerState
 
@@ -42,7 +42,7 @@ class Claiming(RunnerState):
         coordinators = MAX_COORDINATED - coordinated
         if (free <= 0 and coordinators <= 0) or time.monotonic() < self._next_submit:
             return
-        for job in store.queued_jobs(self.db, max(free, 0) + max(coordinators, 0)):
+        for job in jobs_table.queued_jobs(self.db, max(free, 0) + max(coordinators, 0)):
             if self._coordinated(job["kind"]):
                 if coordinators <= 0:
                     continue
@@ -51,7 +51,7 @@ class Claiming(RunnerState):
                 if free <= 0:
                     continue
                 free -= 1
-            if not store.claim(self.db, job["id"]):
+            if not job_states.claim(self.db, job["id"]):
                 continue
             spec = JobSpec(
                 job_id=job["id"],
@@ -73,7 +73,7 @@ class Claiming(RunnerState):
                 log.warning("could not submit job %s (%s); trying again in %.1f s",
                             job["id"], exc, self._backoff_s)  # fmt: skip
                 # not an attempt: the job never ran, so it must not use up its retries
-                store.release(self.db, job["id"], f"could not submit: {exc}")
+                job_states.release(self.db, job["id"], f"could not submit: {exc}")
                 return
             self._backoff_s = 0.0
             # a finished job is harvested at once, not at the next poll

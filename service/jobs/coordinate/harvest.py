@@ -16,7 +16,7 @@ from collections.abc import Collection
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
-from ...db import store
+from ...db import chunks, job_states, jobs_table
 from ...storage_health import storage_cause
 from ..work.job import TaskOutcome, run_id_for
 from ..work.phases import ARCHIVED, STORING_MAX, share
@@ -77,7 +77,7 @@ class Harvesting(Holding):
             if cause is None:
                 log.warning("job %s interrupted by another job's worker death; re-queued"
                             " without using an attempt", job_id)  # fmt: skip
-                store.release(self.db, job_id, "re-queued: another job's worker died")
+                job_states.release(self.db, job_id, "re-queued: another job's worker died")
                 continue
             log.error("job %s: %s", job_id, cause)
             if cause.startswith("killed:"):
@@ -96,11 +96,11 @@ class Harvesting(Holding):
             self._unsettled.pop(job_id, None)
 
     def _retry_or_fail(self, job_id: str, reason: str) -> None:
-        job = store.get_job(self.db, job_id)
+        job = jobs_table.get_job(self.db, job_id)
         if job is None or job["status"] != "running":
             return
         if job["attempts"] - job["interruptions"] < MAX_ATTEMPTS:
-            store.requeue(self.db, job_id, reason)
+            job_states.requeue(self.db, job_id, reason)
         else:
             self._end(job_id, "failed", reason)
 
@@ -108,8 +108,10 @@ class Harvesting(Holding):
         """Finish a job that stores nothing, and remove the archives it leaves without a row:
         ``runs``, the chunks kept for it, and its first run's (a pool worker writes that
         itself, and may have died or been killed after writing it)."""
-        kept = store.chunk_run_ids(self.db, job_id)  # the finish forgets them
-        store.finish(self.db, job_id, status=status, result=None, error=error, runs=[], cells=[])
+        kept = chunks.run_ids(self.db, job_id)  # the finish forgets them
+        job_states.finish(
+            self.db, job_id, status=status, result=None, error=error, runs=[], cells=[]
+        )
         self._remove_runs(kept | set(runs) | {run_id_for(job_id, 0)})
 
     def _store(self, job_id: str, outcome: TaskOutcome) -> None:
@@ -117,7 +119,7 @@ class Harvesting(Holding):
             status = "cancelled" if outcome.cancelled else "failed"
             self._end(job_id, status, outcome.error, _run_ids(outcome))
             return
-        job = store.get_job(self.db, job_id)
+        job = jobs_table.get_job(self.db, job_id)
         if job is None or job["status"] != "running":
             # cancelled while it ran: discard the result, and the archives a coordinator
             # wrote for it as its chunks came back (no row will point to them)
@@ -151,7 +153,7 @@ class Harvesting(Holding):
             self._end(job_id, "failed", archive_error(exc), _run_ids(outcome))
             return
         result = dict(outcome.result or {})
-        recorded = store.finish(
+        recorded = job_states.finish(
             self.db,
             job_id,
             status="succeeded",

@@ -9,7 +9,7 @@ import logging
 from pathlib import Path
 
 from ...archive.writer import archive_filename
-from ...db import Database, store
+from ...db import Database, runs_table
 
 log = logging.getLogger("stickslip.jobs")
 
@@ -34,7 +34,7 @@ def remove_archives(data_dir: Path, paths: list[str]) -> int:
 def remove_runs(db: Database, archive_dir: Path, run_ids: set[str]) -> None:
     """Remove the archives of runs no row nor kept chunk points to (a job that ended
     without storing them); the ones a row points to stay whatever asked."""
-    gone = store.unreferenced(db, run_ids)
+    gone = runs_table.unreferenced(db, run_ids)
     remove_archives(archive_dir.parent,
                     [f"{archive_dir.name}/{archive_filename(r)}" for r in gone])  # fmt: skip
 

@@ -7,7 +7,7 @@ import logging
 import time
 from datetime import UTC, datetime, timedelta
 
-from ...db import store
+from ...db import runs_table
 from .removal import remove_archives
 from .runner_state import RunnerState
 
@@ -21,7 +21,7 @@ class Retention(RunnerState):
             return
         self._next_prune = time.monotonic() + PRUNE_EVERY_S
         cutoff = datetime.now(UTC) - timedelta(days=self.retention_days)
-        paths = store.delete_runs(self.db, before=cutoff)
+        paths = runs_table.delete_runs(self.db, before=cutoff)
         if paths:
             removed = remove_archives(self.archive_dir.parent, paths)
             log.info("retention: deleted runs older than %g days (%d archives removed)",

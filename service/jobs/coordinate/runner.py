@@ -30,7 +30,7 @@ import threading
 import time
 from pathlib import Path
 
-from ...db import Database, store
+from ...db import Database, chunks, job_states, jobs_table
 from ...storage_health import StorageHealth, storage_cause
 from ..work.phases import Phase
 from .claiming import MAX_SUBMIT_BACKOFF_S, Claiming
@@ -83,7 +83,7 @@ class JobRunner(Harvesting, Claiming, Deadlines, Retention):
         """At start-up, before :meth:`start`: re-queue the jobs a previous process left
         running and sweep the archive folder (:meth:`sweep_archives`). Returns how many
         jobs were re-queued."""
-        n, failed = store.requeue_interrupted(self.db, MAX_INTERRUPTIONS)
+        n, failed = job_states.requeue_interrupted(self.db, MAX_INTERRUPTIONS)
         if n:
             log.warning("re-queued %d job(s) interrupted by a restart", n)
         if failed:
@@ -151,7 +151,7 @@ class JobRunner(Harvesting, Claiming, Deadlines, Retention):
             self._prune()
             self._claim()
             busy = bool(self._inflight) or bool(self._unsettled) or bool(self._held)
-            return busy or bool(store.queued_jobs(self.db, 1))
+            return busy or bool(jobs_table.queued_jobs(self.db, 1))
 
     def drain(self, timeout_s: float = 120.0) -> None:
         """Run until no job is queued or in flight (tests; like arq's burst mode)."""
@@ -176,8 +176,8 @@ class JobRunner(Harvesting, Claiming, Deadlines, Retention):
 
     def cancel(self, job_id: str) -> tuple[str, str] | None:
         with self._lock:
-            kept = store.chunk_run_ids(self.db, job_id)  # gone with the cancel: their files too
-            changed = store.cancel(self.db, job_id)
+            kept = chunks.run_ids(self.db, job_id)  # gone with the cancel: their files too
+            changed = job_states.cancel(self.db, job_id)
             flight = self._inflight.get(job_id)
             if changed and changed[1] == "cancelled" and flight is not None:
                 self.executor.cancel(job_id, flight.future)
@@ -199,7 +199,7 @@ class JobRunner(Harvesting, Claiming, Deadlines, Retention):
                 self._phases[job_id] = phase
             if p is not None and p != self._progress.get(job_id):
                 self._progress[job_id] = p
-                store.set_progress(self.db, job_id, p)
+                job_states.set_progress(self.db, job_id, p)
 
     def waiting(self, job_id: str) -> bool:
         """Claimed and handed to the executor, but no worker has begun it yet."""

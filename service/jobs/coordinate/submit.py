@@ -12,7 +12,7 @@ from simcore import presets
 
 from ...config import Settings
 from ...convert import formation_name, formation_of
-from ...db import Database, store
+from ...db import Database, formations_table, jobs_table
 from ..work.job import new_job_id
 from .capacity import check_capacity
 from .cost import check_budget
@@ -30,7 +30,7 @@ def formation_record(formation: Any) -> tuple[str, bool, dict[str, Any]]:
     name = formation_name(formation)
     custom = not isinstance(formation, str)
     if custom and name in presets.FORMATIONS:
-        raise store.FormationConflict(name)
+        raise formations_table.FormationConflict(name)
     return name, custom, formation_of(formation).to_dict()
 
 
@@ -48,7 +48,7 @@ def accept(
     have room for it (the queue, the disk).
 
     Raises simcore.ParameterError (the physics refuses a value), OverBudget, Refused,
-    store.IdempotencyConflict, store.FormationConflict; TypeError, no kind is accepted as
+    jobs_table.IdempotencyConflict, formations_table.FormationConflict; TypeError, no kind is accepted as
     the request's schema.
     """
     entry = kind_of(request)
@@ -58,7 +58,7 @@ def accept(
         check_budget(cost(request), settings)
         check_capacity(db, settings, archives=float(getattr(request, "sample_hz", 0)) > 0)
     spec = request.model_dump(mode="json", exclude_none=True)
-    return store.insert_job(
+    return jobs_table.insert_job(
         db,
         job_id=new_job_id(),
         kind=kind,

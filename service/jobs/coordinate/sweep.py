@@ -7,7 +7,7 @@ import logging
 import re
 from pathlib import Path
 
-from ...db import Database, store
+from ...db import Database, runs_table
 
 log = logging.getLogger("stickslip.jobs")
 # what the archive folder holds: run-<id>.mcap and temporary files named ".*.tmp" (those of
@@ -27,7 +27,7 @@ def sweep_archives(db: Database, archive_dir: Path) -> list[Path]:
     paths."""
     if not archive_dir.is_dir():
         return []
-    paths, run_ids = store.archive_references(db)
+    paths, run_ids = runs_table.archive_references(db)
     kept = {Path(p).name for p in paths}
     removed = []
     for path in sorted(archive_dir.iterdir()):

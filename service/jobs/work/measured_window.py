@@ -7,7 +7,7 @@ sample at the run's warm-up: the simulated time the two were compared at.
 
 To add a kind: a reader below, named in its kind's ``measured`` column
 (:mod:`service.jobs.coordinate.kinds`), and its condition in
-:func:`service.db.store.has_measurement` when only some jobs of that kind have one.
+:func:`service.db.jobs_table.has_measurement` when only some jobs of that kind have one.
 """
 
 from __future__ import annotations
@@ -47,6 +47,6 @@ def calibration_window(spec: dict[str, Any]) -> MeasuredWindow:
 
 def hindcast_window(spec: dict[str, Any]) -> MeasuredWindow:
     """A simulation job's: only a hindcast's spec holds a measurement (the SQL of
-    :func:`service.db.store.has_measurement`)."""
+    :func:`service.db.jobs_table.has_measurement`)."""
     req = HindcastRequest.model_validate(spec)
     return MeasuredWindow(read_hindcast_window(req), req.warmup_s, threshold_of(req))
