@@ -133,7 +133,9 @@ class SectionSpecIn(Strict):
     element_length_m: float | None = Field(
         None, gt=0, le=20_000, description="longest element [m] (instead of n_elements)"
     )
-    shear_modulus_pa: float = Field(79.3e9, gt=0, le=1e13, description="shear modulus G [Pa]")
+    shear_modulus_pa: float = Field(
+        79.3e9, **core("section.shear_modulus_pa"), description="shear modulus G [Pa]"
+    )
     density_kg_m3: float = Field(7850.0, gt=0, le=1e5, description="density [kg/m^3]")
     extra_inertia_kg_m2: float = Field(
         0.0, ge=0, le=1e8, description="tool joints' or tools' inertia on top of the tube's"

@@ -28,6 +28,11 @@ MAX_DAMPING_NMS_PER_RAD = 1.0e9
 MAX_SECTION_LENGTH_M = 20_000.0
 MAX_DIAMETER_M = 2.0
 MAX_SHEAR_MODULUS_PA = 1.0e13
+# The softest solid a string is made of: composite (glass or carbon fibre) pipe's few GPa,
+# below aluminium's 27, titanium's 44 and steel's 79. Any G > 0 passed before, and a
+# vanishing one (1e-300 Pa) makes a chain of near-zero stiffness whose twist under the
+# drive's torque overflows in the integrator instead of being refused here.
+MIN_SHEAR_MODULUS_PA = 1.0e9
 MAX_DENSITY_KG_M3 = 1.0e5
 MAX_DAMPING_PER_STIFFNESS_S = 100.0
 
@@ -98,7 +103,7 @@ BOUNDS: dict[str, Bound] = {
     "section.length_m": Bound(0.0, MAX_SECTION_LENGTH_M, "m", lo_open=True),
     "section.outer_diameter_m": Bound(0.0, MAX_DIAMETER_M, "m", lo_open=True),
     "section.inner_diameter_m": Bound(0.0, MAX_DIAMETER_M, "m"),
-    "section.shear_modulus_pa": Bound(0.0, MAX_SHEAR_MODULUS_PA, "Pa", lo_open=True),
+    "section.shear_modulus_pa": Bound(MIN_SHEAR_MODULUS_PA, MAX_SHEAR_MODULUS_PA, "Pa"),
     "section.density_kg_m3": Bound(0.0, MAX_DENSITY_KG_M3, "kg/m^3", lo_open=True),
 }
 

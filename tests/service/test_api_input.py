@@ -275,3 +275,18 @@ def test_the_service_and_the_core_refuse_the_same_section(service, name) -> None
     r = service.client.post("/v1/simulations", json={"string": string})
     locs = [".".join(map(str, d["loc"])) for d in r.json()["detail"]]
     assert any(loc.endswith(f".geometry.pipe.{name}") for loc in locs), locs
+
+
+@pytest.mark.parametrize(("g_pa", "status"), [(1e-300, 422), (26.9e9, 202)])
+def test_a_vanishing_shear_modulus_is_refused_naming_the_field(service, g_pa, status) -> None:
+    # 1e-300 Pa is positive but no solid (it used to reach the integrator); an aluminium
+    # pipe's 26.9 GPa is a string
+    pipe = {"length_m": 1000.0, "outer_diameter_m": 0.127, "inner_diameter_m": 0.1,
+            "n_elements": 4, "shear_modulus_pa": g_pa}  # fmt: skip
+    collar = {"length_m": 200.0, "outer_diameter_m": 0.2, "inner_diameter_m": 0.07, "n_elements": 2}
+    string = {"kind": "geometry", "pipe": pipe, "collar": collar}
+    r = service.client.post("/v1/simulations", json={"string": string, "duration_s": 1})
+    assert r.status_code == status, r.text
+    if status == 422:
+        locs = [".".join(map(str, d["loc"])) for d in r.json()["detail"]]
+        assert any(loc.endswith("geometry.pipe.shear_modulus_pa") for loc in locs), locs

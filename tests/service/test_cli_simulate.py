@@ -86,6 +86,16 @@ def test_readable_summary() -> None:
         ),
         (["--wob-n", "-3"], "wob_n"),
         (["--sample-hz", "1e6"], "sample_hz"),
+        (
+            [
+                "--string",
+                '{"kind": "geometry", "pipe": {"length_m": 1000, "outer_diameter_m": 0.127,'
+                ' "inner_diameter_m": 0.1, "n_elements": 4, "shear_modulus_pa": 1e-300},'
+                ' "collar": {"length_m": 200, "outer_diameter_m": 0.2, "inner_diameter_m": 0.07,'
+                ' "n_elements": 2}}',
+            ],
+            "pipe.shear_modulus_pa",
+        ),
     ],
 )
 def test_bad_input_exits_2_naming_the_field(args: list[str], needle: str) -> None:

@@ -87,6 +87,8 @@ def test_lumped_values_follow_the_shaft_formulas() -> None:
         ({"length_m": -5.0}, "pipe.length_m"),
         ({"n_elements": 0}, "pipe.n_elements"),
         ({"density_kg_m3": 0.0}, "pipe.density_kg_m3"),
+        # positive, but no solid: a chain of no stiffness the integrator cannot run
+        ({"shear_modulus_pa": 1e-300}, r"pipe.shear_modulus_pa = 1e-300 Pa .*\[1e\+09, 1e\+13\]"),
     ],
 )
 def test_bad_geometry_names_the_field(kwargs: dict, field: str) -> None:
