@@ -12,11 +12,11 @@ from simcore import presets
 
 from ...config import Settings
 from ...convert import formation_name, formation_of
-from ...db import Database, store
+from ...db import Database, formations_table, jobs_table
 from ..work.job import new_job_id
 from .capacity import check_capacity
 from .cost import check_budget
-from .kinds import KINDS
+from .kinds import kind_of
 
 
 def spec_hash(kind: str, spec: dict[str, Any]) -> str:
@@ -30,36 +30,37 @@ def formation_record(formation: Any) -> tuple[str, bool, dict[str, Any]]:
     name = formation_name(formation)
     custom = not isinstance(formation, str)
     if custom and name in presets.FORMATIONS:
-        raise store.FormationConflict(name)
+        raise formations_table.FormationConflict(name)
     return name, custom, formation_of(formation).to_dict()
 
 
 def accept(
     db: Database,
     *,
-    kind: str,
     request: BaseModel,
     idempotency_key: str | None,
     settings: Settings | None = None,
 ) -> tuple[dict[str, Any], bool]:
-    """Store a validated request as a queued job. Returns ``(job, created)``.
+    """Store a validated request as a queued job of the kind its schema is accepted as
+    (:func:`.kinds.kind_of`). Returns ``(job, created)``.
 
     With ``settings`` the job's estimated cost must fit its budgets and the server must
     have room for it (the queue, the disk).
 
     Raises simcore.ParameterError (the physics refuses a value), OverBudget, Refused,
-    store.IdempotencyConflict, store.FormationConflict.
+    jobs_table.IdempotencyConflict, formations_table.FormationConflict; TypeError, no kind is accepted as
+    the request's schema.
     """
-    cost = KINDS[kind].costs.get(type(request))
-    if cost is None:  # a route's mistake, not the client's
-        raise TypeError(f"a {kind} job is not accepted as a {type(request).__name__}")
+    entry = kind_of(request)
+    kind = entry.name.value
+    cost = entry.costs[type(request)]
     if settings is not None:
         estimated = cost(request)
         check_budget(estimated, settings)
         # a job keeping samples writes archives (an estimate's and a calibration's run too)
         check_capacity(db, settings, archives=estimated.sampled_values > 0)
     spec = request.model_dump(mode="json", exclude_none=True)
-    return store.insert_job(
+    return jobs_table.insert_job(
         db,
         job_id=new_job_id(),
         kind=kind,
