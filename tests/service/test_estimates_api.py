@@ -173,14 +173,14 @@ def test_an_estimate_over_the_archive_budget_is_refused_before_it_runs(
     """The estimate's run keeps every sample of its window (13 values each in its archive,
     as many again in a result with ``series``): counted from the record before the job is
     queued, a 422 naming the window and the budget, and no job stored."""
-    from service.db import store
+    from service.db import jobs_table
 
     svc = make_service(max_job_sampled_values=10_000)
     r = svc.client.post("/v1/estimates", json=body(csv_b64))  # 15 s at 100 Hz: 1,501 samples
     assert r.status_code == 422, r.text
     assert r.json()["detail"][0]["loc"] == ["body", "window"]
     assert "1.95e+04 archived values" in r.text and "STICKSLIP_MAX_JOB_SAMPLED_VALUES" in r.text
-    assert store.count_queued(svc.state.db) == 0  # nothing stored to run
+    assert jobs_table.count_queued(svc.state.db) == 0  # nothing stored to run
     # 5 s of it (501 samples, 6,513 values) fits; with its series in the result it does not
     assert svc.client.post("/v1/estimates", json=body(csv_b64, window="15:20")).status_code == 202
     r = svc.client.post("/v1/estimates", json=body(csv_b64, window="15:20", series=True))
