@@ -34,7 +34,13 @@ from .result import (
     Status,
     Summary,
 )
-from .threshold import slip_time_below_s, speed_oscillation, stick_threshold, stuck_intervals
+from .threshold import (
+    slip_time_below_s,
+    speed_oscillation,
+    stick_threshold,
+    stuck_intervals,
+    unsampled_threshold,
+)
 
 
 def build_series(raw: RawRun, m: ChainModel) -> Series:
@@ -71,10 +77,15 @@ def threshold_events(
     (LuGre: the bit preslides at a speed near zero, never exactly 0): its sticks and
     break-aways where the sampled bit speed crosses the stick threshold, as a measured
     run's (:func:`simcore.results.threshold.stuck_intervals`; the threshold chosen on the
-    default settled window). Without samples, the run's own (no events)."""
+    default settled window). Without samples, the run's own: the compiled paths count
+    the same crossings on every step (:mod:`simcore.solvers.kernel.threshold`); the bit
+    is stuck at the end if its last speed is below the threshold, as a series' last
+    stuck interval reaches its end exactly then."""
     t = raw.sample_t
     if len(t) < 2:
-        return raw.event_t, raw.event_kind, raw.final_mode
+        thr = unsampled_threshold(output.stick_threshold_rad_s)
+        stuck_at_end = abs(float(raw.final_y[2 * n - 1])) < thr
+        return raw.event_t, raw.event_kind, 0 if stuck_at_end else raw.final_mode
     w = raw.sample_y[:, 2 * n - 1]
     late = t >= (1.0 - output.settled_fraction) * t_end - 1e-12
     if np.count_nonzero(late) < 2:
@@ -90,6 +101,25 @@ def threshold_events(
         np.array([k for _, k in ev], dtype=np.int8),
         final_mode,
     )
+
+
+def stuck_time_s(
+    event_t: np.ndarray, event_kind: np.ndarray, final_mode: int, t_w: float, t_end: float
+) -> float:
+    """Time in ``[t_w, t_end]`` between each stick event and the break-away after it (a
+    run that starts with a break-away was stuck from 0; ``final_mode`` 0: stuck to the
+    end): an unsampled LuGre run's stick time from its counted threshold crossings."""
+    starts = list(event_t[event_kind == EVENT_STICK])
+    ends = list(event_t[event_kind == EVENT_SLIP])
+    if ends and (not starts or ends[0] < starts[0]):
+        starts.insert(0, 0.0)
+    if final_mode == 0:
+        if not starts and not ends:
+            starts.append(0.0)
+        ends.append(t_end)
+    a = np.clip(np.asarray(starts[: len(ends)], dtype=np.float64), t_w, t_end)
+    b = np.clip(np.asarray(ends[: len(starts)], dtype=np.float64), t_w, t_end)
+    return float(np.sum(np.maximum(b - a, 0.0)))
 
 
 def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOptions) -> Summary:
@@ -115,6 +145,10 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
     has_rop = case.formation.rop is not None
     n = m.n
     threshold, extra, osc, noise, rule, stuck_cycles = 0.0, 0.0, None, None, None, None
+    if m.bristles is not None and len(raw.sample_t) < 2:  # no series: the counted sticks
+        threshold = unsampled_threshold(output.stick_threshold_rad_s)
+        rule = "floor" if output.stick_threshold_rad_s is None else "fixed"
+        extra = stuck_time_s(event_t, event_kind, final_mode, t_w, t_end)
     if len(raw.sample_t) >= 2:  # the threshold rule needs the sampled bit speed
         w, mode, t = raw.sample_y[:, 2 * n - 1], raw.sample_mode, raw.sample_t
         inside = t >= t_w - 1e-12
@@ -206,7 +240,7 @@ def assemble(
     wall_time_s: float,
     cpu_time_s: float,
 ) -> SimulationResult:
-    m = ChainModel.from_case(case, solver.friction)  # LuGre: its bristle state and torque
+    m = ChainModel.from_case(case, solver.law_for(case.formation))  # LuGre: its bristle
     n = m.n
     events = events_of(raw)
     fy = raw.final_y

@@ -111,6 +111,12 @@ def stick_threshold(t: np.ndarray, w: np.ndarray, fixed: float | None = None) ->
     return StickThreshold(STICK_THRESHOLD_RAD_S, "floor", noise)
 
 
+def unsampled_threshold(fixed: float | None) -> float:
+    """The threshold of a run kept without a series: ``fixed`` when given, else the floor
+    (what a noiseless simulated speed's series gets from :func:`stick_threshold`)."""
+    return STICK_THRESHOLD_RAD_S if fixed is None else float(fixed)
+
+
 def below_band(w_a: np.ndarray, w_b: np.ndarray, threshold: float) -> tuple[np.ndarray, np.ndarray]:
     """Per sample interval, the part ``[x0, x1]`` of ``[0, 1]`` where the linear
     interpolant from ``w_a`` to ``w_b`` has ``|w| < threshold`` (``x1 <= x0``: none)."""

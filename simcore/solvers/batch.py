@@ -130,14 +130,17 @@ def run_batch(
     if not cases:
         return []
     cases = list(cases)
-    names = [resolve_method(method, solver, c) for c in cases]
-    if len(set(names)) == 1:
-        return _run_group(names[0], cases, solver, output, workers, progress)
-    # a mixed batch (auto choice per cell): one group per integrator, outcomes back in order
+    # each cell under its formation's law (as simulate runs it), then its integrator
+    solvers = [solver.for_formation(c.formation) for c in cases]
+    keys = [(resolve_method(method, s, c), s) for s, c in zip(solvers, cases, strict=True)]
+    if len(set(keys)) == 1:
+        return _run_group(*keys[0], cases, output, workers, progress)
+    # a mixed batch (auto choice or law per cell): one group per integrator and law,
+    # outcomes back in order
     out: list[CellOutcome | None] = [None] * len(cases)
     done = 0
-    for name in sorted(set(names)):
-        index = [i for i, n in enumerate(names) if n == name]
+    for key in sorted(set(keys), key=lambda k: (k[0], str(k[1].friction))):
+        index = [i for i, k in enumerate(keys) if k == key]
         base = done
 
         def step(k: int, _total: int, base: int = base) -> None:
@@ -146,7 +149,7 @@ def run_batch(
 
         for i, o in zip(
             index,
-            _run_group(name, [cases[i] for i in index], solver, output, workers, step),
+            _run_group(*key, [cases[i] for i in index], output, workers, step),
             strict=True,
         ):
             out[i] = o
@@ -156,8 +159,8 @@ def run_batch(
 
 def _run_group(
     name: str,
-    cases: list[SimulationCase],
     solver: SolverOptions,
+    cases: list[SimulationCase],
     output: OutputOptions,
     workers: int,
     progress: Progress | None,
@@ -253,11 +256,11 @@ def _run_kernel(
 ) -> list[CellOutcome]:
     # the kernel (and numba with it) is imported only when a batch runs on it
     from .kernel.hybrid import run_cells
-    from .kernel.solve import cached_split_times, pack_model
+    from .kernel.solve import cached_split_times, counting_sticks, pack_model
 
     total = len(cases)
-    models = [ChainModel.from_case(c, solver.friction) for c in cases]  # LuGre: its bristle
-    fps = [pack_model(m) for m in models]
+    models = [ChainModel.from_case(c, solver.law_for(c.formation)) for c in cases]  # LuGre: z
+    fps = [counting_sticks(pack_model(m), output) for m in models]  # no series: count
     y0s = [initial_vector(c, m) for c, m in zip(cases, models, strict=True)]
     t_end = np.array([float(c.duration_s) for c in cases])
     splits = [cached_split_times(float(t), float(output.settled_fraction)) for t in t_end]

@@ -88,7 +88,7 @@ def resolve_method(
     from .choice import choose
 
     _load_kernel()
-    law = FRICTION_LAWS[solver.friction]
+    law = FRICTION_LAWS[solver.law_for(case.formation if case is not None else None)]
     if method in (None, AUTO) and case is not None:
         available = {n for n in law.integrators if (n, law.name) in SOLVERS}
         if solver.energy_audit:
@@ -114,11 +114,12 @@ def simulate(
     method: str | None = None,
     stop: np.ndarray | None = None,
 ) -> SimulationResult:
-    """Simulate one run of the hybrid stick-slip model.
+    """Simulate one run of the stick-slip model.
 
     Args:
         case: string, formation, drive, WOB, duration and initial state.
-        solver: tolerances and friction model (default: rtol 1e-6, atol 1e-9, hybrid).
+        solver: tolerances and friction model (default: rtol 1e-6, atol 1e-9, the
+            formation's law: LuGre for a formation with bristles, hybrid otherwise).
         output: sample rate and settled window (default: 50 Hz, second half).
         method: ``"auto"`` (the default: the cheaper compiled path for this case, see
             :mod:`simcore.solvers.choice`), ``"kernel"`` (compiled, explicit), ``"implicit"``
@@ -135,12 +136,12 @@ def simulate(
     Raises:
         ParameterError: an unknown method, or a sample budget the run cannot keep.
     """
-    solver = solver or SolverOptions()
+    solver = (solver or SolverOptions()).for_formation(case.formation)
     output = output or OutputOptions()
     name = resolve_method(method, solver, case)
     output.check_budget(case.duration_s, case.string.n_elements)
     wall0, cpu0 = time.perf_counter(), time.process_time()
-    solve = SOLVERS[(name, solver.friction)]
+    solve = SOLVERS[(name, solver.law_for(case.formation))]
     if stop is not None and name in STOPPABLE:
         raw = solve(case, solver, output, stop)  # type: ignore[call-arg]
     else:

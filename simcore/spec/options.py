@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import numbers
-from dataclasses import dataclass
-from typing import Literal
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Literal
 
 from ..errors import ParameterError, check_range
 from .bounds import MAX_SAMPLE_HZ, check
 from .friction_law import FRICTION_LAWS
+
+if TYPE_CHECKING:
+    from .formation import Formation
 
 FrictionModel = Literal["hybrid", "karnopp_band", "lugre"]
 MAX_SAMPLED_VALUES = 200_000_000
@@ -20,10 +23,13 @@ class SolverOptions:
 
     Attributes:
         rtol, atol: error tolerances of the adaptive Dormand-Prince 5(4) pair.
-        friction: ``"hybrid"`` (bit locked in stick, switching at located events; the
-            default, independent of any boundary layer) or ``"karnopp_band"`` (the paper's
-            literal Karnopp law with a velocity band ``band_dv_rad_s``; for comparison) or
-            ``"lugre"`` (a bristle with memory, no events; needs ``formation.bristles``).
+        friction: None (the default) runs the formation's contact law
+            (:meth:`law_for`): ``"lugre"`` for a formation with ``bristles``, ``"hybrid"``
+            otherwise. Named, it runs that law whatever the formation: ``"hybrid"`` (bit
+            locked in stick, switching at located events, independent of any boundary
+            layer) or ``"karnopp_band"`` (the paper's literal Karnopp law with a velocity
+            band ``band_dv_rad_s``; for comparison) or ``"lugre"`` (a bristle with memory,
+            no events; needs ``formation.bristles``).
         band_dv_rad_s: ``D_v`` of the Karnopp band (ignored by the hybrid solver).
         max_step_s: cap on the step size.
         energy_audit: also integrate drive work and dissipated energy (reference path).
@@ -32,7 +38,7 @@ class SolverOptions:
 
     rtol: float = 1e-6
     atol: float = 1e-9
-    friction: FrictionModel = "hybrid"
+    friction: FrictionModel | None = None
     band_dv_rad_s: float = 1e-6
     max_step_s: float = 1.0
     energy_audit: bool = False
@@ -41,7 +47,7 @@ class SolverOptions:
     def __post_init__(self) -> None:
         check_range("solver.rtol", self.rtol, 1e-13, 1e-1)
         check_range("solver.atol", self.atol, 1e-15, 1.0)
-        if self.friction not in FRICTION_LAWS:
+        if self.friction is not None and self.friction not in FRICTION_LAWS:
             raise ParameterError(
                 "solver.friction", self.friction, f"one of {sorted(FRICTION_LAWS)}"
             )
@@ -55,6 +61,20 @@ class SolverOptions:
             raise ParameterError("solver.max_steps", self.max_steps, "an integer >= 1")
         if not isinstance(self.energy_audit, bool):
             raise ParameterError("solver.energy_audit", self.energy_audit, "a boolean")
+
+    def law_for(self, formation: Formation | None) -> FrictionModel:
+        """The contact law a run on ``formation`` integrates: the one named, else the
+        formation's (a calibrated LuGre model carries its bristles, and the service and
+        CLI, which set no law, must run it as LuGre); without a formation, hybrid."""
+        if self.friction is not None:
+            return self.friction
+        return "lugre" if formation is not None and formation.bristles is not None else "hybrid"
+
+    def for_formation(self, formation: Formation | None) -> SolverOptions:
+        """These options with the law :meth:`law_for` resolves written in (what a result
+        records, so a hybrid run's stored options read ``"hybrid"`` as before)."""
+        law = self.law_for(formation)
+        return self if law == self.friction else replace(self, friction=law)
 
 
 @dataclass(frozen=True)

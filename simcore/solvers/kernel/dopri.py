@@ -44,6 +44,9 @@ F_STATIC_LIMIT = 6
 F_BRISTLES = 7
 F_SIGMA0 = 8
 F_SIGMA1 = 9
+# a law without a stick mode run without samples: its stick threshold [rad/s], whose
+# crossings the loop counts as sticks (simcore.solvers.kernel.threshold); 0: none counted
+F_STICK_THRESHOLD = 10
 F_ROP_COEFFICIENT = 11
 F_ROP_EXPONENT = 12
 F_DRIVE_CODE = 13
@@ -53,7 +56,7 @@ F_ZERO_CROSSING = 16  # a slip ends at s w_b = -this (simcore.physics.chain.ZERO
 F_CURVE_CODE = 17  # ... the curve's code (simcore.spec.friction_curve.FRICTION_CURVES),
 F_CURVE_SHAPE = 18  # its shape exponent
 F_CURVE_VISCOUS = 19  # and its viscous term mu_v [s/rad]
-F_DRIVE_P0 = 20  # 20..24: the drive's five numbers (simcore.spec.drive encode()); 10 unused
+F_DRIVE_P0 = 20  # 20..24: the drive's five numbers (simcore.spec.drive encode())
 F_SCHEDULES = 25  # where the schedules' tracks start in fp (0: none)
 F_PIECE_T0 = 26  # the start of the schedules' current linear piece
 F_SET_RATE = 27  # d/dt of the set point fp[F_DRIVE_P0] on the piece

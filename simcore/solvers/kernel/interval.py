@@ -130,7 +130,7 @@ def _grow_rows(rows, n_rows, need):
 
 
 @owning
-def _grow_events(ev_t, ev_k, n_ev):
+def grow_events(ev_t, ev_k, n_ev):
     if n_ev < ev_t.shape[0]:
         return ev_t, ev_k
     t2 = np.empty(2 * ev_t.shape[0])
@@ -318,12 +318,12 @@ def switch_mode(fp, ye, mode, s, te, ev_t, ev_k, n_ev, reversals):
     Returns ``(mode, s, ev_t, ev_k, n_ev, reversals)``."""
     torque = bit_torque(fp, ye)
     if mode == STICK:
-        ev_t, ev_k = _grow_events(ev_t, ev_k, n_ev)
+        ev_t, ev_k = grow_events(ev_t, ev_k, n_ev)
         ev_t[n_ev] = te
         ev_k[n_ev] = EVENT_SLIP
         return SLIP, math.copysign(1.0, torque), ev_t, ev_k, n_ev + 1, reversals
     if abs(torque) < static_limit_at(fp, te):
-        ev_t, ev_k = _grow_events(ev_t, ev_k, n_ev)
+        ev_t, ev_k = grow_events(ev_t, ev_k, n_ev)
         ev_t[n_ev] = te
         ev_k[n_ev] = EVENT_STICK
         return STICK, s, ev_t, ev_k, n_ev + 1, reversals

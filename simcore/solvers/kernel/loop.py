@@ -16,6 +16,8 @@ The same semantics as :mod:`simcore.solvers.reference` (docs/model.md section 2)
   :func:`simcore.results.raw.split_times`; ROP by 4-point Gauss-Legendre of the interpolant on
   every step, speed extremes located on it by :mod:`simcore.solvers.kernel.extremes`) follow
   :class:`simcore.results.segments.SegmentBuilder` (:mod:`.interval`);
+* under a law without a stick mode (LuGre) run without samples, the sticks under the
+  stick threshold are counted on every step as events (:mod:`.threshold`);
 * every breakpoint of a schedule ends an interval too, without a switch: the next piece
   starts there (:mod:`.schedules`); a stuck bit whose static limit fell below the torque it
   holds (a WOB step down) breaks away there at once (docs/model.md section 3).
@@ -41,7 +43,15 @@ import numpy as np
 
 from ...spec.codes import STICK
 from ._jit import owning
-from .dopri import F_BRISTLES, F_N, F_N_DRIVE_STATES, MAX_FACTOR, MIN_FACTOR, SAFETY
+from .dopri import (
+    F_BRISTLES,
+    F_N,
+    F_N_DRIVE_STATES,
+    F_STICK_THRESHOLD,
+    MAX_FACTOR,
+    MIN_FACTOR,
+    SAFETY,
+)
 from .interval import (
     N_ACC,
     N_ROW,
@@ -55,6 +65,7 @@ from .interval import (
     switch_mode,
 )
 from .schedules import enter_piece, next_break
+from .threshold import N_TRACK, end_tracking, track_step
 
 OK = 0
 MAX_STEPS = 1
@@ -137,6 +148,7 @@ def make_run(method: ModuleType):
         ev_k = np.empty(16, dtype=np.int8)
         rows = np.empty((n_splits + 16, N_ROW))  # a row per split time, and some events
         acc = np.empty(N_ACC)  # the open statistics row
+        track = np.zeros(N_TRACK)  # sticks under a threshold (.threshold), if counted
         stats = np.zeros(N_STATS, dtype=np.int64)
         n_ev = 0
         n_rows = 0
@@ -245,6 +257,8 @@ def make_run(method: ModuleType):
                         fw, mode, s, Q, y, t, h, t1, final, splits, isp, rows, n_rows, acc,
                         sample_t, sample_y, sample_mode, sample_dir, nxt,
                     )  # fmt: skip
+                if fw[F_STICK_THRESHOLD] > 0.0:
+                    ev_t, ev_k, n_ev = track_step(fw, track, Q, y, t, h, t1, ev_t, ev_k, n_ev)
                 if crossed:
                     te = t1
                     state_at_switch(fw, mode, Q, y, t, h, te, phi_held, ye)
@@ -281,10 +295,12 @@ def make_run(method: ModuleType):
             for c in range(ns):
                 y[c] = ye[c]
 
+        t_last = t_stop if status != OK else t
+        if fw[F_STICK_THRESHOLD] > 0.0:
+            ev_t, ev_k, n_ev = end_tracking(track, t_last, ev_t, ev_k, n_ev)
         floats = run_outcome(
-            stats, steps, rejected, nfev, reversals, mode, status, nxt, n_ev, n_rows, s,
-            t_stop if status != OK else t,
-        )  # fmt: skip
+            stats, steps, rejected, nfev, reversals, mode, status, nxt, n_ev, n_rows, s, t_last
+        )
         return ev_t, ev_k, rows, y, stats, floats
 
     # numba's disk cache names a function's index by its qualified name and line: both

@@ -13,6 +13,7 @@ from ...physics.chain import ChainModel, initial_vector
 from ...physics.conditions import NORMAL_TORQUE, ROP_COEFFICIENT, SET_POINT, STATIC_LIMIT
 from ...results.raw import RawRun, sample_times, split_times
 from ...results.result import SEGMENT_DTYPE, Status
+from ...results.threshold import unsampled_threshold
 from ...spec.case import SimulationCase
 from ...spec.drive import N_DRIVE_NUMBERS
 from ...spec.options import OutputOptions, SolverOptions
@@ -33,6 +34,7 @@ from .dopri import (
     F_SIGMA1,
     F_STATIC_LIMIT,
     F_STATIC_RATE,
+    F_STICK_THRESHOLD,
     F_ZERO_CROSSING,
 )
 from .hybrid import (
@@ -242,6 +244,18 @@ def solve_kernel_lugre(
     return run_packed(run_hybrid, *packed_case(case, "lugre"), case, solver, output, flag)
 
 
+def counting_sticks(fp: np.ndarray, output: OutputOptions) -> np.ndarray:
+    """``fp`` with the stick threshold the loop counts sticks under (:mod:`.threshold`):
+    only a bristled model run without samples needs it (a sampled run's sticks are found
+    on its series by the same rule, with the threshold chosen from it, which for a
+    noiseless speed is the floor used here). Otherwise ``fp`` itself."""
+    if fp[F_BRISTLES] == 0.0 or output.sample_hz > 0.0:
+        return fp
+    counted = fp.copy()
+    counted[F_STICK_THRESHOLD] = unsampled_threshold(output.stick_threshold_rad_s)
+    return counted
+
+
 def run_packed(
     run: Callable[..., tuple[Any, ...]],
     ns: int,
@@ -266,7 +280,7 @@ def run_packed(
     sm = np.empty(count, dtype=np.int8)
     sd = np.empty(count)
     ev_t, ev_k, rows, y, stats, floats = run(
-        fp,
+        counting_sticks(fp, output),
         y0,
         t_end,
         splits,

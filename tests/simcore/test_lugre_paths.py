@@ -1,0 +1,114 @@
+"""A formation with bristles runs under the LuGre law on every path that sets no law, and
+its figures do not depend on whether a series is kept.
+
+* the law is the formation's by default: a bristled formation runs LuGre (the same numbers
+  as ``friction="lugre"``, not those of ``"hybrid"``), a plain one hybrid (the options a
+  result records read ``"hybrid"`` as before); a named law still wins;
+* a run kept without a series and a sweep's cell count LuGre's sticks on every step under
+  the same threshold rule as the sampled series (:mod:`simcore.solvers.kernel.threshold`):
+  the stick fraction, the period and the regime of the unsampled run are the sampled run's;
+* a stick-slip map cell of a bristled formation is stick-slip.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+
+from simcore.solvers.batch import run_batch
+from simcore.solvers.dispatch import resolve_method, simulate
+from simcore.spec.case import SimulationCase
+from simcore.spec.friction_law import Bristles
+from simcore.spec.options import OutputOptions, SolverOptions
+from simcore.studies.lab_rig import rig_case
+
+COMPILED = ("kernel", "implicit")
+UNSAMPLED = OutputOptions(sample_hz=0.0)
+# the sampled series' rule runs on 50 Hz samples, linear between them; the step's count on
+# eight points per step: their stuck intervals' ends differ by up to a sample (20 ms) each
+STICK_FRACTION_TOL = 0.01
+PERIOD_REL_TOL = 0.02
+
+
+def bristled(case: SimulationCase, sigma0: float = 1e3, sigma1: float = 0.2) -> SimulationCase:
+    return replace(case, formation=replace(case.formation, bristles=Bristles(sigma0, sigma1)))
+
+
+@pytest.fixture(scope="module")
+def rig() -> SimulationCase:
+    return bristled(rig_case(duration_s=10.0))
+
+
+def test_the_default_law_is_the_formations() -> None:
+    plain = rig_case(duration_s=1.0)
+    options = SolverOptions()
+    assert options.friction is None
+    assert options.law_for(plain.formation) == "hybrid"
+    assert options.law_for(bristled(plain).formation) == "lugre"
+    assert options.law_for(None) == "hybrid"
+    assert SolverOptions(friction="hybrid").law_for(bristled(plain).formation) == "hybrid"
+    assert options.for_formation(plain.formation) == SolverOptions(friction="hybrid")
+
+
+@pytest.mark.parametrize("method", COMPILED)
+def test_a_bristled_formation_runs_lugre_by_default(rig: SimulationCase, method: str) -> None:
+    default = simulate(rig, method=method)
+    lugre = simulate(rig, solver=SolverOptions(friction="lugre"), method=method)
+    hybrid = simulate(rig, solver=SolverOptions(friction="hybrid"), method=method)
+    assert default.solver_options.friction == "lugre"
+    assert default.final.speed_rad_s == lugre.final.speed_rad_s
+    assert default.summary == lugre.summary
+    # the hybrid law locks the bit: its stuck speed is exactly 0, LuGre's creeps
+    assert hybrid.summary != lugre.summary
+    assert hybrid.final.angle_rad != lugre.final.angle_rad
+
+
+def test_a_plain_formation_still_runs_hybrid_and_records_it() -> None:
+    case = rig_case(duration_s=3.0)
+    default = simulate(case, method="kernel")
+    hybrid = simulate(case, solver=SolverOptions(friction="hybrid"), method="kernel")
+    assert default.solver_options == hybrid.solver_options
+    assert default.solver_options.friction == "hybrid"
+    assert default.summary == hybrid.summary
+    assert default.final == hybrid.final
+
+
+def test_auto_picks_an_integrator_that_solves_the_formations_law(rig: SimulationCase) -> None:
+    # LuGre's table row lists its integrators, the implicit path first
+    assert resolve_method(None, SolverOptions(), rig) == "implicit"
+
+
+@pytest.mark.parametrize("method", COMPILED)
+def test_unsampled_lugre_run_has_the_sampled_runs_sticks(rig: SimulationCase, method: str) -> None:
+    sampled = simulate(rig, method=method).summary
+    unsampled = simulate(rig, output=UNSAMPLED, method=method).summary
+    assert sampled.regime == "stick_slip" and sampled.stick_fraction > 0.2
+    assert unsampled.regime == "stick_slip"
+    assert unsampled.stick_fraction == pytest.approx(sampled.stick_fraction, abs=STICK_FRACTION_TOL)
+    assert sampled.period_s is not None and unsampled.period_s is not None
+    assert unsampled.period_s == pytest.approx(sampled.period_s, rel=PERIOD_REL_TOL)
+    assert unsampled.first_slip_s == pytest.approx(sampled.first_slip_s, abs=0.02)
+    assert unsampled.stick_threshold_rad_s == sampled.stick_threshold_rad_s
+
+
+@pytest.mark.parametrize("method", COMPILED)
+def test_a_lugre_batch_cell_is_stick_slip_as_its_sampled_run(
+    rig: SimulationCase, method: str
+) -> None:
+    sampled = simulate(rig, method=method).summary
+    (cell,) = run_batch([rig], workers=1, method=method)
+    assert cell.solver.method == method
+    assert cell.summary.regime == "stick_slip"
+    assert cell.summary.stick_fraction == pytest.approx(
+        sampled.stick_fraction, abs=STICK_FRACTION_TOL
+    )
+    assert cell.summary.period_s == pytest.approx(sampled.period_s, rel=PERIOD_REL_TOL)
+
+
+def test_a_batch_of_mixed_laws_runs_each_cell_under_its_own(rig: SimulationCase) -> None:
+    plain = replace(rig, formation=replace(rig.formation, bristles=None))
+    cells = run_batch([plain, rig, plain], workers=1, method="kernel")
+    alone = [simulate(c, output=UNSAMPLED, method="kernel").summary for c in (plain, rig)]
+    assert [c.summary for c in cells] == [alone[0], alone[1], alone[0]]
+    assert cells[0].events and cells[0].summary.stick_fraction > 0.2  # hybrid: located events
