@@ -6,6 +6,8 @@ friction, ROP, the summary) is computed by one piece of code.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from ..physics.chain import (
@@ -35,6 +37,7 @@ from .result import (
     Summary,
 )
 from .threshold import (
+    StickThreshold,
     slip_time_below_s,
     speed_oscillation,
     stick_threshold,
@@ -70,6 +73,22 @@ def build_series(raw: RawRun, m: ChainModel) -> Series:
     )
 
 
+def run_threshold(
+    t: np.ndarray, w: np.ndarray, output: OutputOptions, *, bristled: bool
+) -> StickThreshold:
+    """The stick threshold of a simulated run's sampled speed (:func:`stick_threshold`).
+
+    A bristled (LuGre) bit creeps while stuck, and the default rule would read that motion
+    as a sensor's noise floor and raise the threshold with it (1.45 r/min on the lab rig);
+    a simulated speed has no noise, so its default is the floor, as a run kept without a
+    series gets (:func:`unsampled_threshold`): sampled and unsampled runs then count the
+    same sticks. The noise floor is still reported."""
+    chosen = stick_threshold(t, w, output.stick_threshold_rad_s)
+    if bristled and output.stick_threshold_rad_s is None:
+        return replace(chosen, rad_s=unsampled_threshold(None), rule="floor")
+    return chosen
+
+
 def threshold_events(
     raw: RawRun, t_end: float, output: OutputOptions, n: int
 ) -> tuple[np.ndarray, np.ndarray, int]:
@@ -90,7 +109,7 @@ def threshold_events(
     late = t >= (1.0 - output.settled_fraction) * t_end - 1e-12
     if np.count_nonzero(late) < 2:
         late = np.ones(len(t), dtype=bool)
-    threshold = stick_threshold(t[late], w[late], output.stick_threshold_rad_s).rad_s
+    threshold = run_threshold(t[late], w[late], output, bristled=True).rad_s
     stuck = stuck_intervals(t, w, threshold)
     ev = [(float(a), EVENT_STICK) for a in stuck[:, 0] if a > 0.0]
     ev += [(float(b), EVENT_SLIP) for b in stuck[:, 1] if b < t[-1]]
@@ -155,7 +174,7 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
         ti, wi = t[inside], w[inside]
         if len(ti) >= 2:
             # the same threshold, oscillation and counts as a measured speed's (figures.py)
-            chosen = stick_threshold(ti, wi, output.stick_threshold_rad_s)
+            chosen = run_threshold(ti, wi, output, bristled=m.bristles is not None)
             threshold, noise, rule = chosen.rad_s, chosen.noise.sigma_rad_s, chosen.rule
             extra = slip_time_below_s(t, w, mode, threshold, t_w, t_end)
             osc = speed_oscillation(ti, wi, chosen)

@@ -25,10 +25,14 @@ from simcore.studies.lab_rig import rig_case
 
 COMPILED = ("kernel", "implicit")
 UNSAMPLED = OutputOptions(sample_hz=0.0)
-# the sampled series' rule runs on 50 Hz samples, linear between them; the step's count on
-# eight points per step: their stuck intervals' ends differ by up to a sample (20 ms) each
-STICK_FRACTION_TOL = 0.01
-PERIOD_REL_TOL = 0.02
+FINE = OutputOptions(sample_hz=1000.0)
+# the series' rule is linear between samples, the step's count between eight points of each
+# step: at 1 kHz the two agree to 1e-3 of stick fraction (measured 0.2227 both), at the
+# default 50 Hz to 0.01 (0.2174); the period is the series' oscillation against the mean
+# of the counted break-aways' intervals (0.6001 s against 0.6007 s)
+STICK_FRACTION_TOL = 1e-3
+COARSE_STICK_FRACTION_TOL = 0.01
+PERIOD_REL_TOL = 2e-3
 
 
 def bristled(case: SimulationCase, sigma0: float = 1e3, sigma1: float = 0.2) -> SimulationCase:
@@ -81,11 +85,15 @@ def test_auto_picks_an_integrator_that_solves_the_formations_law(rig: Simulation
 
 @pytest.mark.parametrize("method", COMPILED)
 def test_unsampled_lugre_run_has_the_sampled_runs_sticks(rig: SimulationCase, method: str) -> None:
-    sampled = simulate(rig, method=method).summary
+    sampled = simulate(rig, output=FINE, method=method).summary
+    coarse = simulate(rig, method=method).summary
     unsampled = simulate(rig, output=UNSAMPLED, method=method).summary
     assert sampled.regime == "stick_slip" and sampled.stick_fraction > 0.2
     assert unsampled.regime == "stick_slip"
     assert unsampled.stick_fraction == pytest.approx(sampled.stick_fraction, abs=STICK_FRACTION_TOL)
+    assert unsampled.stick_fraction == pytest.approx(
+        coarse.stick_fraction, abs=COARSE_STICK_FRACTION_TOL
+    )
     assert sampled.period_s is not None and unsampled.period_s is not None
     assert unsampled.period_s == pytest.approx(sampled.period_s, rel=PERIOD_REL_TOL)
     assert unsampled.first_slip_s == pytest.approx(sampled.first_slip_s, abs=0.02)
@@ -96,7 +104,7 @@ def test_unsampled_lugre_run_has_the_sampled_runs_sticks(rig: SimulationCase, me
 def test_a_lugre_batch_cell_is_stick_slip_as_its_sampled_run(
     rig: SimulationCase, method: str
 ) -> None:
-    sampled = simulate(rig, method=method).summary
+    sampled = simulate(rig, output=FINE, method=method).summary
     (cell,) = run_batch([rig], workers=1, method=method)
     assert cell.solver.method == method
     assert cell.summary.regime == "stick_slip"
