@@ -88,10 +88,12 @@ class OutputOptions:
             stick-slip ended). Default: the second half of the run.
         stick_threshold_rad_s: the bit counts as stuck below this speed in the summary's
             stick fraction, as a measured run's (:mod:`simcore.results.threshold`; applied
-            on the sampled series, so only when ``sample_hz > 0``). None (default): derived
-            from the sampled speed's noise floor as a measurement's, which for a simulated
-            speed is the floor
-            :data:`simcore.results.threshold.STICK_THRESHOLD_RAD_S` (1 r/min).
+            on the sampled series, so only when ``sample_hz > 0``, except under the LuGre
+            law, whose compiled paths apply it on every step of a run without a series).
+            None (default): derived from the sampled speed's noise floor as a
+            measurement's, which for a simulated speed is the floor
+            :data:`simcore.results.threshold.STICK_THRESHOLD_RAD_S` (1 r/min); a LuGre
+            run gets the floor itself (its stuck bit creeps, which is no noise).
     """
 
     sample_hz: float = 50.0
