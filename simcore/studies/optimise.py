@@ -367,7 +367,11 @@ def run_request(
         "drive": dict(swept.drive),
         "initial_state": swept.initial_state,
         "grid": rq.settings(),
-        "solver": {"rtol": solver.rtol, "atol": solver.atol, "friction": solver.friction},
+        "solver": {
+            "rtol": solver.rtol,
+            "atol": solver.atol,
+            "friction": solver.law_for(rq.template.formation),
+        },
         "settled_fraction": output.settled_fraction,
         "boundary": boundary.settings(),
         "robustness": {

@@ -120,3 +120,22 @@ def test_a_batch_of_mixed_laws_runs_each_cell_under_its_own(rig: SimulationCase)
     alone = [simulate(c, output=UNSAMPLED, method="kernel").summary for c in (plain, rig)]
     assert [c.summary for c in cells] == [alone[0], alone[1], alone[0]]
     assert cells[0].events and cells[0].summary.stick_fraction > 0.2  # hybrid: located events
+
+
+def test_a_stick_slip_map_cell_of_a_bristled_formation_is_lugre_stick_slip(
+    rig: SimulationCase,
+) -> None:
+    """The map's cells run without samples through the batch: each is its own run's
+    figures (LuGre, sticks counted on every step), not the hybrid law's and not smooth."""
+    from simcore.spec.grid import Grid
+    from simcore.studies.sweep import sweep
+
+    speed = float(rig.drive.to_dict()["speed_rad_s"])  # type: ignore[arg-type]
+    swept = sweep(rig, Grid((speed,), (rig.wob_n,)), workers=1)
+    (cell,) = swept.cells
+    alone = simulate(rig, output=UNSAMPLED).summary
+    hybrid = simulate(rig, solver=SolverOptions(friction="hybrid"), output=UNSAMPLED).summary
+    assert cell.regime == "stick_slip"
+    assert cell.stick_fraction == alone.stick_fraction
+    assert cell.stick_fraction == pytest.approx(0.2227, abs=STICK_FRACTION_TOL)
+    assert cell.stick_fraction != pytest.approx(hybrid.stick_fraction, abs=STICK_FRACTION_TOL)
