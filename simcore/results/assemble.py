@@ -280,6 +280,7 @@ def assemble(
             drive_state=tuple(float(v) for v in fy[2 * n : 2 * n + m.n_drive_states]),
             mode=int(raw.final_mode),
             link_torque_nm=tuple(float(v) for v in link_torques(fy, m)),
+            bristle_deflection_rad=None if m.bristles is None else float(fy[m.bristle_index]),
         ),
         energy=energy_balance(raw, case, m),
     )

@@ -178,11 +178,15 @@ class EnergyBalance:
 
 @dataclass(frozen=True)
 class FinalState:
+    """The state at the end of the run (``bristle_deflection_rad``: the LuGre law's ``z``;
+    None under a law without bristles)."""
+
     angle_rad: tuple[float, ...]
     speed_rad_s: tuple[float, ...]
     drive_state: tuple[float, ...]
     mode: int
     link_torque_nm: tuple[float, ...]
+    bristle_deflection_rad: float | None = None
 
 
 @dataclass(frozen=True)

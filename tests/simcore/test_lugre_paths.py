@@ -139,3 +139,18 @@ def test_a_stick_slip_map_cell_of_a_bristled_formation_is_lugre_stick_slip(
     assert cell.stick_fraction == alone.stick_fraction
     assert cell.stick_fraction == pytest.approx(0.2227, abs=STICK_FRACTION_TOL)
     assert cell.stick_fraction != pytest.approx(hybrid.stick_fraction, abs=STICK_FRACTION_TOL)
+
+
+@pytest.mark.parametrize("method", [*COMPILED, "reference"])
+def test_the_final_state_reports_the_bristles_steady_deflection(method: str) -> None:
+    """Sliding at an imposed speed the bristle sits at ``z_ss = g(w) / sigma0`` (the curve
+    without its viscous term); a hybrid run has no bristle to report."""
+    from tests.simcore.test_lugre import sliding_case
+
+    w = 3.0
+    case = sliding_case(w)
+    r = simulate(case, output=UNSAMPLED, method=method)
+    g = float(case.formation.friction_coefficient(w)) - 0.05 * w
+    assert r.final.bristle_deflection_rad == pytest.approx(g / 2e3, abs=2e-9)
+    plain = replace(case, formation=replace(case.formation, bristles=None))
+    assert simulate(plain, output=UNSAMPLED, method="kernel").final.bristle_deflection_rad is None
