@@ -89,6 +89,30 @@ def run_threshold(
     return chosen
 
 
+def sampled_sticks(raw: RawRun, t_end: float, output: OutputOptions, n: int) -> np.ndarray:
+    """A sampled run's stuck intervals under its threshold (chosen on the default settled
+    window), shape ``(k, 2)``: a law without a stick mode's sticks."""
+    t = raw.sample_t
+    w = raw.sample_y[:, 2 * n - 1]
+    late = t >= (1.0 - output.settled_fraction) * t_end - 1e-12
+    if np.count_nonzero(late) < 2:
+        late = np.ones(len(t), dtype=bool)
+    threshold = run_threshold(t[late], w[late], output, bristled=True).rad_s
+    return stuck_intervals(t, w, threshold)
+
+
+def stuck_modes(raw: RawRun, t_end: float, output: OutputOptions, n: int) -> np.ndarray:
+    """The sampled modes of a law without a stick mode: stick (0) inside its stuck
+    intervals, so the series (and an archive's mode column) shows its sticks."""
+    t = raw.sample_t
+    mode = raw.sample_mode.astype(np.int8)
+    if len(t) < 2:
+        return mode
+    for a, b in sampled_sticks(raw, t_end, output, n):
+        mode[(t >= a) & (t <= b)] = 0
+    return mode
+
+
 def threshold_events(
     raw: RawRun, t_end: float, output: OutputOptions, n: int
 ) -> tuple[np.ndarray, np.ndarray, int]:
@@ -105,12 +129,7 @@ def threshold_events(
         thr = unsampled_threshold(output.stick_threshold_rad_s)
         stuck_at_end = abs(float(raw.final_y[2 * n - 1])) < thr
         return raw.event_t, raw.event_kind, 0 if stuck_at_end else raw.final_mode
-    w = raw.sample_y[:, 2 * n - 1]
-    late = t >= (1.0 - output.settled_fraction) * t_end - 1e-12
-    if np.count_nonzero(late) < 2:
-        late = np.ones(len(t), dtype=bool)
-    threshold = run_threshold(t[late], w[late], output, bristled=True).rad_s
-    stuck = stuck_intervals(t, w, threshold)
+    stuck = sampled_sticks(raw, t_end, output, n)
     ev = [(float(a), EVENT_STICK) for a in stuck[:, 0] if a > 0.0]
     ev += [(float(b), EVENT_SLIP) for b in stuck[:, 1] if b < t[-1]]
     ev.sort()
@@ -263,6 +282,9 @@ def assemble(
     n = m.n
     events = events_of(raw)
     fy = raw.final_y
+    series = build_series(raw, m) if output.sample_hz > 0 else None
+    if series is not None and m.bristles is not None:  # the threshold's sticks, as events
+        series = replace(series, mode=stuck_modes(raw, case.duration_s, output, n))
     return SimulationResult(
         case=case,
         solver_options=solver,
@@ -271,7 +293,7 @@ def assemble(
         message=raw.message,
         events=events,
         segments=raw.segments,
-        series=build_series(raw, m) if output.sample_hz > 0 else None,
+        series=series,
         summary=summarize(raw, case, m, output),
         solver=solver_stats(raw, method, wall_time_s, cpu_time_s),
         final=FinalState(

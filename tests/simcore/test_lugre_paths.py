@@ -154,3 +154,24 @@ def test_the_final_state_reports_the_bristles_steady_deflection(method: str) -> 
     assert r.final.bristle_deflection_rad == pytest.approx(g / 2e3, abs=2e-9)
     plain = replace(case, formation=replace(case.formation, bristles=None))
     assert simulate(plain, output=UNSAMPLED, method="kernel").final.bristle_deflection_rad is None
+
+
+def test_the_series_mode_of_a_lugre_run_is_stick_under_the_threshold(rig: SimulationCase) -> None:
+    """The series' mode (an archive's mode column) of a LuGre run marks the threshold's
+    sticks: the time its samples say stick is the run's stuck time, and every stick sample
+    is slower than the release speed (twice the threshold, the hysteresis)."""
+    from simcore.results.threshold import RELEASE_OF_THRESHOLD, stuck_intervals
+
+    r = simulate(rig, output=FINE, method="implicit")
+    assert r.series is not None
+    t, w, mode = r.series.t_s, r.series.speed_rad_s[:, -1], r.series.mode
+    thr = r.summary.stick_threshold_rad_s
+    stuck = stuck_intervals(t, w, thr)
+    assert len(stuck) > 5
+    assert set(mode.tolist()) == {0, 1}
+    assert abs(w[mode == 0]).max() < RELEASE_OF_THRESHOLD * thr
+    assert abs(w[mode == 1]).min() >= thr  # below it, a sample is inside a stuck interval
+    # the stick samples' share of time is the summed stuck intervals' (to a sample each)
+    dt = float(t[1] - t[0])
+    stuck_s = float((stuck[:, 1] - stuck[:, 0]).sum())
+    assert dt * (mode == 0).sum() == pytest.approx(stuck_s, abs=2 * dt * len(stuck))
