@@ -224,14 +224,14 @@ def test_a_presliding_bit_counts_as_stuck_under_the_threshold(rig_runs: dict) ->
     r = rig_runs["implicit"]
     s = r.series
     w = s.speed_rad_s[:, -1]
-    # the default rule reads the presliding bit's ringing as a noise floor, as it would a
-    # measured record's: the threshold may rise above the 1 r/min floor
+    # a simulated bit's creep is no noise: a bristled run's default is the 1 r/min floor
     thr = r.summary.stick_threshold_rad_s
-    assert thr >= STICK_THRESHOLD_RAD_S
+    assert thr == STICK_THRESHOLD_RAD_S
     slow = np.abs(w) < thr
     moving = s.t_s > 0.0  # (it starts at rest)
     assert np.all(w[slow & moving] != 0.0)  # never exactly at rest: it creeps on its bristles
-    assert np.all(s.mode == 1)  # the law has no stick mode
+    # the law has no stick mode: the series' stick is the threshold's
+    assert np.all(s.mode[slow] == 0)
     window = s.t_s >= r.summary.settled_window_s[0]
     counted = float(np.mean(slow[window]))  # the samples' own count, 500 Hz
     assert r.summary.stick_fraction == pytest.approx(counted, abs=0.01)
