@@ -6,6 +6,8 @@ friction, ROP, the summary) is computed by one piece of code.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from ..physics.chain import (
@@ -34,7 +36,14 @@ from .result import (
     Status,
     Summary,
 )
-from .threshold import slip_time_below_s, speed_oscillation, stick_threshold, stuck_intervals
+from .threshold import (
+    StickThreshold,
+    slip_time_below_s,
+    speed_oscillation,
+    stick_threshold,
+    stuck_intervals,
+    unsampled_threshold,
+)
 
 
 def build_series(raw: RawRun, m: ChainModel) -> Series:
@@ -64,6 +73,46 @@ def build_series(raw: RawRun, m: ChainModel) -> Series:
     )
 
 
+def run_threshold(
+    t: np.ndarray, w: np.ndarray, output: OutputOptions, *, bristled: bool
+) -> StickThreshold:
+    """The stick threshold of a simulated run's sampled speed (:func:`stick_threshold`).
+
+    A bristled (LuGre) bit creeps while stuck, and the default rule would read that motion
+    as a sensor's noise floor and raise the threshold with it (1.45 r/min on the lab rig);
+    a simulated speed has no noise, so its default is the floor, as a run kept without a
+    series gets (:func:`unsampled_threshold`): sampled and unsampled runs then count the
+    same sticks. The noise floor is still reported."""
+    chosen = stick_threshold(t, w, output.stick_threshold_rad_s)
+    if bristled and output.stick_threshold_rad_s is None:
+        return replace(chosen, rad_s=unsampled_threshold(None), rule="floor")
+    return chosen
+
+
+def sampled_sticks(raw: RawRun, t_end: float, output: OutputOptions, n: int) -> np.ndarray:
+    """A sampled run's stuck intervals under its threshold (chosen on the default settled
+    window), shape ``(k, 2)``: a law without a stick mode's sticks."""
+    t = raw.sample_t
+    w = raw.sample_y[:, 2 * n - 1]
+    late = t >= (1.0 - output.settled_fraction) * t_end - 1e-12
+    if np.count_nonzero(late) < 2:
+        late = np.ones(len(t), dtype=bool)
+    threshold = run_threshold(t[late], w[late], output, bristled=True).rad_s
+    return stuck_intervals(t, w, threshold)
+
+
+def stuck_modes(raw: RawRun, t_end: float, output: OutputOptions, n: int) -> np.ndarray:
+    """The sampled modes of a law without a stick mode: stick (0) inside its stuck
+    intervals, so the series (and an archive's mode column) shows its sticks."""
+    t = raw.sample_t
+    mode = raw.sample_mode.astype(np.int8)
+    if len(t) < 2:
+        return mode
+    for a, b in sampled_sticks(raw, t_end, output, n):
+        mode[(t >= a) & (t <= b)] = 0
+    return mode
+
+
 def threshold_events(
     raw: RawRun, t_end: float, output: OutputOptions, n: int
 ) -> tuple[np.ndarray, np.ndarray, int]:
@@ -71,16 +120,16 @@ def threshold_events(
     (LuGre: the bit preslides at a speed near zero, never exactly 0): its sticks and
     break-aways where the sampled bit speed crosses the stick threshold, as a measured
     run's (:func:`simcore.results.threshold.stuck_intervals`; the threshold chosen on the
-    default settled window). Without samples, the run's own (no events)."""
+    default settled window). Without samples, the run's own: the compiled paths count
+    the same crossings on every step (:mod:`simcore.solvers.kernel.threshold`); the bit
+    is stuck at the end if its last speed is below the threshold, as a series' last
+    stuck interval reaches its end exactly then."""
     t = raw.sample_t
     if len(t) < 2:
-        return raw.event_t, raw.event_kind, raw.final_mode
-    w = raw.sample_y[:, 2 * n - 1]
-    late = t >= (1.0 - output.settled_fraction) * t_end - 1e-12
-    if np.count_nonzero(late) < 2:
-        late = np.ones(len(t), dtype=bool)
-    threshold = stick_threshold(t[late], w[late], output.stick_threshold_rad_s).rad_s
-    stuck = stuck_intervals(t, w, threshold)
+        thr = unsampled_threshold(output.stick_threshold_rad_s)
+        stuck_at_end = abs(float(raw.final_y[2 * n - 1])) < thr
+        return raw.event_t, raw.event_kind, 0 if stuck_at_end else raw.final_mode
+    stuck = sampled_sticks(raw, t_end, output, n)
     ev = [(float(a), EVENT_STICK) for a in stuck[:, 0] if a > 0.0]
     ev += [(float(b), EVENT_SLIP) for b in stuck[:, 1] if b < t[-1]]
     ev.sort()
@@ -90,6 +139,25 @@ def threshold_events(
         np.array([k for _, k in ev], dtype=np.int8),
         final_mode,
     )
+
+
+def stuck_time_s(
+    event_t: np.ndarray, event_kind: np.ndarray, final_mode: int, t_w: float, t_end: float
+) -> float:
+    """Time in ``[t_w, t_end]`` between each stick event and the break-away after it (a
+    run that starts with a break-away was stuck from 0; ``final_mode`` 0: stuck to the
+    end): an unsampled LuGre run's stick time from its counted threshold crossings."""
+    starts = list(event_t[event_kind == EVENT_STICK])
+    ends = list(event_t[event_kind == EVENT_SLIP])
+    if ends and (not starts or ends[0] < starts[0]):
+        starts.insert(0, 0.0)
+    if final_mode == 0:
+        if not starts and not ends:
+            starts.append(0.0)
+        ends.append(t_end)
+    a = np.clip(np.asarray(starts[: len(ends)], dtype=np.float64), t_w, t_end)
+    b = np.clip(np.asarray(ends[: len(starts)], dtype=np.float64), t_w, t_end)
+    return float(np.sum(np.maximum(b - a, 0.0)))
 
 
 def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOptions) -> Summary:
@@ -115,13 +183,17 @@ def summarize(raw: RawRun, case: SimulationCase, m: ChainModel, output: OutputOp
     has_rop = case.formation.rop is not None
     n = m.n
     threshold, extra, osc, noise, rule, stuck_cycles = 0.0, 0.0, None, None, None, None
+    if m.bristles is not None and len(raw.sample_t) < 2:  # no series: the counted sticks
+        threshold = unsampled_threshold(output.stick_threshold_rad_s)
+        rule = "floor" if output.stick_threshold_rad_s is None else "fixed"
+        extra = stuck_time_s(event_t, event_kind, final_mode, t_w, t_end)
     if len(raw.sample_t) >= 2:  # the threshold rule needs the sampled bit speed
         w, mode, t = raw.sample_y[:, 2 * n - 1], raw.sample_mode, raw.sample_t
         inside = t >= t_w - 1e-12
         ti, wi = t[inside], w[inside]
         if len(ti) >= 2:
             # the same threshold, oscillation and counts as a measured speed's (figures.py)
-            chosen = stick_threshold(ti, wi, output.stick_threshold_rad_s)
+            chosen = run_threshold(ti, wi, output, bristled=m.bristles is not None)
             threshold, noise, rule = chosen.rad_s, chosen.noise.sigma_rad_s, chosen.rule
             extra = slip_time_below_s(t, w, mode, threshold, t_w, t_end)
             osc = speed_oscillation(ti, wi, chosen)
@@ -206,10 +278,13 @@ def assemble(
     wall_time_s: float,
     cpu_time_s: float,
 ) -> SimulationResult:
-    m = ChainModel.from_case(case, solver.friction)  # LuGre: its bristle state and torque
+    m = ChainModel.from_case(case, solver.law_for(case.formation))  # LuGre: its bristle
     n = m.n
     events = events_of(raw)
     fy = raw.final_y
+    series = build_series(raw, m) if output.sample_hz > 0 else None
+    if series is not None and m.bristles is not None:  # the threshold's sticks, as events
+        series = replace(series, mode=stuck_modes(raw, case.duration_s, output, n))
     return SimulationResult(
         case=case,
         solver_options=solver,
@@ -218,7 +293,7 @@ def assemble(
         message=raw.message,
         events=events,
         segments=raw.segments,
-        series=build_series(raw, m) if output.sample_hz > 0 else None,
+        series=series,
         summary=summarize(raw, case, m, output),
         solver=solver_stats(raw, method, wall_time_s, cpu_time_s),
         final=FinalState(
@@ -227,6 +302,7 @@ def assemble(
             drive_state=tuple(float(v) for v in fy[2 * n : 2 * n + m.n_drive_states]),
             mode=int(raw.final_mode),
             link_torque_nm=tuple(float(v) for v in link_torques(fy, m)),
+            bristle_deflection_rad=None if m.bristles is None else float(fy[m.bristle_index]),
         ),
         energy=energy_balance(raw, case, m),
     )
