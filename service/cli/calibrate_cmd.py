@@ -75,8 +75,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--bit-torque-sensor", choices=sorted(BIT_TORQUE_SENSORS),
                    default="above_bit", help="where the record's torque on bit was read: "
                    "the string above the bit, or the contact below the bit's inertia")  # fmt: skip
-    p.add_argument("--friction-law", choices=sorted(FRICTION_LAWS), default="hybrid",
-                   help="the bit's friction law in every run; lugre (friction with memory) "
+    p.add_argument("--friction-law", choices=sorted(FRICTION_LAWS), default=None,
+                   help="the bit's friction law in every run (default: the template "
+                   "formation's, lugre when it has bristles, else hybrid); lugre (friction with memory) "
                    "makes bristle_stiffness and bristle_damping fittable, from a first guess "
                    "where the template's formation has no bristles")  # fmt: skip
     p.add_argument("--equations", metavar="E,...", help="the equations of motion the linear "

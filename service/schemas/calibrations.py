@@ -79,9 +79,10 @@ class CalibrationRequest(Strict):
         None, ge=0, le=1000, description="a fixed stick threshold (default: measure's rule)"
     )
     bit_torque_sensor: Literal["above_bit", "at_contact"] = "above_bit"
-    friction_law: FrictionLawName = Field(  # type: ignore[valid-type]
-        "hybrid",
-        description="the bit's friction law in every run (simcore.spec.friction_law): "
+    friction_law: FrictionLawName | None = Field(  # type: ignore[valid-type]
+        None,
+        description="the bit's friction law in every run (default: the template "
+        "formation's, lugre when it has bristles, else hybrid; simcore.spec.friction_law): "
         f"{'; '.join(f'{k}: {v.summary}' for k, v in FRICTION_LAWS.items())}. With lugre, "
         "bristle_stiffness and bristle_damping can be fitted; a template without "
         "formation.bristles starts from a first guess, said in the result's notes",
@@ -141,7 +142,7 @@ class CalibrationRequest(Strict):
 
 
 def calibration_options(
-    *, stick_threshold_rpm: float | None, friction_law: str = "hybrid", **settings: Any
+    *, stick_threshold_rpm: float | None, friction_law: str | None = None, **settings: Any
 ) -> CalibrationOptions:
     """The core's options from a request's or the CLI's settings: the one conversion of the
     stick threshold from r/min (None: the record's own, measure's rule), the friction law

@@ -343,7 +343,7 @@ def calibrate(
             be simulated is a penalty.
     """
     opts = options or CalibrationOptions()
-    law = opts.solver.friction
+    law = opts.solver.law_for(template.formation)  # named, else the template formation's
     template, first_note = with_first_bristles(template, law)
     original = template
     # the bit speed is compared sample by sample only where the top's motion is replayed:
