@@ -14,6 +14,10 @@ class SeriesOut(BaseModel):
 
 class RunSeries(BaseModel):
     run_id: str
+    kind: str = Field(
+        description="the archive's kind: 'simulation' (a hindcast's too), 'estimate', 'stream';"
+        " it decides which series there are"
+    )
     n_samples: int = Field(description="samples per channel in the archive")
     max_points: int = Field(description="at most this many points per series are returned")
     decimation: str = Field(
