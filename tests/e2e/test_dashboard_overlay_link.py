@@ -2,7 +2,9 @@
 the run, in a real browser (headless Chromium through playwright-core,
 tests/js/overlay_link_check.mjs) against a real server: an estimate's run ("estimate against
 measured bit speed") and a hindcast's ("measured against simulated"), each link the run's
-own ``overlay_viewer_url``."""
+own ``overlay_viewer_url``; and each run's "plot" draws its own series (an estimate's: the
+estimate, its band and the measured bit speed), with no request failing and no console
+error."""
 
 from __future__ import annotations
 
@@ -80,12 +82,28 @@ def test_the_overlay_link_is_worded_by_the_runs_kind(tmp_path: Path) -> None:
         seen = json.loads(proc.stdout.strip().splitlines()[-1])
     finally:
         srv.stop()
-    # Known, not this test's subject: the run list's "plot" asks an estimate's run for its
-    # simulated series (GET /v1/runs/{id}/series), which its archive does not hold: a 500,
-    # and the plot's promise rejected with it. Nothing else may fail.
-    assert seen["failed"] == [f"500 /v1/runs/{estimate['id']}/series"], seen
-    assert len(seen["consoleErrors"]) == 1, seen
-    assert seen["pageErrors"] == ["ApiError: internal error; the server log has the details"]
+    # every run's "plot" draws (an estimate's too: GET /v1/runs/{id}/series reads its archive)
+    assert seen["failed"] == [] and seen["consoleErrors"] == [] and seen["pageErrors"] == [], seen
+    plots = seen["plots"]
+    assert plots[hindcast["id"]]["kind"] == "simulation"
+    assert {p["name"] for p in plots[hindcast["id"]]["series"]} >= {"drive speed", "bit speed"}
+    est = plots[estimate["id"]]
+    assert est["kind"] == "estimate"
+    drawn = {p["name"]: p for p in est["series"]}
+    # the estimate, its band as two thin lines, the measured bit speed and the top speed over
+    # the record's 5 s at 50 Hz (251 samples, under the plot's 2000 points: every one drawn);
+    # the record has no downhole torque, so no measured torque
+    speed = {"top speed", "band, low", "band, high", "bit speed, measured", "bit speed, estimated"}
+    torque = {"surface torque", "band, low", "band, high", "torque on bit, estimated"}
+    assert [p["name"] for p in est["series"]] == [
+        "top speed", "band, low", "band, high", "bit speed, measured", "bit speed, estimated",
+        "surface torque", "band, low", "band, high", "torque on bit, estimated",
+    ], est  # fmt: skip
+    assert {p["name"] for p in est["series"]} == speed | torque
+    for p in est["series"]:
+        assert p["points"] == 251 and p["drawn"] == 251, p
+    assert drawn["band, low"]["width"] < drawn["bit speed, measured"]["width"]
+    assert drawn["band, low"]["width"] < drawn["bit speed, estimated"]["width"]
     links = seen["links"]
     assert links[estimate["id"]] == {
         "text": "open the estimate (estimate against measured bit speed)",

@@ -332,6 +332,28 @@ async function loadRuns(jobId = null) {
   $("#runs tbody").replaceChildren(...runs.map(runRow));
 }
 
+// What "plot" draws, by the kind of the run's archive (GET /v1/runs/{id}/series `kind`):
+// per panel its quantity (display units) and lines [series, label, colour, width].
+const BAND = "#9ec5ee";
+const RUN_PLOTS = {
+  simulation: [
+    ["speed", [["drive_speed_rad_s", "drive speed", "#1f5fa8"], ["bit_speed_rad_s", "bit speed", "#d7301f"]]],
+    ["torque", [["bit_torque_nm", "bit torque", "#6a3d9a"], ["drive_torque_nm", "motor torque", "#33a02c"]]],
+  ],
+  estimate: [
+    ["speed", [["top_speed_rad_s", "top speed", "#a0a0a0"], ["bit_speed_lo_rad_s", "band, low", BAND, 0.8],
+      ["bit_speed_hi_rad_s", "band, high", BAND, 0.8], ["measured_bit_speed_rad_s", "bit speed, measured", "#f5774d"],
+      ["bit_speed_rad_s", "bit speed, estimated", "#1f5fa8", 2]]],
+    ["torque", [["surface_torque_nm", "surface torque", "#a0a0a0"], ["bit_torque_lo_nm", "band, low", BAND, 0.8],
+      ["bit_torque_hi_nm", "band, high", BAND, 0.8], ["measured_bit_torque_nm", "torque on bit, measured", "#f5774d"],
+      ["bit_torque_nm", "torque on bit, estimated", "#1f5fa8", 2]]],
+  ],
+  stream: [
+    ["speed", [["top_speed_rad_s", "top speed", "#a0a0a0"], ["bit_speed_rad_s", "bit speed (estimate)", "#1f5fa8"]]],
+    ["torque", [["surface_torque_nm", "surface torque", "#a0a0a0"], ["bit_torque_nm", "torque on bit (estimate)", "#6a3d9a"]]],
+  ],
+};
+
 async function showRun(run) {
   for (const row of document.querySelectorAll("#runs tr[data-run]")) row.classList.toggle("selected", row.dataset.run === run.id);
   $("#run-title").textContent = `${run.id}: ${run.formation}, ${control(run)}, ${num(toDisplay("force", run.wob_n))} ${unit("force")}, ${run.regime}`;
@@ -341,13 +363,15 @@ async function showRun(run) {
   addOverlayLink(run).catch((err) => console.warn(`no overlay link for ${run.id}: ${err.message}`));
   const data = await getJson(`/v1/runs/${run.id}/series?max_points=2000`);
   const s = data.series;
-  const line = (name, label, kind, colour) => ({
-    name: label, colour, t: s[name].t_s, v: s[name].values.map((v) => (v === null ? null : toDisplay(kind, v))),
-  });
-  stackedPlot($("#run-plot"), [
-    { label: `speed [${unit("speed")}]`, lines: [line("drive_speed_rad_s", "drive speed", "speed", "#1f5fa8"), line("bit_speed_rad_s", "bit speed", "speed", "#d7301f")] },
-    { label: `torque [${unit("torque")}]`, lines: [line("bit_torque_nm", "bit torque", "torque", "#6a3d9a"), line("drive_torque_nm", "motor torque", "torque", "#33a02c")] },
-  ]);
+  const panels = RUN_PLOTS[data.kind] ?? RUN_PLOTS.simulation;
+  stackedPlot($("#run-plot"), panels.map(([quantity, lines]) => ({
+    label: `${quantity} [${unit(quantity)}]`,
+    // a series the archive does not hold (no measured torque, no ROP model) is left out
+    lines: lines.filter(([name]) => s[name]).map(([name, label, colour, width]) => ({
+      name: label, colour, width, t: s[name].t_s, v: s[name].values.map((v) => (v === null ? null : toDisplay(quantity, v))),
+    })),
+  })));
+  Object.assign($("#run-plot").dataset, { kind: data.kind, run: run.id });
   $("#run-plot").dataset.decimation = data.decimation;
 }
 

@@ -54,7 +54,7 @@ const fmt = (v) => Number(v.toPrecision(6)).toString();
 
 /**
  * Draw `panels` into `container` (its content is replaced).
- * panels: [{ label: "speed [r/min]", lines: [{ name, colour, t: [...], v: [...] }] }]
+ * panels: [{ label: "speed [r/min]", lines: [{ name, colour, width?, t: [...], v: [...] }] }]
  * Returns the SVG element; each line is a <path class="series" data-series=name data-points=n>.
  */
 export function stackedPlot(container, panels, { width = 1000, panelHeight = 200, xLabel = "time [s]" } = {}) {
@@ -90,7 +90,7 @@ export function stackedPlot(container, panels, { width = 1000, panelHeight = 200
     panel.lines.forEach((line, j) => {
       el("path", {
         class: "series", d: pathData(line.t, line.v, x, y), fill: "none", stroke: line.colour,
-        "stroke-width": 1.3, "data-series": line.name, "data-points": line.t.length,
+        "stroke-width": line.width ?? 1.3, "data-series": line.name, "data-points": line.t.length,
       }, g);
       const ly = top + 14 + j * 18;
       el("line", { x1: margin.left + plotW + 12, x2: margin.left + plotW + 34, y1: ly - 4, y2: ly - 4, stroke: line.colour, "stroke-width": 2 }, legend);
