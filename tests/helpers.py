@@ -11,6 +11,11 @@ import pytest
 
 from simcore import ConstantTorqueDrive, SimulationCase, presets
 from simcore.results.measured import MeasuredSeries
+from simcore.spec.drillstring import Bit, DrillString
+from simcore.spec.drive import ImposedSpeedDrive
+from simcore.spec.formation import Formation
+from simcore.spec.friction_curve import GeneralisedStribeckCurve
+from simcore.spec.friction_law import Bristles
 from simcore.studies.calibrate_params import apply
 from simcore.studies.lab_rig import rig_case
 
@@ -86,3 +91,21 @@ def sensed(truth: MeasuredSeries, tau_s: float, speed_noise: float, torque_noise
         + rng.normal(0, torque_noise, len(t)),
         source="sensed",
     )
+
+
+def sliding_case(speed: float) -> SimulationCase:
+    """A two-inertia string whose top turns at ``speed``; a viscous, Gaussian curve (rising
+    with speed past v_s) so that steady sliding there is stable."""
+    string = DrillString.from_lumped(
+        drive_inertia_kg_m2=0.5,
+        bit_inertia_kg_m2=0.1,
+        stiffness_nm_per_rad=[10.0],
+        damping_nms_per_rad=[2.0],
+        drive_damping_nms_per_rad=0.0,
+        bit=Bit(radius_m=0.02, damping_nms_per_rad=0.3),
+    )
+    curve = GeneralisedStribeckCurve(
+        stribeck_speed_rad_s=0.5, shape_exponent=2.0, viscous_s_per_rad=0.05
+    )
+    f = Formation("sliding", mu_c=0.4, mu_s=0.6, curve=curve, bristles=Bristles(2e3, 0.5))
+    return SimulationCase(string, f, ImposedSpeedDrive(speed), 500.0, 30.0)

@@ -27,14 +27,14 @@ from simcore.results.threshold import STICK_THRESHOLD_RAD_S
 from simcore.solvers.dispatch import resolve_method, simulate
 from simcore.spec.case import SimulationCase
 from simcore.spec.drillstring import Bit, DrillString
-from simcore.spec.drive import ConstantTorqueDrive, ImposedSpeedDrive
+from simcore.spec.drive import ConstantTorqueDrive
 from simcore.spec.formation import Formation
-from simcore.spec.friction_curve import GeneralisedStribeckCurve
 from simcore.spec.friction_law import FRICTION_LAWS, Bristles
 from simcore.spec.options import OutputOptions, SolverOptions
 from simcore.spec.plain import formation_from_dict
 from simcore.spec.schedule import Schedule
 from simcore.studies.lab_rig import rig_case
+from tests.helpers import sliding_case
 
 LUGRE = SolverOptions(friction="lugre")
 COMPILED = ("kernel", "implicit")
@@ -100,24 +100,6 @@ def test_the_table_prefers_the_implicit_path_and_auto_takes_it() -> None:
 
 
 # -- (a) steady sliding ---------------------------------------------------------------------
-
-
-def sliding_case(speed: float) -> SimulationCase:
-    """A two-inertia string whose top turns at ``speed``; a viscous, Gaussian curve (rising
-    with speed past v_s) so that steady sliding there is stable."""
-    string = DrillString.from_lumped(
-        drive_inertia_kg_m2=0.5,
-        bit_inertia_kg_m2=0.1,
-        stiffness_nm_per_rad=[10.0],
-        damping_nms_per_rad=[2.0],
-        drive_damping_nms_per_rad=0.0,
-        bit=Bit(radius_m=0.02, damping_nms_per_rad=0.3),
-    )
-    curve = GeneralisedStribeckCurve(
-        stribeck_speed_rad_s=0.5, shape_exponent=2.0, viscous_s_per_rad=0.05
-    )
-    f = Formation("sliding", mu_c=0.4, mu_s=0.6, curve=curve, bristles=Bristles(2e3, 0.5))
-    return SimulationCase(string, f, ImposedSpeedDrive(speed), 500.0, 30.0)
 
 
 @pytest.mark.parametrize("method", [*COMPILED, "reference"])

@@ -145,7 +145,7 @@ def test_a_stick_slip_map_cell_of_a_bristled_formation_is_lugre_stick_slip(
 def test_the_final_state_reports_the_bristles_steady_deflection(method: str) -> None:
     """Sliding at an imposed speed the bristle sits at ``z_ss = g(w) / sigma0`` (the curve
     without its viscous term); a hybrid run has no bristle to report."""
-    from tests.simcore.test_lugre import sliding_case
+    from tests.helpers import sliding_case
 
     w = 3.0
     case = sliding_case(w)
