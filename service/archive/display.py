@@ -22,6 +22,9 @@ import numpy as np
 VIEWER_LIMIT_HZ = 60.0  # Lichtblick's FREQUENCY_LIMIT: a topic above it raises the alert
 DISPLAY_HZ = 50.0  # the bins' rate: under the limit with room for a record's jitter
 METADATA_NAME = "stickslip.display"
+EXEMPT_SCHEMAS = frozenset({"foxglove.Log"})  # the viewer counts no log topic's rate
+# units written in more than one word (the envelope's names go before the unit)
+_UNITS = ("rad_s2", "rad_s", "m_per_h")
 
 
 @dataclass(frozen=True)
@@ -81,6 +84,11 @@ def record_rate_hz(t_s: np.ndarray) -> float:
     return (len(t) - 1) / span if span > 0 else 0.0
 
 
+def alerts(rate_hz: float, schema_name: str = "") -> bool:
+    """Whether the viewer raises its alert for a topic at ``rate_hz`` of that schema."""
+    return schema_name not in EXEMPT_SCHEMAS and rate_hz > VIEWER_LIMIT_HZ
+
+
 def binned(rate_hz: float, display_hz: float = DISPLAY_HZ) -> bool:
     """Whether a record at ``rate_hz`` is shown in bins (a record logged at the bins' own
     rate, its times rounded in a file, is not)."""
@@ -102,7 +110,9 @@ def display_bins(t_s: np.ndarray, *, display_hz: float = DISPLAY_HZ) -> Bins | N
 def envelope_name(column: str) -> tuple[str, str]:
     """The envelope's field names of a column whose name ends in its unit:
     ``bit_speed_rpm`` -> ``bit_speed_min_rpm``, ``bit_speed_max_rpm``."""
-    stem, unit = column.rsplit("_", 1)
-    if unit == "s" and stem.endswith("_rad"):  # rad_s: the unit is two words
-        stem, unit = stem[: -len("_rad")], "rad_s"
+    unit = next((u for u in _UNITS if column.endswith(f"_{u}")), None)
+    if unit is None:
+        stem, unit = column.rsplit("_", 1)
+    else:
+        stem = column[: -len(unit) - 1]
     return f"{stem}_min_{unit}", f"{stem}_max_{unit}"

@@ -16,6 +16,11 @@ the simulated one (:func:`service.archive.layout.overlay_layout`). The measureme
 at the run's warm-up (``warmup_s``): the simulated time the calibration compared it with.
 That archive is made from the job's stored measurement on first use and kept in
 ``<data_dir>/measured/`` (removed with its run by ``DELETE /v1/runs/{id}``).
+
+A run archived faster than the viewer plots (a topic above its 60 Hz: a hindcast at
+200 Hz) is opened from its display copy (:mod:`service.archive.display_copy`, in bins with
+an envelope, made on first use), ``/v1/runs/{id}/display-{id}.mcap``, with a layout that
+draws each simulated series' envelope; the run's archive itself stays at its rate.
 """
 
 from __future__ import annotations
@@ -31,6 +36,7 @@ from fastapi.responses import FileResponse, RedirectResponse, Response
 
 from simcore.results.figures import measured_figures
 
+from ...archive.display_copy import ensure_display_copy, enveloped_layout, over_limit
 from ...archive.layout import overlay_layout
 from ...archive.writer import save_archive_bytes
 from ...config import Settings
@@ -53,6 +59,7 @@ from .runs import (
     archive_file,
     archive_url,
     estimate_layout_of,
+    get_run_layout,
     layout_url,
 )
 
@@ -75,6 +82,25 @@ def viewer_location(request: Request, settings: Settings, files: list[str], layo
     query = urlencode([("ds", "remote-file"), *(("ds.url", absolute(f)) for f in files),
                        ("layoutUrl", absolute(layout))])  # fmt: skip
     return f"{viewer}{'&' if '?' in viewer else '?'}{query}"
+
+
+def display_url(run_id: str) -> str:
+    """The run's display copy: a path ending in ``.mcap``, named unlike ``run-<id>.mcap``."""
+    return f"/v1/runs/{run_id}/display-{run_id}.mcap"
+
+
+def display_layout_url(run_id: str) -> str:
+    """The display copy's layout: the viewer imports it as ``display-<id>``."""
+    return f"/v1/runs/{run_id}/display-{run_id}.json"
+
+
+def shown_archive(state: AppState, row: dict[str, Any]) -> tuple[Path, bool]:
+    """The archive the viewer is handed: the run's, or its display copy (made now) when a
+    topic of it is above the viewer's limit; and whether it is the copy."""
+    archive = archive_file(state, row)  # 404 when it has none
+    if not over_limit(archive):
+        return archive, False
+    return ensure_display_copy(archive, state.settings.data_dir, row["id"]), True
 
 
 def is_estimate(state: AppState, row: dict[str, Any]) -> bool:
@@ -119,11 +145,12 @@ def measured_files(state: AppState, row: dict[str, Any]) -> tuple[Path, dict[str
 @router.get("/{run_id}/viewer", status_code=307, response_class=RedirectResponse,
             responses={**_REDIRECT, **NOT_FOUND})  # fmt: skip
 def open_in_viewer(run_id: str, request: Request, state: StateDep) -> RedirectResponse:
-    """Open the run in Lichtblick with its layout (307 to the viewer)."""
-    archive_file(state, _run(state, run_id))  # 404 when it has none
-    return RedirectResponse(
-        viewer_location(request, state.settings, [archive_url(run_id)], layout_url(run_id)), 307
-    )
+    """Open the run in Lichtblick with its layout (307 to the viewer); a run archived above
+    the viewer's 60 Hz from its display copy, in bins with an envelope."""
+    _, copy = shown_archive(state, _run(state, run_id))
+    files, layout = ([display_url(run_id)], display_layout_url(run_id)) if copy else (
+        [archive_url(run_id)], layout_url(run_id))  # fmt: skip
+    return RedirectResponse(viewer_location(request, state.settings, files, layout), 307)
 
 
 @router.get("/{run_id}/overlay", status_code=307, response_class=RedirectResponse,
@@ -134,12 +161,13 @@ def open_overlay(run_id: str, request: Request, state: StateDep) -> RedirectResp
     the measurement) with the estimate, its band and the measured signals on the same axes
     (307 to the viewer)."""
     row = _run(state, run_id)
-    archive_file(state, row)
+    _, copy = shown_archive(state, row)
+    shown = display_url(run_id) if copy else archive_url(run_id)
     if is_estimate(state, row):
-        return RedirectResponse(viewer_location(request, state.settings, [archive_url(run_id)],
+        return RedirectResponse(viewer_location(request, state.settings, [shown],
                                                 overlay_layout_url(run_id)), 307)  # fmt: skip
     measured_files(state, row)  # made now: the viewer's first reads find it
-    files = [archive_url(run_id), measured_url(run_id)]
+    files = [shown, measured_url(run_id)]
     return RedirectResponse(
         viewer_location(request, state.settings, files, overlay_layout_url(run_id)), 307
     )
@@ -174,5 +202,37 @@ def get_overlay_layout(run_id: str, name_id: str, state: StateDep) -> dict[str, 
     if is_estimate(state, row):
         return estimate_layout_of(row)
     _, paths = measured_files(state, row)
-    return overlay_layout(_stored_string(row["string_spec"]), paths,
-                          rop=row["formation_spec"].get("rop") is not None)  # fmt: skip
+    layout = overlay_layout(_stored_string(row["string_spec"]), paths,
+                            rop=row["formation_spec"].get("rop") is not None)  # fmt: skip
+    return enveloped_layout(layout) if over_limit(archive_file(state, row)) else layout
+
+
+@router.head("/{run_id}/display-{name_id}.mcap", response_class=FileResponse,
+             responses=_MCAP_RESPONSES, operation_id="head_run_display_mcap")  # fmt: skip
+@router.get("/{run_id}/display-{name_id}.mcap", response_class=FileResponse,
+            responses=_MCAP_RESPONSES)  # fmt: skip
+def get_display_mcap(
+    run_id: str,
+    name_id: str,
+    request: Request,
+    state: StateDep,
+    byte_range: Annotated[str | None, _RANGE_HEADER] = None,
+    if_none_match: Annotated[str | None, Header(alias="If-None-Match", max_length=1000)] = None,
+) -> Response:
+    """The archive the viewer opens for the run: its display copy (50 Hz bins with an
+    envelope) when a topic of the run's archive is above the viewer's 60 Hz, else the
+    archive itself (`HEAD`, `ETag`, `Range` as the run's archive)."""
+    _same_run(run_id, name_id)
+    path, _ = shown_archive(state, _run(state, run_id))
+    return file_or_not_modified(path, request.headers, media_type="application/octet-stream",
+                                filename=f"display-{run_id}.mcap")  # fmt: skip
+
+
+@router.get("/{run_id}/display-{name_id}.json", responses=NOT_FOUND)
+def get_display_layout(run_id: str, name_id: str, state: StateDep) -> dict[str, Any]:
+    """The layout of the run's display copy: the run's, each simulated series with its
+    envelope (its lowest and highest per bin) when the copy is in bins."""
+    _same_run(run_id, name_id)
+    layout = get_run_layout(run_id, state)
+    _, copy = shown_archive(state, _run(state, run_id))
+    return enveloped_layout(layout) if copy else layout

@@ -8,6 +8,7 @@ import contextlib
 import logging
 from pathlib import Path
 
+from ...archive.display_copy import DISPLAY_DIR
 from ...archive.writer import archive_filename
 from ...db import Database, store
 
@@ -16,10 +17,13 @@ log = logging.getLogger("stickslip.jobs")
 
 def remove_archives(data_dir: Path, paths: list[str]) -> int:
     """Remove the archive files of deleted runs, or of runs a job ended without storing
-    (paths relative to ``data_dir``). Returns how many were removed."""
+    (paths relative to ``data_dir``), and each one's display copy (derived from it:
+    :mod:`service.archive.display_copy`). Returns how many archives were removed."""
     removed = 0
     for rel in paths:
         path = data_dir / rel
+        with contextlib.suppress(OSError):
+            (data_dir / DISPLAY_DIR / Path(rel).name).unlink(missing_ok=True)
         try:
             path.unlink()
             removed += 1
