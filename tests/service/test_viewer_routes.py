@@ -185,11 +185,13 @@ def test_a_calibrations_run_opens_with_its_measurement(service) -> None:
     r = service.client.get(run["overlay_viewer_url"])
     assert r.status_code == 307
     target = httpx.URL(r.headers["location"])
-    assert target.params.get_list("ds.url") == [f"http://test{run['mcap_url']}",
+    # the best fit is archived at the record's rate, above the viewer's 60 Hz: the viewer is
+    # handed its display copy (service/archive/display_copy.py)
+    assert target.params.get_list("ds.url") == [f"http://test/v1/runs/{rid}/display-{rid}.mcap",
                                                 f"http://test{run['measured_mcap_url']}"]  # fmt: skip
     layout = service.client.get(target.params["layoutUrl"].removeprefix("http://test")).json()
 
-    sim = make_reader(io.BytesIO(service.client.get(run["mcap_url"]).content))
+    sim = make_reader(io.BytesIO(service.client.get(f"/v1/runs/{rid}/display-{rid}.mcap").content))
     meas_bytes = service.client.get(run["measured_mcap_url"]).content
     meas = make_reader(io.BytesIO(meas_bytes))
     summary = meas.get_summary()
@@ -206,7 +208,8 @@ def test_a_calibrations_run_opens_with_its_measurement(service) -> None:
     for pid in ("Plot!speed", "Plot!torque"):
         paths = [p["value"] for p in layout["configById"][pid]["paths"]]
         assert [p.split(".")[0] for p in paths] == [
-            "/measured/string", "/measured/envelope", "/measured/envelope", "/string"] * 2, paths  # fmt: skip
+            "/measured/string", "/measured/envelope", "/measured/envelope", "/string", "/envelope",
+            "/envelope"] * 2, paths  # fmt: skip
 
     # The measurement's time 0 is the simulated run's 1.5 s (its warm-up); its bins are the
     # CSV's rows from 6 s, 20 ms each: the mean at the bin's first row, its extremes beside.
