@@ -65,7 +65,8 @@ def test_the_ufrj_record_replayed_through_the_api(make_service) -> None:  # noqa
     run = service.client.get(f"/v1/runs/{rid}").json()
     assert run["overlay_viewer_url"] == f"/v1/runs/{rid}/overlay"
     target = httpx.URL(service.client.get(run["overlay_viewer_url"]).headers["location"])
-    assert target.params.get_list("ds.url") == [f"http://test{run['mcap_url']}",
+    # archived at 200 Hz, above the viewer's 60: the viewer is handed its 50 Hz display copy
+    assert target.params.get_list("ds.url") == [f"http://test/v1/runs/{rid}/display-{rid}.mcap",
                                                 f"http://test{run['measured_mcap_url']}"]  # fmt: skip
     sim = make_reader(io.BytesIO(service.client.get(run["mcap_url"]).content))
     meas = make_reader(io.BytesIO(service.client.get(run["measured_mcap_url"]).content))
