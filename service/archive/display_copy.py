@@ -207,8 +207,8 @@ def _envelope_schema(example: dict[str, Any]) -> dict[str, Any]:
         if isinstance(v, dict):
             return {"type": "object", "properties": {k: of(x) for k, x in v.items()}}
         if isinstance(v, list):
-            return {"type": "array", "items": {"type": ["number", "null"]}}
-        return {"type": ["number", "null"]}
+            return {"type": "array", "items": {"type": "number"}}
+        return {"type": "number"}  # the viewer reads no union type (a bin of none: null)
 
     return {"title": ENVELOPE_SCHEMA, "description": "a bin of the run's /string: its lowest"
             " (_min_) and highest (_max_) sample of each number", **of(example)}  # fmt: skip

@@ -511,3 +511,38 @@ def test_a_hindcast_of_a_1_khz_record_opens_without_an_alert_in_lichtblick(
     (seen,) = _view([case], tmp_path)
     problems = _problems(case, seen)
     assert not problems, json.dumps(problems, indent=1)
+
+
+# A simulation archived at 200 Hz: its /string passes the viewer's 60 Hz, so its viewer link
+# hands the viewer a display copy in 20 ms bins with an envelope
+# (service/archive/display_copy.py); no alert, each series and its envelope drawn. The
+# run's own archive stays at 200 Hz.
+def test_a_run_archived_at_200_hz_opens_without_an_alert_in_lichtblick(
+    service_url: str, tmp_path: Path
+) -> None:
+    with httpx.Client(base_url=service_url, timeout=30) as c:
+        r = c.post("/v1/simulations", json={**BASE, "sample_hz": 200, "duration_s": 10})
+        assert r.status_code == 202, r.text
+        deadline = time.monotonic() + 240
+        while (job := c.get(f"/v1/jobs/{r.json()['id']}").json())["status"] in (
+            "queued",
+            "running",
+        ):
+            assert time.monotonic() < deadline, job
+            time.sleep(0.2)
+        assert job["status"] == "succeeded", job["error"]
+        run = c.get(f"/v1/runs/{job['run_ids'][0]}").json()
+        rid = run["id"]
+        target = httpx.URL(c.get(run["viewer_url"]).headers["location"])
+        assert target.params.get_list("ds.url") == [
+            f"{service_url}/v1/runs/{rid}/display-{rid}.mcap"
+        ]
+        layout = httpx.get(target.params["layoutUrl"]).json()
+    case = _case_of("simulation_200hz", f"{service_url}{run['viewer_url']}", layout,
+                    scene=SCENE_COLOURS, origins=[service_url])  # fmt: skip
+    speed = [p["value"] for p in layout["configById"]["Plot!speed"]["paths"]]
+    assert "/envelope.speed_min_rad_s[0]" in speed, speed
+    assert "/envelope" in case["topics"] and "/string" in case["topics"]
+    (seen,) = _view([case], tmp_path)
+    problems = _problems(case, seen)
+    assert not problems, json.dumps(problems, indent=1)
