@@ -22,7 +22,7 @@ from mcap.reader import make_reader
 
 from service.archive.display import VIEWER_LIMIT_HZ
 from service.archive.display_copy import DISPLAY_DIR, ensure_display_copy
-from service.db import store
+from service.db import runs_table
 from tests.service.helpers import job, submit
 
 MAGIC = b"\x89MCAP0\r\n"
@@ -147,14 +147,14 @@ def test_the_copy_goes_with_its_run_deleted_or_retired(make_service) -> None:
                      [timedelta(days=2), retired["id"]])  # fmt: skip
     svc.state.runner._next_prune = 0.0
     svc.state.runner.step()
-    assert store.get_run(svc.state.db, retired["id"]) is None
+    assert runs_table.get_run(svc.state.db, retired["id"]) is None
     assert list(copies.iterdir()) == []
 
 
 def test_a_concurrent_first_open_makes_one_whole_file(service) -> None:
     run = _run_at(service, 200.0)
     rid = run["id"]
-    archive = service.settings.data_dir / store.get_run(service.state.db, rid)["archive_path"]
+    archive = service.settings.data_dir / runs_table.get_run(service.state.db, rid)["archive_path"]
     copies = service.settings.data_dir / DISPLAY_DIR
     final = copies / f"run-{rid}.mcap"
     seen: list[bytes] = []

@@ -143,7 +143,9 @@ def test_a_file_of_no_known_kind_is_a_500_that_says_so(service) -> None:
                                                  "duration_s": 2, "sample_hz": 50})  # fmt: skip
     service.drain()
     (rid,) = job(service, job_id)["run_ids"]
-    path = service.state.settings.data_dir / runs_table.get_run(service.state.db, rid)["archive_path"]
+    path = (
+        service.state.settings.data_dir / runs_table.get_run(service.state.db, rid)["archive_path"]
+    )
     path.write_bytes(b"not an mcap file at all")
     r = service.client.get(f"/v1/runs/{rid}/series")
     assert r.status_code == 500 and "not a readable run archive" in r.json()["detail"], r.text
