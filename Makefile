@@ -40,8 +40,11 @@ run: install
 	$(VENV)/bin/stickslip migrate --data-dir $(DATA_DIR)
 	$(VENV)/bin/stickslip serve --host $(HOST) --port $(PORT) --data-dir $(DATA_DIR)
 
+# Two worker processes (pytest-xdist), one a core on the 2-core CI machine: much of the suite
+# waits on servers, browsers and pool processes it started, so one process left a core idle.
+# A test file stays on one worker (--dist loadfile): its module's server or browser starts once.
 test: install-test
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n 2 --dist loadfile
 
 lint: install-test
 	$(VENV)/bin/ruff check simcore service tests bench

@@ -2,11 +2,37 @@
 
 from __future__ import annotations
 
+import os
+import shutil
+import tempfile
+
 import pytest
 
 from simcore.solvers.kernel import refresh_cache
 
 refresh_cache()  # the test session is an edge: an edited kernel source drops numba's cache
+
+_OWN_TMP = pytest.StashKey[str]()
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Under pytest-xdist (``make test`` runs two workers) each worker gets a temporary folder
+    of its own, for itself and the processes it starts: the upload tests compare the
+    reader's folders in the temporary folder before and after, and the other worker's
+    uploads must not show up there."""
+    worker = os.environ.get("PYTEST_XDIST_WORKER")
+    if not worker:
+        return
+    own = tempfile.mkdtemp(prefix=f"stickslip-tests-{worker}-")
+    config.stash[_OWN_TMP] = own
+    os.environ["TMPDIR"] = own
+    tempfile.tempdir = None  # gettempdir() reads TMPDIR again
+
+
+def pytest_unconfigure(config: pytest.Config) -> None:
+    own = config.stash.get(_OWN_TMP, None)
+    if own:
+        shutil.rmtree(own, ignore_errors=True)
 
 
 def available_methods() -> list[str]:

@@ -25,7 +25,8 @@ from .conftest import Server
 pytestmark = [pytest.mark.e2e, pytest.mark.slow]
 
 SCRIPT = Path(__file__).resolve().parents[1] / "js" / "hindcast_check.mjs"
-ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "dashboard"
+# a folder of its own: the dashboard test empties tests/artifacts/dashboard as it starts
+ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "hindcast"
 
 
 def test_the_hindcast_panel_draws_record_and_run_on_one_axis(tmp_path: Path) -> None:
