@@ -44,7 +44,7 @@ run: install
 # waits on servers, browsers and pool processes it started, so one process left a core idle.
 # A test file stays on one worker (--dist loadfile): its module's server or browser starts once.
 test: install-test
-	$(PY) -m pytest -q -n 2 --dist loadfile
+	$(PY) -m pytest -q -n 2 --dist loadfile --durations=25
 
 lint: install-test
 	$(VENV)/bin/ruff check simcore service tests bench

@@ -35,6 +35,26 @@ def pytest_unconfigure(config: pytest.Config) -> None:
         shutil.rmtree(own, ignore_errors=True)
 
 
+# The files that take longest (durations of a full run: the real viewer about a quarter of
+# the suite's time, then the browser and process-killing end-to-end tests), run first. Under
+# ``make test``'s two workers, a file goes whole to one worker in collection order, so a long
+# file collected last would leave the other worker idle at the end: longest first packs them.
+SLOW_FIRST = (
+    "tests/service/archive/test_archive_viewer.py",
+    "tests/service/test_api_friction_curve.py",
+    "tests/e2e/",
+)
+
+
+def _slow_rank(item: pytest.Item) -> int:
+    path = item.path.as_posix()
+    return next((i for i, p in enumerate(SLOW_FIRST) if f"/{p}" in f"/{path}"), len(SLOW_FIRST))
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    items.sort(key=_slow_rank)  # stable: within a rank, the order collected
+
+
 def available_methods() -> list[str]:
     from simcore.solvers.dispatch import INTEGRATORS, default_method
 
