@@ -3,8 +3,9 @@
 LuGre (Canudas de Wit et al. 1995; docs/model.md, the LuGre section) is smooth: the bit has
 no stick mode and no events, a "stuck" bit is one presliding on its bristles at a speed
 near zero. So the run is one interval per piece of the schedules, each integrated as one
-``solve_ivp(method="Radau")`` call would be (stepped by hand so that ``max_steps`` holds
-within an interval, as :mod:`.stepped_ivp` does for RK45). Radau (implicit, L-stable,
+``solve_ivp(method="Radau")`` call would be (stepped by :func:`.stepped_ivp.
+integrate_interval`, the hybrid reference's stepper, without an event, so that ``max_steps``
+holds within an interval). Radau (implicit, L-stable,
 order 5) because the bristle's relaxation rate ``sigma0 |w_b| / g`` reaches 1e4-1e6 1/s in
 slip, which holds an explicit method to microsecond steps.
 
@@ -19,7 +20,6 @@ from typing import Any
 
 import numpy as np
 from scipy.integrate import Radau
-from scipy.integrate._ivp.common import OdeSolution
 
 from ..physics.chain import ChainModel, derivatives, initial_vector, power_terms
 from ..physics.conditions import next_breakpoint
@@ -29,6 +29,7 @@ from ..results.segments import SegmentBuilder
 from ..spec.case import SLIP, SimulationCase
 from ..spec.options import OutputOptions, SolverOptions
 from .reference import _enter_piece
+from .stepped_ivp import integrate_interval
 
 
 def _state_jacobian(
@@ -83,35 +84,32 @@ def solve_lugre_reference(
                 return np.concatenate([d, power_terms(yy[:ns], m, SLIP, 1.0, at)])
             return d
 
-        rk = Radau(
+        sol = integrate_interval(
             rhs,
             t,
-            y,
             t_bound,
+            y,
             rtol=solver.rtol,
             atol=solver.atol,
             max_step=solver.max_step_s,
+            event=None,
+            # no step past the budget: at most max_steps steps in the whole run
+            max_steps=solver.max_steps - steps - 1,
+            method=Radau,
             jac=_state_jacobian(rhs, ns) if audit else None,
         )
-        ts: list[float] = [t]
-        pieces: list[Any] = []
-        while rk.status == "running":
-            if steps + len(pieces) >= solver.max_steps:
-                status, message = Status.MAX_STEPS, f"more than {solver.max_steps} steps"
-                break
-            failure = rk.step()
-            if rk.status == "failed":
-                status, message = Status.FAILED, f"Radau failed at t = {rk.t:.6g} s: {failure}"
-                break
-            ts.append(float(rk.t))
-            pieces.append(rk.dense_output())
-        steps += len(pieces)
-        nfev += int(rk.nfev)
-        y = rk.y.copy()
-        reached = ts[-1]
-        if pieces:
+        if sol.outcome == "budget":
+            status, message = Status.MAX_STEPS, f"more than {solver.max_steps} steps"
+        elif sol.outcome == "failed":
+            status, message = Status.FAILED, f"Radau failed at t = {sol.t:.6g} s: {sol.message}"
+        steps += sol.steps
+        nfev += int(sol.nfev)
+        y = sol.y
+        reached = sol.t
+        if sol.steps:
             last = status is not Status.SUCCESS or t_bound >= t_end
-            builder.add(OdeSolution(ts, pieces), t, reached, SLIP, 1.0, last=last)
+            assert sol.dense is not None
+            builder.add(sol.dense, t, reached, SLIP, 1.0, last=last)
         if status is not Status.SUCCESS:
             t = reached
             break

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.integrate import RK45, OdeSolution
+from scipy.integrate import RK45, OdeSolution, OdeSolver
 from scipy.optimize import brentq
 
 EPS = float(np.finfo(float).eps)
@@ -52,18 +52,23 @@ def integrate_interval(
     rtol: float,
     atol: float,
     max_step: float,
-    event: Event,
+    event: Event | None,
     max_steps: int,
+    method: type[OdeSolver] = RK45,
+    jac: Any = None,
 ) -> Interval:
     """Step from ``t0`` towards ``t_end`` until the event, the end, or step ``max_steps + 1``.
 
-    ``event`` carries ``direction`` like a ``solve_ivp`` event; it is always terminal here.
+    ``event`` carries ``direction`` like a ``solve_ivp`` event; it is always terminal here;
+    None: no event (a smooth law). ``method``: RK45, or an implicit scipy stepper (Radau,
+    with its ``jac``) for a stiff state.
     """
-    rk = RK45(rhs, t0, y0, t_end, rtol=rtol, atol=atol, max_step=max_step)
+    extra = {} if jac is None else {"jac": jac}
+    rk = method(rhs, t0, y0, t_end, rtol=rtol, atol=atol, max_step=max_step, **extra)
     direction = float(getattr(event, "direction", 0.0))
     ts: list[float] = [t0]
     pieces: list[Any] = []
-    g_old = event(t0, y0)
+    g_old = 0.0 if event is None else event(t0, y0)
     while rk.status == "running":
         if len(pieces) > max_steps:
             dense = OdeSolution(ts, pieces)
@@ -74,8 +79,8 @@ def integrate_interval(
             return Interval("failed", ts[-1], rk.y.copy(), dense, len(pieces), rk.nfev, message)
         t_old, t_new = ts[-1], float(rk.t)
         piece = rk.dense_output()
-        g_new = event(t_new, rk.y)
-        if _crossed(g_old, g_new, direction):
+        g_new = 0.0 if event is None else event(t_new, rk.y)
+        if event is not None and _crossed(g_old, g_new, direction):
             te = brentq(lambda t, p=piece: event(t, p(t)), t_old, t_new, xtol=4 * EPS, rtol=4 * EPS)
             ts.append(float(te))
             pieces.append(piece)
