@@ -6,8 +6,11 @@ designed on its first 40 samples:
 * the filter's design from scratch (:func:`simcore.estimate.online.open_filter` without a
   plan): what each stream's opening ran in the event loop before the designer;
 * the same with the model's plan shared (what the designer's thread runs per stream);
-* the event loop's own share now: the batch that starts the design
-  (:meth:`service.streams.stream.Stream.accept`, handing it to the designer's thread).
+* the provisional filter a stream starts on at its first batch, in the event loop
+  (:func:`simcore.estimate.online.provisional_filter` with the plan shared);
+* the event loop's own share now: the first batch, which makes the provisional filter, runs
+  its 40 samples through it and hands the full design to the designer's thread
+  (:meth:`service.streams.stream.Stream.accept`).
 
 The BLAS threads are the process's (``OPENBLAS_NUM_THREADS``, read by OpenBLAS when numpy
 is imported, here before ``service`` could default it to 1: set it on the command line).
@@ -25,7 +28,7 @@ import numpy as np
 
 from simcore import OutputOptions, SimulationCase, simulate
 from simcore.estimate import EstimateOptions
-from simcore.estimate.online import filter_plan, open_filter
+from simcore.estimate.online import filter_plan, open_filter, provisional_filter
 from simcore.results.figures import measured_from_result
 from simcore.results.measured import MeasuredSeries
 from simcore.spec.drive import MotorLineDrive
@@ -65,6 +68,8 @@ def main(argv: list[str] | None = None) -> None:
     fresh = _median_ms(lambda: open_filter(case.string, HZ, first, options), args.repeats)
     shared = _median_ms(lambda: open_filter(case.string, HZ, first, options, plan=plan),
                         args.repeats)  # fmt: skip
+    provisional = _median_ms(lambda: provisional_filter(case.string, HZ, first, options,
+                                                        plan=plan), args.repeats)  # fmt: skip
     designer = Designer()
     batch = Batch(first.t_s, np.asarray(first.top_speed_rad_s),
                   np.asarray(first.surface_torque_nm), 40, 0, 0, 0)  # fmt: skip
@@ -86,6 +91,8 @@ def main(argv: list[str] | None = None) -> None:
     print(f"  the design from scratch (in the loop before): {fresh:.2f} ms")
     print(f"  with the model's plan shared (the designer's thread): {shared:.2f} ms"
           f" (x{shared / fresh:.2f} of from scratch)")  # fmt: skip
+    print(f"  the provisional filter (in the loop, at the first batch): {provisional:.2f} ms"
+          f" (x{provisional / shared:.2f} of the full design)")  # fmt: skip
     print(f"  the event loop's share of an opening now: {loop_share:.3f} ms"
           f" (x{loop_share / fresh:.4f} of the design it used to run)")  # fmt: skip
 

@@ -1,11 +1,13 @@
 """Streams' filters designed off the event loop, each model's plan computed once.
 
-A filter's design is CPU work: five Riccati equations and their likelihoods on the first
-samples (:func:`simcore.estimate.online.open_filter`), milliseconds alone and hundreds of
-them when BLAS threads contend on a loaded machine. Run in the event loop it held every
+A filter's full design is CPU work: five Riccati equations and their likelihoods on the
+first samples (:func:`simcore.estimate.online.open_filter`), milliseconds alone and hundreds
+of them when BLAS threads contend on a loaded machine. Run in the event loop it held every
 other stream's batches while it ran (50 streams opening together: p99 1.4 s). It runs here on
-one worker thread instead, so the loop only waits for its result; one thread, because
-designs of streams opening together gain nothing from sharing two cores with the loop.
+one worker thread instead; one thread, because designs of streams opening together gain
+nothing from sharing two cores with the loop. No sample waits for it: a stream starts at its
+first batch on the provisional filter (one Riccati equation, under a millisecond, made in
+the loop: :meth:`Designer.provisional`) and moves onto the full design when it is ready.
 
 What the model and the rate fix alone (:class:`simcore.estimate.online.FilterPlan`: the
 chain's discrete model) is kept per string, rate and sensor and shared by every stream of
@@ -23,7 +25,14 @@ from typing import Any
 import numpy as np
 
 from simcore.estimate import EstimateOptions
-from simcore.estimate.online import FilterPlan, OnlineFilter, OnlineState, filter_plan, open_filter
+from simcore.estimate.online import (
+    FilterPlan,
+    OnlineFilter,
+    OnlineState,
+    filter_plan,
+    open_filter,
+    provisional_filter,
+)
 from simcore.estimate.online_loop import filter_run
 from simcore.results.measured import MeasuredSeries
 from simcore.spec.drillstring import DrillString
@@ -77,6 +86,13 @@ class Designer:
         with self.lock:
             self.designs += 1
         return out
+
+    def provisional(self, string: DrillString, sample_hz: float, first: MeasuredSeries,
+                    options: EstimateOptions, window_s: float) -> tuple[OnlineFilter, OnlineState]:  # fmt: skip
+        """:func:`provisional_filter` with the model's shared plan, in the caller's thread
+        (the loop's: one Riccati equation of the chain's few states)."""
+        plan = self.plan(string, sample_hz, options.sensor_time_constant_s)
+        return provisional_filter(string, sample_hz, first, options, window_s=window_s, plan=plan)
 
     def submit(self, string: DrillString, sample_hz: float, first: MeasuredSeries,
                options: EstimateOptions, window_s: float) -> Future[Any]:  # fmt: skip

@@ -5,8 +5,9 @@ The row is built from the finished archive alone (its metadata: the model, the r
 closed (:func:`.archive.recover`) are recorded by the same code. The figures are those of
 a measured downhole record, computed from the estimated bit speed by the code ``measure``
 uses (:func:`simcore.results.figures.measured_figures`) with the threshold the live filter
-applied: the requested one, raised to ``band_sigma`` times the estimate's standard
-deviation (:func:`simcore.estimate.online.open_filter`).
+applied last: the requested one, raised to ``band_sigma`` times the estimate's standard
+deviation under the full design (:func:`simcore.estimate.online.open_filter`; the
+provisional filter of the stream's first samples has its own, in the first messages).
 """
 
 from __future__ import annotations
@@ -72,7 +73,7 @@ def stream_run_row(path: Path, data_dir: Path) -> dict[str, Any] | None:
         surface_torque_nm=_column(surf, "surface_torque_nm")[at] if len(surf) else None,
         source=path.name,
     )
-    std = float(est[0]["bit_speed_std_rad_s"])
+    std = float(est[-1]["bit_speed_std_rad_s"])
     threshold = max(float(request.get("stick_threshold_rpm", 1.0)) * RAD_S_PER_RPM,
                     float(request.get("band_sigma", 2.0)) * std)  # fmt: skip
     figures = measured_figures(series, stick_threshold_rad_s=threshold)

@@ -2,11 +2,14 @@
 
 Everything here runs in the API process's event loop (the routes are ``async``): a batch is
 a few hundred microseconds of filtering, so no thread or lock is needed, and each event
-reaches every subscriber's queue in order. The one long step, the filter's design from the
-first samples, runs on the designer's thread (:mod:`.design`); the batches that come
-meanwhile wait (counted ``waiting``) and run in order once it is done. A subscriber that falls behind by more than
-``QUEUE_EVENTS`` events loses the oldest ones, counted (``dropped_events``): a slow viewer
-never holds up the stream or the server's memory.
+reaches every subscriber's queue in order. The stream starts at its first batch on a
+provisional filter (one Riccati equation, made here); the one long step, the full design
+from the first ``FIRST_SAMPLES`` samples, runs on the designer's thread (:mod:`.design`)
+while the batches go on through the provisional filter, and the stream moves onto it at the
+first batch after it is ready (``refined_from_s``: the first sample it estimated; the
+``design`` event). So no sample waits for a design. A subscriber that falls behind by more
+than ``QUEUE_EVENTS`` events loses the oldest ones, counted (``dropped_events``): a slow
+viewer never holds up the stream or the server's memory.
 """
 
 from __future__ import annotations
@@ -23,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from simcore.estimate import EstimateOptions
-from simcore.estimate.online import OnlineBatch, OnlineFilter, OnlineState, step
+from simcore.estimate.online import OnlineBatch, OnlineFilter, OnlineState, carry_state, step
 from simcore.results.measured import MeasuredSeries
 from simcore.spec.drillstring import DrillString
 from simcore.units import RAD_S_PER_RPM, Unit
@@ -32,14 +35,16 @@ from .body import Batch
 from .design import Designer
 
 QUEUE_EVENTS = 1000
-# samples kept before the filter exists: its design reads noise levels off the first ones
+# the full design reads noise levels and the random walk's time off the first samples
 FIRST_SAMPLES = 32
+# samples kept for it at most: a design that fails on every one of them is not tried again
+DESIGN_SAMPLES_KEPT = 8 * FIRST_SAMPLES
 
 
 @dataclass
 class Counts:
     """Every sample accounted for: ``received = used + repeated + late + incomplete +
-    waiting`` (``waiting``: held for the filter's design, used once it exists)."""
+    waiting`` (``waiting``: held while no filter could be made of them, used once one is)."""
 
     received: int = 0
     used: int = 0
@@ -85,9 +90,13 @@ class Stream:
     run_id: str | None = None  # its run row, once recorded
     closed: bool = False
     designer: Designer | None = None  # the registry's, set when the stream is added
-    design: Future[Any] | None = None  # the designer's, while it works
+    design: Future[Any] | None = None  # the full design, while the designer works on it
     design_error: str | None = None
-    failed_waiting: int = 0  # samples waiting when a design failed: it is tried again with more
+    refined_from_s: float | None = None  # the first sample the full design estimated
+    # the batches run on the provisional filter, the full design's samples
+    first_batches: list[Batch] = field(default_factory=list)
+    first_kept: int = 0
+    failed_at: int = 0  # samples the full design had when it failed: tried again with more
 
     @property
     def waiting(self) -> int:
@@ -106,6 +115,10 @@ class Stream:
             "band_sigma": self.options.band_sigma,
             "stick_threshold_rad_s": self.filt.threshold_rad_s if self.filt else None,
             "designing": self.design is not None and not self.design.done(),
+            "design": None
+            if self.filt is None
+            else ("full" if self.refined_from_s is not None else "provisional"),
+            "refined_from_s": self.refined_from_s,
             "design_error": self.design_error,
             "counts": self.counts.to_dict(self.waiting),
             "subscribers": len(self.subscribers),
@@ -152,11 +165,12 @@ class Stream:
             self.pending.append(batch)
             self.pending_arrival.append(arrived_s)
         if self.design is not None and self.design.done():
-            self._designed(self.design)
+            self._refined(self.design)
         if self.filt is None:
-            self._start_design()
-        else:
+            self._open()
+        if self.filt is not None:
             self._run_pending()
+        self._start_design()
         return {
             "rows": batch.rows,
             "used": c.used - before[0],
@@ -171,64 +185,94 @@ class Stream:
     def _run_pending(self) -> None:
         for b, at in zip(self.pending, self.pending_arrival, strict=True):
             self._run(b, at)
+            if self.refined_from_s is None and self.first_kept < DESIGN_SAMPLES_KEPT:
+                self.first_batches.append(b)
+                self.first_kept += len(b.t_s)
         self.pending, self.pending_arrival = [], []
 
-    def _first(self) -> MeasuredSeries:
-        t = np.concatenate([b.t_s for b in self.pending])
+    def _open(self) -> None:
+        """The provisional filter from the samples waiting (the first batch, or every batch
+        since one could not make it), in the loop: under a millisecond."""
+        if not self.pending or self.closed or self.designer is None:
+            return
+        try:
+            self.filt, self.state = self.designer.provisional(
+                self.string, self.sample_hz, self._first(self.pending), self.options,
+                self.window_s)  # fmt: skip
+        except Exception as exc:  # a numerical failure on these samples: held, tried with more
+            self.design_error = str(exc)
+            self.publish("error", {"detail": f"the filter could not start: {exc}; tried "
+                                   "again at the next batch"})  # fmt: skip
+            return
+        self.design_error = None
+        self.publish("started", {"t0_s": self.filt.t0_s, "design": "provisional",
+                                 "stick_threshold_rad_s": self.filt.threshold_rad_s,
+                                 "bit_torque_time_s": self.filt.design.t_bt})  # fmt: skip
+
+    def _first(self, batches: list[Batch]) -> MeasuredSeries:
+        """The samples of ``batches`` tidied (ascending, each time once), from the stream's
+        first sample on: a design's first record."""
+        t = np.concatenate([b.t_s for b in batches])
         order = np.argsort(t, kind="stable")
         t = t[order]
         keep = np.concatenate([[True], np.diff(t) > 0])
-        w = np.concatenate([b.top_speed_rad_s for b in self.pending])[order][keep]
-        tq = np.concatenate([b.surface_torque_nm for b in self.pending])[order][keep]
+        if self.filt is not None:
+            keep &= t >= self.filt.t0_s
+        w = np.concatenate([b.top_speed_rad_s for b in batches])[order][keep]
+        tq = np.concatenate([b.surface_torque_nm for b in batches])[order][keep]
         return MeasuredSeries(t_s=t[keep], top_speed_rad_s=w, surface_torque_nm=tq)
 
     def _start_design(self) -> None:
-        waiting = self.waiting
-        if self.design is not None or self.closed or self.designer is None:
+        """The full design on the designer's thread once the provisional filter has run
+        ``FIRST_SAMPLES`` samples (``FIRST_SAMPLES`` more after a failed one)."""
+        if (self.design is not None or self.closed or self.designer is None
+                or self.filt is None or self.refined_from_s is not None):  # fmt: skip
             return
-        if waiting < FIRST_SAMPLES or (self.failed_waiting and
-                                       waiting < self.failed_waiting + FIRST_SAMPLES):  # fmt: skip
+        first = self._first(self.first_batches)
+        if len(first.t_s) < self.failed_at + FIRST_SAMPLES:
             return
-        # the samples waiting now design it; those that come meanwhile wait for it
-        fut = self.designer.submit(self.string, self.sample_hz, self._first(), self.options,
+        fut = self.designer.submit(self.string, self.sample_hz, first, self.options,
                                    self.window_s)  # fmt: skip
         self.design = fut
         loop = asyncio.get_running_loop()
 
         def done(f: Future[Any]) -> None:
             with contextlib.suppress(RuntimeError):  # that loop is gone: the next batch takes it
-                loop.call_soon_threadsafe(self._designed, f)
+                loop.call_soon_threadsafe(self._refined, f)
 
         fut.add_done_callback(done)
 
-    def _designed(self, fut: Future[Any]) -> None:
-        """Take a finished design (once: from the loop's callback or the next batch) and run
-        the batches that waited for it."""
+    def _refined(self, fut: Future[Any]) -> None:
+        """Take a finished full design (once: from the loop's callback or the next batch):
+        the stream goes on with it from the next sample."""
         if self.design is not fut:
             return
         self.design = None
         exc = fut.exception()
-        if exc is not None:  # a bad first batch (ParameterError) or a numerical failure
+        if exc is not None:  # a bad first record (ParameterError) or a numerical failure
             self.design_error = str(exc)
-            self.failed_waiting = self.waiting
-            self.publish("error", {"detail": f"the filter's design failed: {exc}; tried again"
-                                   f" with {FIRST_SAMPLES} samples more"})  # fmt: skip
+            self.failed_at = len(self._first(self.first_batches).t_s)
+            self.publish("error", {"detail": f"the filter's full design failed: {exc}; the "
+                                   f"provisional filter goes on, the design is tried again "
+                                   f"with {FIRST_SAMPLES} samples more"})  # fmt: skip
             return
-        if self.closed:
+        if self.closed or self.filt is None or self.state is None:
             return
-        filt, state = fut.result()
-        self.filt, self.state, self.design_error = filt, state, None
-        self.publish("started", {"t0_s": filt.t0_s, "stick_threshold_rad_s": filt.threshold_rad_s,
-                                 "bit_torque_time_s": filt.design.t_bt})  # fmt: skip
-        self._run_pending()
+        new, _ = fut.result()
+        self.state = carry_state(self.filt, self.state, new)
+        self.filt, self.design_error, self.first_batches, self.first_kept = new, None, [], 0
+        self.refined_from_s = new.t0_s + self.state.k_next * new.dt_s
+        self.publish("design", {"design": "full", "from_s": self.refined_from_s,
+                                "stick_threshold_rad_s": new.threshold_rad_s,
+                                "bit_torque_time_s": new.design.t_bt})  # fmt: skip
 
     async def settle(self) -> None:
-        """Wait for a design under way and run the batches waiting for it."""
+        """Wait for a full design under way and move the stream onto it."""
         fut = self.design
         if fut is not None:
-            with contextlib.suppress(Exception):  # its failure is _designed's to report
+            with contextlib.suppress(Exception):  # its failure is _refined's to report
                 await asyncio.wrap_future(fut)
-            self._designed(fut)
+            self._refined(fut)
 
     def _run(self, b: Batch, arrived_s: float) -> None:
         assert self.filt is not None and self.state is not None

@@ -55,10 +55,15 @@ from .kalman import (
 )
 from .online_loop import filter_run
 from .options import MAX_LUMPED_ELEMENTS, EstimateOptions
-from .signals import SurfaceSignals, surface_signals
+from .signals import SurfaceSignals, noise_std, surface_signals
 
 # the first batch must hold this many samples: its noise levels come from second differences
 MIN_FIRST_BATCH = 16
+# a provisional filter (the stream's first batch) reads noise levels off this many samples
+# or more; below, it takes this fraction of each signal's mean magnitude (a surface sensor's
+# order of magnitude) until the full design replaces it
+MIN_NOISE_SAMPLES = 8
+PROVISIONAL_NOISE_RELATIVE = 1e-2
 ONSET = "onset"
 END = "end"
 
@@ -223,18 +228,7 @@ def open_filter(
             first batch shorter than MIN_FIRST_BATCH or without both surface signals, a
             plan of another string, rate or sensor.
     """
-    options = options or EstimateOptions()
-    check_positive("sample_hz", sample_hz, "Hz")
-    check_positive("severity_window_s", window_s, "s")
-    check_streamable(string)
-    if plan is None:
-        plan = filter_plan(string, sample_hz, options.sensor_time_constant_s)
-    elif (plan.string, plan.sample_hz, plan.sensor_time_constant_s) != (
-        string,
-        float(sample_hz),
-        float(options.sensor_time_constant_s),
-    ):
-        raise ParameterError("plan", "another string, rate or sensor", "this stream's plan")
+    options, plan = _checked(string, sample_hz, options, window_s, plan)
     if len(first.t_s) < MIN_FIRST_BATCH:
         raise ParameterError(
             "samples", f"{len(first.t_s)} in the first batch", f"at least {MIN_FIRST_BATCH}"
@@ -242,24 +236,124 @@ def open_filter(
     signals = surface_signals(first, options.speed_noise_rad_s, options.torque_noise_nm)
     dt = 1.0 / sample_hz
     signals = replace(signals, t_s=signals.t_s[0] + dt * np.arange(len(signals.t_s)))
-    ss = plan.ss
-    x0 = initial_state(string, ss, float(signals.speed_rad_s[0]), float(signals.torque_nm[0]))
+    x0 = initial_state(string, plan.ss, float(signals.speed_rad_s[0]), float(signals.torque_nm[0]))
     if options.bit_torque_time_s is not None:
         d = _design(plan, signals, options.bit_torque_time_s)
     else:
         y = np.column_stack([signals.speed_rad_s, signals.torque_nm])
         trials = [_design(plan, signals, f * plan.base_t_bt_s) for f in TIME_FACTORS]
         d = max(trials, key=lambda t: t.log_likelihood(y, x0 / t.scale))
+    return _opened(plan, d, float(first.t_s[0]), x0, options, window_s)
+
+
+def provisional_filter(
+    string: DrillString,
+    sample_hz: float,
+    first: MeasuredSeries,
+    options: EstimateOptions | None = None,
+    *,
+    window_s: float = DEFAULT_WINDOW_S,
+    plan: FilterPlan | None = None,
+) -> tuple[OnlineFilter, OnlineState]:
+    """A filter to start a stream on at its first batch, however short, while
+    :func:`open_filter`'s design waits for :data:`MIN_FIRST_BATCH` samples or more.
+
+    One Riccati equation instead of five and their likelihoods: the random walk's time is
+    ``options.bit_torque_time_s`` or the slowest of :data:`.kalman.TIME_FACTORS` (the one
+    the likelihood chose on every record measured: docs/model.md); the noise levels are the options' where given, else read off the
+    batch's second differences where it holds at least :data:`MIN_NOISE_SAMPLES`, else
+    :data:`PROVISIONAL_NOISE_RELATIVE` of each signal's mean magnitude. Its grid and its
+    state before the first sample are the ones :func:`open_filter` gives the same first
+    samples, so :func:`carry_state` moves the stream onto the full design whenever it is
+    ready. docs/model.md, "Seeing downhole live".
+
+    Raises:
+        ParameterError: as :func:`open_filter`, for a batch of no sample.
+    """
+    options, plan = _checked(string, sample_hz, options, window_s, plan)
+    n = len(first.t_s)
+    if n < 1 or first.top_speed_rad_s is None or first.surface_torque_nm is None:
+        raise ParameterError("samples", f"{n} in the first batch", "at least 1 with both signals")
+    w = np.asarray(first.top_speed_rad_s, dtype=np.float64)
+    tq = np.asarray(first.surface_torque_nm, dtype=np.float64)
+    dt = 1.0 / sample_hz
+    t_scale = max(float(np.mean(np.abs(tq))), 1e-9)
+    w_scale = max(float(np.mean(np.abs(w))), 1e-9)
+
+    def noise(given: float | None, x: np.ndarray, scale: float) -> float:
+        if given is not None:
+            return given
+        return noise_std(x) if n >= MIN_NOISE_SAMPLES else PROVISIONAL_NOISE_RELATIVE * scale
+
+    signals = SurfaceSignals(
+        t_s=float(first.t_s[0]) + dt * np.arange(n),
+        speed_rad_s=w,
+        torque_nm=tq,
+        speed_noise_rad_s=noise(options.speed_noise_rad_s, w, w_scale),
+        torque_noise_nm=noise(options.torque_noise_nm, tq, t_scale),
+        resampled=False,
+    )
+    t_bt = options.bit_torque_time_s or TIME_FACTORS[-1] * plan.base_t_bt_s
+    x0 = initial_state(string, plan.ss, float(w[0]), float(tq[0]))
+    return _opened(plan, _design(plan, signals, t_bt), float(first.t_s[0]), x0, options, window_s)
+
+
+def carry_state(old: OnlineFilter, state: OnlineState, new: OnlineFilter) -> OnlineState:
+    """``state``, stepped by ``old``, as ``new``'s: the same physical state (each design
+    scales the chain's state by its own signal scales), the same grid and stick rule's
+    memory. The stream goes on from the sample it has reached with ``new``'s gain.
+
+    Raises:
+        ParameterError: ``new`` on another grid or severity window than ``old``.
+    """
+    if (new.t0_s, new.dt_s, new.window) != (old.t0_s, old.dt_s, old.window):
+        raise ParameterError("design", "another grid or window", "the stream's own")
+    return replace(state, x=state.x * (old.design.scale / new.design.scale))
+
+
+def _checked(
+    string: DrillString,
+    sample_hz: float,
+    options: EstimateOptions | None,
+    window_s: float,
+    plan: FilterPlan | None,
+) -> tuple[EstimateOptions, FilterPlan]:
+    options = options or EstimateOptions()
+    check_positive("sample_hz", sample_hz, "Hz")
+    check_positive("severity_window_s", window_s, "s")
+    check_streamable(string)
+    if plan is None:
+        return options, filter_plan(string, sample_hz, options.sensor_time_constant_s)
+    if (plan.string, plan.sample_hz, plan.sensor_time_constant_s) != (
+        string,
+        float(sample_hz),
+        float(options.sensor_time_constant_s),
+    ):
+        raise ParameterError("plan", "another string, rate or sensor", "this stream's plan")
+    return options, plan
+
+
+def _opened(
+    plan: FilterPlan,
+    d: Design,
+    t0_s: float,
+    x0: np.ndarray,
+    options: EstimateOptions,
+    window_s: float,
+) -> tuple[OnlineFilter, OnlineState]:
+    """The filter of design ``d`` on the grid from ``t0_s`` and its state before the first
+    sample, ``x0`` in SI."""
+    ss = plan.ss
     rows = plan.rows * d.scale[None, :]
     p_filt = (np.eye(ss.n_states) - d.gain @ d.cm) @ d.p_pred
     std = np.sqrt(np.maximum(np.diag(rows @ p_filt @ rows.T), 0.0))
-    window = max(int(round(window_s * sample_hz)), 3)
+    window = max(int(round(window_s * plan.sample_hz)), 3)
     filt = OnlineFilter(
         design=d,
         rows=rows,
         std=std,
-        t0_s=float(first.t_s[0]),
-        dt_s=dt,
+        t0_s=t0_s,
+        dt_s=1.0 / plan.sample_hz,
         # a threshold inside the estimate's own noise would count stops that are not there
         threshold_rad_s=max(options.stick_threshold_rad_s, options.band_sigma * float(std[0])),
         release=RELEASE_OF_THRESHOLD,

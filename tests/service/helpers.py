@@ -171,7 +171,7 @@ def open_body(**over: object) -> dict:
 
 
 def designed(c, sid: str, timeout_s: float = 60.0) -> dict:
-    """The stream once its filter's design (on the designer's thread) is done."""
+    """The stream once its filter's full design (on the designer's thread) is done."""
     end = time.monotonic() + timeout_s
     while time.monotonic() < end:
         view = c.get(f"/v1/streams/{sid}").json()
@@ -179,6 +179,28 @@ def designed(c, sid: str, timeout_s: float = 60.0) -> dict:
             return view
         time.sleep(0.01)
     raise TimeoutError("the design did not finish")
+
+
+def streamed_by_the_core(string, hz: float, s: MeasuredSeries, n: int, first_batch: int,
+                         design_samples: int, refined_from_s: float | None, options):  # fmt: skip
+    """The core's filters over samples ``:n`` of ``s`` as a stream runs them: the
+    provisional filter of its first batch (``first_batch`` samples) up to the sample at
+    ``refined_from_s`` (None: all), the full design of the first ``design_samples`` from
+    there on, the state carried across. Returns ``(t_s, bit_speed_rad_s, full filter)``."""
+    from simcore.estimate.online import carry_state, open_filter, provisional_filter, step
+
+    def head(m: int) -> MeasuredSeries:
+        return MeasuredSeries(t_s=s.t_s[:m], top_speed_rad_s=s.top_speed_rad_s[:m],
+                              surface_torque_nm=s.surface_torque_nm[:m])  # fmt: skip
+
+    prov, state = provisional_filter(string, hz, head(first_batch), options)
+    full, _ = open_filter(string, hz, head(design_samples), options)
+    k = n if refined_from_s is None else int(np.searchsorted(s.t_s[:n], refined_from_s - 1e-9))
+    t, w, q = s.t_s, s.top_speed_rad_s, s.surface_torque_nm
+    state, before = step(prov, state, t[:k], w[:k], q[:k])
+    _, after = step(full, carry_state(prov, state, full), t[k:n], w[k:n], q[k:n])
+    return (np.concatenate([before.t_s, after.t_s]),
+            np.concatenate([before.values["bit_speed"], after.values["bit_speed"]]), full)  # fmt: skip
 
 
 # --- a many-section field string ----------------------------------------------------------

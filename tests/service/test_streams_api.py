@@ -15,12 +15,18 @@ import pytest
 
 from simcore import OutputOptions, simulate
 from simcore.estimate import EstimateOptions
-from simcore.estimate.online import open_filter, step
 from simcore.results.figures import measured_from_result
 from simcore.results.measured import MeasuredSeries
 from simcore.spec.model_plain import model_to_dict
 from simcore.units import RAD_S_PER_RPM
-from tests.service.helpers import STREAM_CASE, STREAM_HZ, designed, ndjson, open_body
+from tests.service.helpers import (
+    STREAM_CASE,
+    STREAM_HZ,
+    designed,
+    ndjson,
+    open_body,
+    streamed_by_the_core,
+)
 
 with warnings.catch_warnings():  # starlette asks for httpx2 instead of httpx: not a failure
     warnings.simplefilter("ignore")
@@ -53,9 +59,16 @@ def test_batches_in_ndjson_and_csv_are_counted_and_estimated(service, surface) -
         r = c.post(f"/v1/streams/{sid}/samples", content=text, headers={"content-type": kind})
         assert r.status_code == 200, r.text
         sent += 50
-        if a == 0:  # designed off the loop: the first 50 wait for it, then run with the next
-            # batch, or at once where the design ends while a request has the loop running
-            assert r.json()["waiting"] == 50 and designed(c, sid)["counts"]["waiting"] in (0, 50)
+        if a == 0:  # no sample waits for a design: the first batch runs on the provisional
+            # filter at once while the full design is made off the loop
+            assert r.json()["used"] == 50 and r.json()["waiting"] == 0
+            view = designed(c, sid)
+            assert view["counts"]["waiting"] == 0 and view["design"] in ("provisional", "full")
+        if a == 50:  # the full design, done before this batch, runs it
+            view = c.get(f"/v1/streams/{sid}").json()
+            assert view["design"] == "full" and view["refined_from_s"] == pytest.approx(
+                float(surface.t_s[50]), abs=1e-9
+            )
     # a batch that repeats 5 samples already used, with 3 rows out of order and a repeat
     rows = ndjson(surface, 595, 610).splitlines()
     new = rows[5:]
@@ -105,7 +118,7 @@ def test_a_websocket_carries_batches_in_and_events_out(service, surface) -> None
     client = TestClient(service.app)
     sid = client.post("/v1/streams", json=open_body()).json()["id"]
     batches = [(a, min(a + 40, 1500)) for a in range(0, 1500, 40)]
-    estimates, onsets, accepted = [], 0, 0
+    estimates, onsets, accepted, designs = [], 0, 0, []
     with client.websocket_connect(f"/v1/streams/{sid}/ws") as ws:
         for a, b in batches:
             ws.send_text(ndjson(surface, a, b))
@@ -115,20 +128,23 @@ def test_a_websocket_carries_batches_in_and_events_out(service, surface) -> None
             onsets += msg["event"] == "stick_onset"
             if msg["event"] == "estimate":
                 estimates.append(msg["data"])
+            if msg["event"] in ("started", "design"):
+                designs.append(msg["data"])
     client.delete(f"/v1/streams/{sid}")
     t = np.concatenate([e["t_s"] for e in estimates])
     w = np.concatenate([e["bit_speed_rad_s"] for e in estimates])
     assert len(t) == 1500 and onsets >= 10
-    # the core's filter on the same samples (first 40 design it, as the stream's first 32+)
-    s = surface
-    first = MeasuredSeries(t_s=s.t_s[:40], top_speed_rad_s=s.top_speed_rad_s[:40],
-                           surface_torque_nm=s.surface_torque_nm[:40])  # fmt: skip
-    filt, state = open_filter(
-        STREAM_CASE.string, STREAM_HZ, first, EstimateOptions(method="kalman")
-    )
-    _, out = step(filt, state, s.t_s[:1500], s.top_speed_rad_s[:1500], s.surface_torque_nm[:1500])
-    np.testing.assert_allclose(t, out.t_s, atol=1e-9)
-    np.testing.assert_allclose(w, out.values["bit_speed"], rtol=1e-9, atol=1e-9)
+    # started on the provisional filter, on the full design from the sample it names (the
+    # first batch after the designer's thread finished: when, the machine's timing decides)
+    assert [d["design"] for d in designs] == ["provisional", "full"]
+    assert designs[1]["from_s"] in {float(x) for x in surface.t_s[40:1500:40]}
+    # the core's filters on the same samples: the provisional of the first batch, then the
+    # full design of the first batch (40 samples, the stream's first 32+)
+    want_t, want_w, _ = streamed_by_the_core(STREAM_CASE.string, STREAM_HZ, surface, 1500, 40,
+                                             40, designs[1]["from_s"],
+                                             EstimateOptions(method="kalman"))  # fmt: skip
+    np.testing.assert_allclose(t, want_t, atol=1e-9)
+    np.testing.assert_allclose(w, want_w, rtol=1e-9, atol=1e-9)
 
 
 def test_a_closed_stream_leaves_a_complete_archive(service, surface) -> None:

@@ -10,19 +10,20 @@ reader on the file the row points to.
 from __future__ import annotations
 
 import io
+from collections import Counter
 
 import numpy as np
 import pytest
 from mcap.reader import make_reader
+from mcap.records import Channel, Message
 
 from simcore import OutputOptions, simulate
 from simcore.estimate import EstimateOptions
-from simcore.estimate.online import open_filter, step
 from simcore.results.figures import measured_figures, measured_from_result
 from simcore.results.measured import MeasuredSeries
 from tests.service.helpers import STREAM_CASE as CASE
 from tests.service.helpers import STREAM_HZ as HZ
-from tests.service.helpers import designed, ndjson, open_body
+from tests.service.helpers import designed, ndjson, open_body, streamed_by_the_core
 
 NDJSON = {"content-type": "application/x-ndjson"}
 N = 1500  # 15 s at 100 Hz: about ten stick-slip cycles of the rig
@@ -54,13 +55,12 @@ def test_a_closed_stream_is_a_run_with_the_figures_of_its_estimate(service, surf
     assert run["kind"] == "stream" and run["job_id"] == sid and run["status"] == "closed"
     assert run["viewer_url"] == f"/v1/runs/{sid}/viewer" and run["mcap_url"]
     assert c.get("/v1/runs", params={"kind": "simulation"}).json()["runs"] == []
-    # the core's filter on the same samples (the first 100 design it, as the stream's)
+    # the core's filters on the same samples: the first batch (100) on the provisional
+    # filter, the rest on the full design of those 100, ready before the second batch
     s = surface
-    first = MeasuredSeries(t_s=s.t_s[:100], top_speed_rad_s=s.top_speed_rad_s[:100],
-                           surface_torque_nm=s.surface_torque_nm[:100])  # fmt: skip
-    filt, state = open_filter(CASE.string, HZ, first, EstimateOptions(method="kalman"))
-    _, out = step(filt, state, s.t_s[:N], s.top_speed_rad_s[:N], s.surface_torque_nm[:N])
-    est = MeasuredSeries(t_s=out.t_s, bit_speed_rad_s=out.values["bit_speed"])
+    t, w, filt = streamed_by_the_core(CASE.string, HZ, s, N, 100, 100, float(s.t_s[100]),
+                                      EstimateOptions(method="kalman"))  # fmt: skip
+    est = MeasuredSeries(t_s=t, bit_speed_rad_s=w)
     want = measured_figures(est, stick_threshold_rad_s=filt.threshold_rad_s).bit
     assert want is not None and want.regime == "stick_slip"
     assert run["regime"] == "stick_slip"
@@ -86,6 +86,25 @@ def test_a_closed_stream_is_a_run_with_the_figures_of_its_estimate(service, surf
     assert detail["result"]["kind"] == "stream" and detail["result"]["estimates"] == N
 
 
+def _topics_before_the_cut(path) -> list[str]:
+    """The topics of a cut MCAP file's messages, as the official streaming reader reads
+    them up to where the file ends mid-chunk."""
+    from mcap.exceptions import McapError
+    from mcap.stream_reader import StreamReader
+
+    topics, channels = [], {}
+    with open(path, "rb") as f:
+        try:
+            for record in StreamReader(f).records:
+                if isinstance(record, Channel):
+                    channels[record.id] = record.topic
+                elif isinstance(record, Message):
+                    topics.append(channels[record.channel_id])
+        except (McapError, EOFError, ValueError):
+            pass  # the cut
+    return topics
+
+
 def test_a_restart_closes_and_records_what_a_crash_left(make_service, tmp_path, surface) -> None:
     """Two crashes: one while the stream ran (a .part, cut at its last flushed chunk), one
     between the finished file's rename and its row. The next start records both, once."""
@@ -101,8 +120,11 @@ def test_a_restart_closes_and_records_what_a_crash_left(make_service, tmp_path, 
     part = data / "archive" / "streams" / f"stream-{running}.mcap.part"
     assert part.exists()
     # what a kill leaves: the flushed bytes only (the writer's open chunk is in its memory)
-    streams.streams[running].archive.out.file.close()
+    out = streams.streams[running].archive.out
+    written = out.messages
+    out.file.close()
     first.state.close()  # the database let go, as a killed process's is
+    flushed = _topics_before_the_cut(part)
 
     second = make_service(data_dir=data)
     runs = {
@@ -112,9 +134,11 @@ def test_a_restart_closes_and_records_what_a_crash_left(make_service, tmp_path, 
     assert runs[running]["status"] == "recovered" and runs[renamed]["status"] == "closed"
     assert not part.exists()
     with open(part.with_name(f"stream-{running}.mcap"), "rb") as f:
-        estimates = sum(ch.topic == "/estimate" for _, ch, _ in make_reader(f).iter_messages())
-    # every complete chunk (4096 bytes) is there: all but the open one's
-    assert 800 - 60 <= estimates < 800
+        topics = [ch.topic for _, ch, _ in make_reader(f).iter_messages()]
+    # every complete chunk (4096 bytes) is there, as the official reader read the cut file,
+    # and the open one (in the killed writer's memory) is not
+    assert Counter(topics) == Counter(flushed) and len(topics) < written
+    assert 800 - 60 <= topics.count("/estimate") <= 800
     assert runs[running]["regime"] == "stick_slip" and runs[running]["period_s"] > 0
     third = make_service(data_dir=data)  # a later start records nothing twice
     again = third.client.get("/v1/runs", params={"kind": "stream"}).json()["runs"]

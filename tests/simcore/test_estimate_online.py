@@ -15,7 +15,15 @@ import pytest
 from simcore import OutputOptions, SimulationCase, simulate
 from simcore.errors import ParameterError
 from simcore.estimate import EstimateOptions
-from simcore.estimate.online import END, ONSET, filter_record, open_filter, step
+from simcore.estimate.online import (
+    END,
+    ONSET,
+    carry_state,
+    filter_record,
+    open_filter,
+    provisional_filter,
+    step,
+)
 from simcore.results.figures import measured_from_result
 from simcore.results.measured import MeasuredSeries
 from simcore.results.threshold import stuck_intervals
@@ -184,3 +192,72 @@ def test_a_plan_of_another_rate_is_refused(record) -> None:
                            surface_torque_nm=s.surface_torque_nm[:40])  # fmt: skip
     with pytest.raises(ParameterError, match="plan"):
         open_filter(rig(), HZ, first, plan=filter_plan(rig(), 2 * HZ))
+
+
+def _head(series: MeasuredSeries, n: int) -> MeasuredSeries:
+    return MeasuredSeries(t_s=series.t_s[:n], top_speed_rad_s=series.top_speed_rad_s[:n],
+                          surface_torque_nm=series.surface_torque_nm[:n])  # fmt: skip
+
+
+def test_carrying_the_state_keeps_the_physical_state(record) -> None:
+    """The provisional and the full design scale the chain's state by different signal
+    scales: the carried state is the same physical one (every estimated quantity the same),
+    and the full design then forgets where it started as its closed loop ``(I - K C) A``
+    contracts (its spectral radius, taken from the design, bounds the difference's decay)."""
+    _, s = record
+    options = EstimateOptions(sensor_time_constant_s=TAU_S)
+    prov, state = provisional_filter(rig(), HZ, _head(s, 5), options)
+    full, state_full = open_filter(rig(), HZ, _head(s, 40), options)
+    t, w, tq = s.t_s, s.top_speed_rad_s, s.surface_torque_nm
+    state, _ = step(prov, state, t[:60], w[:60], tq[:60])
+    carried = carry_state(prov, state, full)
+    np.testing.assert_allclose(full.rows @ carried.x, prov.rows @ state.x, rtol=1e-12)
+    assert (carried.k_next, carried.stuck, carried.samples) == (60, state.stuck, 60)
+    # from here, the switched stream against the full design run from the first sample
+    state_full, _ = step(full, state_full, t[:60], w[:60], tq[:60])
+    _, a = step(full, carried, t[60:460], w[60:460], tq[60:460])
+    _, b = step(full, state_full, t[60:460], w[60:460], tq[60:460])
+    d = full.design
+    closed = (np.eye(len(d.scale)) - d.gain @ d.cm) @ d.ad
+    rho = float(np.max(np.abs(np.linalg.eigvals(closed))))
+    assert rho < 1.0
+    gap = np.abs(a.values["bit_speed"] - b.values["bit_speed"])
+    # 400 samples later the start is forgotten to rounding, as fast as rho allows or faster
+    assert gap[-1] <= max(gap[0], 1e-9) * max(rho**300, 1e-12) + 1e-9
+    with pytest.raises(ParameterError, match="design"):
+        later, _ = open_filter(rig(), HZ, MeasuredSeries(t_s=t[10:50], top_speed_rad_s=w[10:50],
+                                                         surface_torque_nm=tq[10:50]), options)  # fmt: skip
+        carry_state(prov, state, later)
+
+
+def test_a_provisional_filter_sees_the_stick_slip_from_its_first_batch(record) -> None:
+    """Started on a batch of 3 samples (noise levels taken as a surface sensor's order of
+    magnitude) or of 10 (read off them), the provisional filter alone follows the simulated
+    bit over 20 s nearly as the full design of 40 samples does: waveform correlation against
+    the truth within 5 % of the full design's (measured 0.737 from 3 samples, 0.771 from 10,
+    against 0.771), the stick fraction within 0.05 of the truth's (measured 0.007 and 0.039,
+    0.004 for the full design: the provisional one runs for a stream's first tenths of a
+    second only)."""
+    truth, s = record
+    options = EstimateOptions(sensor_time_constant_s=TAU_S)
+    true_w = np.asarray(truth.bit_speed_rad_s)
+    settled = truth.t_s >= truth.t_s[0] + 1.0
+
+    def against_truth(filt, state) -> tuple[float, float]:
+        _, out = step(filt, state, s.t_s, s.top_speed_rad_s, s.surface_torque_nm)
+        w = out.values["bit_speed"][settled]
+        thr = filt.threshold_rad_s
+        stuck = np.mean(np.abs(w) < thr) - np.mean(np.abs(true_w[settled]) < thr)
+        return float(np.corrcoef(w, true_w[settled])[0, 1]), float(abs(stuck))
+
+    full_corr, full_gap = against_truth(*open_filter(rig(), HZ, _head(s, 40), options))
+    for first in (3, 10):
+        corr, gap = against_truth(*provisional_filter(rig(), HZ, _head(s, first), options))
+        assert corr >= 0.95 * full_corr and gap <= 0.05, (first, corr, full_corr, gap, full_gap)
+
+
+def test_a_provisional_filter_needs_one_sample() -> None:
+    with pytest.raises(ParameterError, match="samples"):
+        provisional_filter(rig(), HZ, MeasuredSeries(t_s=np.array([]),
+                                                     top_speed_rad_s=np.array([]),
+                                                     surface_torque_nm=np.array([])))  # fmt: skip

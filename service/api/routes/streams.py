@@ -195,16 +195,18 @@ async def _events(stream: Stream) -> AsyncIterator[str]:
     responses={
         200: {
             "content": {"text/event-stream": {}},
-            "description": "stream, started, estimate, stick_onset, stick_end,"
-            " severity, advice, closed",
+            "description": "stream, started (the provisional filter), design (the full"
+            " design, from_s), estimate, stick_onset, stick_end, severity, advice, error,"
+            " closed",
         },  # fmt: skip
         **NOT_FOUND,
     },
     response_class=StreamingResponse,
 )
 async def stream_events(stream_id: str, request: Request) -> StreamingResponse:
-    """Server-Sent Events: the estimate of each batch (bit speed with its std, torque on bit,
-    the surface signals), stick-slip ``stick_onset``/``stick_end``, ``severity`` over the
+    """Server-Sent Events: ``started`` at the first batch (the provisional filter) and
+    ``design`` when the full design takes over (``from_s``: its first sample), the estimate
+    of each batch (bit speed with its std, torque on bit, the surface signals), stick-slip ``stick_onset``/``stick_end``, ``severity`` over the
     trailing window, the ``advice`` (at the start and at each onset), ``closed``."""
     stream = _stream(request, stream_id)
     return StreamingResponse(_events(stream), media_type="text/event-stream",
