@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import gc
 import json
 import multiprocessing as mp
 import os
@@ -295,6 +296,11 @@ async def _client(port: int, sids: list[str], offsets: list[float], lines: list[
         readers.append(asyncio.create_task(o.read(rc)))
         senders.append(pc)
     await asyncio.wait_for(asyncio.gather(*(o.ready.wait() for o in ones)), 120)
+    # what the client process holds by now (numpy, simcore, the lines) kept out of the
+    # collector's sight, as the server does: a full collection of its 85,000 objects stalled
+    # this loop 120-180 ms on the loaded machine, read as the server's latency
+    gc.collect()
+    gc.freeze()
     ready.put(len(ones))
     start = await asyncio.get_running_loop().run_in_executor(None, go.get)
     cpu0 = time.process_time()
