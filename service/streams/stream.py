@@ -39,9 +39,6 @@ QUEUE_EVENTS = 1000
 FIRST_SAMPLES = 32
 # samples kept for it at most: a design that fails on every one of them is not tried again
 DESIGN_SAMPLES_KEPT = 8 * FIRST_SAMPLES
-# a stick threshold above this share of the surface speed counts the bit stuck while it
-# turns (the UFRJ rig's live filter: 9.5 rad/s at 8.4 rad/s, a stick fraction of 0.997)
-STOPS_UNSEEN_OF_SPEED = 0.25
 
 
 @dataclass
@@ -96,7 +93,6 @@ class Stream:
     design: Future[Any] | None = None  # the full design, while the designer works on it
     design_error: str | None = None
     refined_from_s: float | None = None  # the first sample the full design estimated
-    stick_note: str | None = None  # the design's, where its stops are not to be trusted
     # the batches run on the provisional filter, the full design's samples
     first_batches: list[Batch] = field(default_factory=list)
     first_kept: int = 0
@@ -123,7 +119,6 @@ class Stream:
             if self.filt is None
             else ("full" if self.refined_from_s is not None else "provisional"),
             "refined_from_s": self.refined_from_s,
-            "stick_note": self.stick_note,
             "design_error": self.design_error,
             "counts": self.counts.to_dict(self.waiting),
             "subscribers": len(self.subscribers),
@@ -211,7 +206,8 @@ class Stream:
             return
         self.design_error = None
         self.publish("started", {"t0_s": self.filt.t0_s, "design": "provisional",
-                                 **self._design_data(self._first(self.pending))})  # fmt: skip
+                                 "stick_threshold_rad_s": self.filt.threshold_rad_s,
+                                 "bit_torque_time_s": self.filt.design.t_bt})  # fmt: skip
 
     def _first(self, batches: list[Batch]) -> MeasuredSeries:
         """The samples of ``batches`` tidied (ascending, each time once), from the stream's
@@ -263,39 +259,12 @@ class Stream:
         if self.closed or self.filt is None or self.state is None:
             return
         new, _ = fut.result()
-        data = self._design_data(self._first(self.first_batches), new)
         self.state = carry_state(self.filt, self.state, new)
         self.filt, self.design_error, self.first_batches, self.first_kept = new, None, [], 0
         self.refined_from_s = new.t0_s + self.state.k_next * new.dt_s
-        self.publish("design", {"design": "full", "from_s": self.refined_from_s, **data})
-
-    def _design_data(
-        self, first: MeasuredSeries, filt: OnlineFilter | None = None
-    ) -> dict[str, Any]:
-        """A design's event: its stick threshold and random-walk time, and a note where the
-        threshold, raised above the estimate's own band, is a large part of the surface
-        speed: the stops the stream counts are then not to be trusted."""
-        filt = filt or self.filt
-        assert filt is not None
-        w = first.top_speed_rad_s
-        speed = float(np.mean(np.abs(w))) if w is not None and len(w) else 0.0
-        data: dict[str, Any] = {"stick_threshold_rad_s": filt.threshold_rad_s,
-                                "bit_speed_std_rad_s": float(filt.std[0]),
-                                "bit_torque_time_s": filt.design.t_bt}  # fmt: skip
-        turning = speed > self.options.stick_threshold_rad_s  # a stopped rig: nothing to say
-        if turning and filt.threshold_rad_s > STOPS_UNSEEN_OF_SPEED * speed:
-            data["stick_note"] = (
-                f"stops are counted below {filt.threshold_rad_s / RAD_S_PER_RPM:.3g} r/min, "
-                f"{self.options.band_sigma:g} times the estimate's standard deviation"
-                f" ({float(filt.std[0]) / RAD_S_PER_RPM:.3g} r/min): "
-                f"{filt.threshold_rad_s / max(speed, 1e-12):.0%} of the surface speed "
-                f"({speed / RAD_S_PER_RPM:.3g} r/min): this stream's stick events and "
-                "fractions are not reliable, its waveform and period may be; a stored "
-                "record's estimate (stickslip estimate, POST /v1/estimates) smooths over the "
-                "whole record and can see the stops"
-            )
-        self.stick_note = data.get("stick_note")
-        return data
+        self.publish("design", {"design": "full", "from_s": self.refined_from_s,
+                                "stick_threshold_rad_s": new.threshold_rad_s,
+                                "bit_torque_time_s": new.design.t_bt})  # fmt: skip
 
     async def settle(self) -> None:
         """Wait for a full design under way and move the stream onto it."""

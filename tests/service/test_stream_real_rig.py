@@ -6,11 +6,11 @@ torque. Its 12-27.8 s window, averaged onto 200 Hz, is sent to a stream of the N
 in batches of 0.1 s, as a rig's logger would; only the surface signals go. The stream's
 estimate (the causal filter: provisional, then the full design) is held to the measured bit:
 the oscillation's period within 5 %, the waveform's correlation at least 0.8. A causal
-filter of this rig does not see the stops (its estimate sits near 2.7 rad/s while the
-measured bit is stuck): its stick threshold, raised to twice the estimate's standard
-deviation, is 89 r/min at a surface speed of 85 r/min, so the stream must say in its design
-that its stick events and fractions are not reliable. Measured: correlation 0.89, period
-0.361 s against 0.372 s.
+filter of this rig does not see the stops: while the measured bit is stuck its estimate
+sits near 2.7 rad/s, and its stick threshold, raised to twice the estimate's standard
+deviation, is 89 r/min at a surface speed of 85 r/min; the stream's stick figures on this
+rig are wrong (docs/model.md, "Seeing downhole live"), and this test does not hold them.
+Measured: correlation 0.89, period 0.361 s against 0.372 s.
 """
 
 from __future__ import annotations
@@ -62,9 +62,7 @@ def window() -> MeasuredSeries:
                           bit_speed_rad_s=mean(read.bit_speed_rad_s))  # fmt: skip
 
 
-def test_a_stream_of_the_real_rig_follows_its_bit_and_says_it_cannot_see_the_stops(
-    service, window
-) -> None:
+def test_a_stream_of_the_real_rig_follows_its_bit(service, window) -> None:
     from simcore import SimulationCase
     from simcore.spec.drive import MotorLineDrive
     from tests.simcore.drive_cases import STRIBECK
@@ -86,7 +84,6 @@ def test_a_stream_of_the_real_rig_follows_its_bit_and_says_it_cannot_see_the_sto
         assert r.status_code == 200, r.text
     view = c.get(f"/v1/streams/{sid}").json()
     assert view["counts"]["used"] == len(s.t_s) and view["design"] == "full"
-    assert view["stick_note"] and "not reliable" in view["stick_note"]
     assert c.delete(f"/v1/streams/{sid}").status_code == 200
     (run,) = [r for r in c.get("/v1/runs", params={"kind": "stream"}).json()["runs"]
               if r["id"] == sid]  # fmt: skip

@@ -66,8 +66,6 @@ def test_batches_in_ndjson_and_csv_are_counted_and_estimated(service, surface) -
             assert view["counts"]["waiting"] == 0 and view["design"] in ("provisional", "full")
         if a == 50:  # the full design, done before this batch, runs it
             view = c.get(f"/v1/streams/{sid}").json()
-            # the simulated rig's stops are seen (tests/simcore/test_estimate_online.py): no note
-            assert view["stick_note"] is None
             assert view["design"] == "full" and view["refined_from_s"] == pytest.approx(
                 float(surface.t_s[50]), abs=1e-9
             )

@@ -77,7 +77,7 @@ async function watch(id) {
   const on = (kind, fn) => source.addEventListener(kind, (e) => { if (live?.source === source) fn(JSON.parse(e.data)); });
   on("stream", () => status("watching: waiting for samples"));
   on("started", (d) => status(`watching: filter started at t = ${num(d.t0_s, 6)} s (provisional design)`));
-  on("design", (d) => status(`watching: the filter's full design from t = ${num(d.from_s, 6)} s${d.stick_note ? `; ${d.stick_note}` : ""}`));
+  on("design", (d) => status(`watching: the filter's full design from t = ${num(d.from_s, 6)} s`));
   on("estimate", addEstimate);
   on("stick_onset", (d) => { $("#live-stick").textContent = `stuck since t = ${num(d.t_s, 6)} s`; });
   on("stick_end", (d) => { $("#live-stick").textContent = `slipping since t = ${num(d.t_s, 6)} s (stuck ${num(d.duration_s)} s)`; });
