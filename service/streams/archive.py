@@ -204,6 +204,13 @@ class StreamArchive:
                                           "stick_fraction": out.stick_fraction})  # fmt: skip
         self.out.flush()
 
+    def add_design(self, t_s: float, data: dict[str, object]) -> None:
+        """A design the stream goes on with from ``t_s`` (the provisional one at the first
+        sample, the full one where it took over): with the samples, what a replay needs to
+        give the stream's estimate again."""
+        self.out.write("/events", t_s, {"t_s": t_s, "kind": "design", **data})
+        self.out.flush()
+
     def finish(self) -> Path:
         """Close the archive (summary, footer) and give it its final name."""
         self.out.finish()

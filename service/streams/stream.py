@@ -205,9 +205,11 @@ class Stream:
                                    "again at the next batch"})  # fmt: skip
             return
         self.design_error = None
-        self.publish("started", {"t0_s": self.filt.t0_s, "design": "provisional",
-                                 "stick_threshold_rad_s": self.filt.threshold_rad_s,
-                                 "bit_torque_time_s": self.filt.design.t_bt})  # fmt: skip
+        data = {"design": "provisional", "stick_threshold_rad_s": self.filt.threshold_rad_s,
+                "bit_torque_time_s": self.filt.design.t_bt}  # fmt: skip
+        if self.archive is not None:
+            self.archive.add_design(self.filt.t0_s, data)
+        self.publish("started", {"t0_s": self.filt.t0_s, **data})
 
     def _first(self, batches: list[Batch]) -> MeasuredSeries:
         """The samples of ``batches`` tidied (ascending, each time once), from the stream's
@@ -262,9 +264,11 @@ class Stream:
         self.state = carry_state(self.filt, self.state, new)
         self.filt, self.design_error, self.first_batches, self.first_kept = new, None, [], 0
         self.refined_from_s = new.t0_s + self.state.k_next * new.dt_s
-        self.publish("design", {"design": "full", "from_s": self.refined_from_s,
-                                "stick_threshold_rad_s": new.threshold_rad_s,
-                                "bit_torque_time_s": new.design.t_bt})  # fmt: skip
+        data = {"design": "full", "stick_threshold_rad_s": new.threshold_rad_s,
+                "bit_torque_time_s": new.design.t_bt}  # fmt: skip
+        if self.archive is not None:
+            self.archive.add_design(self.refined_from_s, data)
+        self.publish("design", {"from_s": self.refined_from_s, **data})
 
     async def settle(self) -> None:
         """Wait for a full design under way and move the stream onto it."""

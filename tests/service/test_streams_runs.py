@@ -10,6 +10,7 @@ reader on the file the row points to.
 from __future__ import annotations
 
 import io
+import json
 from collections import Counter
 
 import numpy as np
@@ -58,6 +59,14 @@ def test_a_closed_stream_is_a_run_with_the_figures_of_its_estimate(service, surf
     # the core's filters on the same samples: the first batch (100) on the provisional
     # filter, the rest on the full design of those 100, ready before the second batch
     s = surface
+    # and the archive says so, for a replay to give the same estimate
+    reader = make_reader(io.BytesIO(c.get(run["mcap_url"]).content))
+    designs = [json.loads(m.data) for _, ch, m in reader.iter_messages(log_time_order=True)
+               if ch.topic == "/events" and json.loads(m.data)["kind"] == "design"]  # fmt: skip
+    assert [(d["design"], d["t_s"]) for d in designs] == [
+        ("provisional", float(s.t_s[0])),
+        ("full", pytest.approx(float(s.t_s[100]), abs=1e-9)),
+    ]
     t, w, filt = streamed_by_the_core(CASE.string, HZ, s, N, 100, 100, float(s.t_s[100]),
                                       EstimateOptions(method="kalman"))  # fmt: skip
     est = MeasuredSeries(t_s=t, bit_speed_rad_s=w)
