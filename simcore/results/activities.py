@@ -217,18 +217,23 @@ def _merged(runs: list[_Run]) -> list[_Run]:
 
 
 def _debounced(runs: list[_Run], min_s: float) -> list[_Run]:
+    # the shortest run first, into its longer neighbour: taken in the order of time, a
+    # log of many short runs (a top speed flickering about the threshold, a log shorter
+    # than min_s) relabelled its first run, and the relabels cascaded from there, so
+    # that 9.5 s of the UFRJ rig turning with a 1 s stop at its end read 100 % not rotating
     for _ in range(len(runs)):
-        changed = False
+        best: tuple[float, int, _Run] | None = None
         for i, r in enumerate(runs):
-            if r.kind == NO_DATA or r.end_s - r.start_s >= min_s or len(runs) < 2:
+            length = r.end_s - r.start_s
+            if r.kind == NO_DATA or length >= min_s or len(runs) < 2:
                 continue
             around = [runs[j] for j in (i - 1, i + 1) if 0 <= j < len(runs)]
             joins = [n for n in around if n.kind not in (NO_DATA, r.kind)]
-            if joins:
-                r.kind = joins[0].kind
-                changed = True
-                break  # re-merge before the next: a relabel can join three runs into one
-        runs = _merged(runs)
-        if not changed:
+            if joins and (best is None or length < best[0]):
+                into = max(joins, key=lambda n: n.end_s - n.start_s)
+                best = (length, i, into)
+        if best is None:
             break
+        runs[best[1]].kind = best[2].kind
+        runs = _merged(runs)
     return runs

@@ -245,7 +245,9 @@ def bit_summary(
         else verdict.stick_slip_ended_s + t0,
         bit_speed_mean_rad_s=stats["mean"],
         bit_speed_max_rad_s=stats["max"],
-        ssi=ssi(stats["max"], stats["min"], stats["mean"]),
+        # a still bit's readout is its noise about an offset: (max - min) / (2 mean) of
+        # that is no severity (2.1 on the UFRJ rig's stuck 28.2-29.4 s), as for a run
+        ssi=None if verdict.regime == "stuck" else ssi(stats["max"], stats["min"], stats["mean"]),
         stick_fraction=stats["stick_fraction"],
         period_s=period if verdict.regime == "stick_slip" else None,
         drive_bit_lag_rad=math.nan,

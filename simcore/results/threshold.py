@@ -84,7 +84,7 @@ def noise_floor(t: np.ndarray, w: np.ndarray) -> NoiseFloor:
     """
     t = np.asarray(t, dtype=np.float64)
     w = np.asarray(w, dtype=np.float64)
-    white = white_noise_sigma(w)
+    white = resolved_white_sigma(w)
     rest, rest_s = 0.0, 0.0
     stuck = stuck_intervals(t, w, STICK_THRESHOLD_RAD_S)
     if len(stuck):
@@ -96,6 +96,37 @@ def noise_floor(t: np.ndarray, w: np.ndarray) -> NoiseFloor:
     return NoiseFloor(
         sigma_rad_s=max(white, rest), white_rad_s=white, rest_rad_s=rest, rest_s=rest_s
     )
+
+
+def resolved_white_sigma(w: np.ndarray) -> float:
+    """The white noise on ``w`` with what the motion itself adds to the second difference
+    taken out, and 0 where the samples do not resolve the motion.
+
+    :func:`white_noise_sigma` takes the signal as smooth from sample to sample; a field
+    log at 10-100 Hz is not (a 0.37 s stick-slip cycle at 50 Hz: its second difference
+    is the motion's, several times the sensor's noise). A smooth signal's second
+    difference grows as the square of the stride and white noise's does not, so from the
+    robust estimates at strides 1 and 2, ``m1^2 = n^2 + s^2`` and ``m2^2 = n^2 + 16 s^2``,
+    the noise is ``n^2 = (16 m1^2 - m2^2) / 15``. A record so coarse that its samples
+    change by as much as the bit turns (a turning bit, its mean speed above the estimate,
+    and the estimate above a third of its median speed: the derived threshold would call
+    it stuck most of the time) holds no sample-to-sample noise to read: 0, and the rest
+    spread and the floor are what is left.
+    """
+    w = np.asarray(w, dtype=np.float64)
+    m1 = white_noise_sigma(w)
+    if len(w) < 5:
+        return m1
+    m2 = 1.482602 * float(np.median(np.abs(_stride_d2(w, 2)))) / np.sqrt(6.0)
+    white = min(m1, float(np.sqrt(max(0.0, (16.0 * m1 * m1 - m2 * m2) / 15.0))))
+    turning = abs(float(np.mean(w))) > white
+    if turning and NOISE_MULTIPLE * white > float(np.median(np.abs(w))):
+        return 0.0
+    return white
+
+
+def _stride_d2(x: np.ndarray, k: int) -> np.ndarray:
+    return 2.0 * x[k:-k] - x[: -2 * k] - x[2 * k :]
 
 
 def stick_threshold(t: np.ndarray, w: np.ndarray, fixed: float | None = None) -> StickThreshold:

@@ -39,7 +39,7 @@ from ..spec.case import SimulationCase
 from ..spec.model_plain import model_to_dict
 from ..spec.options import SolverOptions
 from .calibrate_equations import EQUATIONS, LinearFit, linear_fit
-from .calibrate_hindcast import hindcast_case, replayed
+from .calibrate_hindcast import hindcast_case, replayed, without_replayed_inputs
 from .calibrate_linear import correlation_of
 from .calibrate_loss import FAILED, Objective, Target
 from .calibrate_params import FITTABLE, apply, check_fit, resolve_bounds, with_first_bristles
@@ -154,6 +154,10 @@ class Calibration:
             when ``keep_best`` was given (they stayed where the run ran).
         windows: the calibration repeated on windows of the record (None: not asked).
         kept: what ``keep_best`` made of the best fit's run (None: not asked).
+        model: the fitted model to run elsewhere (``to_dict``'s ``model``): ``case``
+            without the fit window's replayed inputs when they were replayed (the window's
+            mean WOB and top speed, :func:`~simcore.studies.calibrate_hindcast.
+            without_replayed_inputs`), else ``case``.
     """
 
     case: SimulationCase
@@ -174,6 +178,12 @@ class Calibration:
     # the friction law the fit ran (SolverOptions.friction): the model's bristles are
     # that law's, so run ``case`` with it
     friction_law: str = "hybrid"
+    model: SimulationCase | None = None
+
+    @property
+    def portable(self) -> SimulationCase:
+        """The fitted model to run on another record or operating point."""
+        return self.case if self.model is None else self.model
 
     @property
     def verdict(self) -> str:
@@ -192,7 +202,7 @@ class Calibration:
             "notes": list(self.notes),
             "stick_threshold_rad_s": self.stick_threshold_rad_s,
             "friction_law": self.friction_law,
-            "model": model_to_dict(self.case),
+            "model": model_to_dict(self.portable),
             "fitted": {f.name: f.to_dict() for f in self.fitted},
             "comparison": self.comparison,
             "loss": self.loss,
@@ -430,6 +440,7 @@ def calibrate(
     return Calibration(
         case, fitted, comparison, loss, evaluations, lin, window, best, spread_, kept,
         quality, correlation, books.failed, tuple(notes), threshold, law,
+        without_replayed_inputs(case, measured) if opts.replay_inputs else None,
     )  # fmt: skip
 
 

@@ -49,6 +49,44 @@ def _resampled(t: np.ndarray, x: np.ndarray, hz: float) -> tuple[np.ndarray, np.
     return centres, sums[keep] / counts[keep]
 
 
+def angle_kept_clip(t: np.ndarray, w: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    """``w(t)`` held in ``[lo, hi]`` with the top's angle (the integral of ``w``, what
+    twists the string) kept: the angle a clipped sample misses is carried into the next
+    samples as far as the bounds allow. A plain clip would drop the negative half of a
+    stopped motor's noisy readout (a rig's encoder reads +-100 r/min about zero while the
+    motor stands still) and turn the top at the mean of the positive half: a string wound
+    up that in fact stood still."""
+    if not np.any((w < lo) | (w > hi)):
+        return w
+    h = np.diff(t, append=t[-1] + (t[-1] - t[-2] if len(t) > 1 else 1.0))
+    out = np.empty_like(w)
+    debt = 0.0  # angle still owed to the record [rad]: + behind it, - ahead of it
+    for i, (wi, hi_) in enumerate(zip(w, h, strict=True)):
+        want = wi + debt / hi_
+        out[i] = min(max(want, lo), hi)
+        debt = (want - out[i]) * hi_
+    return out
+
+
+def without_replayed_inputs(case: SimulationCase, series: MeasuredSeries) -> SimulationCase:
+    """``case`` after a hindcast of ``series`` with the window's replayed inputs taken out:
+    its mean WOB and, for an imposed speed, its mean top speed. The schedules sit on the
+    hindcast's clock (warm-up then the window) and stand for that window alone: a model
+    for another record, or for ``simulate --model``, is the fitted string and friction
+    at the window's operating point."""
+    changes: dict[str, object] = {}
+    if case.wob_schedule is not None and series.wob_n is not None:
+        changes["wob_schedule"] = None
+        changes["wob_n"] = float(np.clip(np.mean(series.wob_n), 0.0, BOUNDS["wob_n"].hi))
+    drive = case.drive
+    if isinstance(drive, ImposedSpeedDrive) and drive.schedule is not None:
+        w = series.top_speed_rad_s
+        mean = drive.speed_rad_s if w is None else float(np.mean(w))
+        speed = min(max(mean, MIN_SPEED_RAD_S), BOUNDS["drive.speed_rad_s"].hi)
+        changes["drive"] = ImposedSpeedDrive(speed_rad_s=speed)
+    return replace(case, **changes)  # type: ignore[arg-type]
+
+
 def replayed(series: MeasuredSeries, case: SimulationCase) -> tuple[str, ...]:
     """The inputs a hindcast of ``case`` takes from ``series``."""
     out = []
@@ -93,7 +131,7 @@ def hindcast_case(
         )
     if "top_speed" in inputs:
         ts, w = _resampled(t, np.asarray(series.top_speed_rad_s), input_hz)
-        w = np.clip(w, MIN_SPEED_RAD_S, BOUNDS["drive.speed_rad_s"].hi)
+        w = angle_kept_clip(ts, w, MIN_SPEED_RAD_S, BOUNDS["drive.speed_rad_s"].hi)
         schedule = Schedule(tuple(float(x) for x in warmup_s + ts - t0),
                             tuple(float(x) for x in w), "drive.speed_rad_s")  # fmt: skip
         changes["drive"] = ImposedSpeedDrive(speed_rad_s=float(w[0]), schedule=schedule)

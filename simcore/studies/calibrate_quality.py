@@ -35,7 +35,7 @@ import numpy as np
 from scipy.signal import find_peaks
 
 from ..results.measured import MeasuredSeries
-from ..results.threshold import oscillation_period_s, stuck_intervals
+from ..results.threshold import RELEASE_OF_THRESHOLD, oscillation_period_s, stuck_intervals
 
 FITS_Z = 2.0
 FAR_Z = 3.0
@@ -141,7 +141,9 @@ def window_figures(
         name, x = which
         floor = threshold if name.endswith("speed") else 0.0
         out["period_s"] = oscillation_period_s(t, x, floor)
-        if len(t) > 16:
+        # a bit at rest (its speed never reaching the release speed) has no spectrum but
+        # its readout's noise: peaks of that are no figure a model could be held to
+        if len(t) > 16 and float(np.max(np.abs(x))) >= RELEASE_OF_THRESHOLD * floor:
             for k, fk in enumerate(_spectrum_peaks(t, x), start=1):
                 out[f"spectrum_peak_{k}_hz"] = fk
     w = series.bit_speed_rad_s
@@ -162,7 +164,10 @@ def cycle_spreads(
 ) -> tuple[dict[str, float], int]:
     """Per figure, its standard deviation over the window's cycles, and how many cycles."""
     t = series.t_s
-    spreads: dict[str, float] = {}
+    # the spectrum's resolution is its peaks' spread, with cycles or without (a window
+    # with no period still has a spectrum; without this its peaks were held to 1e-12 Hz)
+    resolution = 1.0 / float(t[-1] - t[0])
+    spreads = {f"spectrum_peak_{k}_hz": resolution for k in range(1, N_PEAKS + 1)}
     if period is None or not period > 0 or t[-1] - t[0] < 2 * period:
         return spreads, 0
     edges = np.arange(t[0], t[-1] - period + 1e-12, period)
@@ -199,9 +204,6 @@ def cycle_spreads(
                               prominence=0.5 * float(hi - lo))  # fmt: skip
         if len(peaks) >= 3:
             spreads["period_s"] = float(np.std(np.diff(t[peaks]), ddof=1))
-    resolution = 1.0 / float(t[-1] - t[0])
-    for k in range(1, N_PEAKS + 1):
-        spreads[f"spectrum_peak_{k}_hz"] = resolution
     return spreads, len(edges)
 
 

@@ -95,7 +95,7 @@ def calibration_outcome(
     **extra: object,
 ) -> TaskOutcome:  # fmt: skip
     body = json_safe(cal.to_dict())
-    named = replace(cal.case, formation=replace(cal.case.formation, name=req.name))
+    named = replace(cal.portable, formation=replace(cal.portable.formation, name=req.name))
     body["model"] = model_to_dict(named)
     body["name"] = req.name
     body["run_id"] = runs[0].run_id
