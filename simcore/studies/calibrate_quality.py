@@ -129,6 +129,12 @@ def _spectrum_peaks(t: np.ndarray, x: np.ndarray) -> list[float]:
     return [float(f[top[0]]), *sorted(float(f[i]) for i in top[1:])] if len(top) else []
 
 
+def _moves(x: np.ndarray, threshold: float) -> bool:
+    """Whether the speed ``x`` reaches the release speed of the stick rule (else the bit is
+    at rest throughout and what its readout shows is noise)."""
+    return float(np.max(np.abs(x))) >= RELEASE_OF_THRESHOLD * threshold
+
+
 def window_figures(
     series: MeasuredSeries, threshold: float, period: float | None
 ) -> dict[str, float | None]:
@@ -143,7 +149,7 @@ def window_figures(
         out["period_s"] = oscillation_period_s(t, x, floor)
         # a bit at rest (its speed never reaching the release speed) has no spectrum but
         # its readout's noise: peaks of that are no figure a model could be held to
-        if len(t) > 16 and float(np.max(np.abs(x))) >= RELEASE_OF_THRESHOLD * floor:
+        if len(t) > 16 and _moves(x, floor):
             for k, fk in enumerate(_spectrum_peaks(t, x), start=1):
                 out[f"spectrum_peak_{k}_hz"] = fk
     w = series.bit_speed_rad_s
@@ -251,9 +257,15 @@ def assess(
         spread = spreads.get(name)
         z = None if s is None else (s - m) / _floor(name, spread, m)
         figures.append(FigureFit(name, FLOORS[name][1], m, spread, s, z))
-    if waveform and measured.bit_speed_rad_s is not None and simulated.bit_speed_rad_s is not None:
+    w_meas = measured.bit_speed_rad_s
+    # a bit at rest has no waveform to follow (its readout is noise), as it has no spectrum
+    moving = w_meas is not None and _moves(w_meas, threshold)
+    if waveform and moving and simulated.bit_speed_rad_s is not None:
+        assert w_meas is not None
         w_sim = np.interp(measured.t_s, simulated.t_s, simulated.bit_speed_rad_s)
-        rho = float(np.corrcoef(measured.bit_speed_rad_s, w_sim)[0, 1])
+        # a simulated bit that never moves has no correlation with anything: 0, unwarned
+        flat = float(np.std(w_sim)) == 0.0 or float(np.std(w_meas)) == 0.0
+        rho = 0.0 if flat else float(np.corrcoef(w_meas, w_sim)[0, 1])
         rho = rho if math.isfinite(rho) else 0.0
         figures.append(FigureFit("waveform_correlation", "", 1.0, None, rho,
                                  (rho - 1.0) / FLOORS["waveform_correlation"][2]))  # fmt: skip
