@@ -5,7 +5,7 @@ estimate's JSON (``stickslip estimate --json``)."""
 from __future__ import annotations
 
 import math
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, model_validator
 
@@ -60,7 +60,9 @@ class EstimateRequest(Strict):
     method: Literal["auto", "kalman", "wave"] = Field(
         "auto", description="kalman (lumped chain), wave (distributed string), auto: by the string"
     )
-    motor_line: tuple[float, float] | None = Field(
+    # a list, not a tuple: under strict validation a JSON body's [A, B] is no tuple, and
+    # every motor line sent over HTTP was refused
+    motor_line: Annotated[list[float], Field(min_length=2, max_length=2)] | None = Field(
         None, description="no surface torque recorded: T = A (B - w_top), [A N m s/rad, B rad/s]"
     )
     sensor_time_constant_s: float = Field(0.0, ge=0, le=60, description="sensors' filter [s]")

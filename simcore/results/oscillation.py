@@ -44,6 +44,10 @@ DISTANCE_OF_PERIOD = 0.5
 ACF_MIN = 0.2
 AGREEMENT = 0.25
 MIN_PERIODS = 2
+# The default stick threshold in noise floors (simcore.results.threshold): a Gaussian
+# readout of a still bit exceeds 3 sigma 0.3 % of the time and the release speed (6 sigma)
+# ~1e-9 of the time.
+NOISE_MULTIPLE = 3.0
 
 
 @dataclass(frozen=True)
@@ -77,6 +81,38 @@ def white_noise_sigma(x: np.ndarray) -> float:
         return 0.0
     d2 = 2.0 * x[1:-1] - x[:-2] - x[2:]
     return float(1.482602 * np.median(np.abs(d2)) / np.sqrt(6.0))
+
+
+def resolved_white_sigma(w: np.ndarray) -> float:
+    """The white noise on ``w`` with what the motion itself adds to the second difference
+    taken out, and 0 where the samples do not resolve the motion.
+
+    :func:`white_noise_sigma` takes the signal as smooth from sample to sample; a field
+    log at 10-100 Hz is not (a 0.37 s stick-slip cycle at 50 Hz: its second difference
+    is the motion's, several times the sensor's noise). A smooth signal's second
+    difference grows as the square of the stride and white noise's does not, so from the
+    robust estimates at strides 1 and 2, ``m1^2 = n^2 + s^2`` and ``m2^2 = n^2 + 16 s^2``,
+    the noise is ``n^2 = (16 m1^2 - m2^2) / 15``. A record so coarse that its samples
+    change by as much as the bit turns (a turning bit, its mean speed above the estimate,
+    and the estimate above a third of its median speed: the derived stick threshold would
+    call it stuck most of the time) holds no sample-to-sample noise to read: 0 (the stick
+    threshold's rest spread and floor are what is left; a peak must stand out from the
+    spread alone).
+    """
+    w = np.asarray(w, dtype=np.float64)
+    m1 = white_noise_sigma(w)
+    if len(w) < 5:
+        return m1
+    m2 = 1.482602 * float(np.median(np.abs(_stride_d2(w, 2)))) / np.sqrt(6.0)
+    white = min(m1, float(np.sqrt(max(0.0, (16.0 * m1 * m1 - m2 * m2) / 15.0))))
+    turning = abs(float(np.mean(w))) > white
+    if turning and NOISE_MULTIPLE * white > float(np.median(np.abs(w))):
+        return 0.0
+    return white
+
+
+def _stride_d2(x: np.ndarray, k: int) -> np.ndarray:
+    return 2.0 * x[k:-k] - x[: -2 * k] - x[2 * k :]
 
 
 def acf_period_s(t: np.ndarray, x: np.ndarray) -> float | None:
@@ -116,7 +152,7 @@ def oscillation_of(
 ) -> Oscillation | None:
     """The cycles and period of ``x(t)`` (see the module docstring).
 
-    ``noise`` is the signal's noise floor (default: :func:`white_noise_sigma`). None when
+    ``noise`` is the signal's noise floor (default: :func:`resolved_white_sigma`). None when
     ``|x|`` stays below ``floor`` (a bit at rest: its noise has no period), when the 5-95 %
     spread is below ``OSCILLATION_MIN_RELATIVE x mean |x|`` (steady), or when no
     autocorrelation period is found.
@@ -132,7 +168,7 @@ def oscillation_of(
     p_acf = acf_period_s(t, x)
     if p_acf is None:
         return None
-    sigma = white_noise_sigma(x) if noise is None else float(noise)
+    sigma = resolved_white_sigma(x) if noise is None else float(noise)
     dt = float(np.median(np.diff(t)))
     peaks, _ = find_peaks(
         x,

@@ -29,16 +29,13 @@ from typing import Literal
 import numpy as np
 
 from ..units import RAD_S_PER_RPM
-from .oscillation import Oscillation, oscillation_of, white_noise_sigma
+from .oscillation import NOISE_MULTIPLE, Oscillation, oscillation_of, resolved_white_sigma
 
 # The floor of the default threshold, and the threshold a noiseless (simulated) speed gets.
 STICK_THRESHOLD_RPM = 1.0
 STICK_THRESHOLD_RAD_S = STICK_THRESHOLD_RPM * RAD_S_PER_RPM
 # A slip must take the bit past this multiple of the threshold (hysteresis against noise).
 RELEASE_OF_THRESHOLD = 2.0
-# The default threshold in noise floors: a Gaussian readout of a still bit exceeds 3 sigma
-# 0.3 % of the time and the release speed (6 sigma) ~1e-9 of the time.
-NOISE_MULTIPLE = 3.0
 
 ThresholdRule = Literal["fixed", "noise", "floor"]
 
@@ -49,7 +46,7 @@ class NoiseFloor:
 
     Attributes:
         sigma_rad_s: the noise floor, ``max(white_rad_s, rest_rad_s)``.
-        white_rad_s: the sample-to-sample noise (:func:`white_noise_sigma`).
+        white_rad_s: the sample-to-sample noise (:func:`resolved_white_sigma`).
         rest_rad_s: the rms about zero of the readout while the bit is at rest at the floor
             threshold (wander of a filtered readout and offset included; 0 with no rest).
         rest_s: how long the bit was at rest at the floor threshold.
@@ -73,8 +70,9 @@ class StickThreshold:
 def noise_floor(t: np.ndarray, w: np.ndarray) -> NoiseFloor:
     """The noise floor of the speed ``w(t)`` [rad/s]: the larger of two estimates.
 
-    * the white noise, by the robust second difference (:func:`white_noise_sigma`): what
-      every sample carries, whatever the bit does;
+    * the white noise, by the robust second difference with the motion's share taken out
+      (:func:`~simcore.results.oscillation.resolved_white_sigma`): what every sample
+      carries, whatever the bit does;
     * the rest spread: the rms about zero of the samples inside the stuck intervals at the
       floor threshold (:data:`STICK_THRESHOLD_RAD_S`, released at twice it). A filtered
       readout's noise is smooth from sample to sample, so the second difference misses it;
@@ -96,37 +94,6 @@ def noise_floor(t: np.ndarray, w: np.ndarray) -> NoiseFloor:
     return NoiseFloor(
         sigma_rad_s=max(white, rest), white_rad_s=white, rest_rad_s=rest, rest_s=rest_s
     )
-
-
-def resolved_white_sigma(w: np.ndarray) -> float:
-    """The white noise on ``w`` with what the motion itself adds to the second difference
-    taken out, and 0 where the samples do not resolve the motion.
-
-    :func:`white_noise_sigma` takes the signal as smooth from sample to sample; a field
-    log at 10-100 Hz is not (a 0.37 s stick-slip cycle at 50 Hz: its second difference
-    is the motion's, several times the sensor's noise). A smooth signal's second
-    difference grows as the square of the stride and white noise's does not, so from the
-    robust estimates at strides 1 and 2, ``m1^2 = n^2 + s^2`` and ``m2^2 = n^2 + 16 s^2``,
-    the noise is ``n^2 = (16 m1^2 - m2^2) / 15``. A record so coarse that its samples
-    change by as much as the bit turns (a turning bit, its mean speed above the estimate,
-    and the estimate above a third of its median speed: the derived threshold would call
-    it stuck most of the time) holds no sample-to-sample noise to read: 0, and the rest
-    spread and the floor are what is left.
-    """
-    w = np.asarray(w, dtype=np.float64)
-    m1 = white_noise_sigma(w)
-    if len(w) < 5:
-        return m1
-    m2 = 1.482602 * float(np.median(np.abs(_stride_d2(w, 2)))) / np.sqrt(6.0)
-    white = min(m1, float(np.sqrt(max(0.0, (16.0 * m1 * m1 - m2 * m2) / 15.0))))
-    turning = abs(float(np.mean(w))) > white
-    if turning and NOISE_MULTIPLE * white > float(np.median(np.abs(w))):
-        return 0.0
-    return white
-
-
-def _stride_d2(x: np.ndarray, k: int) -> np.ndarray:
-    return 2.0 * x[k:-k] - x[: -2 * k] - x[2 * k :]
 
 
 def stick_threshold(t: np.ndarray, w: np.ndarray, fixed: float | None = None) -> StickThreshold:

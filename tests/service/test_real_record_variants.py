@@ -116,7 +116,7 @@ def test_a_stopped_rig_is_assessed_without_its_noises_spectrum() -> None:
     """A still bit's readout has no spectrum or waveform worth a figure: the assessment
     has neither, so no z of 1e13 (the spectrum's spread was 1e-12 Hz with no cycles), no
     correlation with a still simulated bit (numpy's 0/0 warning) and a model that stays
-    stuck too fits."""
+    stuck too is not refused."""
     stuck = read_measured(ufrj_rig_csv(), parse_map([UFRJ_MAP])).window(28.2, 29.4)
     still = stuck.__class__(**{**stuck.__dict__, "bit_speed_rad_s": 0.0 * stuck.bit_speed_rad_s})
     q = assess(stuck, still, rpm_to_rad_s(2.0), waveform=True)  # as a hindcast: no warning
