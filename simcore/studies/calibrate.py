@@ -375,6 +375,9 @@ def calibrate(
     if first_note is not None:
         notes.insert(0, first_note)
     target = Target.of(measured, threshold)
+    coarse = _coarse_note(measured, target.period_s)
+    if coarse is not None:
+        notes.append(coarse)
     obj = Objective(case, rest, tuple(ranges[n] for n in rest), target, opts.warmup_s, opts.solver,
                     sensor=opts.bit_torque_sensor, waveform=waveform)  # fmt: skip
     evaluations = 0
@@ -442,6 +445,20 @@ def calibrate(
         quality, correlation, books.failed, tuple(notes), threshold, law,
         without_replayed_inputs(case, measured) if opts.replay_inputs else None,
     )  # fmt: skip
+
+
+# fewer samples per oscillation period than this: a stick phase of the cycle (a tenth of it
+# on the UFRJ rig) lasts under a sample, and the stick fraction measured is a lower bound
+RESOLVED_SAMPLES_PER_PERIOD = 20
+
+
+def _coarse_note(measured: MeasuredSeries, period_s: float | None) -> str | None:
+    dt = float(np.median(np.diff(measured.t_s)))
+    if period_s is None or not dt > 0 or period_s / dt >= RESOLVED_SAMPLES_PER_PERIOD:
+        return None
+    return (f"the record samples its {period_s:.3g} s period {period_s / dt:.3g} times "
+            f"({1.0 / dt:.3g} Hz): a stick shorter than {dt:.3g} s falls between two samples, "
+            "so the measured stick fraction (and the fit's) is a lower bound")  # fmt: skip
 
 
 class _Books:

@@ -206,3 +206,40 @@ def test_las_with_nulls_and_a_gap_and_a_semicolon_csv_in_rad_s(capsys, tmp_path)
                                                                abs=1e-3)  # fmt: skip
         assert other["oscillation_period_s"] == pytest.approx(ref["oscillation_period_s"],
                                                               rel=1e-3)  # fmt: skip
+
+
+def test_a_10_hz_record_is_calibrated_with_a_note_on_its_sticks(tmp_path) -> None:  # noqa: ANN001
+    """At 10 Hz the 0.37 s cycle is sampled 3.7 times: the search has its period (before,
+    the motion between two samples counted as noise, no peak stood out from it, and the
+    calibration refused the 7 s window as shorter than two periods), and the calibration
+    says that the stick fraction it fits is a lower bound."""
+    from simcore.studies.calibrate_loss import Target
+
+    series = read_measured(write_csv(tmp_path / "d10.csv", part(0.5, 7.5, 10.0)),
+                           parse_map([UFRJ_MAP]))  # fmt: skip
+    target = Target.of(series, rpm_to_rad_s(2.0))
+    assert target.period_s == pytest.approx(0.374, rel=0.05)
+    cal = calibrate(case_from_model(IMPOSED, 1.0), series, fit=["mu_s", "mu_c"],
+                    options=CalibrationOptions(replay_inputs=True, equations=("bit",),
+                                               warmup_s=0.5))  # fmt: skip
+    assert any("lower bound" in n and "10 Hz" in n for n in cal.notes), cal.notes
+
+
+def test_an_estimate_over_http_takes_the_motor_line_as_a_list(service, tmp_path) -> None:  # noqa: ANN001
+    """POST /v1/estimates with ``motor_line: [A, B]`` (a JSON body has no tuples): before,
+    every such request was a 422 "Input should be a valid tuple"."""
+    import base64
+
+    from tests.service.helpers import job, submit
+
+    data = write_csv(tmp_path / "e.csv", part(12.0, 14.0, 100.0)).read_bytes()
+    model = {**IMPOSED, "drive": {"kind": "motor_line", "stall_torque_nm": 3.84,
+                                  "no_load_speed_rad_s": 18.3}}  # fmt: skip
+    body = {"measurement": {"format": "csv", "map": UFRJ_MAP.split(","),
+                            "data_base64": base64.b64encode(data).decode()},
+            "model": model, "motor_line": [0.21, 18.3]}  # fmt: skip
+    jid = submit(service, "/v1/estimates", body)
+    service.drain(timeout_s=120)
+    done = job(service, jid)
+    assert done["status"] == "succeeded", done["error"]
+    assert done["result"]["figures"]["bit"]["regime"] == "stick_slip"
