@@ -34,6 +34,7 @@ from simcore.units import kn_to_n, n_to_kn, rad_s_to_rpm, rpm_to_rad_s
 
 from ..advice import case_warnings
 from ..convert import formation_of, string_of
+from ..schemas.hindcast import DEFAULT_SAMPLE_HZ as HINDCAST_SAMPLE_HZ
 from ..schemas.inputs import CURVE, FORMATION, STRING, read_json
 from .drive_args import (
     DRIVE_OPTIONS,
@@ -62,9 +63,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--sample-hz",
         type=float,
-        default=50.0,
+        default=None,
         metavar="HZ",
-        help="sample rate of the kept series [Hz]",
+        help=f"sample rate of the kept series [Hz] (default {SIMULATE_SAMPLE_HZ:g}; a hindcast's "
+        f"{HINDCAST_SAMPLE_HZ:g}, as the API's: its figures are compared with the record's, "
+        "and a stick shorter than a sample is not seen)",
     )
     p.add_argument(
         "--stick-threshold-rpm",
@@ -133,6 +136,7 @@ def add_case_arguments(p: argparse.ArgumentParser) -> None:
     wob.add_argument("--wob-kn", type=float, metavar="KN", help="weight on bit [kN]")
 
 
+SIMULATE_SAMPLE_HZ = 50.0
 CASE_OPTIONS = ("string", "formation", "friction_curve", "wob_kn", *DRIVE_OPTIONS)
 
 
@@ -207,7 +211,7 @@ def run(args: argparse.Namespace) -> int:
         case,
         solver=SolverOptions(rtol=args.rtol, atol=args.atol),
         output=OutputOptions(
-            sample_hz=args.sample_hz,
+            sample_hz=SIMULATE_SAMPLE_HZ if args.sample_hz is None else args.sample_hz,
             stick_threshold_rad_s=None
             if args.stick_threshold_rpm is None
             else rpm_to_rad_s(args.stick_threshold_rpm),
@@ -245,7 +249,11 @@ def run_hindcast(args: argparse.Namespace, template: SimulationCase) -> int:
     read = read_measured(args.inputs, parse_map(entries), drop_empty=not args.map)
     series = read.window(*parse_window(args.window))
     threshold = None if args.stick_threshold_rpm is None else rpm_to_rad_s(args.stick_threshold_rpm)
-    h = hindcast(template, series, warmup_s=args.warmup, sample_hz=args.sample_hz,
+    # the API's default: at simulate's 50 Hz the run's stick fraction on the UFRJ rig read
+    # 0.027 where at 1 kHz it is 0.048 (a 30 ms stick between two samples), against the
+    # record's 0.070 at 1 kHz
+    hz = HINDCAST_SAMPLE_HZ if args.sample_hz is None else args.sample_hz
+    h = hindcast(template, series, warmup_s=args.warmup, sample_hz=hz,
                  stick_threshold_rad_s=threshold,
                  solver=SolverOptions(rtol=args.rtol, atol=args.atol), method=args.method)  # fmt: skip
     result, quality = h.result, h.quality

@@ -243,3 +243,24 @@ def test_an_estimate_over_http_takes_the_motor_line_as_a_list(service, tmp_path)
     done = job(service, jid)
     assert done["status"] == "succeeded", done["error"]
     assert done["result"]["figures"]["bit"]["regime"] == "stick_slip"
+
+
+def test_a_cli_hindcast_samples_the_run_as_the_apis_does(capsys, tmp_path) -> None:  # noqa: ANN001
+    """`simulate --inputs` without --sample-hz samples the run at the API's hindcast rate
+    (200 Hz), not at plain simulate's 50 Hz: its stick fraction is compared with the
+    record's, and at 50 Hz a 30 ms stick falls between two samples."""
+    model = tmp_path / "model.json"
+    model.write_text(json.dumps({**IMPOSED, "formation": {**IMPOSED["formation"], "mu_s": 0.09,
+                                                           "mu_c": 0.045}}), encoding="utf-8")  # fmt: skip
+    record = write_csv(tmp_path / "r.csv", part(12.0, 14.5, 1000.0))
+
+    def stick(*extra: str) -> float:
+        code = main(["simulate", "--model", str(model), "--inputs", str(record), "--map",
+                     UFRJ_MAP, "--warmup", "0.5", "--stick-threshold-rpm", "2", "--json",
+                     *extra])  # fmt: skip
+        out = capsys.readouterr()
+        assert code == 0, out.err
+        return json.loads(out.out)["hindcast"]["figures"]["stick_fraction"]["simulated"]
+
+    at_200 = stick("--sample-hz", "200")
+    assert stick() == at_200 != stick("--sample-hz", "50")  # the rate shows in the figure
