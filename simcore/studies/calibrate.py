@@ -34,7 +34,7 @@ from ..errors import ParameterError, check_range
 from ..results.figures import measured_figures
 from ..results.measured import MeasuredSeries
 from ..results.result import SimulationResult
-from ..results.threshold import STICK_THRESHOLD_RAD_S, stick_threshold
+from ..results.threshold import RELEASE_OF_THRESHOLD, STICK_THRESHOLD_RAD_S, stick_threshold
 from ..spec.case import SimulationCase
 from ..spec.model_plain import model_to_dict
 from ..spec.options import SolverOptions
@@ -390,7 +390,8 @@ def calibrate(
             raise ParameterError(
                 "window",
                 f"{measured.t_s[0]:g}:{measured.t_s[-1]:g}",
-                "at least two oscillation periods of "
+                _at_rest(measured, threshold)
+                or "at least two oscillation periods of "
                 f"{target.period_signal or 'a speed or torque signal'} to search on",
                 "s",
             )
@@ -445,6 +446,16 @@ def calibrate(
         quality, correlation, books.failed, tuple(notes), threshold, law,
         without_replayed_inputs(case, measured) if opts.replay_inputs else None,
     )  # fmt: skip
+
+
+def _at_rest(measured: MeasuredSeries, threshold: float) -> str | None:
+    """Why a window whose bit never moves cannot be searched on (None: it moves)."""
+    w = measured.bit_speed_rad_s
+    if w is None or float(np.max(np.abs(w))) >= RELEASE_OF_THRESHOLD * threshold:
+        return None
+    return (f"a window where the bit moves (here it stays below {RELEASE_OF_THRESHOLD:g} x the "
+            f"stick threshold {threshold:.3g} rad/s throughout: stuck, stick fraction 1, no "
+            "cycle to fit a friction curve or a shaft to)")  # fmt: skip
 
 
 # fewer samples per oscillation period than this: a stick phase of the cycle (a tenth of it

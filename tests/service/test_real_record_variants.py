@@ -264,3 +264,16 @@ def test_a_cli_hindcast_samples_the_run_as_the_apis_does(capsys, tmp_path) -> No
 
     at_200 = stick("--sample-hz", "200")
     assert stick() == at_200 != stick("--sample-hz", "50")  # the rate shows in the figure
+
+
+def test_a_calibration_on_a_stopped_rig_is_refused_saying_so(capsys, tmp_path) -> None:  # noqa: ANN001
+    """28.2-29.4 s: no cycle to fit; the refusal names the window and says the bit does
+    not move (before: "at least two oscillation periods", as for a window too short)."""
+    stuck = write_csv(tmp_path / "stuck.csv", part(28.2, 29.4))
+    model = tmp_path / "m.json"
+    model.write_text(json.dumps(IMPOSED), encoding="utf-8")
+    code = main(["calibrate", str(stuck), "--map", UFRJ_MAP, "--model", str(model), "--fit",
+                 "mu_s,mu_c", "--replay-inputs", "--equations", "bit", "--warmup", "0.5"])  # fmt: skip
+    err = capsys.readouterr().err
+    assert code == 2, err
+    assert "window" in err and "the bit moves" in err and "stick fraction 1" in err
