@@ -29,12 +29,12 @@ The verdict:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.signal import find_peaks
 
-from ..results.measured import MeasuredSeries
+from ..results.measured import SIGNALS, MeasuredSeries
 from ..results.threshold import RELEASE_OF_THRESHOLD, oscillation_period_s, stuck_intervals
 
 FITS_Z = 2.0
@@ -213,6 +213,22 @@ def cycle_spreads(
     return spreads, len(edges)
 
 
+def _sampled_as(simulated: MeasuredSeries, t: np.ndarray) -> MeasuredSeries:
+    """``simulated`` sampled at the record's times where the record is the coarser: a stick
+    shorter than a sample falls between two samples of either, so the two stick fractions
+    are taken alike (a 10 Hz record of the UFRJ rig reads 0.004 where its 1 kHz original
+    reads 0.073; against a run sampled at 200 Hz that read "the model sticks where the
+    bit never did")."""
+    if np.median(np.diff(t)) <= np.median(np.diff(simulated.t_s)):
+        return simulated
+    inside = t[(t >= simulated.t_s[0]) & (t <= simulated.t_s[-1])]
+    if len(inside) < 2:
+        return simulated
+    arrays = {name: np.interp(inside, simulated.t_s, x) for name, x in
+              ((f, getattr(simulated, f)) for f, _ in SIGNALS.values()) if x is not None}  # fmt: skip
+    return replace(simulated, t_s=inside, **arrays)
+
+
 def _floor(name: str, spread: float | None, measured: float) -> float:
     _, _, absolute, relative = FLOORS[name]
     return max(spread or 0.0, absolute, relative * abs(measured), 1e-12)
@@ -247,7 +263,7 @@ def assess(
     spreads, cycles = cycle_spreads(measured, threshold, meas.get("period_s"))
     if simulated is None:
         return FitQuality((), cycles, "does not fit: the fitted model could not be simulated")
-    sim = window_figures(simulated, threshold, None)
+    sim = window_figures(_sampled_as(simulated, measured.t_s), threshold, None)
     figures = []
     for name in FLOORS:
         if name not in meas or meas[name] is None:

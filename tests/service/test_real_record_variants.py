@@ -277,3 +277,16 @@ def test_a_calibration_on_a_stopped_rig_is_refused_saying_so(capsys, tmp_path) -
     err = capsys.readouterr().err
     assert code == 2, err
     assert "window" in err and "the bit moves" in err and "stick fraction 1" in err
+
+
+def test_a_coarse_record_and_a_fine_run_are_compared_at_the_records_rate(tmp_path) -> None:  # noqa: ANN001
+    """The 1 kHz record standing in for a perfect model's run, against its own 10 Hz
+    decimation: the run is taken at the record's times, so the two stick fractions agree
+    (before: 0.073 against 0.004, "does not fit: the model sticks")."""
+    fine = read_measured(ufrj_rig_csv(), parse_map([UFRJ_MAP])).window(0.5, 7.5)
+    coarse = read_measured(write_csv(tmp_path / "d10.csv", part(0.5, 7.5, 10.0)),
+                           parse_map([UFRJ_MAP]))  # fmt: skip
+    q = assess(coarse, fine, rpm_to_rad_s(2.0), waveform=True)
+    stick = q.figure("stick_fraction")
+    assert stick.simulated == pytest.approx(stick.measured, abs=1e-6)
+    assert not q.verdict.startswith("does not fit"), q.verdict
