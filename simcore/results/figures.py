@@ -234,7 +234,12 @@ def bit_summary(
     stats = window_stats(rows, t_w, duration)
     slips = event_t[event_kind == EVENT_SLIP]
     inside = t >= t_w - 1e-12
-    verdict = agreeing(verdict, breakaways=len(slips), stick_fraction=stats["stick_fraction"])
+    # a record that opens turning broke away before it began: a log that turns, then stops
+    # at its end without an earlier stick (a field log's last connection; the UFRJ rig
+    # sampled at 1 Hz) is no bit that "never turned"
+    opens_turning = not (len(stuck) and stuck[0, 0] <= 0.0)
+    verdict = agreeing(verdict, breakaways=len(slips) + int(opens_turning),
+                       stick_fraction=stats["stick_fraction"])  # fmt: skip
     osc = speed_oscillation(t[inside], w[inside], threshold)
     period = None if osc is None else osc.period_s
     return Summary(

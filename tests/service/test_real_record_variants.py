@@ -290,3 +290,14 @@ def test_a_coarse_record_and_a_fine_run_are_compared_at_the_records_rate(tmp_pat
     stick = q.figure("stick_fraction")
     assert stick.simulated == pytest.approx(stick.measured, abs=1e-6)
     assert not q.verdict.startswith("does not fit"), q.verdict
+
+
+def test_a_log_that_turns_then_stops_at_its_end_is_not_stuck(capsys, tmp_path) -> None:  # noqa: ANN001
+    """The record at 1 Hz: turning from its first sample (mean 9.7 rad/s), stuck only at
+    its last (29 s, the stopped tail), no stick before. Before it read ``stuck``: "a bit
+    that never broke away never turned", true of a run from rest, not of a record that
+    opens turning."""
+    out = measure(capsys, write_csv(tmp_path / "d1.csv", part(0.0, 29.5, 1.0)), "--map",
+                  UFRJ_MAP)  # fmt: skip
+    assert out["bit"]["stick_fraction"] < 0.01
+    assert out["bit"]["regime"] != "stuck"
