@@ -37,7 +37,7 @@ def read_las(
         raise ParameterError("file", str(path), "a LAS file with curves (it has none)")
     nulls = _nulls(las)
     index = curves[0]
-    t_s = _index_seconds(index)
+    t_s = _index_seconds(index, nulls)
     out: dict[str, Column] = {}
     for ref in refs:
         curve = _curve(ref, curves, path)
@@ -63,13 +63,18 @@ def _nulls(las: lasio.LASFile) -> tuple[float, ...]:
     return (value,) if math.isfinite(value) else ()
 
 
-def _index_seconds(index: lasio.CurveItem) -> np.ndarray | None:
-    """The index curve in s if it is in a time unit, else None (a depth index)."""
+def _index_seconds(index: lasio.CurveItem, nulls: tuple[float, ...]) -> np.ndarray | None:
+    """The index curve in s if it is in a time unit, else None (a depth index); its NULLs
+    are missing times (lasio leaves the index's as they are: a row stamped -999.25 s was
+    sorted to the front of the log, a gap of 999 s before it)."""
     unit = UNITS.get(normalise_unit(str(index.unit)))
     data = np.asarray(index.data)
     if unit is None or unit.quantity != "time" or data.dtype.kind not in "fiub":
         return None
-    return np.asarray(data, dtype=np.float64) * unit.to_si
+    t = np.array(data, dtype=np.float64)
+    if nulls:
+        t[np.isin(t, np.asarray(nulls, dtype=np.float64))] = np.nan
+    return t * unit.to_si
 
 
 def _curve(ref: ColumnRef, curves: list[lasio.CurveItem], path: Path) -> lasio.CurveItem:

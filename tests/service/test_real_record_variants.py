@@ -301,3 +301,18 @@ def test_a_log_that_turns_then_stops_at_its_end_is_not_stuck(capsys, tmp_path) -
                   UFRJ_MAP)  # fmt: skip
     assert out["bit"]["stick_fraction"] < 0.01
     assert out["bit"]["regime"] != "stuck"
+
+
+def test_a_las_row_without_a_time_is_dropped_not_sorted_to_the_front(capsys, tmp_path) -> None:  # noqa: ANN001
+    """A NULL in a time-indexed LAS file's index: a missing time, as in a CSV (before:
+    read as t = -999.25 s, sorted to the front, a gap of 999 s and a row out of order)."""
+    d = part(0.0, 10.0, 100.0)
+    d[500, 0] = -999.25
+    lines = ["~Version", " VERS. 2.0 : CWLS", " WRAP. NO : -", "~Well", " NULL. -999.25 : NULL",
+             "~Curve", " TIME.s : time", " RPMT.rpm : top", " RPMB.rpm : bit", " TOB.N.m : tob",
+             " WOB.N : wob", "~A", *(" ".join(f"{v:.6f}" for v in r) for r in d)]  # fmt: skip
+    (tmp_path / "t.las").write_text("\n".join(lines) + "\n", encoding="utf-8")
+    out = measure(capsys, tmp_path / "t.las", "--map", SHORT_MAP.replace("time=TIME,", ""))
+    q = out["quality"]
+    assert q["out_of_order"] == 0 and q["longest_gap_s"] < 0.05, q
+    assert out["window_s"][0] >= 0.0
