@@ -21,6 +21,7 @@ but not on bottom from off bottom, nor circulating from not: the activities are 
 
 from __future__ import annotations
 
+import heapq
 import math
 from dataclasses import dataclass
 
@@ -220,20 +221,54 @@ def _debounced(runs: list[_Run], min_s: float) -> list[_Run]:
     # the shortest run first, into its longer neighbour: taken in the order of time, a
     # log of many short runs (a top speed flickering about the threshold, a log shorter
     # than min_s) relabelled its first run, and the relabels cascaded from there, so
-    # that 9.5 s of the UFRJ rig turning with a 1 s stop at its end read 100 % not rotating
-    for _ in range(len(runs)):
-        best: tuple[float, int, _Run] | None = None
-        for i, r in enumerate(runs):
-            length = r.end_s - r.start_s
-            if r.kind == NO_DATA or length >= min_s or len(runs) < 2:
-                continue
-            around = [runs[j] for j in (i - 1, i + 1) if 0 <= j < len(runs)]
-            joins = [n for n in around if n.kind not in (NO_DATA, r.kind)]
-            if joins and (best is None or length < best[0]):
-                into = max(joins, key=lambda n: n.end_s - n.start_s)
-                best = (length, i, into)
-        if best is None:
-            break
-        runs[best[1]].kind = best[2].kind
-        runs = _merged(runs)
-    return runs
+    # that 9.5 s of the UFRJ rig turning with a 1 s stop at its end read 100 % not rotating.
+    # A heap of the short runs and a list linked by index: n log n on a day's flickering log
+    if len(runs) < 2:
+        return runs
+    runs = [_Run(r.kind, r.start_s, r.end_s, r.first, r.stop) for r in runs]
+    prev = list(range(-1, len(runs) - 1))
+    nxt = [*range(1, len(runs)), -1]
+    alive = [True] * len(runs)
+
+    def length(i: int) -> float:
+        return runs[i].end_s - runs[i].start_s
+
+    def short(i: int) -> bool:
+        return alive[i] and runs[i].kind != NO_DATA and length(i) < min_s
+
+    heap = [(length(i), i) for i in range(len(runs)) if short(i)]
+    heapq.heapify(heap)
+
+    def absorb(i: int, j: int) -> None:  # j, contiguous and of i's kind, joins i
+        lo, hi = (i, j) if runs[i].start_s <= runs[j].start_s else (j, i)
+        runs[i].start_s, runs[i].first = runs[lo].start_s, runs[lo].first
+        runs[i].end_s, runs[i].stop = runs[hi].end_s, runs[hi].stop
+        alive[j] = False
+        p, n = prev[j], nxt[j]
+        if p >= 0:
+            nxt[p] = n
+        if n >= 0:
+            prev[n] = p
+
+    def contiguous(a: int, b: int) -> bool:
+        x, y = (a, b) if runs[a].start_s <= runs[b].start_s else (b, a)
+        return math.isclose(runs[x].end_s, runs[y].start_s, abs_tol=1e-9)
+
+    while heap:
+        was, i = heapq.heappop(heap)
+        if not short(i) or was != length(i):
+            continue
+        around = [j for j in (prev[i], nxt[i]) if j >= 0]
+        joins = [j for j in around if runs[j].kind not in (NO_DATA, runs[i].kind)]
+        if not joins:
+            continue
+        runs[i].kind = runs[max(joins, key=length)].kind
+        for j in (prev[i], nxt[i]):
+            if j >= 0 and runs[j].kind == runs[i].kind and contiguous(i, j):
+                absorb(i, j)
+        if short(i):
+            heapq.heappush(heap, (length(i), i))
+        for j in (prev[i], nxt[i]):  # a relabel may have made a neighbour joinable
+            if j >= 0 and short(j):
+                heapq.heappush(heap, (length(j), j))
+    return [r for r, keep in zip(runs, alive, strict=True) if keep]
