@@ -234,7 +234,12 @@ def bit_summary(
     stats = window_stats(rows, t_w, duration)
     slips = event_t[event_kind == EVENT_SLIP]
     inside = t >= t_w - 1e-12
-    verdict = agreeing(verdict, breakaways=len(slips), stick_fraction=stats["stick_fraction"])
+    # a record that opens turning broke away before it began: a log that turns, then stops
+    # at its end without an earlier stick (a field log's last connection; the UFRJ rig
+    # sampled at 1 Hz) is no bit that "never turned"
+    opens_turning = not (len(stuck) and stuck[0, 0] <= 0.0)
+    verdict = agreeing(verdict, breakaways=len(slips) + int(opens_turning),
+                       stick_fraction=stats["stick_fraction"])  # fmt: skip
     osc = speed_oscillation(t[inside], w[inside], threshold)
     period = None if osc is None else osc.period_s
     return Summary(
@@ -245,7 +250,9 @@ def bit_summary(
         else verdict.stick_slip_ended_s + t0,
         bit_speed_mean_rad_s=stats["mean"],
         bit_speed_max_rad_s=stats["max"],
-        ssi=ssi(stats["max"], stats["min"], stats["mean"]),
+        # a still bit's readout is its noise about an offset: (max - min) / (2 mean) of
+        # that is no severity (2.1 on the UFRJ rig's stuck 28.2-29.4 s), as for a run
+        ssi=None if verdict.regime == "stuck" else ssi(stats["max"], stats["min"], stats["mean"]),
         stick_fraction=stats["stick_fraction"],
         period_s=period if verdict.regime == "stick_slip" else None,
         drive_bit_lag_rad=math.nan,

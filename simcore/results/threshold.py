@@ -29,16 +29,13 @@ from typing import Literal
 import numpy as np
 
 from ..units import RAD_S_PER_RPM
-from .oscillation import Oscillation, oscillation_of, white_noise_sigma
+from .oscillation import NOISE_MULTIPLE, Oscillation, oscillation_of, resolved_white_sigma
 
 # The floor of the default threshold, and the threshold a noiseless (simulated) speed gets.
 STICK_THRESHOLD_RPM = 1.0
 STICK_THRESHOLD_RAD_S = STICK_THRESHOLD_RPM * RAD_S_PER_RPM
 # A slip must take the bit past this multiple of the threshold (hysteresis against noise).
 RELEASE_OF_THRESHOLD = 2.0
-# The default threshold in noise floors: a Gaussian readout of a still bit exceeds 3 sigma
-# 0.3 % of the time and the release speed (6 sigma) ~1e-9 of the time.
-NOISE_MULTIPLE = 3.0
 
 ThresholdRule = Literal["fixed", "noise", "floor"]
 
@@ -49,7 +46,7 @@ class NoiseFloor:
 
     Attributes:
         sigma_rad_s: the noise floor, ``max(white_rad_s, rest_rad_s)``.
-        white_rad_s: the sample-to-sample noise (:func:`white_noise_sigma`).
+        white_rad_s: the sample-to-sample noise (:func:`resolved_white_sigma`).
         rest_rad_s: the rms about zero of the readout while the bit is at rest at the floor
             threshold (wander of a filtered readout and offset included; 0 with no rest).
         rest_s: how long the bit was at rest at the floor threshold.
@@ -73,8 +70,9 @@ class StickThreshold:
 def noise_floor(t: np.ndarray, w: np.ndarray) -> NoiseFloor:
     """The noise floor of the speed ``w(t)`` [rad/s]: the larger of two estimates.
 
-    * the white noise, by the robust second difference (:func:`white_noise_sigma`): what
-      every sample carries, whatever the bit does;
+    * the white noise, by the robust second difference with the motion's share taken out
+      (:func:`~simcore.results.oscillation.resolved_white_sigma`): what every sample
+      carries, whatever the bit does;
     * the rest spread: the rms about zero of the samples inside the stuck intervals at the
       floor threshold (:data:`STICK_THRESHOLD_RAD_S`, released at twice it). A filtered
       readout's noise is smooth from sample to sample, so the second difference misses it;
@@ -84,7 +82,7 @@ def noise_floor(t: np.ndarray, w: np.ndarray) -> NoiseFloor:
     """
     t = np.asarray(t, dtype=np.float64)
     w = np.asarray(w, dtype=np.float64)
-    white = white_noise_sigma(w)
+    white = resolved_white_sigma(w)
     rest, rest_s = 0.0, 0.0
     stuck = stuck_intervals(t, w, STICK_THRESHOLD_RAD_S)
     if len(stuck):

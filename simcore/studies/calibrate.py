@@ -34,12 +34,12 @@ from ..errors import ParameterError, check_range
 from ..results.figures import measured_figures
 from ..results.measured import MeasuredSeries
 from ..results.result import SimulationResult
-from ..results.threshold import STICK_THRESHOLD_RAD_S, stick_threshold
+from ..results.threshold import RELEASE_OF_THRESHOLD, STICK_THRESHOLD_RAD_S, stick_threshold
 from ..spec.case import SimulationCase
 from ..spec.model_plain import model_to_dict
 from ..spec.options import SolverOptions
 from .calibrate_equations import EQUATIONS, LinearFit, linear_fit
-from .calibrate_hindcast import hindcast_case, replayed
+from .calibrate_hindcast import hindcast_case, replayed, without_replayed_inputs
 from .calibrate_linear import correlation_of
 from .calibrate_loss import FAILED, Objective, Target
 from .calibrate_params import FITTABLE, apply, check_fit, resolve_bounds, with_first_bristles
@@ -154,6 +154,10 @@ class Calibration:
             when ``keep_best`` was given (they stayed where the run ran).
         windows: the calibration repeated on windows of the record (None: not asked).
         kept: what ``keep_best`` made of the best fit's run (None: not asked).
+        model: the fitted model to run elsewhere (``to_dict``'s ``model``): ``case``
+            without the fit window's replayed inputs when they were replayed (the window's
+            mean WOB and top speed, :func:`~simcore.studies.calibrate_hindcast.
+            without_replayed_inputs`), else ``case``.
     """
 
     case: SimulationCase
@@ -174,6 +178,12 @@ class Calibration:
     # the friction law the fit ran (SolverOptions.friction): the model's bristles are
     # that law's, so run ``case`` with it
     friction_law: str = "hybrid"
+    model: SimulationCase | None = None
+
+    @property
+    def portable(self) -> SimulationCase:
+        """The fitted model to run on another record or operating point."""
+        return self.case if self.model is None else self.model
 
     @property
     def verdict(self) -> str:
@@ -192,7 +202,7 @@ class Calibration:
             "notes": list(self.notes),
             "stick_threshold_rad_s": self.stick_threshold_rad_s,
             "friction_law": self.friction_law,
-            "model": model_to_dict(self.case),
+            "model": model_to_dict(self.portable),
             "fitted": {f.name: f.to_dict() for f in self.fitted},
             "comparison": self.comparison,
             "loss": self.loss,
@@ -365,6 +375,9 @@ def calibrate(
     if first_note is not None:
         notes.insert(0, first_note)
     target = Target.of(measured, threshold)
+    coarse = _coarse_note(measured, target.period_s)
+    if coarse is not None:
+        notes.append(coarse)
     obj = Objective(case, rest, tuple(ranges[n] for n in rest), target, opts.warmup_s, opts.solver,
                     sensor=opts.bit_torque_sensor, waveform=waveform)  # fmt: skip
     evaluations = 0
@@ -377,7 +390,8 @@ def calibrate(
             raise ParameterError(
                 "window",
                 f"{measured.t_s[0]:g}:{measured.t_s[-1]:g}",
-                "at least two oscillation periods of "
+                _at_rest(measured, threshold)
+                or "at least two oscillation periods of "
                 f"{target.period_signal or 'a speed or torque signal'} to search on",
                 "s",
             )
@@ -430,7 +444,32 @@ def calibrate(
     return Calibration(
         case, fitted, comparison, loss, evaluations, lin, window, best, spread_, kept,
         quality, correlation, books.failed, tuple(notes), threshold, law,
+        without_replayed_inputs(case, measured) if opts.replay_inputs else None,
     )  # fmt: skip
+
+
+def _at_rest(measured: MeasuredSeries, threshold: float) -> str | None:
+    """Why a window whose bit never moves cannot be searched on (None: it moves)."""
+    w = measured.bit_speed_rad_s
+    if w is None or float(np.max(np.abs(w))) >= RELEASE_OF_THRESHOLD * threshold:
+        return None
+    return (f"a window where the bit moves (here it stays below {RELEASE_OF_THRESHOLD:g} x the "
+            f"stick threshold {threshold:.3g} rad/s throughout: stuck, stick fraction 1, no "
+            "cycle to fit a friction curve or a shaft to)")  # fmt: skip
+
+
+# fewer samples per oscillation period than this: a stick phase of the cycle (a tenth of it
+# on the UFRJ rig) lasts under a sample, and the stick fraction measured is a lower bound
+RESOLVED_SAMPLES_PER_PERIOD = 20
+
+
+def _coarse_note(measured: MeasuredSeries, period_s: float | None) -> str | None:
+    dt = float(np.median(np.diff(measured.t_s)))
+    if period_s is None or not dt > 0 or period_s / dt >= RESOLVED_SAMPLES_PER_PERIOD:
+        return None
+    return (f"the record samples its {period_s:.3g} s period {period_s / dt:.3g} times "
+            f"({1.0 / dt:.3g} Hz): a stick shorter than {dt:.3g} s falls between two samples, "
+            "so the measured stick fraction (and the fit's) is a lower bound")  # fmt: skip
 
 
 class _Books:

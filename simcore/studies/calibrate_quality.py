@@ -29,13 +29,13 @@ The verdict:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.signal import find_peaks
 
-from ..results.measured import MeasuredSeries
-from ..results.threshold import oscillation_period_s, stuck_intervals
+from ..results.measured import SIGNALS, MeasuredSeries
+from ..results.threshold import RELEASE_OF_THRESHOLD, oscillation_period_s, stuck_intervals
 
 FITS_Z = 2.0
 FAR_Z = 3.0
@@ -129,6 +129,12 @@ def _spectrum_peaks(t: np.ndarray, x: np.ndarray) -> list[float]:
     return [float(f[top[0]]), *sorted(float(f[i]) for i in top[1:])] if len(top) else []
 
 
+def _moves(x: np.ndarray, threshold: float) -> bool:
+    """Whether the speed ``x`` reaches the release speed of the stick rule (else the bit is
+    at rest throughout and what its readout shows is noise)."""
+    return float(np.max(np.abs(x))) >= RELEASE_OF_THRESHOLD * threshold
+
+
 def window_figures(
     series: MeasuredSeries, threshold: float, period: float | None
 ) -> dict[str, float | None]:
@@ -141,7 +147,9 @@ def window_figures(
         name, x = which
         floor = threshold if name.endswith("speed") else 0.0
         out["period_s"] = oscillation_period_s(t, x, floor)
-        if len(t) > 16:
+        # a bit at rest (its speed never reaching the release speed) has no spectrum but
+        # its readout's noise: peaks of that are no figure a model could be held to
+        if len(t) > 16 and _moves(x, floor):
             for k, fk in enumerate(_spectrum_peaks(t, x), start=1):
                 out[f"spectrum_peak_{k}_hz"] = fk
     w = series.bit_speed_rad_s
@@ -162,7 +170,10 @@ def cycle_spreads(
 ) -> tuple[dict[str, float], int]:
     """Per figure, its standard deviation over the window's cycles, and how many cycles."""
     t = series.t_s
-    spreads: dict[str, float] = {}
+    # the spectrum's resolution is its peaks' spread, with cycles or without (a window
+    # with no period still has a spectrum; without this its peaks were held to 1e-12 Hz)
+    resolution = 1.0 / float(t[-1] - t[0])
+    spreads = {f"spectrum_peak_{k}_hz": resolution for k in range(1, N_PEAKS + 1)}
     if period is None or not period > 0 or t[-1] - t[0] < 2 * period:
         return spreads, 0
     edges = np.arange(t[0], t[-1] - period + 1e-12, period)
@@ -199,10 +210,23 @@ def cycle_spreads(
                               prominence=0.5 * float(hi - lo))  # fmt: skip
         if len(peaks) >= 3:
             spreads["period_s"] = float(np.std(np.diff(t[peaks]), ddof=1))
-    resolution = 1.0 / float(t[-1] - t[0])
-    for k in range(1, N_PEAKS + 1):
-        spreads[f"spectrum_peak_{k}_hz"] = resolution
     return spreads, len(edges)
+
+
+def _sampled_as(simulated: MeasuredSeries, t: np.ndarray) -> MeasuredSeries:
+    """``simulated`` sampled at the record's times where the record is the coarser: a stick
+    shorter than a sample falls between two samples of either, so the two stick fractions
+    are taken alike (a 10 Hz record of the UFRJ rig reads 0.004 where its 1 kHz original
+    reads 0.073; against a run sampled at 200 Hz that read "the model sticks where the
+    bit never did")."""
+    if np.median(np.diff(t)) <= np.median(np.diff(simulated.t_s)):
+        return simulated
+    inside = t[(t >= simulated.t_s[0]) & (t <= simulated.t_s[-1])]
+    if len(inside) < 2:
+        return simulated
+    arrays = {name: np.interp(inside, simulated.t_s, x) for name, x in
+              ((f, getattr(simulated, f)) for f, _ in SIGNALS.values()) if x is not None}  # fmt: skip
+    return replace(simulated, t_s=inside, **arrays)
 
 
 def _floor(name: str, spread: float | None, measured: float) -> float:
@@ -239,7 +263,7 @@ def assess(
     spreads, cycles = cycle_spreads(measured, threshold, meas.get("period_s"))
     if simulated is None:
         return FitQuality((), cycles, "does not fit: the fitted model could not be simulated")
-    sim = window_figures(simulated, threshold, None)
+    sim = window_figures(_sampled_as(simulated, measured.t_s), threshold, None)
     figures = []
     for name in FLOORS:
         if name not in meas or meas[name] is None:
@@ -249,9 +273,15 @@ def assess(
         spread = spreads.get(name)
         z = None if s is None else (s - m) / _floor(name, spread, m)
         figures.append(FigureFit(name, FLOORS[name][1], m, spread, s, z))
-    if waveform and measured.bit_speed_rad_s is not None and simulated.bit_speed_rad_s is not None:
+    w_meas = measured.bit_speed_rad_s
+    # a bit at rest has no waveform to follow (its readout is noise), as it has no spectrum
+    moving = w_meas is not None and _moves(w_meas, threshold)
+    if waveform and moving and simulated.bit_speed_rad_s is not None:
+        assert w_meas is not None
         w_sim = np.interp(measured.t_s, simulated.t_s, simulated.bit_speed_rad_s)
-        rho = float(np.corrcoef(measured.bit_speed_rad_s, w_sim)[0, 1])
+        # a simulated bit that never moves has no correlation with anything: 0, unwarned
+        flat = float(np.std(w_sim)) == 0.0 or float(np.std(w_meas)) == 0.0
+        rho = 0.0 if flat else float(np.corrcoef(w_meas, w_sim)[0, 1])
         rho = rho if math.isfinite(rho) else 0.0
         figures.append(FigureFit("waveform_correlation", "", 1.0, None, rho,
                                  (rho - 1.0) / FLOORS["waveform_correlation"][2]))  # fmt: skip
