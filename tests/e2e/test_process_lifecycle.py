@@ -65,7 +65,10 @@ def test_workers_exit_when_the_server_is_killed_hard(server: Server) -> None:
     os.kill(pid, signal.SIGKILL)  # the server process only, not its process group
     server.proc.wait(timeout=10)
     server.proc = None
-    deadline = time.monotonic() + 5
+    # the kernel kills a started worker at once (PR_SET_PDEATHSIG); a pool process still
+    # importing when the server died checks its parent when its initializer runs, seconds
+    # later on a loaded machine (two survivors past 5 s in a run at load 10)
+    deadline = time.monotonic() + 30
     while any(alive(k) for k in kids) and time.monotonic() < deadline:
         time.sleep(0.05)
     left = [k for k in kids if alive(k)]
