@@ -11,7 +11,12 @@
 // Every request the page and its workers make is counted by origin (`origins`), so the
 // test can tell that nothing was fetched from anywhere but the service.
 //
-// One browser, one page (in its own context: no layout or state carried over) per case.
+// One browser and one browser context for all the cases (a persistent profile when the spec
+// names `profileDir`, so that the test file's runs share it), one page per case; before each
+// case the site data of its origins (local storage, IndexedDB, cache storage, service
+// workers, cookies) is cleared, so no layout or state is carried over. The HTTP cache and
+// V8's code cache are kept: the viewer's 42 MB of hashed, immutable scripts are fetched and
+// compiled once rather than in every case, as in a user's browser.
 // Per case: open the archive by URL with its layout, wait until every plot has drawn its series (pixels of each series'
 // colour across most of the plot's width) or the wait runs out, seek to 60 % of the run,
 // wait until the 3D view shows every kind of element, then read the Alerts and Topics tabs
@@ -29,12 +34,17 @@ const LOAD_TIMEOUT_MS = 120_000;
 const SCENE_TIMEOUT_MS = 8_000;
 const TAB_TIMEOUT_MS = 3_000;
 const POLL_MS = 200;
-const PAGES_AT_ONCE = 1; // more at once only share the CPU: measured slower on 2 cores
+const VIEWPORT = { width: 1600, height: 1000 };
 const ARGS = [
   "--no-sandbox",
   "--use-angle=swiftshader", // the 3D panel needs WebGL
   "--enable-unsafe-swiftshader",
   "--ignore-gpu-blocklist",
+  // WebGL (the 3D panel) alone goes through SwiftShader; the page is composited and the plots'
+  // 2D canvases drawn by the software rasteriser: SwiftShader emulating a GPU for the whole
+  // page took half of the browser's CPU time, the software path a fifth of that
+  "--disable-gpu-compositing",
+  "--disable-accelerated-2d-canvas",
   // pages side by side: none of them counts as a background tab to be throttled
   "--disable-renderer-backgrounding",
   "--disable-background-timer-throttling",
@@ -140,8 +150,17 @@ async function tabText(page, name) {
   }
 }
 
-async function openCase(browser, spec, c) {
-  const page = await browser.newPage({ viewport: { width: 1600, height: 1000 } });
+// The site data of every origin the case reads from, cleared: each case starts as a first
+// visit but for the HTTP and code caches.
+const SITE_DATA = "cookies,local_storage,indexeddb,websql,service_workers,cache_storage,file_systems";
+
+async function openCase(context, spec, c, counter) {
+  const page = await context.newPage();
+  const cdp = await context.newCDPSession(page);
+  for (const origin of new Set([new URL(c.url).origin, ...c.origins])) {
+    await cdp.send("Storage.clearDataForOrigin", { origin, storageTypes: SITE_DATA });
+  }
+  await cdp.detach();
   // a screenshot or a click waits for the page's next frame: on a loaded 2-core machine
   // (other test runs beside this one) that took over playwright's default 30 s
   page.setDefaultTimeout(LOAD_TIMEOUT_MS);
@@ -152,10 +171,7 @@ async function openCase(browser, spec, c) {
   });
   page.on("pageerror", (e) => pageErrors.push(String(e?.message ?? e).slice(0, 500)));
   const origins = {};
-  page.context().on("request", (r) => {
-    const o = originOf(r.url());
-    origins[o] = (origins[o] ?? 0) + 1;
-  });
+  counter.origins = origins; // the context's requests (the page's and its workers') from now on
   const t0 = Date.now();
   // "commit": the redirect followed and the page begun; what the case waits for is polled
   // below (on a loaded machine the app's scripts alone took 17 s to reach "load")
@@ -216,18 +232,26 @@ async function openCase(browser, spec, c) {
 async function main() {
   const spec = JSON.parse(readFileSync(process.argv[2], "utf8"));
   await mkdir(spec.outDir, { recursive: true });
-  const browser = await chromium.launch({ executablePath: spec.chromium, args: ARGS });
+  const options = { executablePath: spec.chromium, args: ARGS, viewport: VIEWPORT };
+  let browser = null;
+  const context = spec.profileDir
+    ? await chromium.launchPersistentContext(spec.profileDir, options)
+    : await (browser = await chromium.launch(options)).newContext({ viewport: VIEWPORT });
   try {
-    // Cases one after another (PAGES_AT_ONCE workers over the list).
-    const results = new Array(spec.cases.length);
-    let next = 0;
-    const worker = async () => {
-      for (let i; (i = next++) < spec.cases.length; ) results[i] = await openCase(browser, spec, spec.cases[i]);
-    };
-    await Promise.all(Array.from({ length: PAGES_AT_ONCE }, worker));
+    for (const p of context.pages()) await p.close(); // a persistent context opens a blank one
+    const counter = { origins: {} };
+    context.on("request", (r) => {
+      const o = originOf(r.url());
+      counter.origins[o] = (counter.origins[o] ?? 0) + 1;
+    });
+    // Cases one after another (pages side by side only share the CPU: measured slower on 2
+    // cores), so the context's requests are the current case's.
+    const results = [];
+    for (const c of spec.cases) results.push(await openCase(context, spec, c, counter));
     console.log(JSON.stringify({ results }));
   } finally {
-    await browser.close();
+    await context.close();
+    if (browser) await browser.close();
   }
 }
 

@@ -340,14 +340,22 @@ def _case_of(
     }
 
 
-def _view(cases: list[dict[str, Any]], work: Path) -> list[dict[str, Any]]:
+@pytest.fixture(scope="module")
+def profile(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """One Chromium profile for the module's viewer runs: the viewer's scripts are fetched and
+    compiled once, its HTTP and code caches kept (each case's site data is cleared)."""
+    return tmp_path_factory.mktemp("chromium-profile")
+
+
+def _view(cases: list[dict[str, Any]], work: Path, profile: Path) -> list[dict[str, Any]]:
     chromium = chromium_binary()
     if chromium is None:
         pytest.fail("chromium is not installed: `make install-test` installs it (apt-get)")
     if not (JS_DIR / "node_modules" / "playwright-core").is_dir():
         pytest.fail("tests/js/node_modules/playwright-core is missing: run `make install-test`")
     spec = work / "viewer-spec.json"
-    spec.write_text(json.dumps({"chromium": chromium, "outDir": str(ARTIFACTS), "cases": cases}))
+    options = {"chromium": chromium, "outDir": str(ARTIFACTS), "profileDir": str(profile)}
+    spec.write_text(json.dumps({**options, "cases": cases}))
     # 150 s a case, scaled by the load past the core count (a case ran out at a load of 29 on
     # 2 cores with its plots drawn: the driver waits on a crowded machine, it is not stuck)
     crowding = max(1.0, os.getloadavg()[0] / (os.cpu_count() or 1))
@@ -390,7 +398,7 @@ def _problems(case: dict[str, Any], seen: dict[str, Any]) -> list[str]:
 
 
 def test_every_kind_of_archive_replays_in_lichtblick(
-    service_url: str, measured_case: dict[str, Any], tmp_path: Path
+    service_url: str, measured_case: dict[str, Any], profile: Path, tmp_path: Path
 ) -> None:
     runs = _stored_runs(service_url)
     cases = [_case(service_url, name, run) for name, run in runs.items()] + [measured_case]
@@ -408,15 +416,15 @@ def test_every_kind_of_archive_replays_in_lichtblick(
     assert {"/estimate/bit", "/estimate/measured", "/estimate/surface"} <= set(estimated["topics"])
     names = [*CASES, measured_case["name"]]
     t0 = time.monotonic()
-    results = _view(cases, tmp_path)
+    results = _view(cases, tmp_path, profile)
     viewer_s = time.monotonic() - t0
     assert [r["name"] for r in results] == names
     problems = {r["name"]: _problems(c, r) for c, r in zip(cases, results, strict=True)}
     assert not any(problems.values()), json.dumps(problems, indent=1)
     for name in names:
         assert (ARTIFACTS / f"{name}.png").stat().st_size > 10_000, name
-    # about 20-45 s a case on a 2-core machine: the app's scripts are parsed again in each
-    # case's fresh browser context, then the archive is read and drawn. With other work on
+    # about 10-45 s a case on a 2-core machine: the app starts again in each case's page (its
+    # scripts cached after the first), then the archive is read and drawn. With other work on
     # the machine the browser gets its share of the cores only (739 s seen at a load of 16
     # on 2 cores): the budget is scaled by the load past the core count.
     cores = os.cpu_count() or 1
@@ -432,7 +440,7 @@ def test_every_kind_of_archive_replays_in_lichtblick(
 # logged at 50 Hz: above 60 Hz a topic raises the viewer's "high frequency topics" alert
 # (a 1 kHz record's does, as a run's archive at 200 Hz does)
 def test_a_hindcasts_run_opens_with_its_record_in_lichtblick(
-    service_url: str, tmp_path: Path
+    service_url: str, profile: Path, tmp_path: Path
 ) -> None:
     params = [("model", json.dumps(RIG_TRUE)), ("warmup_s", "1"), ("sample_hz", "50"),
               *(("map", m) for m in LOG_MAP)]  # fmt: skip
@@ -460,7 +468,7 @@ def test_a_hindcasts_run_opens_with_its_record_in_lichtblick(
     # top and bit speed, measured and simulated; the torque on bit, measured and simulated
     assert len(case["plots"]["Plot!speed"]) == 4 and len(case["plots"]["Plot!torque"]) >= 2
     assert "/measured/string" in case["topics"] and "/string" in case["topics"]
-    (seen,) = _view([case], tmp_path)
+    (seen,) = _view([case], tmp_path, profile)
     problems = _problems(case, seen)
     assert not problems, json.dumps(problems, indent=1)
 
@@ -483,7 +491,7 @@ def _record_at_1_khz() -> tuple[str, bytes, dict[str, Any], list[str]]:
 # 60 Hz and no alert is raised; each measured series, its envelope and the simulated one
 # drawn. The run's own archive is at 50 Hz (its sample_hz).
 def test_a_hindcast_of_a_1_khz_record_opens_without_an_alert_in_lichtblick(
-    service_url: str, tmp_path: Path
+    service_url: str, profile: Path, tmp_path: Path
 ) -> None:
     name, record, model, columns = _record_at_1_khz()
     params = [("model", json.dumps(model)), ("warmup_s", "1"), ("sample_hz", "50"),
@@ -508,7 +516,7 @@ def test_a_hindcast_of_a_1_khz_record_opens_without_an_alert_in_lichtblick(
     speed = [p["value"] for p in layout["configById"]["Plot!speed"]["paths"]]
     assert "/measured/envelope.bit_speed_min_rad_s" in speed, speed
     assert "/measured/envelope" in case["topics"] and "/measured/string" in case["topics"]
-    (seen,) = _view([case], tmp_path)
+    (seen,) = _view([case], tmp_path, profile)
     problems = _problems(case, seen)
     assert not problems, json.dumps(problems, indent=1)
 
@@ -518,7 +526,7 @@ def test_a_hindcast_of_a_1_khz_record_opens_without_an_alert_in_lichtblick(
 # (service/archive/display_copy.py); no alert, each series and its envelope drawn. The
 # run's own archive stays at 200 Hz.
 def test_a_run_archived_at_200_hz_opens_without_an_alert_in_lichtblick(
-    service_url: str, tmp_path: Path
+    service_url: str, profile: Path, tmp_path: Path
 ) -> None:
     with httpx.Client(base_url=service_url, timeout=30) as c:
         r = c.post("/v1/simulations", json={**BASE, "sample_hz": 200, "duration_s": 10})
@@ -543,6 +551,6 @@ def test_a_run_archived_at_200_hz_opens_without_an_alert_in_lichtblick(
     speed = [p["value"] for p in layout["configById"]["Plot!speed"]["paths"]]
     assert "/envelope.speed_min_rad_s[0]" in speed, speed
     assert "/envelope" in case["topics"] and "/string" in case["topics"]
-    (seen,) = _view([case], tmp_path)
+    (seen,) = _view([case], tmp_path, profile)
     problems = _problems(case, seen)
     assert not problems, json.dumps(problems, indent=1)
