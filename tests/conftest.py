@@ -15,13 +15,28 @@ refresh_cache()  # the test session is an edge: an edited kernel source drops nu
 _OWN_TMP = pytest.StashKey[str]()
 
 
+def _kernel_cache_empty() -> bool:
+    from simcore.solvers.kernel._cache import HERE
+
+    return not os.environ.get("NUMBA_CACHE_DIR") and not any((HERE / "__pycache__").glob("*.nbi"))
+
+
 def pytest_configure(config: pytest.Config) -> None:
     """Under pytest-xdist (``make test`` runs two workers) each worker gets a temporary folder
     of its own, for itself and the processes it starts: the upload tests compare the
     reader's folders in the temporary folder before and after, and the other worker's
-    uploads must not show up there."""
+    uploads must not show up there.
+
+    With an empty kernel cache (a fresh clone, or an edited kernel: ``refresh_cache`` above
+    dropped it), the controller compiles the kernel a pool worker warms up with once, before
+    the workers start: else every process of the first minute (both workers, each server's
+    pool workers) compiled the same functions side by side, ~37 s of CPU each."""
     worker = os.environ.get("PYTEST_XDIST_WORKER")
     if not worker:
+        if config.getoption("numprocesses", None) and _kernel_cache_empty():
+            from service.jobs.work.warm import warm_up
+
+            warm_up()
         return
     own = tempfile.mkdtemp(prefix=f"stickslip-tests-{worker}-")
     config.stash[_OWN_TMP] = own
