@@ -44,7 +44,7 @@ def _wait(c: httpx.Client, job_id: str, timeout_s: float = 300) -> dict:
         j = c.get(f"/v1/jobs/{job_id}").json()
         if j["status"] in ("succeeded", "failed", "cancelled"):
             return j
-        time.sleep(0.5)
+        time.sleep(0.1)
     raise TimeoutError(f"job {job_id} did not end")
 
 
