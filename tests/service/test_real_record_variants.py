@@ -27,21 +27,11 @@ from simcore.studies.calibrate_hindcast import angle_kept_clip, hindcast_case
 from simcore.studies.calibrate_quality import assess
 from simcore.units import rpm_to_rad_s
 from tests.real_data import UFRJ_MAP, ufrj_rig_csv
+from tests.validation.ufrj_calib import IMPOSED  # the record's template, its top speed imposed
 
 HEADER = ("Time_Sample_175_complete,Top_Speed_Sample_175_complete,Bit_Speed_Sample_175_complete,"
           "Bit_Torque_Sample_175_complete,WOB_Sample_175_complete")  # fmt: skip
 SHORT_MAP = "time=TIME,top_speed=RPMT,bit_speed=RPMB,bit_torque=TOB,wob=WOB"
-IMPOSED = {
-    "string": {"lumped": {"name": "ufrj-rig", "drive_inertia_kg_m2": 0.03,
-                          "bit_inertia_kg_m2": 0.003, "stiffness_nm_per_rad": [3.2],
-                          "damping_nms_per_rad": [0.046], "drive_damping_nms_per_rad": 0.0,
-                          "bit_radius_m": 0.05, "bit_damping_nms_per_rad": 0.0}},
-    "formation": {"name": "ufrj", "mu_s": 0.109, "mu_c": 0.03,
-                  "curve": {"kind": "generalised_stribeck", "stribeck_speed_rad_s": 10.0,
-                            "shape_exponent": 2.0}},
-    "drive": {"kind": "imposed_speed", "speed_rad_s": 8.5},
-    "wob_n": 552.0,
-}  # fmt: skip
 
 
 @cache
