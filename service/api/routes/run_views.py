@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import Annotated, Any
 from urllib.parse import urlencode
 
-from fastapi import APIRouter, Header, HTTPException, Request, status
+from fastapi import APIRouter, HTTPException, Request, status
 from fastapi.responses import FileResponse, RedirectResponse, Response
 
 from simcore.results.figures import measured_figures
@@ -51,6 +51,7 @@ from ..file_response import file_or_not_modified
 from ..run_links import measured_file, measured_url, overlay_layout_url
 from ..state import AppState
 from .runs import (
+    _IF_NONE_MATCH,
     _MCAP_RESPONSES,
     _RANGE_HEADER,
     _run,
@@ -187,7 +188,7 @@ def get_measured_mcap(
     request: Request,
     state: StateDep,
     byte_range: Annotated[str | None, _RANGE_HEADER] = None,
-    if_none_match: Annotated[str | None, Header(alias="If-None-Match", max_length=1000)] = None,
+    if_none_match: Annotated[str | None, _IF_NONE_MATCH] = None,
 ) -> Response:
     """A calibration's or a hindcast's run: the measurement it was compared with, as an MCAP archive on
     `/measured/string` and `/measured/events`, its time 0 at the run's warm-up (`HEAD`,
@@ -221,7 +222,7 @@ def get_display_mcap(
     request: Request,
     state: StateDep,
     byte_range: Annotated[str | None, _RANGE_HEADER] = None,
-    if_none_match: Annotated[str | None, Header(alias="If-None-Match", max_length=1000)] = None,
+    if_none_match: Annotated[str | None, _IF_NONE_MATCH] = None,
 ) -> Response:
     """The archive the viewer opens for the run: its display copy (50 Hz bins with an
     envelope) when a topic of the run's archive is above the viewer's 60 Hz, else the
