@@ -76,11 +76,7 @@ def white_noise_sigma(x: np.ndarray) -> float:
     difference is small beside it and the median ignores the few corners (the DER_SNR
     estimator of Stoehr et al., ASP Conf. Ser. 394 (2008) 505, at a stride of one sample
     instead of two; docs/model.md section 5)."""
-    x = np.asarray(x, dtype=np.float64)
-    if len(x) < 3:
-        return 0.0
-    d2 = 2.0 * x[1:-1] - x[:-2] - x[2:]
-    return float(1.482602 * np.median(np.abs(d2)) / np.sqrt(6.0))
+    return _stride_sigma(np.asarray(x, dtype=np.float64), 1)
 
 
 def resolved_white_sigma(w: np.ndarray) -> float:
@@ -100,10 +96,10 @@ def resolved_white_sigma(w: np.ndarray) -> float:
     spread alone).
     """
     w = np.asarray(w, dtype=np.float64)
-    m1 = white_noise_sigma(w)
+    m1 = _stride_sigma(w, 1)
     if len(w) < 5:
         return m1
-    m2 = 1.482602 * float(np.median(np.abs(_stride_d2(w, 2)))) / np.sqrt(6.0)
+    m2 = _stride_sigma(w, 2)
     white = min(m1, float(np.sqrt(max(0.0, (16.0 * m1 * m1 - m2 * m2) / 15.0))))
     turning = abs(float(np.mean(w))) > white
     if turning and NOISE_MULTIPLE * white > float(np.median(np.abs(w))):
@@ -111,8 +107,13 @@ def resolved_white_sigma(w: np.ndarray) -> float:
     return white
 
 
-def _stride_d2(x: np.ndarray, k: int) -> np.ndarray:
-    return 2.0 * x[k:-k] - x[: -2 * k] - x[2 * k :]
+def _stride_sigma(x: np.ndarray, k: int) -> float:
+    """:func:`white_noise_sigma`'s estimate from the second difference at a stride of ``k``
+    samples (0 for fewer than ``2 k + 1`` samples)."""
+    if len(x) < 2 * k + 1:
+        return 0.0
+    d2 = 2.0 * x[k:-k] - x[: -2 * k] - x[2 * k :]
+    return float(1.482602 * np.median(np.abs(d2)) / np.sqrt(6.0))
 
 
 def acf_period_s(t: np.ndarray, x: np.ndarray) -> float | None:
