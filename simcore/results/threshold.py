@@ -67,6 +67,13 @@ class StickThreshold:
     noise: NoiseFloor
 
 
+def ever_released(w: np.ndarray, threshold: float) -> bool:
+    """Whether the speed ``w`` ever reaches the stick rule's release speed
+    (:data:`RELEASE_OF_THRESHOLD` times ``threshold``): else the bit is at rest throughout
+    and what its readout shows is noise."""
+    return float(np.max(np.abs(w))) >= RELEASE_OF_THRESHOLD * threshold
+
+
 def noise_floor(t: np.ndarray, w: np.ndarray) -> NoiseFloor:
     """The noise floor of the speed ``w(t)`` [rad/s]: the larger of two estimates.
 

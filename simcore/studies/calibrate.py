@@ -34,7 +34,12 @@ from ..errors import ParameterError, check_range
 from ..results.figures import measured_figures
 from ..results.measured import MeasuredSeries
 from ..results.result import SimulationResult
-from ..results.threshold import RELEASE_OF_THRESHOLD, STICK_THRESHOLD_RAD_S, stick_threshold
+from ..results.threshold import (
+    RELEASE_OF_THRESHOLD,
+    STICK_THRESHOLD_RAD_S,
+    ever_released,
+    stick_threshold,
+)
 from ..spec.case import SimulationCase
 from ..spec.model_plain import model_to_dict
 from ..spec.options import SolverOptions
@@ -451,7 +456,7 @@ def calibrate(
 def _at_rest(measured: MeasuredSeries, threshold: float) -> str | None:
     """Why a window whose bit never moves cannot be searched on (None: it moves)."""
     w = measured.bit_speed_rad_s
-    if w is None or float(np.max(np.abs(w))) >= RELEASE_OF_THRESHOLD * threshold:
+    if w is None or ever_released(w, threshold):
         return None
     return (f"a window where the bit moves (here it stays below {RELEASE_OF_THRESHOLD:g} x the "
             f"stick threshold {threshold:.3g} rad/s throughout: stuck, stick fraction 1, no "

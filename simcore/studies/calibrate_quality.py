@@ -35,7 +35,7 @@ import numpy as np
 from scipy.signal import find_peaks
 
 from ..results.measured import SIGNALS, MeasuredSeries
-from ..results.threshold import RELEASE_OF_THRESHOLD, oscillation_period_s, stuck_intervals
+from ..results.threshold import ever_released, oscillation_period_s, stuck_intervals
 
 FITS_Z = 2.0
 FAR_Z = 3.0
@@ -129,12 +129,6 @@ def _spectrum_peaks(t: np.ndarray, x: np.ndarray) -> list[float]:
     return [float(f[top[0]]), *sorted(float(f[i]) for i in top[1:])] if len(top) else []
 
 
-def _moves(x: np.ndarray, threshold: float) -> bool:
-    """Whether the speed ``x`` reaches the release speed of the stick rule (else the bit is
-    at rest throughout and what its readout shows is noise)."""
-    return float(np.max(np.abs(x))) >= RELEASE_OF_THRESHOLD * threshold
-
-
 def window_figures(
     series: MeasuredSeries, threshold: float, period: float | None
 ) -> dict[str, float | None]:
@@ -149,7 +143,7 @@ def window_figures(
         out["period_s"] = oscillation_period_s(t, x, floor)
         # a bit at rest (its speed never reaching the release speed) has no spectrum but
         # its readout's noise: peaks of that are no figure a model could be held to
-        if len(t) > 16 and _moves(x, floor):
+        if len(t) > 16 and ever_released(x, floor):
             for k, fk in enumerate(_spectrum_peaks(t, x), start=1):
                 out[f"spectrum_peak_{k}_hz"] = fk
     w = series.bit_speed_rad_s
@@ -275,7 +269,7 @@ def assess(
         figures.append(FigureFit(name, FLOORS[name][1], m, spread, s, z))
     w_meas = measured.bit_speed_rad_s
     # a bit at rest has no waveform to follow (its readout is noise), as it has no spectrum
-    moving = w_meas is not None and _moves(w_meas, threshold)
+    moving = w_meas is not None and ever_released(w_meas, threshold)
     if waveform and moving and simulated.bit_speed_rad_s is not None:
         assert w_meas is not None
         w_sim = np.interp(measured.t_s, simulated.t_s, simulated.bit_speed_rad_s)
