@@ -95,12 +95,15 @@ class Stream:
     refined_from_s: float | None = None  # the first sample the full design estimated
     # the batches run on the provisional filter, the full design's samples
     first_batches: list[Batch] = field(default_factory=list)
-    first_kept: int = 0
     failed_at: int = 0  # samples the full design had when it failed: tried again with more
 
     @property
     def waiting(self) -> int:
         return sum(len(b.t_s) for b in self.pending)
+
+    @property
+    def first_kept(self) -> int:
+        return sum(len(b.t_s) for b in self.first_batches)
 
     def view(self) -> dict[str, Any]:
         return {
@@ -187,7 +190,6 @@ class Stream:
             self._run(b, at)
             if self.refined_from_s is None and self.first_kept < DESIGN_SAMPLES_KEPT:
                 self.first_batches.append(b)
-                self.first_kept += len(b.t_s)
         self.pending, self.pending_arrival = [], []
 
     def _open(self) -> None:
@@ -262,7 +264,7 @@ class Stream:
             return
         new, _ = fut.result()
         self.state = carry_state(self.filt, self.state, new)
-        self.filt, self.design_error, self.first_batches, self.first_kept = new, None, [], 0
+        self.filt, self.design_error, self.first_batches = new, None, []
         self.refined_from_s = new.t0_s + self.state.k_next * new.dt_s
         data = {"design": "full", "stick_threshold_rad_s": new.threshold_rad_s,
                 "bit_torque_time_s": new.design.t_bt}  # fmt: skip

@@ -260,11 +260,12 @@ def provisional_filter(
 
     One Riccati equation instead of five and their likelihoods: the random walk's time is
     ``options.bit_torque_time_s`` or the slowest of :data:`.kalman.TIME_FACTORS` (the one
-    the likelihood chose on every record measured: docs/model.md); the noise levels are the options' where given, else read off the
-    batch's second differences where it holds at least :data:`MIN_NOISE_SAMPLES`, else
-    :data:`PROVISIONAL_NOISE_RELATIVE` of each signal's mean magnitude. Its grid and its
-    state before the first sample are the ones :func:`open_filter` gives the same first
-    samples, so :func:`carry_state` moves the stream onto the full design whenever it is
+    the likelihood chose on every record measured: docs/model.md); the noise levels are
+    the options' where given, else read off the batch's second differences where it holds
+    at least :data:`MIN_NOISE_SAMPLES`, else :data:`PROVISIONAL_NOISE_RELATIVE` of each
+    signal's mean magnitude (:func:`.kalman.signal_scales`, the state's scales). Its grid
+    and its state before the first sample are the ones :func:`open_filter` gives the same
+    first samples, so :func:`carry_state` moves the stream onto the full design whenever it is
     ready. docs/model.md, "Seeing downhole live".
 
     Raises:
@@ -276,24 +277,21 @@ def provisional_filter(
         raise ParameterError("samples", f"{n} in the first batch", "at least 1 with both signals")
     w = np.asarray(first.top_speed_rad_s, dtype=np.float64)
     tq = np.asarray(first.surface_torque_nm, dtype=np.float64)
-    dt = 1.0 / sample_hz
-    t_scale = max(float(np.mean(np.abs(tq))), 1e-9)
-    w_scale = max(float(np.mean(np.abs(w))), 1e-9)
+    t = float(first.t_s[0]) + (1.0 / sample_hz) * np.arange(n)
+    raw = SurfaceSignals(t_s=t, speed_rad_s=w, torque_nm=tq, speed_noise_rad_s=0.0,
+                         torque_noise_nm=0.0, resampled=False)  # fmt: skip
+    t_scale, w_scale = signal_scales(raw)
 
     def noise(given: float | None, x: np.ndarray, scale: float) -> float:
         if given is not None:
             return given
         return noise_std(x) if n >= MIN_NOISE_SAMPLES else PROVISIONAL_NOISE_RELATIVE * scale
 
-    signals = SurfaceSignals(
-        t_s=float(first.t_s[0]) + dt * np.arange(n),
-        speed_rad_s=w,
-        torque_nm=tq,
-        speed_noise_rad_s=noise(options.speed_noise_rad_s, w, w_scale),
-        torque_noise_nm=noise(options.torque_noise_nm, tq, t_scale),
-        resampled=False,
-    )
-    t_bt = options.bit_torque_time_s or TIME_FACTORS[-1] * plan.base_t_bt_s
+    signals = replace(raw, speed_noise_rad_s=noise(options.speed_noise_rad_s, w, w_scale),
+                      torque_noise_nm=noise(options.torque_noise_nm, tq, t_scale))  # fmt: skip
+    t_bt = options.bit_torque_time_s
+    if t_bt is None:
+        t_bt = TIME_FACTORS[-1] * plan.base_t_bt_s
     x0 = initial_state(string, plan.ss, float(w[0]), float(tq[0]))
     return _opened(plan, _design(plan, signals, t_bt), float(first.t_s[0]), x0, options, window_s)
 
