@@ -75,6 +75,16 @@ LONG_STRING = {
 }  # fmt: skip
 
 
+def succeeded(c: httpx.Client, job_id: str, timeout_s: float = 240.0) -> dict[str, Any]:
+    """The job once it has left the queue and finished, asserted succeeded."""
+    deadline = time.monotonic() + timeout_s
+    while (job := c.get(f"/v1/jobs/{job_id}").json())["status"] in ("queued", "running"):
+        assert time.monotonic() < deadline, job
+        time.sleep(0.2)
+    assert job["status"] == "succeeded", job["error"]
+    return job
+
+
 def rig_calibration(*, sample_hz: float) -> dict[str, Any]:
     """A calibration of the lab rig's synthetic record (logged at 1 kHz, kept at
     ``sample_hz``). 50 Hz: under the 60 Hz above which the viewer raises a "High frequency
@@ -448,14 +458,7 @@ def test_a_hindcasts_run_opens_with_its_record_in_lichtblick(
         r = c.post("/v1/simulations/hindcast", params=params, content=logged_rig_csv(50.0),
                    headers={"Content-Type": "text/csv"})  # fmt: skip
         assert r.status_code == 202, r.text
-        deadline = time.monotonic() + 240
-        while (job := c.get(f"/v1/jobs/{r.json()['id']}").json())["status"] in (
-            "queued",
-            "running",
-        ):
-            assert time.monotonic() < deadline, job
-            time.sleep(0.2)
-        assert job["status"] == "succeeded", job["error"]
+        job = succeeded(c, r.json()["id"])
         run = c.get(f"/v1/runs/{job['run_ids'][0]}").json()
         opened = c.get(run["overlay_viewer_url"])
         assert opened.status_code == 307, opened.text
@@ -500,14 +503,7 @@ def test_a_hindcast_of_a_1_khz_record_opens_without_an_alert_in_lichtblick(
         r = c.post("/v1/simulations/hindcast", params=params, content=record,
                    headers={"Content-Type": "text/csv"})  # fmt: skip
         assert r.status_code == 202, r.text
-        deadline = time.monotonic() + 240
-        while (job := c.get(f"/v1/jobs/{r.json()['id']}").json())["status"] in (
-            "queued",
-            "running",
-        ):
-            assert time.monotonic() < deadline, job
-            time.sleep(0.2)
-        assert job["status"] == "succeeded", job["error"]
+        job = succeeded(c, r.json()["id"])
         run = c.get(f"/v1/runs/{job['run_ids'][0]}").json()
         target = httpx.URL(c.get(run["overlay_viewer_url"]).headers["location"])
         layout = httpx.get(target.params["layoutUrl"]).json()
@@ -531,14 +527,7 @@ def test_a_run_archived_at_200_hz_opens_without_an_alert_in_lichtblick(
     with httpx.Client(base_url=service_url, timeout=30) as c:
         r = c.post("/v1/simulations", json={**BASE, "sample_hz": 200, "duration_s": 10})
         assert r.status_code == 202, r.text
-        deadline = time.monotonic() + 240
-        while (job := c.get(f"/v1/jobs/{r.json()['id']}").json())["status"] in (
-            "queued",
-            "running",
-        ):
-            assert time.monotonic() < deadline, job
-            time.sleep(0.2)
-        assert job["status"] == "succeeded", job["error"]
+        job = succeeded(c, r.json()["id"])
         run = c.get(f"/v1/runs/{job['run_ids'][0]}").json()
         rid = run["id"]
         target = httpx.URL(c.get(run["viewer_url"]).headers["location"])
